@@ -1,0 +1,143 @@
+//! Centralized control (4.3.2): the damper Jacobian Γ (4.98), the delegation of a desired
+//! generalized force to N semi-active dampers by exhaustive clipping-combination search
+//! (4.104–4.110), and centralized Skyhook (4.111).
+
+use super::sensors::CentralSignals;
+use nalgebra::{DMatrix, DVector, Vector3, Vector6};
+use serde::Serialize;
+
+/// Largest number of dampers the 2^N search accepts (65 536 combinations).
+pub const MAX_DAMPERS: usize = 16;
+
+/// Errors of centralized control.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ControlError {
+    /// Γ and the signals disagree in size.
+    #[error("centralized control: Γ has {columns} columns but {strokes} stroke velocities were given")]
+    SizeMismatch {
+        /// Columns of Γ (dampers).
+        columns: usize,
+        /// Stroke velocities given.
+        strokes: usize,
+    },
+    /// Too many dampers for the exhaustive search.
+    #[error("centralized control: {0} dampers exceed the exhaustive search limit of {MAX_DAMPERS}")]
+    TooManyDampers(usize),
+    /// No clipping combination satisfies (4.110). The all-off combination always does for finite
+    /// inputs, so this reports non-finite sensor values or gains.
+    #[error("centralized control: no clipping combination is dissipative (4.110); inputs contain non-finite values")]
+    NoDissipativeCombination,
+    /// A damper has coincident attachment points.
+    #[error("damper {0}: its body and floor attachment points coincide, so it has no axis")]
+    DegenerateDamper(usize),
+}
+
+/// Attachment geometry of one damper at static equilibrium, in the global frame with the origin
+/// at the body's CG: `body_point` is d_i, `floor_point` is D_i [m].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LegGeometry {
+    /// Upper attachment d_i relative to the CG [m].
+    pub body_point: [f64; 3],
+    /// Lower attachment D_i relative to the CG [m].
+    pub floor_point: [f64; 3],
+}
+
+/// The (6 × N) Jacobian Γ of (4.98): column i is `[u_i; p_i × u_i]`, with u_i the unit vector from
+/// D_i to d_i and p_i the position of d_i from the CG, so that `f̄_D = Γ f_d` (4.97).
+pub fn gamma_matrix(legs: &[LegGeometry]) -> Result<DMatrix<f64>, ControlError> {
+    let mut g = DMatrix::zeros(6, legs.len());
+    for (i, leg) in legs.iter().enumerate() {
+        let p = Vector3::from(leg.body_point);
+        let l = p - Vector3::from(leg.floor_point);
+        let len = l.norm();
+        if !(len > 0.0) {
+            return Err(ControlError::DegenerateDamper(i));
+        }
+        let u = l / len;
+        g.fixed_view_mut::<3, 1>(0, i).copy_from(&u);
+        g.fixed_view_mut::<3, 1>(3, i).copy_from(&p.cross(&u));
+    }
+    Ok(g)
+}
+
+/// The outcome of delegating a desired generalized force to the dampers.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Delegation {
+    /// Command force of each damper on the body f̂_d [N] (4.110).
+    pub forces: Vec<f64>,
+    /// Which dampers the chosen combination H_j turns on.
+    pub active: Vec<bool>,
+    /// The chosen combination's error e_j = ‖ν̄ − Γ f̃_j‖ (4.109).
+    pub error: f64,
+    /// How many combinations were examined, in order of error, before one was dissipative.
+    pub combinations_tried: usize,
+}
+
+/// Delegates the desired generalized force `desired` (ν̄, 6 × 1) to the N dampers of `gamma`
+/// (4.104–4.110): every combination H_j of dampers on and off gives f̃_j = (Γ H_j)⁺ ν̄ (4.107);
+/// in increasing error e_j (ties broken by combination index) the first with f̃_ij q̇_i ≤ 0 for
+/// all i (4.110) is chosen.
+pub fn delegate(
+    gamma: &DMatrix<f64>,
+    desired: &Vector6<f64>,
+    q_dot: &[f64],
+) -> Result<Delegation, ControlError> {
+    let n = gamma.ncols();
+    if q_dot.len() != n {
+        return Err(ControlError::SizeMismatch { columns: n, strokes: q_dot.len() });
+    }
+    if n > MAX_DAMPERS {
+        return Err(ControlError::TooManyDampers(n));
+    }
+    let nu = DVector::from_column_slice(desired.as_slice());
+    let eps = 1e-12 * gamma.amax().max(1.0);
+    let mut candidates: Vec<(f64, usize, DVector<f64>)> = (0..1usize << n)
+        .map(|mask| {
+            let mut gh = gamma.clone();
+            for i in (0..n).filter(|i| mask & (1 << i) == 0) {
+                gh.column_mut(i).fill(0.0);
+            }
+            let f = match gh.pseudo_inverse(eps) {
+                Ok(pinv) => pinv * &nu,
+                Err(_) => DVector::from_element(n, f64::NAN),
+            };
+            let err = (&nu - gamma * &f).norm();
+            (err, mask, f)
+        })
+        .collect();
+    candidates.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    for (tried, (err, mask, f)) in candidates.into_iter().enumerate() {
+        let finite = err.is_finite() && f.iter().all(|v| v.is_finite());
+        if finite && f.iter().zip(q_dot).all(|(fi, qd)| fi * qd <= 0.0) {
+            return Ok(Delegation {
+                forces: f.iter().copied().collect(),
+                active: (0..n).map(|i| mask & (1 << i) != 0).collect(),
+                error: err,
+                combinations_tried: tried + 1,
+            });
+        }
+    }
+    Err(ControlError::NoDissipativeCombination)
+}
+
+/// Centralized Skyhook (4.111): ν̄ = −G ẋ̄ with G = diag(C_sky,x … C_sky,ψ), delegated to the
+/// dampers by [`delegate`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct CentralizedSkyhook {
+    /// Diagonal of G: [N s/m] for translations, [N m s/rad] for rotations.
+    pub gains: [f64; 6],
+    /// Γ at static equilibrium (4.3.2 takes it constant).
+    pub gamma: DMatrix<f64>,
+}
+
+impl CentralizedSkyhook {
+    /// The desired generalized force ν̄ = −G ẋ̄ (4.111).
+    pub fn desired_generalized_force(&self, s: &CentralSignals) -> Vector6<f64> {
+        Vector6::from_fn(|k, _| -self.gains[k] * s.velocity[k])
+    }
+
+    /// Command forces for every damper this step (4.110–4.111).
+    pub fn command_forces(&self, s: &CentralSignals) -> Result<Delegation, ControlError> {
+        delegate(&self.gamma, &self.desired_generalized_force(s), &s.q_dot)
+    }
+}

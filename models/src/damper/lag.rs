@@ -1,0 +1,52 @@
+//! The coil and power-supply lag (4.42) as an exact discrete filter.
+
+use serde::{Deserialize, Serialize};
+
+/// First-order lag of the actual current behind the command, `φ̇ = (φ̂ − φ)/τ` (4.42).
+///
+/// [`CoilLag::step`] integrates it exactly for a command held over the step (zero-order hold):
+/// `φ(t+h) = φ̂ + (φ(t) − φ̂) e^{−h/τ}`, so any step size is accurate.
+///
+/// ```
+/// use models::damper::CoilLag;
+/// let mut lag = CoilLag::new(0.025, 0.0);
+/// lag.step(2.5, 0.025);
+/// assert!((lag.current() - 2.5 * (1.0 - (-1.0f64).exp())).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CoilLag {
+    tau_s: f64,
+    current_a: f64,
+}
+
+impl CoilLag {
+    /// A lag with time constant `tau_s` [s] (zero: no lag) starting at `current_a` [A].
+    pub fn new(tau_s: f64, current_a: f64) -> Self {
+        Self { tau_s, current_a }
+    }
+
+    /// Time constant τ [s].
+    pub fn tau(&self) -> f64 {
+        self.tau_s
+    }
+
+    /// Actual current φ [A].
+    pub fn current(&self) -> f64 {
+        self.current_a
+    }
+
+    /// Sets the actual current [A], e.g. to start in steady state.
+    pub fn set_current(&mut self, current_a: f64) {
+        self.current_a = current_a;
+    }
+
+    /// Advances by `dt` [s] with the command `command_a` [A] held, exactly; returns φ.
+    pub fn step(&mut self, command_a: f64, dt: f64) -> f64 {
+        self.current_a = if self.tau_s > 0.0 {
+            command_a + (self.current_a - command_a) * (-dt / self.tau_s).exp()
+        } else {
+            command_a
+        };
+        self.current_a
+    }
+}
