@@ -93,14 +93,22 @@ pub fn delegate(
     let eps = 1e-12 * gamma.amax().max(1.0);
     let mut candidates: Vec<(f64, usize, DVector<f64>)> = (0..1usize << n)
         .map(|mask| {
-            let mut gh = gamma.clone();
-            for i in (0..n).filter(|i| mask & (1 << i) == 0) {
-                gh.column_mut(i).fill(0.0);
+            // (Γ H_j)⁺ ν̄ has zero rows for the switched-off dampers; solving on the active
+            // columns alone gives exactly those zeros instead of round-off that could flip the
+            // sign test of (4.110).
+            let active: Vec<usize> = (0..n).filter(|i| mask & (1 << i) != 0).collect();
+            let mut f = DVector::zeros(n);
+            if !active.is_empty() {
+                let ga = gamma.select_columns(active.iter());
+                match ga.pseudo_inverse(eps) {
+                    Ok(pinv) => {
+                        for (k, v) in (pinv * &nu).iter().enumerate() {
+                            f[active[k]] = *v;
+                        }
+                    }
+                    Err(_) => f.fill(f64::NAN),
+                }
             }
-            let f = match gh.pseudo_inverse(eps) {
-                Ok(pinv) => pinv * &nu,
-                Err(_) => DVector::from_element(n, f64::NAN),
-            };
             let err = (&nu - gamma * &f).norm();
             (err, mask, f)
         })

@@ -2,7 +2,7 @@
 //! characterization temperature, 3.5.3) and the inverse model that turns force into current.
 
 use super::{SlidingMode, Skyhook, sensors::LegSignals};
-use crate::damper::{InverseOutcome, LumpedDamper};
+use crate::damper::{InverseOutcome, LumpedDamper, StrokeState};
 use serde::{Deserialize, Serialize};
 
 /// The control law a leg runs.
@@ -83,14 +83,30 @@ impl LegController {
         }
     }
 
+    /// The static force on the body at rest at q* and zero field, `f0 − k_d q*` of (4.22) [N]:
+    /// the part of the damper force the springs balance at equilibrium (5.8).
+    pub fn static_force(&self) -> f64 {
+        let rest = StrokeState { q: self.model.q_star, q_dot: 0.0, q_ddot: 0.0 };
+        self.model.force_on_body(&rest, 0.0)
+    }
+
     /// One control step: desired force, then command current through (4.53–4.56).
+    ///
+    /// The laws (4.64, 4.79) give the force *about static equilibrium*, so the inverse model is
+    /// asked for `f̂ + static_force()`. Read literally, (4.51) would equate f̂ to the whole model
+    /// force, and a clipped request f̂ = 0 would then drive current to cancel the static gas
+    /// force f0 − k_d q*; 3.5.1 instead reports that at high frequency the clipped controller
+    /// "commands nearly zero current, similar to the passive system", which is what this reading
+    /// gives.
     pub fn command(&mut self, s: &LegSignals, force_command: f64) -> LegCommand {
         let desired = self.desired_force(s, force_command);
         let (current_cmd_a, outcome) = match (self.mode, desired) {
             (ControlMode::PassiveOn, _) => (self.phi_max, None),
             (_, None) => (0.0, None),
             (_, Some(f)) => {
-                let sol = self.model.command_current(f, &s.stroke, self.lambda_prev, self.phi_max);
+                let total = f + self.static_force();
+                let sol =
+                    self.model.command_current(total, &s.stroke, self.lambda_prev, self.phi_max);
                 (sol.current_a, Some(sol.outcome))
             }
         };

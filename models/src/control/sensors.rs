@@ -33,18 +33,21 @@ pub struct LegMeasurement {
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct LeakyIntegrator {
     leak: f64,
-    last_input: f64,
+    last_input: Option<f64>,
     value: f64,
 }
 
 impl LeakyIntegrator {
     fn new(dt: f64, corner_hz: f64) -> Self {
-        Self { leak: (-2.0 * PI * corner_hz * dt).exp(), last_input: 0.0, value: 0.0 }
+        Self { leak: (-2.0 * PI * corner_hz * dt).exp(), last_input: None, value: 0.0 }
     }
 
     fn step(&mut self, input: f64, dt: f64) -> f64 {
-        self.value = self.leak * self.value + 0.5 * dt * (input + self.last_input);
-        self.last_input = input;
+        // The first sample only sets the starting point: the estimator starts from rest there.
+        if let Some(last) = self.last_input {
+            self.value = self.leak * self.value + 0.5 * dt * (input + last);
+        }
+        self.last_input = Some(input);
         self.value
     }
 }
