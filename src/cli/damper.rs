@@ -1,0 +1,263 @@
+//! `mrsim damper`: one damper on a test rig (2.3, 5.2.1.2) under the stroke
+//! q(t) = q* + X sin(2π f t), at a constant current or under a control law.
+
+use crate::plot::{self, Series};
+use anyhow::{Context, Result, bail, ensure};
+use clap::{Args, ValueEnum};
+use models::control::{ControlMode, LegController, Skyhook, SlidingMode, sensors::LegSignals};
+use models::damper::{CoilLag, DamperDataSet, LumpedDamper, StrokeState, loop_energy};
+use serde::Serialize;
+use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
+
+/// Control laws selectable on the rig.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum RigControl {
+    /// Control Off: 0 A.
+    Off,
+    /// Passive On: φ_max.
+    On,
+    /// Decentralized Skyhook (4.64–4.65); the rig's upper end moves with the stroke.
+    Skyhook,
+    /// Decentralized Sliding Mode (4.79, 4.88).
+    Smc,
+}
+
+/// Options of `mrsim damper`.
+#[derive(Debug, Args)]
+#[command(after_help = "Example:\n  mrsim damper --dataset gse --current 2.5 --freq 2 --amp 0.00635 --csv loop.csv\n\n\
+The rig holds the lower end still and strokes the upper end vertically, so the absolute velocity a\n\
+controller sees equals the stroke velocity. CSV columns: time_s, stroke_m, velocity_mps, force_n,\n\
+current_cmd_a, current_a, acceleration_mps2, force_on_body_n, desired_force_n. force_n is the force the\n\
+damper resists the stroke with, bias removed as in 2.3: k_d x + c_po x' + m_f x'' + f_y tanh((x' + l1 x) l2)\n\
+with x = q - q* (2.16, 5.5); force_on_body_n is f_d of (4.22) including the static gas force.")]
+pub struct DamperArgs {
+    /// Damper data set: a built-in name (gse, efv) or the path of a data-set TOML file.
+    #[arg(long, default_value = "gse", value_name = "NAME|PATH")]
+    pub dataset: String,
+    /// Stroke amplitude X [m] about q* (0.00635 m = 0.25 in, the 5.2.1.2 characterization).
+    #[arg(long, default_value_t = 0.00635, value_name = "M", allow_negative_numbers = true)]
+    pub amp: f64,
+    /// Stroke frequency [Hz] (2 Hz: the 5.2.1.2 characterization).
+    #[arg(long, default_value_t = 2.0, value_name = "HZ", allow_negative_numbers = true)]
+    pub freq: f64,
+    /// Constant command current [A], between 0 and the data set's phi_max. Default: 0 A unless
+    /// --control is given.
+    #[arg(long, value_name = "A", conflicts_with = "control", allow_negative_numbers = true)]
+    pub current: Option<f64>,
+    /// A control law instead of a constant current.
+    #[arg(long, value_enum, value_name = "LAW")]
+    pub control: Option<RigControl>,
+    /// Gain of the control law: Skyhook G [N s/m] (default 7000, 5.4), Sliding Mode G [1/s]
+    /// (default 7.5, 5.4).
+    #[arg(long, value_name = "G", requires = "control", allow_negative_numbers = true)]
+    pub gain: Option<f64>,
+    /// Operating temperature of the damper [°C].
+    #[arg(long, default_value_t = 25.0, value_name = "DEGC", allow_negative_numbers = true)]
+    pub temperature: f64,
+    /// Temperature at which the controller's damper model was characterized [°C] (3.5.3).
+    #[arg(long, default_value_t = 50.0, value_name = "DEGC", allow_negative_numbers = true)]
+    pub char_temperature: f64,
+    /// Static stroke q* [m] from full extension (negative). Default: mid-stroke.
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub q_star: Option<f64>,
+    /// Number of cycles to simulate; the energy is taken over the last one.
+    #[arg(long, default_value_t = 3, value_name = "N")]
+    pub cycles: usize,
+    /// Time steps per cycle.
+    #[arg(long, default_value_t = 2000, value_name = "N")]
+    pub steps_per_cycle: usize,
+    /// Write the time series of every cycle as CSV.
+    #[arg(long, value_name = "PATH")]
+    pub csv: Option<PathBuf>,
+    /// Write the summary (energy, equivalent damping, peaks) as JSON.
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<PathBuf>,
+    /// Draw force vs velocity of the last cycle (SVG).
+    #[arg(long, value_name = "PATH.svg")]
+    pub plot_velocity: Option<PathBuf>,
+    /// Draw force vs displacement of the last cycle (SVG).
+    #[arg(long, value_name = "PATH.svg")]
+    pub plot_displacement: Option<PathBuf>,
+}
+
+/// One sample of the rig run.
+#[derive(Debug, Clone, Copy, Serialize)]
+struct Sample {
+    time_s: f64,
+    stroke_m: f64,
+    velocity_mps: f64,
+    force_n: f64,
+    current_cmd_a: f64,
+    current_a: f64,
+    acceleration_mps2: f64,
+    force_on_body_n: f64,
+    desired_force_n: Option<f64>,
+}
+
+/// The summary printed and written as JSON.
+#[derive(Debug, Serialize)]
+struct Summary {
+    dataset: String,
+    temperature_c: f64,
+    frequency_hz: f64,
+    amplitude_m: f64,
+    control: String,
+    energy_per_cycle_j: f64,
+    equivalent_damping_n_s_per_m: f64,
+    peak_force_n: f64,
+    rms_current_a: f64,
+}
+
+fn load_dataset(spec: &str) -> Result<DamperDataSet> {
+    let path = Path::new(spec);
+    if path.extension().is_some_and(|e| e == "toml") || path.exists() {
+        let text = std::fs::read_to_string(path)
+            .with_context(|| format!("cannot read damper data set {}", path.display()))?;
+        Ok(DamperDataSet::from_toml(spec, &text)?)
+    } else {
+        Ok(DamperDataSet::builtin(spec)?)
+    }
+}
+
+fn positive(name: &str, v: f64) -> Result<()> {
+    ensure!(v.is_finite() && v > 0.0, "--{name} must be a positive number, got {v}");
+    Ok(())
+}
+
+/// Runs `mrsim damper`.
+pub fn run(a: &DamperArgs) -> Result<()> {
+    positive("amp", a.amp)?;
+    positive("freq", a.freq)?;
+    ensure!(a.cycles >= 1, "--cycles must be at least 1");
+    ensure!(a.steps_per_cycle >= 16, "--steps-per-cycle must be at least 16");
+    for p in [&a.plot_velocity, &a.plot_displacement].into_iter().flatten() {
+        ensure!(
+            p.extension().is_some_and(|e| e == "svg"),
+            "plots are written as SVG: {} must end in .svg",
+            p.display()
+        );
+    }
+    let set = load_dataset(&a.dataset)?;
+    let q_star = a.q_star.unwrap_or(-0.5 * set.stroke_m);
+    ensure!(
+        q_star <= 0.0 && q_star - a.amp >= -set.stroke_m && q_star + a.amp <= 0.0,
+        "the stroke q* ± amp = {q_star} ± {} m leaves the damper's 0 to -{} m stroke",
+        a.amp,
+        set.stroke_m
+    );
+    let plant = LumpedDamper::new(set.model_at(a.temperature)?, q_star);
+    let controller_model = LumpedDamper::new(set.model_at(a.char_temperature)?, q_star);
+    let (mode, label) = match (a.control, a.current) {
+        (Some(RigControl::Off), _) => (ControlMode::Off, "off".to_string()),
+        (Some(RigControl::On), _) => (ControlMode::PassiveOn, "on".to_string()),
+        (Some(RigControl::Skyhook), _) => {
+            let g = a.gain.unwrap_or(Skyhook::default().gain_n_s_per_m);
+            positive("gain", g)?;
+            (ControlMode::Skyhook(Skyhook { gain_n_s_per_m: g }), format!("skyhook G={g} N s/m"))
+        }
+        (Some(RigControl::Smc), _) => {
+            let g = a.gain.unwrap_or(SlidingMode::default().gain_per_s);
+            positive("gain", g)?;
+            let smc = SlidingMode { gain_per_s: g, ..SlidingMode::default() };
+            (ControlMode::SlidingMode(smc), format!("sliding mode G={g} 1/s"))
+        }
+        (None, current) => {
+            let c = current.unwrap_or(0.0);
+            if !(c.is_finite() && (0.0..=set.phi_max_a).contains(&c)) {
+                bail!("--current must be between 0 and {} A (phi_max of `{}`), got {c}", set.phi_max_a, set.name);
+            }
+            (ControlMode::Off, format!("constant {c} A"))
+        }
+    };
+    let constant = a.control.is_none().then(|| a.current.unwrap_or(0.0));
+    let mut controller = LegController::new(mode, controller_model, set.phi_max_a);
+
+    let omega = 2.0 * PI * a.freq;
+    let dt = 1.0 / (a.freq * a.steps_per_cycle as f64);
+    let mut lag = CoilLag::new(set.coil_lag_s, constant.unwrap_or(0.0));
+    let total = a.cycles * a.steps_per_cycle;
+    let mut samples = Vec::with_capacity(total + 1);
+    for k in 0..=total {
+        let t = k as f64 * dt;
+        let (x, v, acc) = (a.amp * (omega * t).sin(), a.amp * omega * (omega * t).cos(), -a.amp * omega * omega * (omega * t).sin());
+        let s = StrokeState { q: q_star + x, q_dot: v, q_ddot: acc };
+        let signals = LegSignals { stroke: s, vel_z_mps: v, disp_z_m: x };
+        let (cmd, desired) = match constant {
+            Some(c) => (c, None),
+            None => {
+                let c = controller.command(&signals, 0.0);
+                (c.current_cmd_a, c.desired_force_n)
+            }
+        };
+        // The force at this instant uses the current reached so far; the command then acts
+        // over the following step (zero-order hold, exact lag 4.42).
+        let phi = lag.current();
+        let f_body = plant.force_on_body(&s, phi);
+        let rest = StrokeState { q: q_star, q_dot: 0.0, q_ddot: 0.0 };
+        let force = -(f_body - plant.force_on_body(&rest, phi));
+        samples.push(Sample {
+            time_s: t,
+            stroke_m: s.q,
+            velocity_mps: v,
+            force_n: force,
+            current_cmd_a: cmd,
+            current_a: phi,
+            acceleration_mps2: acc,
+            force_on_body_n: f_body,
+            desired_force_n: desired,
+        });
+        lag.step(cmd, dt);
+    }
+
+    let last = &samples[total - a.steps_per_cycle..];
+    let q: Vec<f64> = last.iter().map(|s| s.stroke_m).collect();
+    let resist: Vec<f64> = last.iter().map(|s| -s.force_on_body_n).collect();
+    let energy = loop_energy(&q, &resist, omega);
+    let summary = Summary {
+        dataset: set.name.clone(),
+        temperature_c: a.temperature,
+        frequency_hz: a.freq,
+        amplitude_m: a.amp,
+        control: label,
+        energy_per_cycle_j: energy.energy_j,
+        equivalent_damping_n_s_per_m: energy.equivalent_damping_n_s_per_m,
+        peak_force_n: last.iter().map(|s| s.force_n.abs()).fold(0.0, f64::max),
+        rms_current_a: (last.iter().map(|s| s.current_a * s.current_a).sum::<f64>() / last.len() as f64).sqrt(),
+    };
+
+    if let Some(path) = &a.csv {
+        write_csv(path, &samples)?;
+    }
+    if let Some(path) = &a.json {
+        std::fs::write(path, serde_json::to_string_pretty(&summary)? + "\n")
+            .with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    let caption = format!("{} damper, {}, {} Hz, {} °C", set.name, summary.control, a.freq, a.temperature);
+    if let Some(path) = &a.plot_velocity {
+        let pts = last.iter().map(|s| (s.velocity_mps, s.force_n)).collect();
+        plot::xy(path, &caption, "velocity [m/s]", "force [N]", &[Series { label: "model", points: pts }])?;
+    }
+    if let Some(path) = &a.plot_displacement {
+        let pts = last.iter().map(|s| (s.stroke_m - q_star, s.force_n)).collect();
+        plot::xy(path, &caption, "displacement from q* [m]", "force [N]", &[Series { label: "model", points: pts }])?;
+    }
+    println!(
+        "{} damper ({}), {} at {} °C, stroke {} m at {} Hz",
+        set.name, set.description, summary.control, a.temperature, a.amp, a.freq
+    );
+    println!("  energy per cycle (2.23)       {:>10.3} J", summary.energy_per_cycle_j);
+    println!("  equivalent damping (3.15)     {:>10.1} N s/m", summary.equivalent_damping_n_s_per_m);
+    println!("  peak force                    {:>10.1} N", summary.peak_force_n);
+    println!("  rms actual current            {:>10.3} A", summary.rms_current_a);
+    Ok(())
+}
+
+fn write_csv(path: &Path, samples: &[Sample]) -> Result<()> {
+    let mut w = csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
+    for s in samples {
+        w.serialize(s)?;
+    }
+    w.flush().with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}

@@ -1,0 +1,28 @@
+//! Command-line parsing and dispatch.
+
+mod damper;
+
+use clap::{Parser, Subcommand};
+
+/// Semi-active 6-DOF MR-damper isolation suspensions: damper models, control laws and studies
+/// after *Semi-Active Six Degree of Freedom Vibration Control*.
+#[derive(Debug, Parser)]
+#[command(name = "mrsim", version, about, long_about = None, propagate_version = true)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// One MR damper on a test rig under a sinusoidal stroke: force, command and actual current,
+    /// energy per cycle and equivalent damping; CSV and force-loop plots.
+    Damper(damper::DamperArgs),
+}
+
+/// Runs the parsed command.
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Damper(args) => damper::run(&args),
+    }
+}
