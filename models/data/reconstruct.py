@@ -60,7 +60,7 @@ def gse_table(t):
     beta = 0.003747  # 1/degC: the efv's 30 % loss of field-induced yield force (see below)
     fy = [GSE_FRICTION + f * (1 - beta * dt) for f in field]
     mf = [0.0, 0.4, 1.1, 1.8]
-    l1_char = [1.5, 2.5, 4.5, 7.0]
+    l1_char = [1.0, 1.5, 2.5, 4.0]
     l1 = [l if p == 0 else l * (1 - 0.004 * dt) for l, p in zip(l1_char, GSE_CURRENTS)]
     l2 = [300.0, 200.0, 120.0, 80.0]
     return kd, cpo, fy, mf, l1, l2
@@ -105,7 +105,8 @@ HEADER_GSE = f"""# gse: the four GSE cabinet dampers of chapter 5 (one represent
 # The magnitudes of m_f, lambda1 and lambda2 are reconstructed: fig. 5.7 gives only their trends.
 # m_f is taken of the order of the gap-fluid inertia (2.20); lambda2 so that the fluid is fully
 # yielded (lambda2 v = 2) at 7-25 mm/s, well below the 80 mm/s peak of the 2 Hz, 0.25 in
-# characterization stroke; lambda1 so that the low-velocity hysteresis is 10-45 mm/s wide.
+# characterization stroke; lambda1 so that the low-velocity hysteresis (lambda1 X) is 6-25 mm/s
+# wide, at most a third of the peak velocity.
 # The quadratic-in-current coefficients of (4.52) are fitted to each table by least squares.
 # Regenerate with reconstruct.py in this folder.
 

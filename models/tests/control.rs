@@ -65,7 +65,11 @@ fn sliding_mode_satisfies_the_reaching_condition() {
         let z_ddot =
             (-k_a * s.stroke.q / th.sin() - c * s.stroke.q_dot * th.sin() + nu * th.sin()) / m;
         let sigma_dot = z_ddot + g * s.vel_z_mps;
-        assert!(sigma * sigma_dot < 0.0, "σσ̇ = {} at k_a={k_a} c={c} m={m} θ={th}", sigma * sigma_dot);
+        assert!(
+            sigma * sigma_dot < 0.0,
+            "σσ̇ = {} at k_a={k_a} c={c} m={m} θ={th}",
+            sigma * sigma_dot
+        );
     }
     let weak = SlidingModeBounds { mu: 0.5, ..b };
     assert!(weak.check().is_err(), "(4.86) must fail when μ is too small");
@@ -108,7 +112,8 @@ fn brute_force(gamma: &DMatrix<f64>, nu: &Vector6<f64>, q_dot: &[f64]) -> (f64, 
             }
         }
         let err = (&nu - gamma * DVector::from_column_slice(&f)).norm();
-        if f.iter().zip(q_dot).all(|(a, b)| a * b <= 0.0) && best.as_ref().is_none_or(|b| err < b.0) {
+        if f.iter().zip(q_dot).all(|(a, b)| a * b <= 0.0) && best.as_ref().is_none_or(|b| err < b.0)
+        {
             best = Some((err, f));
         }
     }
@@ -133,9 +138,20 @@ fn centralized_search_matches_brute_force() {
             let q_dot: Vec<f64> = (0..n).map(|_| rng.random_range(-0.3..0.3)).collect();
             let got = delegate(&gamma, &nu, &q_dot).unwrap();
             let (err, f) = brute_force(&gamma, &nu, &q_dot);
-            assert!((got.error - err).abs() < 1e-7 * err.max(1.0), "N={n}: {} vs {err}: {:?} {:?} {:?} {q_dot:?}", got.error, got.active, got.forces, f);
+            assert!(
+                (got.error - err).abs() < 1e-7 * err.max(1.0),
+                "N={n}: {} vs {err}: {:?} {:?} {:?} {q_dot:?}",
+                got.error,
+                got.active,
+                got.forces,
+                f
+            );
             for (a, b) in got.forces.iter().zip(&f) {
-                assert!((a - b).abs() < 1e-6 * b.abs().max(1.0), "N={n}: {:?} vs {f:?}", got.forces);
+                assert!(
+                    (a - b).abs() < 1e-6 * b.abs().max(1.0),
+                    "N={n}: {:?} vs {f:?}",
+                    got.forces
+                );
             }
             assert!(got.forces.iter().zip(&q_dot).all(|(a, b)| a * b <= 0.0));
         }

@@ -9,12 +9,20 @@ use rand_chacha::ChaCha8Rng;
 use std::f64::consts::PI;
 
 /// Samples one cycle of x = X sin ωt through the rig force (2.16).
-fn rig_loop(p: &LumpedParameters, amp: f64, omega: f64, n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+fn rig_loop(
+    p: &LumpedParameters,
+    amp: f64,
+    omega: f64,
+    n: usize,
+) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     let (mut t, mut x, mut f) = (vec![], vec![], vec![]);
     for k in 0..=n {
         let tk = 2.0 * PI / omega * k as f64 / n as f64;
-        let (xk, vk, ak) =
-            (amp * (omega * tk).sin(), amp * omega * (omega * tk).cos(), -amp * omega * omega * (omega * tk).sin());
+        let (xk, vk, ak) = (
+            amp * (omega * tk).sin(),
+            amp * omega * (omega * tk).cos(),
+            -amp * omega * omega * (omega * tk).sin(),
+        );
         t.push(tk);
         x.push(xk);
         f.push(p.rig_force(xk, vk, ak));
@@ -27,7 +35,15 @@ fn rig_loop(p: &LumpedParameters, amp: f64, omega: f64, n: usize) -> (Vec<f64>, 
 #[test]
 fn viscous_loop_dissipates_pi_c_omega_x_squared() {
     let (c, amp, omega) = (500.0, 0.00635, 2.0 * PI * 2.0);
-    let viscous = LumpedParameters { f0: 0.0, k_d: 0.0, c_po: c, m_f: 0.0, f_y: 0.0, lambda1: 0.0, lambda2: 0.0 };
+    let viscous = LumpedParameters {
+        f0: 0.0,
+        k_d: 0.0,
+        c_po: c,
+        m_f: 0.0,
+        f_y: 0.0,
+        lambda1: 0.0,
+        lambda2: 0.0,
+    };
     let (_, x, f) = rig_loop(&viscous, amp, omega, 4000);
     let e = loop_energy(&x, &f, omega);
     let exact = PI * c * omega * amp * amp;
@@ -44,7 +60,15 @@ fn viscous_loop_dissipates_pi_c_omega_x_squared() {
 #[test]
 fn yield_force_loop_dissipates_four_fy_x() {
     let (fy, amp, omega) = (150.0, 0.00635, 2.0 * PI * 2.0);
-    let p = LumpedParameters { f0: 0.0, k_d: 0.0, c_po: 0.0, m_f: 0.0, f_y: fy, lambda1: 0.0, lambda2: 1e5 };
+    let p = LumpedParameters {
+        f0: 0.0,
+        k_d: 0.0,
+        c_po: 0.0,
+        m_f: 0.0,
+        f_y: fy,
+        lambda1: 0.0,
+        lambda2: 1e5,
+    };
     let (_, x, f) = rig_loop(&p, amp, omega, 200_000);
     let e = loop_energy(&x, &f, omega);
     assert!((e.energy_j - 4.0 * fy * amp).abs() < 1e-3 * 4.0 * fy * amp, "{}", e.energy_j);
@@ -57,7 +81,8 @@ fn peak_force_phase(p: &LumpedParameters, amp: f64, omega: f64) -> f64 {
     (0..n)
         .map(|k| -PI / 2.0 + PI * k as f64 / n as f64)
         .map(|ph| {
-            let (x, v, a) = (amp * ph.sin(), amp * omega * ph.cos(), -amp * omega * omega * ph.sin());
+            let (x, v, a) =
+                (amp * ph.sin(), amp * omega * ph.cos(), -amp * omega * omega * ph.sin());
             (ph, p.rig_force(x, v, a))
         })
         .max_by(|a, b| a.1.total_cmp(&b.1))
@@ -88,7 +113,9 @@ fn overshoot_follows_the_sign_of_gamma() {
 /// (x < 0) force. For the model it is 2γ|x| plus a vanishing tanh difference (2.29).
 fn high_velocity_thickness(p: &LumpedParameters, amp: f64, omega: f64) -> f64 {
     let ph = (0.8f64).acos();
-    let at = |ph: f64| p.rig_force(amp * ph.sin(), amp * omega * ph.cos(), -amp * omega * omega * ph.sin());
+    let at = |ph: f64| {
+        p.rig_force(amp * ph.sin(), amp * omega * ph.cos(), -amp * omega * omega * ph.sin())
+    };
     at(ph) - at(-ph)
 }
 
@@ -163,7 +190,10 @@ fn parameters_are_continuous_in_temperature() {
 fn malformed_data_sets_are_named_errors() {
     let good = include_str!("../data/gse.toml");
     let cases = [
-        (good.replacen("f0_n = [0.0, 0.0, 0.0, 0.0]", "f0_n = [0.0, 0.0, 0.0]", 1), "`f0_n` has 3 values"),
+        (
+            good.replacen("f0_n = [0.0, 0.0, 0.0, 0.0]", "f0_n = [0.0, 0.0, 0.0]", 1),
+            "`f0_n` has 3 values",
+        ),
         (good.replacen("m_f_kg = [0.000, 0.400", "m_f_kg = [-1.0, 0.400", 1), "`m_f_kg` = -1"),
         (good.replacen("phi_max_a = 2.5", "phi_max_a = -2.5", 1), "phi_max_a"),
         (good.replacen("lambda2_s_per_m", "lambda3", 1), "lambda"),
@@ -200,7 +230,10 @@ fn inverse_model_meets_the_request_exactly_when_unsaturated() {
             if sol.outcome == InverseOutcome::Exact {
                 exact += 1;
                 let got = d.force_with_shape(&s, &d.model.at(sol.current_a), lam.0, lam.1);
-                assert!((got - want).abs() <= 1e-9 * want.abs().max(1.0), "{name}: {got} vs {want}");
+                assert!(
+                    (got - want).abs() <= 1e-9 * want.abs().max(1.0),
+                    "{name}: {got} vs {want}"
+                );
             }
         }
         assert!(exact > 1900, "{name}: only {exact} of 2000 requests met exactly");

@@ -25,12 +25,14 @@ pub enum RigControl {
 
 /// Options of `mrsim damper`.
 #[derive(Debug, Args)]
-#[command(after_help = "Example:\n  mrsim damper --dataset gse --current 2.5 --freq 2 --amp 0.00635 --csv loop.csv\n\n\
+#[command(
+    after_help = "Example:\n  mrsim damper --dataset gse --current 2.5 --freq 2 --amp 0.00635 --csv loop.csv\n\n\
 The rig holds the lower end still and strokes the upper end vertically, so the absolute velocity a\n\
 controller sees equals the stroke velocity. CSV columns: time_s, stroke_m, velocity_mps, force_n,\n\
 current_cmd_a, current_a, acceleration_mps2, force_on_body_n, desired_force_n. force_n is the force the\n\
 damper resists the stroke with, bias removed as in 2.3: k_d x + c_po x' + m_f x'' + f_y tanh((x' + l1 x) l2)\n\
-with x = q - q* (2.16, 5.5); force_on_body_n is f_d of (4.22) including the static gas force.")]
+with x = q - q* (2.16, 5.5); force_on_body_n is f_d of (4.22) including the static gas force."
+)]
 pub struct DamperArgs {
     /// Damper data set: a built-in name (gse, efv) or the path of a data-set TOML file.
     #[arg(long, default_value = "gse", value_name = "NAME|PATH")]
@@ -165,7 +167,11 @@ pub fn run(a: &DamperArgs) -> Result<()> {
         (None, current) => {
             let c = current.unwrap_or(0.0);
             if !(c.is_finite() && (0.0..=set.phi_max_a).contains(&c)) {
-                bail!("--current must be between 0 and {} A (phi_max of `{}`), got {c}", set.phi_max_a, set.name);
+                bail!(
+                    "--current must be between 0 and {} A (phi_max of `{}`), got {c}",
+                    set.phi_max_a,
+                    set.name
+                );
             }
             (ControlMode::Off, format!("constant {c} A"))
         }
@@ -180,7 +186,11 @@ pub fn run(a: &DamperArgs) -> Result<()> {
     let mut samples = Vec::with_capacity(total + 1);
     for k in 0..=total {
         let t = k as f64 * dt;
-        let (x, v, acc) = (a.amp * (omega * t).sin(), a.amp * omega * (omega * t).cos(), -a.amp * omega * omega * (omega * t).sin());
+        let (x, v, acc) = (
+            a.amp * (omega * t).sin(),
+            a.amp * omega * (omega * t).cos(),
+            -a.amp * omega * omega * (omega * t).sin(),
+        );
         let s = StrokeState { q: q_star + x, q_dot: v, q_ddot: acc };
         let signals = LegSignals { stroke: s, vel_z_mps: v, disp_z_m: x };
         let (cmd, desired) = match constant {
@@ -223,7 +233,9 @@ pub fn run(a: &DamperArgs) -> Result<()> {
         energy_per_cycle_j: energy.energy_j,
         equivalent_damping_n_s_per_m: energy.equivalent_damping_n_s_per_m,
         peak_force_n: last.iter().map(|s| s.force_n.abs()).fold(0.0, f64::max),
-        rms_current_a: (last.iter().map(|s| s.current_a * s.current_a).sum::<f64>() / last.len() as f64).sqrt(),
+        rms_current_a: (last.iter().map(|s| s.current_a * s.current_a).sum::<f64>()
+            / last.len() as f64)
+            .sqrt(),
     };
 
     if let Some(path) = &a.csv {
@@ -233,28 +245,45 @@ pub fn run(a: &DamperArgs) -> Result<()> {
         std::fs::write(path, serde_json::to_string_pretty(&summary)? + "\n")
             .with_context(|| format!("cannot write {}", path.display()))?;
     }
-    let caption = format!("{} damper, {}, {} Hz, {} °C", set.name, summary.control, a.freq, a.temperature);
+    let caption =
+        format!("{} damper, {}, {} Hz, {} °C", set.name, summary.control, a.freq, a.temperature);
     if let Some(path) = &a.plot_velocity {
         let pts = last.iter().map(|s| (s.velocity_mps, s.force_n)).collect();
-        plot::xy(path, &caption, "velocity [m/s]", "force [N]", &[Series { label: "model", points: pts }])?;
+        plot::xy(
+            path,
+            &caption,
+            "velocity [m/s]",
+            "force [N]",
+            &[Series { label: "model", points: pts }],
+        )?;
     }
     if let Some(path) = &a.plot_displacement {
         let pts = last.iter().map(|s| (s.stroke_m - q_star, s.force_n)).collect();
-        plot::xy(path, &caption, "displacement from q* [m]", "force [N]", &[Series { label: "model", points: pts }])?;
+        plot::xy(
+            path,
+            &caption,
+            "displacement from q* [m]",
+            "force [N]",
+            &[Series { label: "model", points: pts }],
+        )?;
     }
     println!(
         "{} damper ({}), {} at {} °C, stroke {} m at {} Hz",
         set.name, set.description, summary.control, a.temperature, a.amp, a.freq
     );
     println!("  energy per cycle (2.23)       {:>10.3} J", summary.energy_per_cycle_j);
-    println!("  equivalent damping (3.15)     {:>10.1} N s/m", summary.equivalent_damping_n_s_per_m);
+    println!(
+        "  equivalent damping (3.15)     {:>10.1} N s/m",
+        summary.equivalent_damping_n_s_per_m
+    );
     println!("  peak force                    {:>10.1} N", summary.peak_force_n);
     println!("  rms actual current            {:>10.3} A", summary.rms_current_a);
     Ok(())
 }
 
 fn write_csv(path: &Path, samples: &[Sample]) -> Result<()> {
-    let mut w = csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
+    let mut w =
+        csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
     for s in samples {
         w.serialize(s)?;
     }

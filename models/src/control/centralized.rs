@@ -13,7 +13,9 @@ pub const MAX_DAMPERS: usize = 16;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ControlError {
     /// Γ and the signals disagree in size.
-    #[error("centralized control: Γ has {columns} columns but {strokes} stroke velocities were given")]
+    #[error(
+        "centralized control: Γ has {columns} columns but {strokes} stroke velocities were given"
+    )]
     SizeMismatch {
         /// Columns of Γ (dampers).
         columns: usize,
@@ -25,7 +27,9 @@ pub enum ControlError {
     TooManyDampers(usize),
     /// No clipping combination satisfies (4.110). The all-off combination always does for finite
     /// inputs, so this reports non-finite sensor values or gains.
-    #[error("centralized control: no clipping combination is dissipative (4.110); inputs contain non-finite values")]
+    #[error(
+        "centralized control: no clipping combination is dissipative (4.110); inputs contain non-finite values"
+    )]
     NoDissipativeCombination,
     /// A damper has coincident attachment points.
     #[error("damper {0}: its body and floor attachment points coincide, so it has no axis")]
@@ -50,7 +54,7 @@ pub fn gamma_matrix(legs: &[LegGeometry]) -> Result<DMatrix<f64>, ControlError> 
         let p = Vector3::from(leg.body_point);
         let l = p - Vector3::from(leg.floor_point);
         let len = l.norm();
-        if !(len > 0.0) {
+        if len.is_nan() || len <= 0.0 {
             return Err(ControlError::DegenerateDamper(i));
         }
         let u = l / len;

@@ -1,7 +1,7 @@
 //! One leg's decentralized controller: a control law, the controller's own damper model (at its
 //! characterization temperature, 3.5.3) and the inverse model that turns force into current.
 
-use super::{SlidingMode, Skyhook, sensors::LegSignals};
+use super::{Skyhook, SlidingMode, sensors::LegSignals};
 use crate::damper::{InverseOutcome, LumpedDamper, StrokeState};
 use serde::{Deserialize, Serialize};
 

@@ -15,7 +15,9 @@ pub mod sensors;
 mod skyhook;
 mod sliding_mode;
 
-pub use centralized::{CentralizedSkyhook, ControlError, Delegation, LegGeometry, delegate, gamma_matrix};
+pub use centralized::{
+    CentralizedSkyhook, ControlError, Delegation, LegGeometry, delegate, gamma_matrix,
+};
 pub use leg::{ControlMode, LegCommand, LegController};
 pub use skyhook::Skyhook;
 pub use sliding_mode::{SlidingMode, SlidingModeBounds};

@@ -6,10 +6,8 @@ use super::{CurrentQuadratic, LumpedParameters};
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
-const BUILTIN: [(&str, &str); 2] = [
-    ("gse", include_str!("../../data/gse.toml")),
-    ("efv", include_str!("../../data/efv.toml")),
-];
+const BUILTIN: [(&str, &str); 2] =
+    [("gse", include_str!("../../data/gse.toml")), ("efv", include_str!("../../data/efv.toml"))];
 
 /// Errors found in a damper data set, each naming the offending table or parameter.
 #[derive(Debug, thiserror::Error)]
@@ -32,10 +30,14 @@ pub enum DataSetError {
         message: String,
     },
     /// No built-in data set has that name.
-    #[error("unknown damper data set `{0}` (built-in data sets: gse, efv; or give a path to a .toml file)")]
+    #[error(
+        "unknown damper data set `{0}` (built-in data sets: gse, efv; or give a path to a .toml file)"
+    )]
     Unknown(String),
     /// A temperature outside the tabulated range was requested.
-    #[error("damper data set `{name}`: temperature {temperature_c} °C is outside the characterized range {min_c} to {max_c} °C")]
+    #[error(
+        "damper data set `{name}`: temperature {temperature_c} °C is outside the characterized range {min_c} to {max_c} °C"
+    )]
     TemperatureOutOfRange {
         /// Data-set name.
         name: String,
@@ -178,7 +180,9 @@ impl DamperDataSet {
             return Err(bad("no `[[table]]` of parameters".into()));
         }
         for w in self.table.windows(2) {
-            if !(w[1].temperature_c > w[0].temperature_c) {
+            if w[1].temperature_c.partial_cmp(&w[0].temperature_c)
+                != Some(std::cmp::Ordering::Greater)
+            {
                 return Err(bad(format!(
                     "tables must be in strictly increasing temperature ({} °C follows {} °C)",
                     w[1].temperature_c, w[0].temperature_c
@@ -269,11 +273,8 @@ impl DamperDataSet {
                 max_c,
             });
         }
-        let i = self
-            .table
-            .windows(2)
-            .position(|w| temperature_c <= w[1].temperature_c)
-            .unwrap_or(0);
+        let i =
+            self.table.windows(2).position(|w| temperature_c <= w[1].temperature_c).unwrap_or(0);
         let (t0, t1) = (self.table[i].temperature_c, self.table[i + 1].temperature_c);
         let s = (temperature_c - t0) / (t1 - t0);
         let (a, b) = (&self.fits[i], &self.fits[i + 1]);

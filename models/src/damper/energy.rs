@@ -35,9 +35,8 @@ pub fn loop_energy(x: &[f64], f: &[f64], omega: f64) -> LoopEnergy {
         .zip(f.windows(2))
         .map(|(xw, fw)| 0.5 * (fw[0] + fw[1]) * (xw[1] - xw[0]))
         .sum();
-    let (lo, hi) = x.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-        (lo.min(v), hi.max(v))
-    });
+    let (lo, hi) =
+        x.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| (lo.min(v), hi.max(v)));
     let amplitude_m = 0.5 * (hi - lo);
     LoopEnergy {
         energy_j,
