@@ -7,6 +7,7 @@
 //! - [`control`]: the control laws of chapter 4 — Control Off, Passive On, decentralized Skyhook
 //!   (4.64–4.65) and Sliding Mode (4.66–4.88), centralized Skyhook (4.104–4.111) — fed by the
 //!   sensor signals real hardware measures (4.58, 4.89).
+//! - [`suspension`]: the small-angle 6-DOF reference model of chapter 4 (4.9–4.20, 4.24, 4.33, 4.44).
 //!
 //! Everything is in SI units; the dissertation's inches and g appear only at display edges.
 //! This crate performs no I/O beyond parsing data-set text handed to it.
@@ -22,3 +23,4 @@
 
 pub mod control;
 pub mod damper;
+pub mod suspension;
