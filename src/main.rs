@@ -3,6 +3,7 @@
 //! Each subcommand lives in its own module under `cli/`; `mrsim --help` lists them.
 
 mod cli;
+mod config;
 mod plot;
 
 use clap::Parser;

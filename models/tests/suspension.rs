@@ -1,11 +1,42 @@
 //! Checks of the small-angle reference model (4.9–4.44) against textbook limits and identities.
 
 use models::control::{LegGeometry, gamma_matrix};
+use models::damper::DamperDataSet;
 use models::suspension::{CoilSpring, DamperLink, Payload, Suspension};
-use nalgebra::{DMatrix, SymmetricEigen};
+use nalgebra::{DMatrix, SymmetricEigen, Vector3};
 
 fn payload(m: f64) -> Payload {
-    Payload { mass_kg: m, inertia_kg_m2: [[200.0, 0.0, 0.0], [0.0, 214.0, 0.0], [0.0, 0.0, 68.0]] }
+    Payload {
+        mass_kg: m,
+        inertia_kg_m2: [[200.0, 0.0, 0.0], [0.0, 214.0, 0.0], [0.0, 0.0, 68.0]],
+        cg_m: [0.0; 3],
+    }
+}
+
+fn damper(body_point: [f64; 3], floor_point: [f64; 3], k_d0: f64, c_po0: f64) -> DamperLink {
+    DamperLink {
+        name: "leg".into(),
+        dataset: "gse".into(),
+        q_star_m: -0.0762,
+        body_point,
+        floor_point,
+        k_d0,
+        c_po0,
+        m_f0: 0.0,
+        model: None,
+        coil_lag_s: 0.025,
+    }
+}
+
+fn suspension(m: f64, springs: Vec<CoilSpring>, dampers: Vec<DamperLink>) -> Suspension {
+    Suspension {
+        name: "test".into(),
+        payload_size_m: [1.0, 0.7, 2.1],
+        accelerometers: vec![],
+        payload: payload(m),
+        springs,
+        dampers,
+    }
 }
 
 /// Four vertical corner springs and four 45° dampers in the x-z and y-z planes (a symmetric
@@ -18,19 +49,16 @@ fn symmetric() -> Suspension {
             axis: [0.0, 0.0, 1.0],
             axial_n_per_m: 19.6e3,
             lateral_n_per_m: 8.9e3,
+            preload_compression_m: 0.04,
         })
         .to_vec();
     let s = l * std::f64::consts::FRAC_1_SQRT_2;
     let dampers = [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)]
-        .map(|(ux, uy)| DamperLink {
-            body_point: [r * ux, r * uy, -h],
-            floor_point: [(r + s) * ux, (r + s) * uy, -h - s],
-            k_d0: 1e4,
-            c_po0: 500.0,
-            m_f0: 0.0,
+        .map(|(ux, uy)| {
+            damper([r * ux, r * uy, -h], [(r + s) * ux, (r + s) * uy, -h - s], 1e4, 500.0)
         })
         .to_vec();
-    Suspension { payload: payload(544.0), springs, dampers }
+    suspension(544.0, springs, dampers)
 }
 
 /// One vertical spring and one vertical damper under the CG: the vertical mode has
@@ -38,22 +66,14 @@ fn symmetric() -> Suspension {
 #[test]
 fn one_leg_vertical_case_is_the_textbook_oscillator() {
     let (m, k, kd, c) = (136.0, 19.6e3, 1e4, 500.0);
-    let sus = Suspension {
-        payload: payload(m),
-        springs: vec![CoilSpring {
-            body_point: [0.0, 0.0, -0.3],
-            axis: [0.0, 0.0, 1.0],
-            axial_n_per_m: k,
-            lateral_n_per_m: 0.0,
-        }],
-        dampers: vec![DamperLink {
-            body_point: [0.0, 0.0, -0.3],
-            floor_point: [0.0, 0.0, -0.9],
-            k_d0: kd,
-            c_po0: c,
-            m_f0: 0.0,
-        }],
+    let spring = CoilSpring {
+        body_point: [0.0, 0.0, -0.3],
+        axis: [0.0, 0.0, 1.0],
+        axial_n_per_m: k,
+        lateral_n_per_m: 0.0,
+        preload_compression_m: 0.0,
     };
+    let sus = suspension(m, vec![spring], vec![damper([0.0, 0.0, -0.3], [0.0, 0.0, -0.9], kd, c)]);
     let a = sus.passive_state_matrix().unwrap();
     let wn = ((k + kd) / m).sqrt();
     let zeta = c / (2.0 * ((k + kd) * m).sqrt());
@@ -90,7 +110,7 @@ fn gamma_columns_are_lambda_transposed() {
     let g = sus.gamma();
     for (i, d) in sus.dampers.iter().enumerate() {
         for r in 0..6 {
-            assert!((g[(r, i)] - d.lambda()[r]).abs() < 1e-15);
+            assert!((g[(r, i)] - d.lambda(&sus.cg())[r]).abs() < 1e-15);
             assert!((g_control[(r, i)] - g[(r, i)]).abs() < 1e-12);
         }
     }
@@ -117,4 +137,174 @@ fn symmetric_layout_decouples_vertical_and_yaw() {
             assert!(c[(dof, other)].abs() < 1e-9 * c.amax(), "C[{dof},{other}]");
         }
     }
+}
+
+const CONFIGS: [(&str, usize); 5] =
+    [("pyramid", 4), ("vertical", 4), ("trapezoid", 4), ("vee", 4), ("hexapod", 6)];
+
+fn load(name: &str) -> Suspension {
+    let path = format!("{}/../urdf/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    Suspension::from_urdf(&path, &text)
+        .unwrap()
+        .with_damper_parameters(25.0, DamperDataSet::builtin)
+        .unwrap()
+}
+
+/// Every configuration file is written at static equilibrium (5.8): the spring preloads and the
+/// dampers' gas-spring forces at mid-stroke carry the weight, with no net horizontal force or
+/// moment about the CG.
+#[test]
+fn urdf_configurations_are_in_static_equilibrium() {
+    for (name, n) in CONFIGS {
+        let sus = load(name);
+        assert_eq!((sus.springs.len(), sus.dampers.len()), (4, n), "{name}");
+        let cg = sus.cg();
+        let (mut force, mut moment) = (Vector3::zeros(), Vector3::zeros());
+        for s in &sus.springs {
+            let f = Vector3::from(s.axis) * s.axial_n_per_m * s.preload_compression_m;
+            force += f;
+            moment += (Vector3::from(s.body_point) - cg).cross(&f);
+        }
+        for d in &sus.dampers {
+            let f = d.axis() * (-d.k_d0 * d.q_star_m); // (4.22) at rest, f0 = 0 for gse
+            force += f;
+            moment += (Vector3::from(d.body_point) - cg).cross(&f);
+        }
+        let weight = sus.payload.mass_kg * 9.81;
+        assert!((force - Vector3::new(0.0, 0.0, weight)).norm() < 1e-3 * weight, "{name}: {force}");
+        assert!(moment.norm() < 1e-3 * weight, "{name}: {moment}");
+    }
+}
+
+/// The computed modes satisfy A V = V Λ (6.2.1), and the symmetric Pyramid's vertical and yaw
+/// modes are pure (no rocking components).
+#[test]
+fn modes_are_eigenpairs_and_pyramid_separates_vertical_and_yaw() {
+    for (name, _) in CONFIGS {
+        let sus = load(name);
+        let modes = sus.modes().unwrap();
+        assert_eq!(modes.len(), 6, "{name}");
+        let a = sus.passive_state_matrix().unwrap();
+        let ac = a.map(|v| nalgebra::Complex::new(v, 0.0));
+        for m in &modes {
+            let (l, v) = (m.eigenvalue, &m.eigenvector);
+            let res = (&ac * v - v * l).norm() / (v.norm() * l.norm());
+            assert!(res < 1e-9, "{name} {}: residual {res}", m.name);
+            assert!((m.frequency_hz - l.im / (2.0 * std::f64::consts::PI)).abs() < 1e-12);
+            assert!(m.phase_spread_deg < 15.0, "{name} {}: {}°", m.name, m.phase_spread_deg);
+        }
+    }
+    let pyr = load("pyramid").modes().unwrap();
+    for m in &pyr {
+        let rocking = m.shape[0].abs() + m.shape[1].abs() + m.shape[3].abs() + m.shape[4].abs();
+        if m.name == "vertical translation" || m.name == "yaw" {
+            assert!(rocking < 1e-6, "{}: {:?}", m.name, m.shape);
+        }
+    }
+    let names: Vec<&str> = pyr.iter().map(|m| m.name.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "1st rocking x",
+            "1st rocking y",
+            "2nd rocking x",
+            "2nd rocking y",
+            "vertical translation",
+            "yaw"
+        ]
+    );
+}
+
+/// Malformed files are errors that name the file and the element.
+#[test]
+fn malformed_urdf_names_file_and_element() {
+    let path = format!("{}/../urdf/pyramid.urdf", env!("CARGO_MANIFEST_DIR"));
+    let good = std::fs::read_to_string(&path).unwrap();
+    let cases = [
+        (
+            good.replacen("<parent link=\"leg1_cross\"/>", "<parent link=\"leg9_cross\"/>", 1),
+            "unknown link `leg9_cross`",
+        ),
+        (
+            good.replacen(
+                "name=\"spring2_seat\" link=\"cabinet\"",
+                "name=\"spring2_seat\" link=\"roof\"",
+                1,
+            ),
+            "<frame name=\"spring2_seat\">",
+        ),
+        (
+            good.replacen("<mass value=\"544\"/>", "<mass value=\"0\"/>", 1),
+            "<link name=\"cabinet\">: payload mass must be positive",
+        ),
+        (
+            good.replacen("value=\"8900 8900 19600\"", "value=\"8900 8900 -19600\"", 1),
+            "drake:linear_bushing_rpy",
+        ),
+        (good.replacen("</robot>", "", 1), "not"),
+    ];
+    for (text, needle) in cases {
+        let err = Suspension::from_urdf("broken.urdf", &text).unwrap_err().to_string();
+        assert!(err.starts_with("broken.urdf") && err.contains(needle), "{err}");
+    }
+}
+
+/// Two independent paths to the preload stiffness: for a payload on four preloaded, pinned
+/// struts under gravity, the finite-difference Hessian of the exact potential energy
+/// Σ ½k(L − L0)² + m g z (large-rotation kinematics) equals k̄_d,0 + the geometric stiffness.
+#[test]
+fn geometric_stiffness_is_the_hessian_of_the_preloaded_potential() {
+    let (m, k, g) = (544.0, 1e4, 9.81);
+    // Mirror symmetric in x and y but not radial, so equal preloads P balance gravity with no
+    // net moment, and the struts' lateral follower terms are not trivial.
+    let tops = [[0.3, 0.3, -0.7], [-0.3, 0.3, -0.7], [-0.3, -0.3, -0.7], [0.3, -0.3, -0.7]];
+    let floors =
+        [[0.05, 0.2, -1.05], [-0.05, 0.2, -1.05], [-0.05, -0.2, -1.05], [0.05, -0.2, -1.05]];
+    let u: Vec<Vector3<f64>> = tops
+        .iter()
+        .zip(&floors)
+        .map(|(t, f)| (Vector3::from(*t) - Vector3::from(*f)).normalize())
+        .collect();
+    let p: Vec<f64> = u.iter().map(|u| m * g / (4.0 * u.z)).collect();
+    let dampers: Vec<DamperLink> = (0..4)
+        .map(|i| {
+            let mut d = damper(tops[i], floors[i], k, 0.0);
+            d.q_star_m = -p[i] / k;
+            d
+        })
+        .collect();
+    let sus = suspension(m, vec![], dampers);
+    let analytic = sus.damper_stiffness() + sus.geometric_stiffness();
+
+    let lengths0: Vec<f64> =
+        (0..4).map(|i| (Vector3::from(tops[i]) - Vector3::from(floors[i])).norm()).collect();
+    let energy = |x: &[f64; 6]| {
+        let t = Vector3::new(x[0], x[1], x[2]);
+        let rot = nalgebra::Rotation3::new(Vector3::new(x[3], x[4], x[5]));
+        let mut v = m * g * x[2];
+        for i in 0..4 {
+            let top = t + rot * Vector3::from(tops[i]);
+            let l = (top - Vector3::from(floors[i])).norm();
+            let l0 = lengths0[i] + p[i] / k;
+            v += 0.5 * k * (l - l0).powi(2);
+        }
+        v
+    };
+    let h = 1e-4;
+    let mut hessian = nalgebra::Matrix6::zeros();
+    for a in 0..6 {
+        for b in 0..6 {
+            let e = |da: f64, db: f64| {
+                let mut x = [0.0; 6];
+                x[a] += da;
+                x[b] += db;
+                energy(&x)
+            };
+            hessian[(a, b)] = (e(h, h) - e(h, -h) - e(-h, h) + e(-h, -h)) / (4.0 * h * h);
+        }
+    }
+    let scale = analytic.amax();
+    assert!((hessian - analytic).amax() < 1e-5 * scale, "FD\n{hessian}\nanalytic\n{analytic}");
+    assert!(sus.geometric_stiffness().amax() > 1e-3 * scale, "the preload term must matter here");
 }

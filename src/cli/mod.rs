@@ -1,6 +1,7 @@
 //! Command-line parsing and dispatch.
 
 mod damper;
+mod modes;
 
 use clap::{Parser, Subcommand};
 
@@ -18,11 +19,15 @@ enum Command {
     /// One MR damper on a test rig under a sinusoidal stroke: force, command and actual current,
     /// energy per cycle and equivalent damping; CSV and force-loop plots.
     Damper(damper::DamperArgs),
+    /// Modal analysis of a suspension configuration: frequencies, mode shapes, controllability
+    /// and damper effectiveness (chapter 6).
+    Modes(modes::ModesArgs),
 }
 
 /// Runs the parsed command.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Damper(args) => damper::run(&args),
+        Command::Modes(args) => modes::run(&args),
     }
 }

@@ -2,9 +2,16 @@
 //! (4.9–4.10), coil-spring stiffness (4.12–4.20), damper projections Λ_i (4.24), the zero-field
 //! damper matrices (4.33) and the passive state matrix (4.44).
 //!
-//! Coordinates are global with the origin at the payload's CG at static equilibrium; body and
-//! global frames share their orientation there, so `T_BO = I` in (4.10). The generalized
-//! displacement is x̄ = [x, y, z, φ, θ, ψ] (4.1).
+//! Points are given in the payload (cabinet) link frame at static equilibrium, whose axes are the
+//! global axes there (so `T_BO = I` in 4.10); the model works relative to the CG. The generalized
+//! displacement is x̄ = [x, y, z, φ, θ, ψ] (4.1). A [`Suspension`] is read from the URDF files in
+//! `urdf/` by [`Suspension::from_urdf`].
+
+mod modes;
+mod urdf;
+
+pub use modes::{Mode, ModeKind};
+pub use urdf::SuspensionError;
 
 use nalgebra::{DMatrix, Matrix3, Matrix6, RowVector6, Vector3};
 use serde::{Deserialize, Serialize};
@@ -16,12 +23,14 @@ pub struct Payload {
     pub mass_kg: f64,
     /// Inertia tensor about the CG in body axes [kg m²] (the I_ij of 4.9).
     pub inertia_kg_m2: [[f64; 3]; 3],
+    /// Position of the CG in the payload link frame [m].
+    pub cg_m: [f64; 3],
 }
 
 /// One coil spring: constant axial and lateral stiffness in its own frame (4.12).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CoilSpring {
-    /// Attachment k_i on the body, relative to the CG [m].
+    /// Seat k_i on the body, in the payload frame [m].
     pub body_point: [f64; 3],
     /// Spring axis k̂₃ in global coordinates (unit vector).
     pub axis: [f64; 3],
@@ -29,14 +38,22 @@ pub struct CoilSpring {
     pub axial_n_per_m: f64,
     /// Lateral stiffness k_l [N/m].
     pub lateral_n_per_m: f64,
+    /// Static compression δ_s along the axis at equilibrium [m] (5.8).
+    pub preload_compression_m: f64,
 }
 
-/// One MR damper's attachment geometry and its zero-field linear parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// One MR damper's attachment geometry, its data set and its zero-field linear parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DamperLink {
-    /// Upper attachment d_i on the body, relative to the CG [m].
+    /// Name of the leg.
+    pub name: String,
+    /// Name or path of the damper data set.
+    pub dataset: String,
+    /// Static stroke q* [m] (4.22).
+    pub q_star_m: f64,
+    /// Upper attachment d_i on the body, in the payload frame [m].
     pub body_point: [f64; 3],
-    /// Lower attachment D_i on the floor, relative to the CG at equilibrium [m].
+    /// Lower attachment D_i on the floor, in the payload frame at equilibrium [m].
     pub floor_point: [f64; 3],
     /// Zero-field stiffness k_d,0 [N/m] (4.33).
     pub k_d0: f64,
@@ -44,6 +61,12 @@ pub struct DamperLink {
     pub c_po0: f64,
     /// Zero-field fluid inertia m_f,0 [kg] (4.33).
     pub m_f0: f64,
+    /// The damper's current-quadratic model (4.52), once its data set is resolved; the
+    /// controllability analysis (6.2) needs its first-order coefficients (4.35).
+    #[serde(skip)]
+    pub model: Option<crate::damper::CurrentQuadratic>,
+    /// Coil lag τ [s] of the data set (4.42).
+    pub coil_lag_s: f64,
 }
 
 impl DamperLink {
@@ -52,10 +75,11 @@ impl DamperLink {
         (Vector3::from(self.body_point) - Vector3::from(self.floor_point)).normalize()
     }
 
-    /// Λ_i = [0 0 1] T_DO [I  −P_d] (4.24): the stroke of a generalized displacement (4.23).
-    pub fn lambda(&self) -> RowVector6<f64> {
+    /// Λ_i = [0 0 1] T_DO [I  −P_d] (4.24) for a CG at `cg`: the stroke of a generalized
+    /// displacement (4.23).
+    pub fn lambda(&self, cg: &Vector3<f64>) -> RowVector6<f64> {
         let u = self.axis();
-        let moment = Vector3::from(self.body_point).cross(&u);
+        let moment = (Vector3::from(self.body_point) - cg).cross(&u);
         RowVector6::new(u.x, u.y, u.z, moment.x, moment.y, moment.z)
     }
 }
@@ -65,9 +89,15 @@ pub fn skew(p: &Vector3<f64>) -> Matrix3<f64> {
     Matrix3::new(0.0, -p.z, p.y, p.z, 0.0, -p.x, -p.y, p.x, 0.0)
 }
 
-/// A suspension: payload, coil springs and damper legs — the linear reference model's input.
+/// A suspension: payload, coil springs and damper legs — the one description every consumer uses.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Suspension {
+    /// Configuration name (the URDF robot name).
+    pub name: String,
+    /// Outer size of the payload box [m] (x, y, z), from the payload's visual box.
+    pub payload_size_m: [f64; 3],
+    /// Named accelerometer locations in the payload frame [m] (`top_corner`, `cg`, …).
+    pub accelerometers: Vec<(String, [f64; 3])>,
     /// The payload.
     pub payload: Payload,
     /// The coil springs.
@@ -77,6 +107,30 @@ pub struct Suspension {
 }
 
 impl Suspension {
+    /// The CG in the payload frame.
+    pub fn cg(&self) -> Vector3<f64> {
+        Vector3::from(self.payload.cg_m)
+    }
+
+    /// The same suspension with another payload: mass [kg], CG height above the payload frame
+    /// origin [m] and inertia diagonal about the CG [kg m²] (a scenario override, 6.4).
+    pub fn with_payload(&self, mass_kg: f64, cg_height_m: f64, inertia_diag: [f64; 3]) -> Self {
+        let mut s = self.clone();
+        s.payload.mass_kg = mass_kg;
+        s.payload.cg_m[2] = cg_height_m;
+        s.payload.inertia_kg_m2 =
+            [[inertia_diag[0], 0.0, 0.0], [0.0, inertia_diag[1], 0.0], [0.0, 0.0, inertia_diag[2]]];
+        s
+    }
+
+    /// A named accelerometer location relative to the CG [m].
+    pub fn accelerometer(&self, name: &str) -> Option<Vector3<f64>> {
+        self.accelerometers
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, p)| Vector3::from(*p) - self.cg())
+    }
+
     /// Generalized mass matrix M̄ (4.9) in the global frame (4.10, with T_BO = I).
     pub fn mass_matrix(&self) -> Matrix6<f64> {
         let mut m = Matrix6::zeros();
@@ -97,7 +151,7 @@ impl Suspension {
             // diag(k_l, k_l, k_a) in any frame with k̂₃ = a: k_l I + (k_a − k_l) a aᵀ.
             let k = Matrix3::identity() * s.lateral_n_per_m
                 + a * a.transpose() * (s.axial_n_per_m - s.lateral_n_per_m);
-            let p = skew(&Vector3::from(s.body_point));
+            let p = skew(&(Vector3::from(s.body_point) - self.cg()));
             let mut ki = Matrix6::zeros();
             ki.fixed_view_mut::<3, 3>(0, 0).copy_from(&k);
             ki.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-k * p));
@@ -110,7 +164,8 @@ impl Suspension {
 
     /// Σ Λ_iᵀ w_i Λ_i of (4.33) for per-damper weights `w` (k_d,0, c_po,0 or m_f,0).
     fn damper_sum(&self, w: impl Fn(&DamperLink) -> f64) -> Matrix6<f64> {
-        self.dampers.iter().map(|d| d.lambda().transpose() * d.lambda() * w(d)).sum()
+        let cg = self.cg();
+        self.dampers.iter().map(|d| d.lambda(&cg).transpose() * d.lambda(&cg) * w(d)).sum()
     }
 
     /// Zero-field damper stiffness k̄_d,0 (4.33).
@@ -130,14 +185,107 @@ impl Suspension {
 
     /// Damper Jacobian Γ (4.98), whose columns are Λ_iᵀ.
     pub fn gamma(&self) -> DMatrix<f64> {
-        DMatrix::from_fn(6, self.dampers.len(), |r, c| self.dampers[c].lambda()[r])
+        let cg = self.cg();
+        DMatrix::from_fn(6, self.dampers.len(), |r, c| self.dampers[c].lambda(&cg)[r])
+    }
+
+    /// The damper attachment geometry relative to the CG, for [`crate::control::gamma_matrix`].
+    pub fn leg_geometry(&self) -> Vec<crate::control::LegGeometry> {
+        let cg = self.cg();
+        self.dampers
+            .iter()
+            .map(|d| crate::control::LegGeometry {
+                body_point: (Vector3::from(d.body_point) - cg).into(),
+                floor_point: (Vector3::from(d.floor_point) - cg).into(),
+            })
+            .collect()
+    }
+
+    /// Fills each damper's zero-field k_d,0, c_po,0, m_f,0 (4.33) from its data set at
+    /// `temperature_c`; `resolve` turns a data-set name or path into the data set.
+    pub fn with_damper_parameters<E>(
+        mut self,
+        temperature_c: f64,
+        mut resolve: impl FnMut(&str) -> Result<crate::damper::DamperDataSet, E>,
+    ) -> Result<Self, E>
+    where
+        E: From<crate::damper::DataSetError>,
+    {
+        for d in &mut self.dampers {
+            let set = resolve(&d.dataset)?;
+            let model = set.model_at(temperature_c)?;
+            let p = model.at(0.0);
+            (d.k_d0, d.c_po0, d.m_f0) = (p.k_d, p.c_po, p.m_f.max(0.0));
+            d.model = Some(model);
+            d.coil_lag_s = set.coil_lag_s;
+        }
+        Ok(self)
+    }
+
+    /// Static axial force of each damper on the body at rest at q* and zero field,
+    /// `f0 − k_d q*` of (4.22) [N] (positive: pushing the body away from the floor).
+    pub fn damper_static_forces(&self) -> Vec<f64> {
+        self.dampers
+            .iter()
+            .map(|d| {
+                let f0 = d.model.map_or(0.0, |m| m.at(0.0).f0);
+                f0 - d.k_d0 * d.q_star_m
+            })
+            .collect()
+    }
+
+    /// Geometric (preload) stiffness the linear model of chapter 4 leaves out: the static forces
+    /// that balance gravity change direction or lever arm as the payload moves.
+    ///
+    /// - Each load F_i (spring preload k_a δ_s along its axis, damper static force along its
+    ///   axis) applied at p_i (from the CG) adds `(F_i·p_i) I − p_i F_iᵀ` to the rotational block:
+    ///   the second-order change of its moment, δM = (r × p) × F. For vertical springs below the
+    ///   CG this is the classic −W h loss of rocking stiffness. Gravity acts at the CG and adds
+    ///   nothing.
+    /// - A damper is pinned at both ends, so its force follows its axis: a strut of length L
+    ///   pushing with P adds `−(P/L)(I − u uᵀ)` at its upper point (mapped by [I −P_d]).
+    /// - A coil spring's measured lateral stiffness k_l was taken under its working load
+    ///   (5.2.2.1), so its own P-delta effect is already in k_l and is not added again.
+    pub fn geometric_stiffness(&self) -> Matrix6<f64> {
+        let cg = self.cg();
+        let mut k = Matrix6::zeros();
+        let mut rotational = |f: Vector3<f64>, p: Vector3<f64>| {
+            let block = Matrix3::identity() * f.dot(&p) - p * f.transpose();
+            let mut r = k.fixed_view_mut::<3, 3>(3, 3);
+            r += block;
+        };
+        for s in &self.springs {
+            let f = Vector3::from(s.axis).normalize() * s.axial_n_per_m * s.preload_compression_m;
+            rotational(f, Vector3::from(s.body_point) - cg);
+        }
+        for (d, p_axial) in self.dampers.iter().zip(self.damper_static_forces()) {
+            rotational(d.axis() * p_axial, Vector3::from(d.body_point) - cg);
+        }
+        for (d, p_axial) in self.dampers.iter().zip(self.damper_static_forces()) {
+            let u = d.axis();
+            let len = (Vector3::from(d.body_point) - Vector3::from(d.floor_point)).norm();
+            let lateral = (Matrix3::identity() - u * u.transpose()) * (-p_axial / len);
+            let p = skew(&(Vector3::from(d.body_point) - cg));
+            let mut map = nalgebra::Matrix3x6::zeros();
+            map.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
+            map.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-p));
+            k += map.transpose() * lateral * map;
+        }
+        k
     }
 
     /// The passive (zero-current) 12 × 12 state matrix of (4.44) without the current states:
     /// `[[0, I], [−μ̄⁻¹(K̄ + k̄_d,0), −μ̄⁻¹ c̄_po,0]]` with μ̄ = M̄ + m̄_f,0. None if μ̄ is singular.
     pub fn passive_state_matrix(&self) -> Option<DMatrix<f64>> {
+        self.passive_state_matrix_with(false)
+    }
+
+    /// [`Suspension::passive_state_matrix`], optionally with the geometric stiffness
+    /// [`Suspension::geometric_stiffness`] added to K̄ + k̄_d,0.
+    pub fn passive_state_matrix_with(&self, geometric: bool) -> Option<DMatrix<f64>> {
         let mu_inv = (self.mass_matrix() + self.damper_inertia()).try_inverse()?;
-        let k = -mu_inv * (self.spring_stiffness() + self.damper_stiffness());
+        let kg = if geometric { self.geometric_stiffness() } else { Matrix6::zeros() };
+        let k = -mu_inv * (self.spring_stiffness() + self.damper_stiffness() + kg);
         let c = -mu_inv * self.damper_damping();
         let mut a = DMatrix::zeros(12, 12);
         a.view_mut((0, 6), (6, 6)).fill_with_identity();
