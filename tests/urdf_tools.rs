@@ -1,0 +1,52 @@
+//! The URDF files in `urdf/` are accepted by the established URDF tools and are what
+//! `urdf/generate.py` writes.
+//!
+//! `check_urdf` comes from Debian's liburdfdom-tools and yourdfpy from the project virtual
+//! environment; `scripts/test` installs both. A missing tool fails these tests.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const CONFIGS: [&str; 5] = ["pyramid", "vertical", "trapezoid", "vee", "hexapod"];
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn urdf_files() -> Vec<PathBuf> {
+    CONFIGS.iter().map(|c| root().join("urdf").join(format!("{c}.urdf"))).collect()
+}
+
+fn venv_python() -> PathBuf {
+    let venv = std::env::var_os("MRSIM_VENV").map_or_else(|| root().join(".venv"), PathBuf::from);
+    venv.join("bin").join("python")
+}
+
+fn run(cmd: &mut Command, what: &str) -> String {
+    let out = cmd.output().unwrap_or_else(|e| panic!("{what} could not be started ({e}); run scripts/test, which installs it"));
+    let text = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "{what} failed:\n{text}");
+    text
+}
+
+/// urdfdom's `check_urdf` parses every configuration into a tree rooted at the floor.
+#[test]
+fn check_urdf_accepts_every_configuration() {
+    for f in urdf_files() {
+        let text = run(Command::new("check_urdf").arg(&f), &format!("check_urdf {}", f.display()));
+        assert!(text.contains("root Link: floor"), "{text}");
+    }
+}
+
+/// yourdfpy loads and validates every configuration.
+#[test]
+fn yourdfpy_loads_every_configuration() {
+    let script = root().join("tests/python/load_urdf.py");
+    run(Command::new(venv_python()).arg(script).args(urdf_files()), "yourdfpy (tests/python/load_urdf.py)");
+}
+
+/// The committed files are exactly what the documented generator writes (no hand edits).
+#[test]
+fn urdf_files_are_up_to_date_with_their_generator() {
+    run(Command::new("python3").arg(root().join("urdf/generate.py")).arg("--check"), "urdf/generate.py --check");
+}
