@@ -21,16 +21,20 @@ fn json_contract_for_every_configuration() {
         let json = scratch(&format!("{config}.json"));
         let out = mrsim(&["modes", "--config", config, "--json", json.to_str().unwrap()]);
         assert!(out.status.success(), "{config}: {}", String::from_utf8_lossy(&out.stderr));
-        let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
         assert!(v["config"].as_str().unwrap().contains(config));
         let modes = v["modes"].as_array().unwrap();
         assert_eq!(modes.len(), 6);
         let mut sum = 0.0;
         for m in modes {
-            for key in ["name", "frequency_hz", "damping_ratio", "shape", "effectiveness", "controllable"] {
+            for key in
+                ["name", "frequency_hz", "damping_ratio", "shape", "effectiveness", "controllable"]
+            {
                 assert!(!m[key].is_null(), "{config}: mode lacks {key}");
             }
-            let shape: Vec<f64> = m["shape"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+            let shape: Vec<f64> =
+                m["shape"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
             let largest = shape.iter().fold(0.0f64, |a, b| a.max(b.abs()));
             assert!((largest - 1.0).abs() < 1e-9, "{config}: {shape:?}");
             let eps = m["effectiveness"].as_f64().unwrap();
@@ -50,8 +54,14 @@ fn gravity_stiffness_lowers_the_rocking_modes() {
         let mut args = vec!["modes", "--config", "pyramid", "--json", json.to_str().unwrap()];
         args.extend_from_slice(extra);
         assert!(mrsim(&args).status.success());
-        let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-        v["modes"].as_array().unwrap().iter().map(|m| m["frequency_hz"].as_f64().unwrap()).collect::<Vec<_>>()
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        v["modes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|m| m["frequency_hz"].as_f64().unwrap())
+            .collect::<Vec<_>>()
     };
     let plain = freqs(&[], "plain.json");
     let gravity = freqs(&["--gravity-stiffness"], "gravity.json");
@@ -65,7 +75,11 @@ fn gravity_stiffness_lowers_the_rocking_modes() {
 /// errors with a non-zero exit.
 #[test]
 fn variants_and_errors() {
-    assert!(mrsim(&["modes", "--config", "trapezoid", "--mass", "272", "--cg-fraction", "0.333333"]).status.success());
+    assert!(
+        mrsim(&["modes", "--config", "trapezoid", "--mass", "272", "--cg-fraction", "0.333333"])
+            .status
+            .success()
+    );
     let cases: [(&[&str], &str); 3] = [
         (&["modes", "--mass", "300"], "give --inertia"),
         (&["modes", "--config", "nosuch"], "unknown configuration `nosuch`"),
@@ -77,9 +91,15 @@ fn variants_and_errors() {
         assert!(!out.status.success() && err.contains(needle), "{args:?}: {err}");
     }
     let bad = scratch("bad.urdf");
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/vee.urdf")).unwrap();
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/vee.urdf")).unwrap();
     std::fs::write(&bad, text.replacen("<mass value=\"544\"/>", "<mass value=\"0\"/>", 1)).unwrap();
     let out = mrsim(&["modes", "--config", bad.to_str().unwrap()]);
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success() && err.contains("bad.urdf") && err.contains("<link name=\"cabinet\">"), "{err}");
+    assert!(
+        !out.status.success()
+            && err.contains("bad.urdf")
+            && err.contains("<link name=\"cabinet\">"),
+        "{err}"
+    );
 }

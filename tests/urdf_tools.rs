@@ -23,8 +23,11 @@ fn venv_python() -> PathBuf {
 }
 
 fn run(cmd: &mut Command, what: &str) -> String {
-    let out = cmd.output().unwrap_or_else(|e| panic!("{what} could not be started ({e}); run scripts/test, which installs it"));
-    let text = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    let out = cmd.output().unwrap_or_else(|e| {
+        panic!("{what} could not be started ({e}); run scripts/test, which installs it")
+    });
+    let text =
+        format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
     assert!(out.status.success(), "{what} failed:\n{text}");
     text
 }
@@ -42,11 +45,17 @@ fn check_urdf_accepts_every_configuration() {
 #[test]
 fn yourdfpy_loads_every_configuration() {
     let script = root().join("tests/python/load_urdf.py");
-    run(Command::new(venv_python()).arg(script).args(urdf_files()), "yourdfpy (tests/python/load_urdf.py)");
+    run(
+        Command::new(venv_python()).arg(script).args(urdf_files()),
+        "yourdfpy (tests/python/load_urdf.py)",
+    );
 }
 
 /// The committed files are exactly what the documented generator writes (no hand edits).
 #[test]
 fn urdf_files_are_up_to_date_with_their_generator() {
-    run(Command::new("python3").arg(root().join("urdf/generate.py")).arg("--check"), "urdf/generate.py --check");
+    run(
+        Command::new("python3").arg(root().join("urdf/generate.py")).arg("--check"),
+        "urdf/generate.py --check",
+    );
 }
