@@ -23,4 +23,5 @@
 
 pub mod control;
 pub mod damper;
+pub mod leg;
 pub mod suspension;

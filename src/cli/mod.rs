@@ -1,6 +1,7 @@
 //! Command-line parsing and dispatch.
 
 mod damper;
+mod fmu;
 mod modes;
 
 use clap::{Parser, Subcommand};
@@ -19,6 +20,8 @@ enum Command {
     /// One MR damper on a test rig under a sinusoidal stroke: force, command and actual current,
     /// energy per cycle and equivalent damping; CSV and force-loop plots.
     Damper(damper::DamperArgs),
+    /// Package the MR damper + leg controller as an FMI 2.0 Co-Simulation FMU.
+    Fmu(fmu::FmuArgs),
     /// Modal analysis of a suspension configuration: frequencies, mode shapes, controllability
     /// and damper effectiveness (chapter 6).
     Modes(modes::ModesArgs),
@@ -29,5 +32,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Damper(args) => damper::run(&args),
         Command::Modes(args) => modes::run(&args),
+        Command::Fmu(args) => fmu::run(&args),
     }
 }

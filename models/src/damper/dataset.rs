@@ -145,6 +145,11 @@ impl DamperDataSet {
         BUILTIN.iter().map(|(n, _)| *n)
     }
 
+    /// The TOML text of every built-in data set, by name.
+    pub fn builtin_sources() -> impl Iterator<Item = (&'static str, &'static str)> {
+        BUILTIN.iter().copied()
+    }
+
     /// A built-in data set by name (`gse` or `efv`).
     pub fn builtin(name: &str) -> Result<Self, DataSetError> {
         let (_, text) = BUILTIN
