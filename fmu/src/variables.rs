@@ -66,20 +66,21 @@ pub const CONTROL_MODES: [(&str, i32, &str); 5] = [
     ("force_command", 5, "force commanded by the master (centralized control, 4.110)"),
 ];
 
-/// Unit definitions: name and SI base-unit exponents (kg, m, s, A, K) plus offset.
-pub const UNITS: [(&str, [i32; 5], f64); 12] = [
-    ("N", [1, 1, -2, 0, 0], 0.0),
-    ("m", [0, 1, 0, 0, 0], 0.0),
-    ("m/s", [0, 1, -1, 0, 0], 0.0),
-    ("m/s2", [0, 1, -2, 0, 0], 0.0),
-    ("A", [0, 0, 0, 1, 0], 0.0),
-    ("W", [1, 2, -3, 0, 0], 0.0),
-    ("degC", [0, 0, 0, 0, 1], 273.15),
-    ("s", [0, 0, 1, 0, 0], 0.0),
-    ("1/s", [0, 0, -1, 0, 0], 0.0),
-    ("N.s/m", [1, 0, -1, 0, 0], 0.0),
-    ("N/m", [1, 0, -2, 0, 0], 0.0),
-    ("kg", [1, 0, 0, 0, 0], 0.0),
+/// Unit definitions: name and SI base-unit exponents (kg, m, s, A, K, rad) plus offset.
+pub const UNITS: [(&str, [i32; 6], f64); 13] = [
+    ("N", [1, 1, -2, 0, 0, 0], 0.0),
+    ("m", [0, 1, 0, 0, 0, 0], 0.0),
+    ("m/s", [0, 1, -1, 0, 0, 0], 0.0),
+    ("m/s2", [0, 1, -2, 0, 0, 0], 0.0),
+    ("A", [0, 0, 0, 1, 0, 0], 0.0),
+    ("W", [1, 2, -3, 0, 0, 0], 0.0),
+    ("degC", [0, 0, 0, 0, 1, 0], 273.15),
+    ("s", [0, 0, 1, 0, 0, 0], 0.0),
+    ("1/s", [0, 0, -1, 0, 0, 0], 0.0),
+    ("N.s/m", [1, 0, -1, 0, 0, 0], 0.0),
+    ("N/m", [1, 0, -2, 0, 0, 0], 0.0),
+    ("kg", [1, 0, 0, 0, 0, 0], 0.0),
+    ("rad", [0, 0, 0, 0, 0, 1], 0.0),
 ];
 
 /// Value references of the inputs, outputs and parameters.
@@ -109,20 +110,23 @@ pub mod vr {
     pub const DATASET: u32 = 200;
 }
 
+/// Accessor of one field of [`SlidingModeBounds`].
+pub type BoundField = fn(&mut SlidingModeBounds) -> &mut f64;
+
 /// The Sliding Mode bounds of (4.66)–(4.73) as parameters: name, unit, accessor.
-pub const SMC_BOUNDS: [(&str, &str, fn(&mut SlidingModeBounds) -> &mut f64); 15] = [
+pub const SMC_BOUNDS: [(&str, &str, BoundField); 15] = [
     ("smc_k_a_min_n_per_m", "N/m", |b| &mut b.k_a_min),
     ("smc_k_a_max_n_per_m", "N/m", |b| &mut b.k_a_max),
     ("smc_c_min_n_s_per_m", "N.s/m", |b| &mut b.c_min),
     ("smc_c_max_n_s_per_m", "N.s/m", |b| &mut b.c_max),
     ("smc_m_n_min_kg", "kg", |b| &mut b.m_n_min),
     ("smc_m_n_max_kg", "kg", |b| &mut b.m_n_max),
-    ("smc_theta_min_rad", "", |b| &mut b.theta_min),
-    ("smc_theta_max_rad", "", |b| &mut b.theta_max),
+    ("smc_theta_min_rad", "rad", |b| &mut b.theta_min),
+    ("smc_theta_max_rad", "rad", |b| &mut b.theta_max),
     ("smc_k_a_hat_n_per_m", "N/m", |b| &mut b.k_a_hat),
     ("smc_c_hat_n_s_per_m", "N.s/m", |b| &mut b.c_hat),
     ("smc_m_n_hat_kg", "kg", |b| &mut b.m_n_hat),
-    ("smc_theta_hat_rad", "", |b| &mut b.theta_hat),
+    ("smc_theta_hat_rad", "rad", |b| &mut b.theta_hat),
     ("smc_k_a_bar_n_per_m", "N/m", |b| &mut b.k_a_bar),
     ("smc_c_bar_n_s_per_m", "N.s/m", |b| &mut b.c_bar),
     ("smc_mu", "", |b| &mut b.mu),
@@ -322,7 +326,7 @@ fn write_model_description(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 .write_empty()?;
             w.create_element("UnitDefinitions").write_inner_content(|w| {
                 for (name, exps, offset) in UNITS {
-                    let names = ["kg", "m", "s", "A", "K"];
+                    let names = ["kg", "m", "s", "A", "K", "rad"];
                     let vals: Vec<(String, String)> = names
                         .iter()
                         .zip(exps)

@@ -270,6 +270,9 @@ impl DamperLeg {
                 reason: "must be finite and not negative",
             });
         }
+        // The operating temperature must lie in the data set's range even though only the
+        // outputs use it: a bad input is reported at the step that receives it.
+        self.plant(u.temperature_c)?;
         let cmd = self.controller.command(&u.signals(), u.force_command_n);
         self.lag.step(cmd.current_cmd_a, h);
         self.state = LegState {

@@ -1,0 +1,247 @@
+//! The packaged FMU in third-party importers: fmpy (validation, simulation in every control mode
+//! against the Rust library, misuse suite) and OSP's libcosim; and the README's fmpy example.
+//!
+//! The Python tools come from the project virtual environment that `scripts/test` installs; a
+//! missing tool fails these tests.
+
+use models::control::{ControlMode, Skyhook, SlidingMode};
+use models::damper::DamperDataSet;
+use models::leg::{DamperLeg, LegConfig, LegInputs, LegOutputs};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn python() -> PathBuf {
+    let venv = std::env::var_os("MRSIM_VENV").map_or_else(|| root().join(".venv"), PathBuf::from);
+    venv.join("bin/python")
+}
+
+fn scratch() -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("fmu");
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Packages the FMU once per test run with `mrsim fmu`, as a user would.
+fn fmu_path() -> &'static Path {
+    static FMU: OnceLock<PathBuf> = OnceLock::new();
+    FMU.get_or_init(|| {
+        let out = scratch().join("MRDamperLeg.fmu");
+        let status = Command::new(env!("CARGO_BIN_EXE_mrsim"))
+            .args(["fmu", "--out"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(
+            status.status.success(),
+            "mrsim fmu failed: {}",
+            String::from_utf8_lossy(&status.stderr)
+        );
+        out
+    })
+}
+
+fn run_python(args: &[&std::ffi::OsStr], what: &str) -> String {
+    let out = Command::new(python()).args(args).output().unwrap_or_else(|e| {
+        panic!(
+            "{what}: cannot start {} ({e}); run scripts/test, which installs the tools",
+            python().display()
+        )
+    });
+    let text =
+        format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "{what} failed:\n{text}");
+    text
+}
+
+fn config(mode: i32) -> LegConfig {
+    let mode = match mode {
+        1 => ControlMode::Off,
+        2 => ControlMode::PassiveOn,
+        3 => ControlMode::Skyhook(Skyhook::default()),
+        4 => ControlMode::SlidingMode(SlidingMode::default()),
+        _ => ControlMode::ForceCommand,
+    };
+    LegConfig {
+        dataset: DamperDataSet::builtin("gse").unwrap(),
+        q_star_m: -0.0762,
+        mode,
+        phi_max_a: 2.5,
+        coil_lag_s: 0.025,
+        characterization_temperature_c: 50.0,
+    }
+}
+
+fn inputs_at(t: f64) -> LegInputs {
+    let w = 2.0 * std::f64::consts::PI * 2.0;
+    LegInputs {
+        stroke_m: -0.0762 + 0.00635 * (w * t).sin(),
+        stroke_velocity_mps: 0.00635 * w * (w * t).cos(),
+        stroke_acceleration_mps2: -0.00635 * w * w * (w * t).sin(),
+        upper_velocity_z_mps: 0.05 * (1.3 * w * t).cos(),
+        upper_displacement_z_m: 0.004 * (1.3 * w * t).sin(),
+        force_command_n: -300.0 * (0.7 * w * t).cos(),
+        temperature_c: 40.0 + 20.0 * (0.5 * w * t).sin(),
+    }
+}
+
+fn outputs_array(o: &LegOutputs) -> [f64; 5] {
+    [o.force_n, o.current_cmd_a, o.current_a, o.power_w, o.desired_force_n]
+}
+
+/// fmpy validates the FMU, and `simulate_fmu` with an input table gives, in every control mode,
+/// the outputs of the Rust library driven by the same inputs with the same step, to 1e-12.
+/// fmpy applies the inputs at t, calls doStep(t, h) and records the outputs at t + h, which the
+/// library reproduces as step(u(t), h) then outputs(u(t)).
+#[test]
+fn fmpy_simulation_equals_the_library_in_every_mode() {
+    let (h, n) = (1e-3, 600usize);
+    let dir = scratch().join("fmpy");
+    std::fs::create_dir_all(&dir).unwrap();
+    let inputs_csv = dir.join("inputs.csv");
+    let mut text = String::from(
+        "time,stroke_m,stroke_velocity_mps,stroke_acceleration_mps2,upper_velocity_z_mps,upper_displacement_z_m,force_command_n,temperature_c\n",
+    );
+    for k in 0..=n {
+        let t = k as f64 * h;
+        let u = inputs_at(t);
+        text.push_str(&format!(
+            "{t:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?}\n",
+            u.stroke_m,
+            u.stroke_velocity_mps,
+            u.stroke_acceleration_mps2,
+            u.upper_velocity_z_mps,
+            u.upper_displacement_z_m,
+            u.force_command_n,
+            u.temperature_c
+        ));
+    }
+    std::fs::write(&inputs_csv, text).unwrap();
+    let stop = format!("{:?}", n as f64 * h);
+    run_python(
+        &[
+            root().join("tests/python/fmu_fmpy.py").as_os_str(),
+            fmu_path().as_os_str(),
+            inputs_csv.as_os_str(),
+            dir.as_os_str(),
+            "0.001".as_ref(),
+            stop.as_ref(),
+        ],
+        "fmpy simulation",
+    );
+    for mode in 1..=5 {
+        let csv = std::fs::read_to_string(dir.join(format!("outputs_{mode}.csv"))).unwrap();
+        let rows: Vec<Vec<f64>> = csv
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect();
+        assert_eq!(rows.len(), n + 1, "mode {mode}: rows");
+        let mut leg = DamperLeg::new(config(mode)).unwrap();
+        let mut expected = vec![outputs_array(&leg.outputs(&inputs_at(0.0)).unwrap())];
+        for k in 0..n {
+            let u = inputs_at(k as f64 * h);
+            leg.step(&u, h).unwrap();
+            expected.push(outputs_array(&leg.outputs(&u).unwrap()));
+        }
+        let mut active = 0;
+        for (k, (row, exp)) in rows.iter().zip(&expected).enumerate() {
+            for (j, (&got, &want)) in row[1..].iter().zip(exp).enumerate() {
+                let tol = 1e-12 * want.abs().max(1e-9);
+                assert!(
+                    (got - want).abs() <= tol,
+                    "mode {mode}, row {k}, output {j}: fmpy {got} vs library {want}"
+                );
+            }
+            active += usize::from(exp[2] > 0.0);
+        }
+        if mode != 1 {
+            assert!(active > n / 4, "mode {mode}: the current must be exercised");
+        }
+    }
+}
+
+/// OSP's libcosim (libcosimpy) loads and steps the FMU; its last outputs equal the library's.
+#[test]
+fn libcosim_steps_the_fmu() {
+    let out = scratch().join("libcosim.json");
+    run_python(
+        &[
+            root().join("tests/python/fmu_libcosim.py").as_os_str(),
+            fmu_path().as_os_str(),
+            out.as_os_str(),
+        ],
+        "libcosim",
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let u = LegInputs {
+        stroke_m: -0.07,
+        stroke_velocity_mps: 0.12,
+        stroke_acceleration_mps2: 1.5,
+        upper_velocity_z_mps: 0.2,
+        upper_displacement_z_m: 0.004,
+        force_command_n: 0.0,
+        temperature_c: 40.0,
+    };
+    let mut leg = DamperLeg::new(config(3)).unwrap();
+    for _ in 0..100 {
+        leg.step(&u, 1e-3).unwrap();
+    }
+    let want = outputs_array(&leg.outputs(&u).unwrap());
+    let got: Vec<f64> =
+        v["outputs"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    for (g, w) in got.iter().zip(want) {
+        // libcosim passes the step as integer nanoseconds converted back to seconds.
+        assert!((g - w).abs() <= 1e-9 * w.abs().max(1e-6), "libcosim {got:?} vs library {want:?}");
+    }
+    assert!(want[2] > 0.1, "Skyhook must have raised the current");
+}
+
+/// Every misuse returns an error and the importer's process survives; instances are independent;
+/// FMU state save/restore and serialization are bit-exact; instantiate/free cycles do not leak.
+#[test]
+fn misuse_suite_from_python() {
+    let text = run_python(
+        &[root().join("tests/python/fmu_misuse.py").as_os_str(), fmu_path().as_os_str()],
+        "misuse suite",
+    );
+    assert!(text.contains("misuse suite: all"), "{text}");
+}
+
+/// The README's fmpy example runs as written.
+#[test]
+fn readme_fmpy_example_runs() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let section =
+        readme.split("## Using the FMU in your tool").nth(1).expect("README has the FMU section");
+    let code = section
+        .split("```python")
+        .nth(1)
+        .and_then(|s| s.split("```").next())
+        .expect("README has an fmpy example");
+    let script = scratch().join("readme_example.py");
+    std::fs::write(&script, code).unwrap();
+    let out = Command::new(python()).arg(&script).env("MRSIM_FMU", fmu_path()).output().unwrap();
+    assert!(
+        out.status.success(),
+        "README example failed:\n{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// The README's variable table names every variable of the FMU, with its value reference, so the
+/// documentation cannot drift from the generated modelDescription.xml.
+#[test]
+fn readme_lists_every_variable() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    for v in fmu::variables::variables() {
+        let row = format!("| `{}` | {} |", v.name, v.vr);
+        assert!(readme.contains(&row), "README lacks the row for {}", v.name);
+    }
+}

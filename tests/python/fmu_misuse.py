@@ -1,0 +1,179 @@
+"""Misuse suite for the FMU, driven through fmpy's low-level FMU2Slave and ctypes.
+
+usage: fmu_misuse.py FMU
+Every misuse must return an error status (never crash the process); two interleaved instances
+must agree with one alone; FMU state save/restore and serialization must reproduce outputs bit
+for bit; 2000 instantiate/free cycles must not grow the resident memory.
+"""
+import ctypes
+import math
+import shutil
+import sys
+import tempfile
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave, fmi2Error, fmi2OK
+from fmpy.fmi1 import FMICallException
+
+fmu_path = sys.argv[1]
+unzipdir = str(extract(fmu_path, tempfile.mkdtemp()))
+md = read_model_description(unzipdir)
+VR = {v.name: v.valueReference for v in md.modelVariables}
+failures = []
+checks = 0
+
+
+def check(name, ok):
+    global checks
+    checks += 1
+    print(("ok   " if ok else "FAIL ") + name)
+    if not ok:
+        failures.append(name)
+
+
+def slave(name="leg", guid=None, unzip=unzipdir):
+    s = FMU2Slave(guid=guid or md.guid, unzipDirectory=unzip, modelIdentifier="MRDamperLeg", instanceName=name)
+    s.instantiate()
+    return s
+
+
+def expect_error(name, fn):
+    try:
+        fn()
+    except FMICallException as e:
+        check(name, e.status == fmi2Error)
+        return
+    except Exception as e:  # fmpy raises plain exceptions for instantiate failures
+        check(name + f" ({type(e).__name__})", True)
+        return
+    check(name + " (no error returned)", False)
+
+
+def ready(s):
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    return s
+
+
+inputs = [VR[n] for n in ["stroke_m", "stroke_velocity_mps", "stroke_acceleration_mps2", "upper_velocity_z_mps",
+                          "upper_displacement_z_m", "force_command_n", "temperature_c"]]
+outputs = [VR[n] for n in ["damper_force_n", "current_cmd_a", "current_a", "power_w", "desired_force_n"]]
+
+
+def drive(s, k):
+    t = 1e-3 * k
+    s.setReal(inputs, [-0.0762 + 0.005 * math.sin(9 * t), 0.045 * math.cos(9 * t), -0.4 * math.sin(9 * t),
+                       0.05 * math.cos(7 * t), 0.004 * math.sin(7 * t), -200.0 * math.cos(5 * t), 30.0])
+    s.doStep(t, 1e-3)
+    return s.getReal(outputs)
+
+
+# Wrong GUID, wrong state, bad values, bad parameters.
+expect_error("instantiate with a wrong GUID fails", lambda: slave(guid="{00000000-0000-0000-0000-000000000000}"))
+s = slave()
+expect_error("doStep before initialization", lambda: s.doStep(0.0, 1e-3))
+expect_error("getReal before initialization", lambda: s.getReal(outputs))
+expect_error("unknown control mode", lambda: s.setInteger([VR["control_mode"]], [9]))
+expect_error("NaN input", lambda: s.setReal([VR["stroke_m"]], [float("nan")]))
+expect_error("infinite input", lambda: s.setReal([VR["temperature_c"]], [float("inf")]))
+expect_error("unknown value reference", lambda: s.setReal([999], [1.0]))
+expect_error("setting an output", lambda: s.setReal([VR["damper_force_n"]], [1.0]))
+s.setReal([VR["coil_lag_s"]], [-0.01])
+s.setupExperiment(startTime=0.0)
+s.enterInitializationMode()
+expect_error("negative coil lag rejected when initialization ends", lambda: s.exitInitializationMode())
+s.terminate() if False else None
+s.freeInstance()
+
+s = ready(slave())
+expect_error("parameter set after initialization", lambda: s.setReal([VR["skyhook_gain_n_s_per_m"]], [1.0]))
+expect_error("mode set after initialization", lambda: s.setInteger([VR["control_mode"]], [1]))
+expect_error("temperature outside the data set's range", lambda: (s.setReal([VR["temperature_c"]], [150.0]), s.doStep(0.0, 1e-3)))
+expect_error("negative step size", lambda: s.doStep(0.0, -1e-3))
+# Null pointers through ctypes, straight into the C API.
+lib = s.dll
+st = lib.fmi2SetReal(s.component, None, ctypes.c_size_t(2), None)
+check("null value-reference array returns fmi2Error", st == fmi2Error)
+st = lib.fmi2DoStep(None, ctypes.c_double(0.0), ctypes.c_double(1e-3), 0)
+check("null component returns fmi2Error", st == fmi2Error)
+st = lib.fmi2GetFMUstate(s.component, None)
+check("null FMUstate pointer returns fmi2Error", st == fmi2Error)
+s.freeInstance()
+
+# Missing or broken resources location: the data set cannot be read.
+broken = tempfile.mkdtemp()
+shutil.copytree(unzipdir, broken, dirs_exist_ok=True)
+shutil.rmtree(broken + "/resources")
+s = slave(unzip=broken)
+s.setupExperiment(startTime=0.0)
+s.enterInitializationMode()
+expect_error("missing resources folder", lambda: s.exitInitializationMode())
+s.freeInstance()
+with open(unzipdir + "/resources/broken.toml", "w") as f:
+    f.write("name = 3\n")
+s = slave()
+s.setString([VR["dataset"]], ["broken"])
+s.setupExperiment(startTime=0.0)
+s.enterInitializationMode()
+expect_error("broken data set file", lambda: s.exitInitializationMode())
+s.freeInstance()
+
+# Independence: two interleaved instances equal one alone.
+alone = ready(slave("alone"))
+ref = [drive(alone, k) for k in range(300)]
+alone.freeInstance()
+a, b = ready(slave("a")), ready(slave("b"))
+b.setReal([VR["temperature_c"]], [80.0])
+got = []
+for k in range(300):
+    got.append(drive(a, k))
+    b.setReal(inputs[:2], [-0.05, -0.3])
+    b.doStep(1e-3 * k, 1e-3)
+check("two interleaved instances give the same results as one alone", got == ref)
+a.freeInstance()
+b.freeInstance()
+
+# State: save, continue, restore, continue again -> bit-identical; serialization too.
+s = ready(slave("state"))
+for k in range(100):
+    drive(s, k)
+state = s.getFMUstate()
+first = [drive(s, k) for k in range(100, 200)]
+s.setFMUstate(state)
+second = [drive(s, k) for k in range(100, 200)]
+check("restoring the FMU state reproduces the outputs bit for bit", first == second)
+blob = s.serializeFMUstate(state)
+s.freeFMUstate(state)
+restored = s.deSerializeFMUstate(blob)
+s.setFMUstate(restored)
+third = [drive(s, k) for k in range(100, 200)]
+check("a deserialized FMU state reproduces the outputs bit for bit", first == third)
+s.freeFMUstate(restored)
+s.freeInstance()
+
+
+def rss_kib():
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    return 0
+
+
+for _ in range(200):
+    x = slave("warm")
+    x.freeInstance()
+before = rss_kib()
+for _ in range(2000):
+    x = slave("cycle")
+    ready(x)
+    drive(x, 0)
+    x.freeInstance()
+after = rss_kib()
+check(f"2000 instantiate/free cycles leak no memory (RSS {before} -> {after} KiB)", after - before < 4096)
+
+if failures:
+    print(f"misuse suite: {len(failures)} of {checks} checks failed", file=sys.stderr)
+    sys.exit(1)
+print(f"misuse suite: all {checks} checks passed")
