@@ -2,8 +2,19 @@
 //!
 //! Each subcommand lives in its own module under `cli/`; `mrsim --help` lists them.
 
+/// Prints a line to standard output, ignoring a closed pipe (`mrsim … | head`): output files
+/// are still written and the command still succeeds.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($arg)*);
+    }};
+}
+
 mod cli;
 mod config;
+mod floor;
+mod metrics_table;
 mod plot;
 
 use clap::Parser;

@@ -60,3 +60,125 @@ pub fn xy(
     root.present().map_err(|e| err(&e))?;
     Ok(())
 }
+
+/// Draws `series` on log–log axes into the SVG file `path` (non-positive points are skipped).
+pub fn log_log(
+    path: &Path,
+    caption: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+) -> Result<()> {
+    let err = |e: &dyn std::fmt::Display| anyhow!("cannot draw {}: {e}", path.display());
+    let pts = || series.iter().flat_map(|s| s.points.iter()).filter(|(x, y)| *x > 0.0 && *y > 0.0);
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, 0.0f64, f64::INFINITY, 0.0f64);
+    for &(x, y) in pts() {
+        (x0, x1, y0, y1) = (x0.min(x), x1.max(x), y0.min(y), y1.max(y));
+    }
+    if !(x1 > x0 && y1 > y0) {
+        return Err(anyhow!(
+            "cannot draw {}: nothing positive to plot on log axes",
+            path.display()
+        ));
+    }
+    // Six decades below the largest value are enough; leakage far below would flatten the rest.
+    let y0 = y0.max(y1 * 1e-6);
+    let root = SVGBackend::new(path, (900, 640)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(caption, ("sans-serif", 22))
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(80)
+        .build_cartesian_2d((x0..x1).log_scale(), (y0 * 0.8..y1 * 1.25).log_scale())
+        .map_err(|e| err(&e))?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .draw()
+        .map_err(|e| err(&e))?;
+    for (i, s) in series.iter().enumerate() {
+        let color = Palette99::pick(i).to_rgba();
+        let points: Vec<(f64, f64)> =
+            s.points.iter().copied().filter(|(x, y)| *x > 0.0 && *y >= y0).collect();
+        chart
+            .draw_series(LineSeries::new(points, color.stroke_width(2)))
+            .map_err(|e| err(&e))?
+            .label(s.label)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+            });
+    }
+    chart
+        .configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE)
+        .draw()
+        .map_err(|e| err(&e))?;
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}
+
+/// A radar (spider) plot of metric sets as in figs. 5.34 and 6.6: one spoke per metric, each
+/// spoke scaled to the largest value of any set on it, the value written at the spoke's end.
+pub fn radar(path: &Path, caption: &str, labels: &[&str], sets: &[(&str, Vec<f64>)]) -> Result<()> {
+    let err = |e: &dyn std::fmt::Display| anyhow!("cannot draw {}: {e}", path.display());
+    let n = labels.len();
+    let max: Vec<f64> = (0..n)
+        .map(|k| sets.iter().map(|(_, v)| v[k].abs()).fold(0.0, f64::max).max(1e-300))
+        .collect();
+    let root = SVGBackend::new(path, (800, 800)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(caption, ("sans-serif", 22))
+        .margin(30)
+        .build_cartesian_2d(-1.35f64..1.35, -1.35f64..1.35)
+        .map_err(|e| err(&e))?;
+    let angle =
+        |k: usize| std::f64::consts::FRAC_PI_2 - 2.0 * std::f64::consts::PI * k as f64 / n as f64;
+    for ring in [0.25, 0.5, 0.75, 1.0] {
+        let pts: Vec<(f64, f64)> =
+            (0..=n).map(|k| (ring * angle(k % n).cos(), ring * angle(k % n).sin())).collect();
+        chart.draw_series(LineSeries::new(pts, RGBColor(200, 200, 200))).map_err(|e| err(&e))?;
+    }
+    for (k, label) in labels.iter().enumerate() {
+        let (c, s) = (angle(k).cos(), angle(k).sin());
+        chart
+            .draw_series(LineSeries::new([(0.0, 0.0), (c, s)], RGBColor(160, 160, 160)))
+            .map_err(|e| err(&e))?;
+        let text = format!("{label} ({:.3})", max[k]);
+        chart
+            .draw_series(std::iter::once(Text::new(
+                text,
+                (1.12 * c - 0.12, 1.12 * s),
+                ("sans-serif", 14),
+            )))
+            .map_err(|e| err(&e))?;
+    }
+    for (i, (name, values)) in sets.iter().enumerate() {
+        let color = Palette99::pick(i).to_rgba();
+        let pts: Vec<(f64, f64)> = (0..=n)
+            .map(|k| {
+                let r = values[k % n].abs() / max[k % n];
+                (r * angle(k % n).cos(), r * angle(k % n).sin())
+            })
+            .collect();
+        chart
+            .draw_series(LineSeries::new(pts, color.stroke_width(2)))
+            .map_err(|e| err(&e))?
+            .label(*name)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+            });
+    }
+    chart
+        .configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE)
+        .draw()
+        .map_err(|e| err(&e))?;
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}

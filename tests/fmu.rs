@@ -26,7 +26,9 @@ fn scratch() -> PathBuf {
     d
 }
 
-/// Packages the FMU once per test run with `mrsim fmu`, as a user would.
+/// Packages the FMU once per test run with `mrsim fmu`, as a user would. The shared library is
+/// built by `cargo build --workspace` (scripts/test does it first; `cargo test` alone builds
+/// the FMU crate only as an rlib).
 fn fmu_path() -> &'static Path {
     static FMU: OnceLock<PathBuf> = OnceLock::new();
     FMU.get_or_init(|| {

@@ -24,4 +24,6 @@
 pub mod control;
 pub mod damper;
 pub mod leg;
+pub mod metrics;
+pub mod signals;
 pub mod suspension;

@@ -267,17 +267,19 @@ pub fn run(a: &DamperArgs) -> Result<()> {
             &[Series { label: "model", points: pts }],
         )?;
     }
-    println!(
+    say!(
         "{} damper ({}), {} at {} °C, stroke {} m at {} Hz",
-        set.name, set.description, summary.control, a.temperature, a.amp, a.freq
+        set.name,
+        set.description,
+        summary.control,
+        a.temperature,
+        a.amp,
+        a.freq
     );
-    println!("  energy per cycle (2.23)       {:>10.3} J", summary.energy_per_cycle_j);
-    println!(
-        "  equivalent damping (3.15)     {:>10.1} N s/m",
-        summary.equivalent_damping_n_s_per_m
-    );
-    println!("  peak force                    {:>10.1} N", summary.peak_force_n);
-    println!("  rms actual current            {:>10.3} A", summary.rms_current_a);
+    say!("  energy per cycle (2.23)       {:>10.3} J", summary.energy_per_cycle_j);
+    say!("  equivalent damping (3.15)     {:>10.1} N s/m", summary.equivalent_damping_n_s_per_m);
+    say!("  peak force                    {:>10.1} N", summary.peak_force_n);
+    say!("  rms actual current            {:>10.3} A", summary.rms_current_a);
     Ok(())
 }
 

@@ -73,7 +73,7 @@ pub fn run(a: &FmuArgs) -> Result<()> {
         None => default_binary()?,
     };
     let guid = package(&a.out, &binary)?;
-    println!(
+    say!(
         "wrote {} (FMI 2.0 Co-Simulation, model identifier {MODEL_IDENTIFIER}, GUID {guid})",
         a.out.display()
     );

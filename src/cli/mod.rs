@@ -1,7 +1,9 @@
 //! Command-line parsing and dispatch.
 
 mod damper;
+pub mod disturbance;
 mod fmu;
+mod metrics;
 mod modes;
 
 use clap::{Parser, Subcommand};
@@ -20,6 +22,11 @@ enum Command {
     /// One MR damper on a test rig under a sinusoidal stroke: force, command and actual current,
     /// energy per cycle and equivalent damping; CSV and force-loop plots.
     Damper(damper::DamperArgs),
+    /// Synthesize a floor disturbance (Colored, Rep. Launch) or resample a measured record; CSV
+    /// and PSD plot.
+    Disturbance(disturbance::DisturbanceArgs),
+    /// Performance metrics of table 5.1 from a recorded top-corner response.
+    Metrics(metrics::MetricsArgs),
     /// Package the MR damper + leg controller as an FMI 2.0 Co-Simulation FMU.
     Fmu(fmu::FmuArgs),
     /// Modal analysis of a suspension configuration: frequencies, mode shapes, controllability
@@ -33,5 +40,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Damper(args) => damper::run(&args),
         Command::Modes(args) => modes::run(&args),
         Command::Fmu(args) => fmu::run(&args),
+        Command::Disturbance(args) => disturbance::run(&args),
+        Command::Metrics(args) => metrics::run(&args),
     }
 }

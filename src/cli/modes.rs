@@ -115,7 +115,7 @@ pub fn run(a: &ModesArgs) -> Result<()> {
         modes: rows,
         effectiveness_mean: mean,
     };
-    println!(
+    say!(
         "{}: {} kg, CG {:.3} m above the cabinet bottom, {} springs, {} dampers at {} °C (zero current{})",
         report.config,
         report.payload_mass_kg,
@@ -125,13 +125,17 @@ pub fn run(a: &ModesArgs) -> Result<()> {
         a.temperature,
         if a.gravity_stiffness { ", with gravity stiffness" } else { "" }
     );
-    println!(
+    say!(
         "  {:<22} {:>8} {:>7} {:>6} {:>12}   shape [x y z phi theta psi]",
-        "mode", "f [Hz]", "zeta", "eps", "controllable"
+        "mode",
+        "f [Hz]",
+        "zeta",
+        "eps",
+        "controllable"
     );
     for r in &report.modes {
         let shape: Vec<String> = r.shape.iter().map(|v| format!("{v:6.3}")).collect();
-        println!(
+        say!(
             "  {:<22} {:>8.3} {:>7.3} {:>6.2} {:>12}   [{}]",
             r.name,
             r.frequency_hz,
@@ -141,7 +145,7 @@ pub fn run(a: &ModesArgs) -> Result<()> {
             shape.join(" ")
         );
     }
-    println!("  mean effectiveness (6.5): {:.2}", report.effectiveness_mean);
+    say!("  mean effectiveness (6.5): {:.2}", report.effectiveness_mean);
     if let Some(path) = &a.json {
         std::fs::write(path, serde_json::to_string_pretty(&report)? + "\n")
             .with_context(|| format!("cannot write {}", path.display()))?;

@@ -1,0 +1,169 @@
+//! The performance metrics of table 5.1 at the cabinet top corner, and the pseudo-
+//! transmissibility metrics m̂1–m̂7 of 6.4.
+//!
+//! m1–m7 are band RMS accelerations over 0.4 Hz bands centred on the modal frequencies (5.3):
+//! m1 1st rocking x (x axis), m2 1st rocking y (y), m3 2nd rocking x (x), m4 2nd rocking y (y),
+//! m5 vertical translation (z), m6 yaw f(x, y), m7 high frequency near 8 Hz f(x, y, z); m8 the
+//! overall RMS f(x, y, z); m9 the peak acceleration max(x, y, z); m10 the peak relative
+//! displacement max(x, y, z). f(x, y, z) is √(x² + y² + z²) for RMS values and the largest axis
+//! for maxima (5.3). m̂_i replace the output PSD by the pseudo-transmissibility S_out/S_in per
+//! axis (6.4); the text calls them areas under the transmissibility but lists them without unit,
+//! so m̂_i is taken here as the band RMS of the pseudo-transmissibility, √((1/B)∫_B S_out/S_in df):
+//! 1 per axis for a rigid connection (so √2 for m̂6 and √3 for m̂7, which combine two and three
+//! axes by f), below that where the suspension isolates.
+
+use crate::signals::{Spectrum, WelchOptions, band_rms, welch};
+use crate::suspension::{Mode, ModeKind};
+use serde::{Deserialize, Serialize};
+
+/// The modal frequencies the band metrics are centred on [Hz].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ModeFrequencies {
+    /// 1st rocking x.
+    pub rocking1_x: f64,
+    /// 1st rocking y.
+    pub rocking1_y: f64,
+    /// 2nd rocking x.
+    pub rocking2_x: f64,
+    /// 2nd rocking y.
+    pub rocking2_y: f64,
+    /// Vertical translation.
+    pub vertical: f64,
+    /// Yaw.
+    pub yaw: f64,
+}
+
+impl ModeFrequencies {
+    /// From a modal analysis (the first mode of each kind and order).
+    pub fn from_modes(modes: &[Mode]) -> Option<Self> {
+        let nth = |kind: ModeKind, k: usize| {
+            modes.iter().filter(|m| m.kind == kind).nth(k).map(|m| m.frequency_hz)
+        };
+        Some(Self {
+            rocking1_x: nth(ModeKind::RockingX, 0)?,
+            rocking1_y: nth(ModeKind::RockingY, 0)?,
+            rocking2_x: nth(ModeKind::RockingX, 1)?,
+            rocking2_y: nth(ModeKind::RockingY, 1)?,
+            vertical: nth(ModeKind::Vertical, 0)?,
+            yaw: nth(ModeKind::Yaw, 0)?,
+        })
+    }
+}
+
+/// Options of the metrics.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MetricOptions {
+    /// Width of each band [Hz] (0.4 Hz, 5.3).
+    pub band_hz: f64,
+    /// Centre of the high-frequency band [Hz] (≈ 8 Hz, 5.3).
+    pub high_frequency_hz: f64,
+    /// The PSD estimator.
+    pub welch: WelchOptions,
+}
+
+impl Default for MetricOptions {
+    fn default() -> Self {
+        Self { band_hz: 0.4, high_frequency_hz: 8.0, welch: WelchOptions::default() }
+    }
+}
+
+/// The metrics in SI units: m1–m9 in m/s², m10 in m; m̂1–m̂7 dimensionless.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Metrics {
+    /// m1 … m10.
+    pub m: [f64; 10],
+    /// m̂1 … m̂7, when the floor input is known.
+    pub m_hat: Option<[f64; 7]>,
+    /// Per-axis RMS acceleration at the corner [m/s²].
+    pub rms_axis_mps2: [f64; 3],
+    /// Per-axis peak acceleration at the corner [m/s²].
+    pub peak_axis_mps2: [f64; 3],
+}
+
+fn rms(x: &[f64]) -> f64 {
+    (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt()
+}
+
+fn peak(x: &[f64]) -> f64 {
+    x.iter().fold(0.0, |m, v| m.max(v.abs()))
+}
+
+/// Band centres and axes of m1–m7: (centre, axes combined by f).
+fn bands(f: &ModeFrequencies, o: &MetricOptions) -> [(f64, &'static [usize]); 7] {
+    [
+        (f.rocking1_x, &[0]),
+        (f.rocking1_y, &[1]),
+        (f.rocking2_x, &[0]),
+        (f.rocking2_y, &[1]),
+        (f.vertical, &[2]),
+        (f.yaw, &[0, 1]),
+        (o.high_frequency_hz, &[0, 1, 2]),
+    ]
+}
+
+/// Combines band values of several axes by f of table 5.1: √Σ x².
+fn combine(spectra: &[Spectrum; 3], axes: &[usize], lo: f64, hi: f64, normalize: f64) -> f64 {
+    axes.iter().map(|&a| band_rms(&spectra[a], lo, hi).powi(2) / normalize).sum::<f64>().sqrt()
+}
+
+/// Computes the metrics from the corner acceleration and relative displacement (per axis,
+/// sampled at `fs`), the floor acceleration for m̂ (optional) and the modal frequencies.
+///
+/// ```
+/// use models::metrics::{compute, MetricOptions, ModeFrequencies};
+/// let fs = 200.0;
+/// let t: Vec<f64> = (0..40_000).map(|k| k as f64 / fs).collect();
+/// let z: Vec<f64> = t.iter().map(|t| (2.0 * std::f64::consts::PI * 2.0 * t).sin()).collect();
+/// let zero = vec![0.0; t.len()];
+/// let f = ModeFrequencies { rocking1_x: 0.5, rocking1_y: 0.4, rocking2_x: 2.8, rocking2_y: 2.7, vertical: 2.0, yaw: 1.2 };
+/// let m = compute(&[zero.clone(), zero.clone(), z], &[zero.clone(), zero.clone(), zero], None, fs, &f, &MetricOptions::default());
+/// assert!((m.m[4] - 1.0 / 2f64.sqrt()).abs() < 1e-3); // m5: the 2 Hz sine's RMS
+/// ```
+pub fn compute(
+    corner_acc: &[Vec<f64>; 3],
+    corner_rel_disp: &[Vec<f64>; 3],
+    floor_acc: Option<&[Vec<f64>; 3]>,
+    fs: f64,
+    freqs: &ModeFrequencies,
+    o: &MetricOptions,
+) -> Metrics {
+    let spectra = corner_acc.each_ref().map(|x| welch(x, fs, &o.welch));
+    let half = 0.5 * o.band_hz;
+    let mut m = [0.0; 10];
+    for (k, (centre, axes)) in bands(freqs, o).iter().enumerate() {
+        m[k] = combine(&spectra, axes, centre - half, centre + half, 1.0);
+    }
+    let rms_axis_mps2 = corner_acc.each_ref().map(|x| rms(x));
+    let peak_axis_mps2 = corner_acc.each_ref().map(|x| peak(x));
+    m[7] = rms_axis_mps2.iter().map(|v| v * v).sum::<f64>().sqrt();
+    m[8] = peak_axis_mps2.iter().fold(0.0, |a: f64, b| a.max(*b));
+    m[9] = corner_rel_disp.iter().map(|x| peak(x)).fold(0.0, f64::max);
+    let m_hat = floor_acc.map(|floor| {
+        let input = floor.each_ref().map(|x| welch(x, fs, &o.welch));
+        let ratio: [Spectrum; 3] = std::array::from_fn(|a| Spectrum {
+            frequency_hz: spectra[a].frequency_hz.clone(),
+            value: spectra[a]
+                .value
+                .iter()
+                .zip(&input[a].value)
+                .map(|(o, i)| if *i > 0.0 { o / i } else { 0.0 })
+                .collect(),
+        });
+        let mut hat = [0.0; 7];
+        for (k, (centre, axes)) in bands(freqs, o).iter().enumerate() {
+            // √((1/B)∫_B T df) per axis, combined by f over the band's axes.
+            hat[k] = combine(&ratio, axes, centre - half, centre + half, o.band_hz);
+        }
+        hat
+    });
+    Metrics { m, m_hat, rms_axis_mps2, peak_axis_mps2 }
+}
+
+impl Metrics {
+    /// The metrics in the dissertation's display units: m1–m9 in g, m10 in inches.
+    pub fn display(&self) -> [f64; 10] {
+        let mut d = self.m.map(|v| v / crate::signals::G);
+        d[9] = self.m[9] / 0.0254;
+        d
+    }
+}

@@ -1,0 +1,13 @@
+//! Signals: floor disturbances synthesized from a PSD (5.5.3) or taken from a record, and the
+//! spectral estimates (Welch PSD, H1 transmissibility) the metrics of table 5.1 are built on.
+
+mod disturbance;
+mod record;
+mod spectrum;
+
+pub use disturbance::{DisturbanceKind, FloorSpectrum, synthesize};
+pub use record::{FloorRecord, RecordError, RecordQuantity};
+pub use spectrum::{Spectrum, WelchOptions, band_rms, cross_spectrum, h1_transmissibility, welch};
+
+/// Standard gravity [m/s²], for the dissertation's g at the display edge.
+pub const G: f64 = 9.80665;

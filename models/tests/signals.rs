@@ -1,0 +1,199 @@
+//! Checks of disturbance synthesis, spectral estimates and the metrics of table 5.1.
+
+use models::metrics::{MetricOptions, ModeFrequencies, compute};
+use models::signals::{
+    DisturbanceKind, FloorRecord, G, RecordError, RecordQuantity, WelchOptions, band_rms,
+    synthesize, welch,
+};
+
+fn rms(x: &[f64]) -> f64 {
+    (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
+}
+
+/// The Welch PSD of a synthesized record follows its target: ≥ 90 % of the bins between 0.5 and
+/// 10 Hz within ±1.5 dB, and the RMS within 2 %, on every axis and for both spectra.
+#[test]
+fn synthesized_psd_follows_its_target() {
+    let dt = 1e-3;
+    for kind in [DisturbanceKind::Colored, DisturbanceKind::Launch] {
+        let spec = kind.spectrum();
+        let rec = synthesize(&spec, 240.0, dt, 1);
+        for axis in 0..3 {
+            let psd = welch(
+                &rec.acc[axis],
+                1.0 / dt,
+                &WelchOptions { resolution_hz: 0.25, ..Default::default() },
+            );
+            let lo = spec.low_frequency_limit().max(0.5) + 0.25;
+            let (mut inside, mut total) = (0, 0);
+            for (&f, &s) in psd.frequency_hz.iter().zip(&psd.value) {
+                // Bins whose width straddles a corner of the spectrum are excluded.
+                if f < lo || f > 9.75 || (kind == DisturbanceKind::Launch && (f - 4.0).abs() < 0.3)
+                {
+                    continue;
+                }
+                total += 1;
+                let target = spec.psd(axis, f);
+                if (10.0 * (s / target).log10()).abs() <= 1.5 {
+                    inside += 1;
+                }
+            }
+            assert!(
+                inside * 10 >= total * 9,
+                "{kind:?} axis {axis}: {inside} of {total} bins within 1.5 dB"
+            );
+            let r = rms(&rec.acc[axis]);
+            assert!(
+                (r / spec.rms(axis) - 1.0).abs() < 0.02,
+                "{kind:?} axis {axis}: RMS {r} vs {}",
+                spec.rms(axis)
+            );
+        }
+    }
+}
+
+/// The same seed gives the identical series, another seed another one; displacement
+/// differentiated twice returns the acceleration (central differences, O((ωh)²)).
+#[test]
+fn synthesis_is_deterministic_and_consistent() {
+    let spec = DisturbanceKind::Colored.spectrum();
+    let a = synthesize(&spec, 20.0, 1e-3, 42);
+    let b = synthesize(&spec, 20.0, 1e-3, 42);
+    let c = synthesize(&spec, 20.0, 1e-3, 43);
+    assert_eq!(a, b);
+    assert_ne!(a.acc[0], c.acc[0]);
+    let h = a.dt;
+    for axis in 0..3 {
+        let d = &a.disp[axis];
+        let err: f64 = (1..d.len() - 1)
+            .map(|k| ((d[k + 1] - 2.0 * d[k] + d[k - 1]) / (h * h) - a.acc[axis][k]).abs())
+            .fold(0.0, f64::max);
+        assert!(err < 2e-3 * rms(&a.acc[axis]) * 4.0, "axis {axis}: {err}");
+        let v = &a.vel[axis];
+        let err_v: f64 = (1..d.len() - 1)
+            .map(|k| ((d[k + 1] - d[k - 1]) / (2.0 * h) - v[k]).abs())
+            .fold(0.0, f64::max);
+        assert!(err_v < 1e-3 * rms(v) * 4.0, "axis {axis}: {err_v}");
+        // No drift: the displacement is periodic with zero mean.
+        assert!(d.iter().sum::<f64>().abs() / (d.len() as f64) < 1e-9);
+    }
+}
+
+/// A rigid floor-to-corner path reproduces the Rigid rows of tables 5.2 (Colored as measured on
+/// the shake table) and 5.3 (Rep. Launch) within 5 % per axis, and their composite m8.
+#[test]
+fn rigid_path_reproduces_the_tables() {
+    for (kind, table, m8) in [
+        (DisturbanceKind::ColoredMeasured, [0.786, 0.608, 0.394], 1.07),
+        (DisturbanceKind::Launch, [1.59, 1.30, 0.494], 2.11),
+    ] {
+        let rec = synthesize(&kind.spectrum(), 60.0, 1e-3, 1);
+        let f = ModeFrequencies {
+            rocking1_x: 0.58,
+            rocking1_y: 0.45,
+            rocking2_x: 2.79,
+            rocking2_y: 2.78,
+            vertical: 1.93,
+            yaw: 1.88,
+        };
+        let zero = [vec![0.0; rec.len()], vec![0.0; rec.len()], vec![0.0; rec.len()]];
+        let m = compute(&rec.acc, &zero, Some(&rec.acc), 1000.0, &f, &MetricOptions::default());
+        for axis in 0..3 {
+            let g = m.rms_axis_mps2[axis] / G;
+            assert!(
+                (g / table[axis] - 1.0).abs() < 0.05,
+                "{kind:?} axis {axis}: {g} g vs {}",
+                table[axis]
+            );
+        }
+        assert!((m.display()[7] / m8 - 1.0).abs() < 0.05, "{kind:?}: m8 {}", m.display()[7]);
+        // A rigid path transmits everything: each axis' pseudo-transmissibility is 1, so m̂1–m̂5
+        // are 1, and m̂6, m̂7 combine two and three axes by f of table 5.1: √2 and √3.
+        let expected = [1.0, 1.0, 1.0, 1.0, 1.0, 2f64.sqrt(), 3f64.sqrt()];
+        for (k, (h, e)) in m.m_hat.unwrap().iter().zip(expected).enumerate() {
+            assert!((h - e).abs() < 1e-9, "m̂{} = {h}", k + 1);
+        }
+    }
+}
+
+/// Band RMS of a sum of sines equals the analytic A/√2 of the sine inside the band; m8 equals the
+/// time-domain RMS and the PSD integral equals the variance (Parseval).
+#[test]
+fn band_rms_and_parseval() {
+    let (fs, n) = (200.0, 200_000);
+    let sines = [(0.5, 0.3), (1.9, 1.0), (2.8, 0.6), (8.0, 0.2)];
+    let x: Vec<f64> = (0..n)
+        .map(|k| {
+            let t = k as f64 / fs;
+            sines.iter().map(|(f, a)| a * (2.0 * std::f64::consts::PI * f * t).sin()).sum()
+        })
+        .collect();
+    let psd = welch(&x, fs, &WelchOptions::default());
+    for (f, a) in sines {
+        let b = band_rms(&psd, f - 0.2, f + 0.2);
+        assert!((b - a / 2f64.sqrt()).abs() < 2e-3 * a, "{f} Hz: {b} vs {}", a / 2f64.sqrt());
+    }
+    let variance = x.iter().map(|v| v * v).sum::<f64>() / n as f64;
+    let integral: f64 = psd.value.iter().sum::<f64>() * psd.df();
+    assert!((integral / variance - 1.0).abs() < 1e-3, "{integral} vs {variance}");
+    let f = ModeFrequencies {
+        rocking1_x: 0.5,
+        rocking1_y: 0.45,
+        rocking2_x: 2.8,
+        rocking2_y: 2.7,
+        vertical: 1.9,
+        yaw: 1.2,
+    };
+    let zero = vec![0.0; n];
+    let m = compute(
+        &[x.clone(), zero.clone(), zero.clone()],
+        &[zero.clone(), zero.clone(), zero],
+        None,
+        fs,
+        &f,
+        &MetricOptions::default(),
+    );
+    assert!((m.m[7] - variance.sqrt()).abs() < 1e-12);
+    assert!((m.m[0] - 0.3 / 2f64.sqrt()).abs() < 2e-3, "m1 {}", m.m[0]);
+    assert!((m.m[2] - 0.6 / 2f64.sqrt()).abs() < 2e-3 * 0.6, "m3 {}", m.m[2]);
+    assert!((m.m[6] - 0.2 / 2f64.sqrt()).abs() < 2e-3 * 0.2, "m7 {}", m.m[6]);
+}
+
+/// Measured records: resampling reproduces a smooth record; unsorted times and NaN are named.
+#[test]
+fn measured_records() {
+    let t: Vec<f64> = (0..=400).map(|k| k as f64 * 0.005).collect();
+    let w = 2.0 * std::f64::consts::PI * 1.5;
+    let v: Vec<[f64; 3]> =
+        t.iter().map(|t| [0.01 * (w * t).sin(), 0.0, 0.002 * (w * t).cos()]).collect();
+    let rec = FloorRecord::from_samples(
+        &t,
+        &v,
+        RecordQuantity::Displacement,
+        1e-3,
+        ["disp_x_m", "disp_y_m", "disp_z_m"],
+    )
+    .unwrap();
+    assert_eq!(rec.len(), 2001);
+    let (d, vel, acc) = rec.at(1.0);
+    assert!((d[0] - 0.01 * (w * 1.0).sin()).abs() < 1e-5);
+    assert!((vel[0] - 0.01 * w * (w * 1.0).cos()).abs() < 2e-3 * 0.01 * w);
+    assert!((acc[0] + 0.01 * w * w * (w * 1.0).sin()).abs() < 0.02 * 0.01 * w * w);
+    let mut bad = t.clone();
+    bad.swap(10, 11);
+    let err =
+        FloorRecord::from_samples(&bad, &v, RecordQuantity::Displacement, 1e-3, ["a", "b", "c"])
+            .unwrap_err();
+    assert!(matches!(err, RecordError::Unsorted { row: 12, .. }), "{err}");
+    let mut nan = v.clone();
+    nan[5][2] = f64::NAN;
+    let err = FloorRecord::from_samples(
+        &t,
+        &nan,
+        RecordQuantity::Displacement,
+        1e-3,
+        ["x", "y", "disp_z_m"],
+    )
+    .unwrap_err();
+    assert!(err.to_string().contains("row 6, column `disp_z_m`"), "{err}");
+}

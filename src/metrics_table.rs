@@ -1,0 +1,64 @@
+//! The metrics of table 5.1 as printed tables and JSON objects (SI in JSON, g and inches in print).
+
+use models::metrics::Metrics;
+use serde_json::{Map, Value, json};
+
+/// Names and descriptions of m1–m10 (table 5.1).
+pub const NAMES: [(&str, &str); 10] = [
+    ("m1", "1st rocking mode, x"),
+    ("m2", "1st rocking mode, y"),
+    ("m3", "2nd rocking mode, x"),
+    ("m4", "2nd rocking mode, y"),
+    ("m5", "vertical translation mode, z"),
+    ("m6", "yaw mode, f(x, y)"),
+    ("m7", "high frequency, f(x, y, z)"),
+    ("m8", "overall RMS accel., f(x, y, z)"),
+    ("m9", "overall max. accel., f(x, y, z)"),
+    ("m10", "impingement: max. relative displacement"),
+];
+
+/// `{"m1": …, …}` in SI (m/s², m).
+pub fn si(m: &Metrics) -> Value {
+    Value::Object(
+        NAMES.iter().zip(m.m).map(|((n, _), v)| (n.to_string(), json!(v))).collect::<Map<_, _>>(),
+    )
+}
+
+/// `{"m1": …, …}` in g and inches.
+pub fn display(m: &Metrics) -> Value {
+    Value::Object(
+        NAMES
+            .iter()
+            .zip(m.display())
+            .map(|((n, _), v)| (n.to_string(), json!(v)))
+            .collect::<Map<_, _>>(),
+    )
+}
+
+/// `{"m1_hat": …, …}` (dimensionless), or null.
+pub fn hat(m: &Metrics) -> Value {
+    match m.m_hat {
+        None => Value::Null,
+        Some(h) => Value::Object(
+            h.iter()
+                .enumerate()
+                .map(|(k, v)| (format!("m{}_hat", k + 1), json!(v)))
+                .collect::<Map<_, _>>(),
+        ),
+    }
+}
+
+/// Prints the table of m1–m10 with display and SI values, and m̂ when present.
+pub fn print(m: &Metrics) {
+    let d = m.display();
+    say!("  {:<5} {:<42} {:>12} {:>14}", "", "table 5.1", "value", "SI");
+    for (k, (name, desc)) in NAMES.iter().enumerate() {
+        let (unit, si_unit) = if k == 9 { ("in", "m") } else { ("g", "m/s²") };
+        say!("  {name:<5} {desc:<42} {:>9.4} {unit:<2} {:>10.4} {si_unit}", d[k], m.m[k]);
+    }
+    if let Some(h) = m.m_hat {
+        let text: Vec<String> =
+            h.iter().enumerate().map(|(k, v)| format!("m̂{}={v:.3}", k + 1)).collect();
+        say!("  pseudo-transmissibility (6.4): {}", text.join("  "));
+    }
+}

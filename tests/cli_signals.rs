@@ -1,0 +1,154 @@
+//! End-to-end checks of `mrsim disturbance` and `mrsim metrics`: CSV contract, determinism,
+//! round trip, errors, and the metrics of a rigid path.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn mrsim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mrsim")).args(args).output().expect("run mrsim")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli_signals");
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn ok(out: &Output) -> String {
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// The documented example writes the contract's columns, the same seed gives byte-identical
+/// files, and the file reads back as a measured record with the same RMS.
+#[test]
+fn disturbance_csv_contract_determinism_and_round_trip() {
+    let (a, b, plot) = (scratch("a.csv"), scratch("b.csv"), scratch("psd.svg"));
+    for f in [&a, &b] {
+        ok(&mrsim(&[
+            "disturbance",
+            "--kind",
+            "colored",
+            "--duration",
+            "60",
+            "--seed",
+            "1",
+            "--csv",
+            f.to_str().unwrap(),
+            "--plot",
+            plot.to_str().unwrap(),
+        ]));
+    }
+    let text = std::fs::read_to_string(&a).unwrap();
+    assert_eq!(
+        text.lines().next().unwrap(),
+        "time_s,disp_x_m,disp_y_m,disp_z_m,vel_x_mps,vel_y_mps,vel_z_mps,acc_x_mps2,acc_y_mps2,acc_z_mps2"
+    );
+    assert_eq!(text, std::fs::read_to_string(&b).unwrap(), "same seed, same bytes");
+    assert!(std::fs::read_to_string(&plot).unwrap().contains("<svg"));
+    let first = ok(&mrsim(&["disturbance", "--kind", "colored"]));
+    let back = ok(&mrsim(&["disturbance", "--record", a.to_str().unwrap()]));
+    // The RMS (g) of each axis agrees within 0.1 % (the record's acceleration is recovered from
+    // its displacement by second differences, accurate to (ωh)²/12 = 3e-4 at 10 Hz).
+    let rms = |s: &str| -> Vec<f64> {
+        s.lines()
+            .skip(2)
+            .take(3)
+            .map(|l| l.split_whitespace().nth(1).unwrap().parse().unwrap())
+            .collect()
+    };
+    for (a, b) in rms(&first).iter().zip(rms(&back)) {
+        assert!((a - b).abs() <= 1e-3 * a + 1.5e-3, "{first}\n{back}");
+    }
+}
+
+/// Bad records and options are clear errors naming the problem.
+#[test]
+fn disturbance_errors() {
+    let unsorted = scratch("unsorted.csv");
+    std::fs::write(&unsorted, "time_s,disp_x_m,disp_y_m,disp_z_m\n0,0,0,0\n0.002,0,0,0\n0.001,0,0,0\n0.003,0,0,0\n0.004,0,0,0\n").unwrap();
+    let missing = scratch("missing.csv");
+    std::fs::write(&missing, "time_s,disp_x_m,disp_y_m\n0,0,0\n").unwrap();
+    let nan = scratch("nan.csv");
+    std::fs::write(&nan, "time_s,acc_x_g,acc_y_g,acc_z_g\n0,0,0,0\n0.001,0,NaN,0\n0.002,0,0,0\n0.003,0,0,0\n0.004,0,0,0\n").unwrap();
+    let plain = scratch("plain.csv");
+    std::fs::write(&plain, "time_s,x,y,z\n0,0,0,0\n0.001,0,0,0\n0.002,0,0,0\n0.003,0,0,0\n")
+        .unwrap();
+    let cases: [(Vec<&str>, &str); 6] = [
+        (
+            vec!["disturbance", "--record", unsorted.to_str().unwrap()],
+            "times must increase strictly: row 3",
+        ),
+        (vec!["disturbance", "--record", missing.to_str().unwrap()], "missing value columns"),
+        (vec!["disturbance", "--record", nan.to_str().unwrap()], "column `acc_y_g`"),
+        (vec!["disturbance", "--record", plain.to_str().unwrap()], "--record-units"),
+        (vec!["disturbance", "--duration", "0.1"], "--duration must be at least 1 s"),
+        (vec!["disturbance", "--plot", "x.png"], "must end in .svg"),
+    ];
+    for (args, needle) in cases {
+        let out = mrsim(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success() && err.contains(needle), "{args:?}: {err}");
+    }
+    ok(&mrsim(&["disturbance", "--record", plain.to_str().unwrap(), "--record-units", "mm"]));
+}
+
+/// For a rigid path (the corner moves with the floor) the JSON keeps its contract, m8 equals the
+/// time-domain RMS of the response computed here independently, and every single-axis m̂ is 1.
+#[test]
+fn metrics_of_a_rigid_path() {
+    let floor = scratch("floor.csv");
+    ok(&mrsim(&[
+        "disturbance",
+        "--kind",
+        "launch",
+        "--duration",
+        "30",
+        "--csv",
+        floor.to_str().unwrap(),
+    ]));
+    let text = std::fs::read_to_string(&floor).unwrap();
+    let mut resp = String::from(
+        "time_s,acc_x_mps2,acc_y_mps2,acc_z_mps2,rel_disp_x_m,rel_disp_y_m,rel_disp_z_m\n",
+    );
+    let mut sum = 0.0;
+    let mut n = 0;
+    for line in text.lines().skip(1) {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        resp.push_str(&format!("{:?},{:?},{:?},{:?},0,0,0\n", v[0], v[7], v[8], v[9]));
+        sum += v[7] * v[7] + v[8] * v[8] + v[9] * v[9];
+        n += 1;
+    }
+    let response = scratch("resp.csv");
+    std::fs::write(&response, resp).unwrap();
+    let json = scratch("m.json");
+    ok(&mrsim(&[
+        "metrics",
+        "--response",
+        response.to_str().unwrap(),
+        "--floor",
+        floor.to_str().unwrap(),
+        "--config",
+        "pyramid",
+        "--json",
+        json.to_str().unwrap(),
+        "--radar",
+        scratch("r.svg").to_str().unwrap(),
+    ]));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    for k in 1..=10 {
+        assert!(
+            v["metrics"][format!("m{k}")].is_number()
+                && v["metrics_display"][format!("m{k}")].is_number()
+        );
+    }
+    let m8 = v["metrics"]["m8"].as_f64().unwrap();
+    assert!((m8 - (sum / n as f64).sqrt()).abs() < 1e-9 * m8);
+    assert!((v["metrics_display"]["m8"].as_f64().unwrap() - m8 / 9.80665).abs() < 1e-12);
+    for k in 1..=5 {
+        let h = v["metrics_hat"][format!("m{k}_hat")].as_f64().unwrap();
+        assert!((h - 1.0).abs() < 0.02, "m{k}_hat = {h}");
+    }
+    assert_eq!(v["metrics"]["m10"].as_f64().unwrap(), 0.0);
+}
