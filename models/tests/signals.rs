@@ -98,13 +98,9 @@ fn rigid_path_reproduces_the_tables() {
         };
         let zero = [vec![0.0; rec.len()], vec![0.0; rec.len()], vec![0.0; rec.len()]];
         let m = compute(&rec.acc, &zero, Some(&rec.acc), 1000.0, &f, &MetricOptions::default());
-        for axis in 0..3 {
-            let g = m.rms_axis_mps2[axis] / G;
-            assert!(
-                (g / table[axis] - 1.0).abs() < 0.05,
-                "{kind:?} axis {axis}: {g} g vs {}",
-                table[axis]
-            );
+        for (axis, (rms, want)) in m.rms_axis_mps2.iter().zip(table).enumerate() {
+            let g = rms / G;
+            assert!((g / want - 1.0).abs() < 0.05, "{kind:?} axis {axis}: {g} g vs {want}");
         }
         assert!((m.display()[7] / m8 - 1.0).abs() < 0.05, "{kind:?}: m8 {}", m.display()[7]);
         // A rigid path transmits everything: each axis' pseudo-transmissibility is 1, so m̂1–m̂5
