@@ -25,5 +25,6 @@ pub mod control;
 pub mod damper;
 pub mod leg;
 pub mod metrics;
+pub mod seat;
 pub mod signals;
 pub mod suspension;

@@ -5,6 +5,7 @@ pub mod disturbance;
 mod fmu;
 mod metrics;
 mod modes;
+pub mod seat;
 
 use clap::{Parser, Subcommand};
 
@@ -27,6 +28,9 @@ enum Command {
     Disturbance(disturbance::DisturbanceArgs),
     /// Performance metrics of table 5.1 from a recorded top-corner response.
     Metrics(metrics::MetricsArgs),
+    /// The 1-DOF MR seat study of chapter 3: transmissibility and equivalent damping against
+    /// frequency for occupants, temperatures, control and characterization temperature.
+    Seat(seat::SeatArgs),
     /// Package the MR damper + leg controller as an FMI 2.0 Co-Simulation FMU.
     Fmu(fmu::FmuArgs),
     /// Modal analysis of a suspension configuration: frequencies, mode shapes, controllability
@@ -42,5 +46,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Fmu(args) => fmu::run(&args),
         Command::Disturbance(args) => disturbance::run(&args),
         Command::Metrics(args) => metrics::run(&args),
+        Command::Seat(args) => seat::run(&args),
     }
 }
