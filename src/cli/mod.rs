@@ -2,6 +2,7 @@
 
 mod damper;
 pub mod disturbance;
+mod fit;
 mod fmu;
 mod metrics;
 mod modes;
@@ -31,6 +32,9 @@ enum Command {
     /// The 1-DOF MR seat study of chapter 3: transmissibility and equivalent damping against
     /// frequency for occupants, temperatures, control and characterization temperature.
     Seat(seat::SeatArgs),
+    /// Identify the lumped damper parameters (2.16) from a measured force/displacement record and
+    /// write a data set.
+    Fit(fit::FitArgs),
     /// Package the MR damper + leg controller as an FMI 2.0 Co-Simulation FMU.
     Fmu(fmu::FmuArgs),
     /// Modal analysis of a suspension configuration: frequencies, mode shapes, controllability
@@ -47,5 +51,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Disturbance(args) => disturbance::run(&args),
         Command::Metrics(args) => metrics::run(&args),
         Command::Seat(args) => seat::run(&args),
+        Command::Fit(args) => fit::run(&args),
     }
 }

@@ -10,6 +10,7 @@
 
 mod dataset;
 mod energy;
+pub mod identify;
 mod inverse;
 mod lag;
 
