@@ -16,6 +16,7 @@ mod config;
 mod floor;
 mod metrics_table;
 mod plot;
+mod study;
 
 use clap::Parser;
 use std::process::ExitCode;

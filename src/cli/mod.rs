@@ -7,6 +7,7 @@ mod fmu;
 mod metrics;
 mod modes;
 pub mod seat;
+mod study;
 
 use clap::{Parser, Subcommand};
 
@@ -35,6 +36,9 @@ enum Command {
     /// Identify the lumped damper parameters (2.16) from a measured force/displacement record and
     /// write a data set.
     Fit(fit::FitArgs),
+    /// The 6-DOF studies of chapter 6 on the reference model.
+    #[command(subcommand)]
+    Study(study::Study),
     /// Package the MR damper + leg controller as an FMI 2.0 Co-Simulation FMU.
     Fmu(fmu::FmuArgs),
     /// Modal analysis of a suspension configuration: frequencies, mode shapes, controllability
@@ -52,5 +56,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Metrics(args) => metrics::run(&args),
         Command::Seat(args) => seat::run(&args),
         Command::Fit(args) => fit::run(&args),
+        Command::Study(s) => study::run(&s),
     }
 }

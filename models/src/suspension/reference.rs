@@ -33,6 +33,12 @@ impl FloorMotion for StillFloor {
     }
 }
 
+impl FloorMotion for crate::signals::FloorRecord {
+    fn at(&self, t: f64) -> ([f64; 3], [f64; 3], [f64; 3]) {
+        crate::signals::FloorRecord::at(self, t)
+    }
+}
+
 /// Harmonic floor motion w = A sin(ω t) per axis.
 #[derive(Debug, Clone, Copy)]
 pub struct HarmonicFloor {
@@ -95,6 +101,7 @@ pub struct ReferenceSimulation {
     points: Vec<Vector3<f64>>,
     plants: Vec<LumpedDamper>,
     static_force: Vec<f64>,
+    force_scale: f64,
     lags: Vec<CoilLag>,
     controllers: Controllers,
     dt: f64,
@@ -135,6 +142,7 @@ impl ReferenceSimulation {
             points,
             plants,
             static_force,
+            force_scale: 1.0,
             lags,
             controllers,
             dt,
@@ -143,6 +151,13 @@ impl ReferenceSimulation {
             v: Vector6::zeros(),
             a: Vector6::zeros(),
         }
+    }
+
+    /// Scales every damper's dynamic force (6.2.3 scales the Hexapod's six dampers by 4/6 to
+    /// compare it with the four-damper layouts).
+    pub fn with_force_scale(mut self, scale: f64) -> Self {
+        self.force_scale = scale;
+        self
     }
 
     /// Sets the initial displacement and velocity from equilibrium.
@@ -172,16 +187,18 @@ impl ReferenceSimulation {
             let s = StrokeState { q, q_dot, q_ddot: 0.0 };
             let p = plant.model.at(phi[i]);
             // f_d without its m_f q̈ term; that term moves to the left-hand side.
-            let f = plant.force_on_body(&s, phi[i]) - self.static_force[i];
-            lhs += l.transpose() * l * p.m_f;
-            rhs += l.transpose() * (f + p.m_f * (l * wdd)[0]);
+            let f = (plant.force_on_body(&s, phi[i]) - self.static_force[i]) * self.force_scale;
+            let m_f = p.m_f * self.force_scale;
+            lhs += l.transpose() * l * m_f;
+            rhs += l.transpose() * (f + m_f * (l * wdd)[0]);
             strokes.push(s);
         }
         let acc = lhs.lu().solve(&rhs).unwrap_or_else(Vector6::zeros);
         let mut forces = Vec::with_capacity(strokes.len());
         for (i, s) in strokes.iter_mut().enumerate() {
             s.q_ddot = (self.lambda[i] * (acc - wdd))[0];
-            forces.push(self.plants[i].force_on_body(s, phi[i]));
+            let dynamic = self.plants[i].force_on_body(s, phi[i]) - self.static_force[i];
+            forces.push(self.static_force[i] + dynamic * self.force_scale);
         }
         (acc, strokes, forces)
     }
@@ -265,6 +282,13 @@ impl ReferenceSimulation {
             current_cmd_a: commands,
             current_a: phi_end,
         })
+    }
+
+    /// Displacement of a body point `p` (from the CG, small angles) from its equilibrium
+    /// position [m]: x_t + x_r × p.
+    pub fn point_displacement(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        let (xt, xr) = (self.x.fixed_rows::<3>(0), self.x.fixed_rows::<3>(3));
+        xt + xr.cross(p)
     }
 
     /// Absolute acceleration of a body point `p` (from the CG, small angles) [m/s²], e.g. the

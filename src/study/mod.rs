@@ -1,0 +1,240 @@
+//! The dissertation's 6-DOF studies of chapter 6, run on the small-angle reference model of
+//! chapter 4 (the engine the dissertation itself used for chapter 6): one case is a
+//! configuration, payload, damper temperature, control law and floor disturbance; its result is
+//! the metric set of table 5.1 at the cabinet top corner.
+
+use crate::config;
+use anyhow::{Context, Result, bail};
+use models::control::{CentralizedSkyhook, ControlMode, LegController, Skyhook, SlidingMode};
+use models::damper::{DamperDataSet, LumpedDamper};
+use models::metrics::{MetricOptions, Metrics, ModeFrequencies, compute};
+use models::signals::{FloorRecord, synthesize};
+use models::suspension::Suspension;
+use models::suspension::reference::{Controllers, ReferenceSimulation};
+use serde::Serialize;
+
+/// Control of a case.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
+pub enum Control {
+    /// Control Off (0 A).
+    Off,
+    /// Passive On (φ_max).
+    On,
+    /// Decentralized Skyhook (4.64–4.65), G = 7000 N s/m (5.4).
+    Skyhook,
+    /// Decentralized Sliding Mode (4.79, 4.88), G = 7.5 1/s (5.4).
+    Smc,
+    /// Centralized Skyhook (4.104–4.111).
+    CentralSkyhook,
+}
+
+/// One case of a study.
+#[derive(Debug, Clone, Serialize)]
+pub struct Case {
+    /// Label for tables and plots.
+    pub label: String,
+    /// Configuration name or URDF path.
+    pub config: String,
+    /// Payload mass [kg] and CG height fraction, if overridden, with the inertia diagonal.
+    pub payload: Option<(f64, f64, [f64; 3])>,
+    /// Damper operating temperature [°C].
+    pub temperature_c: f64,
+    /// Controller characterization temperature [°C].
+    pub characterization_c: f64,
+    /// Control law.
+    pub control: Control,
+    /// Replace the MR dampers by this data set (e.g. a linear passive damper).
+    #[serde(skip)]
+    pub damper_override: Option<DamperDataSet>,
+    /// Spring stiffness factor (the passive baseline scales the springs).
+    pub spring_scale: f64,
+    /// Damper force factor (4/6 for the Hexapod, 6.2.3).
+    pub force_scale: f64,
+}
+
+impl Case {
+    /// A case with the dissertation's defaults: 544 kg, CG at 1/3, 25 °C, characterized at 50 °C.
+    pub fn new(label: impl Into<String>, config: &str, control: Control) -> Self {
+        Self {
+            label: label.into(),
+            config: config.into(),
+            payload: None,
+            temperature_c: 25.0,
+            characterization_c: 50.0,
+            control,
+            damper_override: None,
+            spring_scale: 1.0,
+            force_scale: 1.0,
+        }
+    }
+}
+
+/// Study settings shared by the cases.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Settings {
+    /// Simulated time [s].
+    pub duration_s: f64,
+    /// Step [s].
+    pub dt: f64,
+    /// Disturbance seed.
+    pub seed: u64,
+    /// Disturbance.
+    pub disturbance: models::signals::DisturbanceKind,
+}
+
+/// The result of one case.
+#[derive(Debug, Clone, Serialize)]
+pub struct CaseResult {
+    /// The case label.
+    pub label: String,
+    /// Modal frequencies the bands are centred on.
+    pub mode_frequencies_hz: ModeFrequencies,
+    /// Mean effectiveness ε (6.5).
+    pub effectiveness_mean: f64,
+    /// The metrics.
+    pub metrics: Metrics,
+}
+
+/// Builds the case's suspension with its damper parameters.
+pub fn suspension(case: &Case) -> Result<Suspension> {
+    let mut sus = config::suspension(&case.config, case.temperature_c)?;
+    if let Some((m, f, i)) = case.payload {
+        sus = sus.with_payload(m, f * sus.payload_size_m[2], i);
+    }
+    for s in &mut sus.springs {
+        s.axial_n_per_m *= case.spring_scale;
+        s.lateral_n_per_m *= case.spring_scale;
+    }
+    if let Some(set) = &case.damper_override {
+        let p = set.model_at(case.temperature_c)?.at(0.0);
+        for d in &mut sus.dampers {
+            (d.k_d0, d.c_po0, d.m_f0) = (p.k_d, p.c_po, p.m_f.max(0.0));
+            d.model = Some(set.model_at(case.temperature_c)?);
+            d.coil_lag_s = set.coil_lag_s;
+        }
+    }
+    Ok(sus)
+}
+
+/// Centralized Skyhook gains (reconstructed: 6.3 gives no values). The decentralized law damps
+/// each upper attachment's vertical velocity with gain `g`; summed over the legs that is the
+/// generalized damping g Σ Jᵢᵀ e_z e_zᵀ Jᵢ, whose diagonal gives z (N g), φ (g Σ yᵢ²) and
+/// θ (g Σ xᵢ²). The DOFs it leaves undamped — x, y and ψ — get g (Γ Γᵀ)_kk, what a skyhook along
+/// each damper's own axis would exert. Both strategies thus work at the same authority.
+pub fn central_gains(sus: &Suspension, gamma: &nalgebra::DMatrix<f64>, g: f64) -> [f64; 6] {
+    let cg = sus.cg();
+    let pts: Vec<nalgebra::Vector3<f64>> =
+        sus.dampers.iter().map(|d| nalgebra::Vector3::from(d.body_point) - cg).collect();
+    let ggt = gamma * gamma.transpose();
+    let n = pts.len() as f64;
+    [
+        g * ggt[(0, 0)],
+        g * ggt[(1, 1)],
+        n * g,
+        g * pts.iter().map(|p| p.y * p.y).sum::<f64>(),
+        g * pts.iter().map(|p| p.x * p.x).sum::<f64>(),
+        g * ggt[(5, 5)],
+    ]
+}
+
+/// Runs one case on the reference model under `floor` and computes its metrics.
+pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result<CaseResult> {
+    let sus = suspension(case)?;
+    let modes = sus.modes().context("the mass matrix is singular")?;
+    let freqs = ModeFrequencies::from_modes(&modes)
+        .with_context(|| format!("{}: the configuration lacks a mode of table 5.1", case.config))?;
+    let effectiveness_mean =
+        modes.iter().map(|m| m.effectiveness).sum::<f64>() / modes.len() as f64;
+    let set_for = |name: &str| -> Result<DamperDataSet> {
+        match &case.damper_override {
+            Some(s) => Ok(s.clone()),
+            None => config::dataset(name, None),
+        }
+    };
+    let mut plants = Vec::new();
+    let mut legs = Vec::new();
+    let mode = match case.control {
+        Control::Off => ControlMode::Off,
+        Control::On => ControlMode::PassiveOn,
+        Control::Skyhook => ControlMode::Skyhook(Skyhook::default()),
+        Control::Smc => ControlMode::SlidingMode(SlidingMode::default()),
+        Control::CentralSkyhook => ControlMode::ForceCommand,
+    };
+    for d in &sus.dampers {
+        let set = set_for(&d.dataset)?;
+        let plant = LumpedDamper::new(set.model_at(case.temperature_c)?, d.q_star_m);
+        let model = LumpedDamper::new(set.model_at(case.characterization_c)?, d.q_star_m);
+        plants.push(plant);
+        legs.push(LegController::new(mode, model, set.phi_max_a));
+    }
+    let controllers = if case.control == Control::CentralSkyhook {
+        let gamma = models::control::gamma_matrix(&sus.leg_geometry())?;
+        let law = CentralizedSkyhook {
+            gains: central_gains(&sus, &gamma, Skyhook::default().gain_n_s_per_m),
+            gamma,
+        };
+        Controllers::Centralized { law, legs }
+    } else {
+        Controllers::Decentralized(legs)
+    };
+    let mut sim = ReferenceSimulation::new(&sus, plants, controllers, settings.dt, false)
+        .with_force_scale(case.force_scale);
+    let corner = sus
+        .accelerometer("top_corner")
+        .context("the configuration has no `top_corner` accelerometer")?;
+    let steps = (settings.duration_s / settings.dt).round() as usize;
+    let (mut acc, mut rel, mut flo) = (axes(steps), axes(steps), axes(steps));
+    for k in 0..steps {
+        let report = sim.step(floor)?;
+        let (w, _, wa) = floor.at(report.time_s);
+        let a = sim.point_acceleration(&corner);
+        let d = sim.point_displacement(&corner);
+        for ax in 0..3 {
+            acc[ax][k] = a[ax];
+            rel[ax][k] = d[ax] - w[ax];
+            flo[ax][k] = wa[ax];
+        }
+        if !a.iter().all(|v| v.is_finite()) {
+            bail!("{}: the simulation diverged at t = {} s", case.label, report.time_s);
+        }
+    }
+    let metrics =
+        compute(&acc, &rel, Some(&flo), 1.0 / settings.dt, &freqs, &MetricOptions::default());
+    Ok(CaseResult {
+        label: case.label.clone(),
+        mode_frequencies_hz: freqs,
+        effectiveness_mean,
+        metrics,
+    })
+}
+
+fn axes(n: usize) -> [Vec<f64>; 3] {
+    [vec![0.0; n], vec![0.0; n], vec![0.0; n]]
+}
+
+/// The floor record of the settings.
+pub fn floor(settings: &Settings) -> FloorRecord {
+    synthesize(
+        &settings.disturbance.spectrum(),
+        settings.duration_s + 1.0,
+        settings.dt,
+        settings.seed,
+    )
+}
+
+/// A linear passive damper data set (k_d, c only), for the Klembczyk–Mosher baseline.
+pub fn linear_damper(k_d: f64, c: f64) -> Result<DamperDataSet> {
+    let table = |t: f64| {
+        format!(
+            "[[table]]\ntemperature_c = {t:?}\ncurrents_a = [0.0, 1.0, 2.0]\nf0_n = [0.0, 0.0, 0.0]\nk_d_n_per_m = [{k_d:?}, {k_d:?}, {k_d:?}]\n\
+             c_po_n_s_per_m = [{c:?}, {c:?}, {c:?}]\nm_f_kg = [0.0, 0.0, 0.0]\nf_y_n = [0.0, 0.0, 0.0]\nlambda1_per_s = [1.0, 1.0, 1.0]\n\
+             lambda2_s_per_m = [100.0, 100.0, 100.0]\n"
+        )
+    };
+    let text = format!(
+        "name = \"linear\"\ndescription = \"linear passive damper\"\nphi_max_a = 2.0\ncoil_lag_s = 0.025\nstroke_m = 0.1524\nextended_length_m = 0.5969\n{}{}",
+        table(0.0),
+        table(100.0)
+    );
+    Ok(DamperDataSet::from_toml("linear passive damper", &text)?)
+}

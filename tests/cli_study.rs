@@ -1,0 +1,100 @@
+//! End-to-end checks of `mrsim study`: the chapter 6 conclusions that must come out of the
+//! physics (reference model, Colored floor).
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn study(which: &str) -> serde_json::Value {
+    let json = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("study_{which}.json"));
+    let radar = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("study_{which}.svg"));
+    let out = Command::new(env!("CARGO_BIN_EXE_mrsim"))
+        .args([
+            "study",
+            which,
+            "--duration",
+            "20",
+            "--json",
+            json.to_str().unwrap(),
+            "--radar",
+            radar.to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap()
+}
+
+fn case<'a>(v: &'a serde_json::Value, label: &str) -> &'a serde_json::Value {
+    v["cases"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["label"] == label)
+        .unwrap_or_else(|| panic!("no case {label}"))
+}
+
+fn m(c: &serde_json::Value, key: &str) -> f64 {
+    c["metrics_display"][key].as_f64().unwrap()
+}
+
+/// Table 6.1: the Trapezoid's average effectiveness exceeds the Pyramid's and the cubic Hexapod's
+/// is the highest; every case reports m1–m10.
+#[test]
+fn configurations() {
+    let v = study("configurations");
+    let eps = |l: &str| case(&v, l)["effectiveness_mean"].as_f64().unwrap();
+    assert!(eps("trapezoid") > eps("pyramid"));
+    for l in ["pyramid", "vertical", "trapezoid", "vee"] {
+        assert!(eps("hexapod") > eps(l), "hexapod vs {l}");
+    }
+    for c in v["cases"].as_array().unwrap() {
+        for k in 1..=10 {
+            assert!(m(c, &format!("m{k}")).is_finite());
+        }
+    }
+}
+
+/// 6.4.3 and 6.4.1: with Skyhook the vertical-mode metric grows less from 0 to 100 °C than
+/// without control, and a heavier payload isolates better at high frequency (m̂7).
+#[test]
+fn perturbations() {
+    let v = study("perturbations");
+    let rise = |ctrl: &str| {
+        m(case(&v, &format!("{ctrl}, 100 °C")), "m5") / m(case(&v, &format!("{ctrl}, 0 °C")), "m5")
+    };
+    assert!(
+        rise("Skyhook") < rise("Control Off"),
+        "Skyhook {} vs Off {}",
+        rise("Skyhook"),
+        rise("Control Off")
+    );
+    for ctrl in ["Control Off", "Skyhook"] {
+        let hat7 =
+            |l: &str| case(&v, &format!("{ctrl}, {l}"))["metrics_hat"]["m7_hat"].as_f64().unwrap();
+        assert!(hat7("1200 lb, CG 1/3") < hat7("600 lb, CG 1/3"), "{ctrl}");
+    }
+}
+
+/// Table 6.3: the semi-active Trapezoid beats the passive Klembczyk–Mosher suspension in overall
+/// RMS, and the passive Trapezoid isolates best at high frequency.
+#[test]
+fn baseline() {
+    let v = study("baseline");
+    let k = case(&v, "Klembczyk, Control Off");
+    assert!(m(case(&v, "Trapezoid, Skyhook"), "m8") < m(k, "m8"));
+    assert!(m(case(&v, "Trapezoid, SMC"), "m8") < m(k, "m8"));
+    let off = case(&v, "Trapezoid, Control Off");
+    for other in ["Klembczyk, Control Off", "Trapezoid, Skyhook", "Trapezoid, SMC"] {
+        assert!(m(off, "m7") < m(case(&v, other), "m7"), "m7 vs {other}");
+    }
+}
+
+/// The centralized and decentralized Skyhook cases both run and report (6.3). Whether centralized
+/// wins on the rotational modes depends on its gains, which the dissertation does not give; see
+/// docs/validation.md.
+#[test]
+fn control_runs() {
+    let v = study("control");
+    assert_eq!(v["cases"].as_array().unwrap().len(), 2);
+    assert!(m(case(&v, "centralized Skyhook"), "m8").is_finite());
+}
