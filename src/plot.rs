@@ -41,12 +41,27 @@ pub fn xy(
         .build_cartesian_2d(pad(x0, x1), pad(y0, y1))
         .map_err(|e| err(&e))?;
     chart.configure_mesh().x_desc(x_label).y_desc(y_label).draw().map_err(|e| err(&e))?;
-    for (i, s) in series.iter().enumerate() {
+    let lines = series.iter().map(|s| (s.label, s.points.clone()));
+    lines_with_legend(&mut chart, lines).map_err(|e| err(&e))?;
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}
+
+/// Draws each (label, points) as a coloured line with a legend entry.
+fn lines_with_legend<'a, X, Y>(
+    chart: &mut ChartContext<'a, SVGBackend<'a>, Cartesian2d<X, Y>>,
+    lines: impl Iterator<Item = (&'a str, Vec<(f64, f64)>)>,
+) -> Result<(), String>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    for (i, (label, points)) in lines.enumerate() {
         let color = Palette99::pick(i).to_rgba();
         chart
-            .draw_series(LineSeries::new(s.points.iter().copied(), color.stroke_width(2)))
-            .map_err(|e| err(&e))?
-            .label(s.label)
+            .draw_series(LineSeries::new(points, color.stroke_width(2)))
+            .map_err(|e| e.to_string())?
+            .label(label)
             .legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
             });
@@ -56,9 +71,7 @@ pub fn xy(
         .border_style(BLACK)
         .background_style(WHITE)
         .draw()
-        .map_err(|e| err(&e))?;
-    root.present().map_err(|e| err(&e))?;
-    Ok(())
+        .map_err(|e| e.to_string())
 }
 
 /// Draws `series` on log–log axes into the SVG file `path` (non-positive points are skipped).
@@ -99,24 +112,10 @@ pub fn log_log(
         .y_label_formatter(&|v| format!("{v:.0e}"))
         .draw()
         .map_err(|e| err(&e))?;
-    for (i, s) in series.iter().enumerate() {
-        let color = Palette99::pick(i).to_rgba();
-        let points: Vec<(f64, f64)> =
-            s.points.iter().copied().filter(|(x, y)| *x > 0.0 && *y >= y0).collect();
-        chart
-            .draw_series(LineSeries::new(points, color.stroke_width(2)))
-            .map_err(|e| err(&e))?
-            .label(s.label)
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-            });
-    }
-    chart
-        .configure_series_labels()
-        .border_style(BLACK)
-        .background_style(WHITE)
-        .draw()
-        .map_err(|e| err(&e))?;
+    let lines = series.iter().map(|s| {
+        (s.label, s.points.iter().copied().filter(|(x, y)| *x > 0.0 && *y >= y0).collect())
+    });
+    lines_with_legend(&mut chart, lines).map_err(|e| err(&e))?;
     root.present().map_err(|e| err(&e))?;
     Ok(())
 }
@@ -157,28 +156,16 @@ pub fn radar(path: &Path, caption: &str, labels: &[&str], sets: &[(&str, Vec<f64
             )))
             .map_err(|e| err(&e))?;
     }
-    for (i, (name, values)) in sets.iter().enumerate() {
-        let color = Palette99::pick(i).to_rgba();
+    let lines = sets.iter().map(|(name, values)| {
         let pts: Vec<(f64, f64)> = (0..=n)
             .map(|k| {
                 let r = values[k % n].abs() / max[k % n];
                 (r * angle(k % n).cos(), r * angle(k % n).sin())
             })
             .collect();
-        chart
-            .draw_series(LineSeries::new(pts, color.stroke_width(2)))
-            .map_err(|e| err(&e))?
-            .label(*name)
-            .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-            });
-    }
-    chart
-        .configure_series_labels()
-        .border_style(BLACK)
-        .background_style(WHITE)
-        .draw()
-        .map_err(|e| err(&e))?;
+        (*name, pts)
+    });
+    lines_with_legend(&mut chart, lines).map_err(|e| err(&e))?;
     root.present().map_err(|e| err(&e))?;
     Ok(())
 }

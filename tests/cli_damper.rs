@@ -1,16 +1,12 @@
 //! End-to-end checks of `mrsim damper`: its output contract, its physics and its errors.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
 
-fn mrsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mrsim")).args(args).output().expect("run mrsim")
-}
+use common::mrsim;
+use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli_damper");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    common::scratch("cli_damper", name)
 }
 
 /// Reads a CSV as its header and rows of numbers.

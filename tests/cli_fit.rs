@@ -1,19 +1,15 @@
 //! End-to-end checks of `mrsim fit`: a record made from a known data set comes back as a data
 //! set every command loads, with the parameters it was made from; bad records are errors.
 
+mod common;
+
+use common::mrsim;
 use models::damper::DamperDataSet;
 use std::f64::consts::PI;
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn mrsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mrsim")).args(args).output().expect("run mrsim")
-}
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli_fit");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    common::scratch("cli_fit", name)
 }
 
 /// A rig record of the efv damper at 100 °C: currents 0, 1 and 2.5 A, each at 1, 2.5 and 4 Hz

@@ -1,16 +1,12 @@
 //! End-to-end checks of `mrsim modes`: the JSON contract, every configuration, and errors.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
 
-fn mrsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mrsim")).args(args).output().expect("run mrsim")
-}
+use common::mrsim;
+use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli_modes");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    common::scratch("cli_modes", name)
 }
 
 /// Every configuration yields six modes with the contract's fields; shapes are normalized to a

@@ -1,17 +1,14 @@
 //! End-to-end checks of `mrsim disturbance` and `mrsim metrics`: CSV contract, determinism,
 //! round trip, errors, and the metrics of a rigid path.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
 
-fn mrsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mrsim")).args(args).output().expect("run mrsim")
-}
+use common::mrsim;
+use std::path::PathBuf;
+use std::process::Output;
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli_signals");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    common::scratch("cli_signals", name)
 }
 
 fn ok(out: &Output) -> String {

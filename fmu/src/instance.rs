@@ -47,15 +47,21 @@ pub enum Phase {
     Terminated,
 }
 
-/// Everything a snapshot (get/set/serialize FMU state) must restore.
+/// The variable values and phase of an instance: what a snapshot restores besides the leg.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Snapshot {
+struct Values {
     phase: Phase,
     time: f64,
     reals: BTreeMap<u32, f64>,
     control_mode: i32,
     dataset: String,
     inputs: LegInputs,
+}
+
+/// Everything a snapshot (get/set/serialize FMU state) must restore.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Snapshot {
+    values: Values,
     leg: Option<LegState>,
 }
 
@@ -65,12 +71,7 @@ pub struct Instance {
     /// Instance name given to fmi2Instantiate.
     pub name: String,
     resources: Option<PathBuf>,
-    phase: Phase,
-    time: f64,
-    reals: BTreeMap<u32, f64>,
-    control_mode: i32,
-    dataset: String,
-    inputs: LegInputs,
+    values: Values,
     leg: Option<DamperLeg>,
 }
 
@@ -127,23 +128,21 @@ impl Instance {
             .filter(|v| matches!(v.kind, variables::Kind::Real { .. }))
             .filter_map(|v| real_start(v).map(|s| (v.vr, s)))
             .collect();
-        let mut inst = Self {
-            name,
-            resources,
+        let values = Values {
             phase: Phase::Instantiated,
             time: 0.0,
             reals,
             control_mode: 3,
             dataset: "gse".into(),
             inputs: LegInputs::default(),
-            leg: None,
         };
-        inst.inputs = inst.inputs_from_reals();
+        let mut inst = Self { name, resources, values, leg: None };
+        inst.values.inputs = inst.inputs_from_reals();
         inst
     }
 
     fn inputs_from_reals(&self) -> LegInputs {
-        let r = |vr: u32| self.reals[&vr];
+        let r = |vr: u32| self.values.reals[&vr];
         LegInputs {
             stroke_m: r(vr::STROKE),
             stroke_velocity_mps: r(vr::STROKE_VELOCITY),
@@ -157,16 +156,16 @@ impl Instance {
 
     /// The current phase.
     pub fn phase(&self) -> Phase {
-        self.phase
+        self.values.phase
     }
 
     fn require(&self, call: &str, allowed: &[Phase]) -> Result<(), FmiError> {
-        if allowed.contains(&self.phase) {
+        if allowed.contains(&self.values.phase) {
             Ok(())
         } else {
             Err(FmiError::error(format!(
                 "{call} is not allowed in state {:?} (allowed: {allowed:?})",
-                self.phase
+                self.values.phase
             )))
         }
     }
@@ -177,14 +176,14 @@ impl Instance {
         if !start_time.is_finite() {
             return Err(FmiError::error("fmi2SetupExperiment: startTime is not finite"));
         }
-        self.time = start_time;
+        self.values.time = start_time;
         Ok(())
     }
 
     /// fmi2EnterInitializationMode.
     pub fn enter_initialization(&mut self) -> Result<(), FmiError> {
         self.require("fmi2EnterInitializationMode", &[Phase::Instantiated])?;
-        self.phase = Phase::Initialization;
+        self.values.phase = Phase::Initialization;
         Ok(())
     }
 
@@ -192,12 +191,12 @@ impl Instance {
     pub fn exit_initialization(&mut self) -> Result<(), FmiError> {
         self.require("fmi2ExitInitializationMode", &[Phase::Initialization])?;
         self.leg = Some(self.build_leg()?);
-        self.phase = Phase::StepComplete;
+        self.values.phase = Phase::StepComplete;
         Ok(())
     }
 
     fn load_dataset(&self) -> Result<DamperDataSet, FmiError> {
-        let spec = self.dataset.as_str();
+        let spec = self.values.dataset.as_str();
         let path = if std::path::Path::new(spec).is_absolute() {
             PathBuf::from(spec)
         } else {
@@ -216,12 +215,12 @@ impl Instance {
     }
 
     fn build_leg(&self) -> Result<DamperLeg, FmiError> {
-        let r = |vr: u32| self.reals[&vr];
+        let r = |vr: u32| self.values.reals[&vr];
         let mut bounds = SlidingModeBounds::default();
         for (k, (_, _, field)) in SMC_BOUNDS.iter().enumerate() {
             *field(&mut bounds) = r(vr::SMC_BOUNDS + k as u32);
         }
-        let mode = match self.control_mode {
+        let mode = match self.values.control_mode {
             1 => ControlMode::Off,
             2 => ControlMode::PassiveOn,
             3 => ControlMode::Skyhook(Skyhook { gain_n_s_per_m: r(vr::SKYHOOK_GAIN) }),
@@ -280,8 +279,8 @@ impl Instance {
                 v.name
             )));
         }
-        self.reals.insert(vr, value);
-        self.inputs = self.inputs_from_reals();
+        self.values.reals.insert(vr, value);
+        self.values.inputs = self.inputs_from_reals();
         Ok(())
     }
 
@@ -291,7 +290,7 @@ impl Instance {
             self.leg = Some(self.build_leg()?);
         }
         let leg = self.leg.as_ref().expect("built above");
-        leg.outputs(&self.inputs).map_err(|e| FmiError::error(e.to_string()))
+        leg.outputs(&self.values.inputs).map_err(|e| FmiError::error(e.to_string()))
     }
 
     /// fmi2GetReal for one variable.
@@ -306,7 +305,7 @@ impl Instance {
                 FmiError::error(format!("fmi2GetReal: no Real variable has value reference {vr}"))
             })?;
         if v.causality != variables::Causality::Output {
-            return Ok(self.reals[&vr]);
+            return Ok(self.values.reals[&vr]);
         }
         let o = self.outputs()?;
         Ok(match vr {
@@ -338,7 +337,7 @@ impl Instance {
                 names.join(", ")
             )));
         }
-        self.control_mode = value;
+        self.values.control_mode = value;
         self.leg = None;
         Ok(())
     }
@@ -350,7 +349,7 @@ impl Instance {
             &[Phase::Instantiated, Phase::Initialization, Phase::StepComplete, Phase::Terminated],
         )?;
         if vr == vr::CONTROL_MODE {
-            Ok(self.control_mode)
+            Ok(self.values.control_mode)
         } else {
             Err(FmiError::error(format!(
                 "fmi2GetInteger: no Integer or Enumeration variable has value reference {vr}"
@@ -369,7 +368,7 @@ impl Instance {
         if value.is_empty() {
             return Err(FmiError::error("dataset must not be empty"));
         }
-        self.dataset = value.to_string();
+        self.values.dataset = value.to_string();
         self.leg = None;
         Ok(())
     }
@@ -377,7 +376,7 @@ impl Instance {
     /// fmi2GetString.
     pub fn get_string(&self, vr: u32) -> Result<&str, FmiError> {
         if vr == vr::DATASET {
-            Ok(&self.dataset)
+            Ok(&self.values.dataset)
         } else {
             Err(FmiError::error(format!(
                 "fmi2GetString: no String variable has value reference {vr}"
@@ -393,17 +392,17 @@ impl Instance {
                 "fmi2DoStep: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, the step not negative"
             )));
         }
-        let inputs = self.inputs;
+        let inputs = self.values.inputs;
         let leg = self.leg.as_mut().expect("built when initialization ended");
         leg.step(&inputs, h).map_err(|e| FmiError::error(format!("fmi2DoStep at t = {t}: {e}")))?;
-        self.time = t + h;
+        self.values.time = t + h;
         Ok(())
     }
 
     /// fmi2Terminate.
     pub fn terminate(&mut self) -> Result<(), FmiError> {
         self.require("fmi2Terminate", &[Phase::StepComplete, Phase::Initialization])?;
-        self.phase = Phase::Terminated;
+        self.values.phase = Phase::Terminated;
         Ok(())
     }
 
@@ -414,30 +413,17 @@ impl Instance {
 
     /// Time reached by the last step.
     pub fn time(&self) -> f64 {
-        self.time
+        self.values.time
     }
 
     /// fmi2GetFMUstate.
     pub fn snapshot(&self) -> Snapshot {
-        Snapshot {
-            phase: self.phase,
-            time: self.time,
-            reals: self.reals.clone(),
-            control_mode: self.control_mode,
-            dataset: self.dataset.clone(),
-            inputs: self.inputs,
-            leg: self.leg.as_ref().map(DamperLeg::state),
-        }
+        Snapshot { values: self.values.clone(), leg: self.leg.as_ref().map(DamperLeg::state) }
     }
 
     /// fmi2SetFMUstate.
     pub fn restore(&mut self, s: &Snapshot) -> Result<(), FmiError> {
-        self.phase = s.phase;
-        self.time = s.time;
-        self.reals = s.reals.clone();
-        self.control_mode = s.control_mode;
-        self.dataset = s.dataset.clone();
-        self.inputs = s.inputs;
+        self.values = s.values.clone();
         self.leg = match s.leg {
             None => None,
             Some(state) => {
