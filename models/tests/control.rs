@@ -182,3 +182,21 @@ fn gamma_maps_axial_forces_to_the_resultant_wrench() {
     let degenerate = [LegGeometry { body_point: [0.0; 3], floor_point: [0.0; 3] }];
     assert!(gamma_matrix(&degenerate).is_err());
 }
+
+/// Four vertical dampers at the corners of a square reach a pure vertical force with all four
+/// or with either diagonal pair at the same error (4.109); the search must not let round-off
+/// pick a pair, which would double each damper's load: the smallest force vector wins.
+#[test]
+fn centralized_ties_spread_the_load() {
+    let legs: Vec<LegGeometry> = [(0.3, 0.3), (-0.3, 0.3), (-0.3, -0.3), (0.3, -0.3)]
+        .iter()
+        .map(|&(x, y)| LegGeometry { body_point: [x, y, -0.7], floor_point: [x, y, -1.2] })
+        .collect();
+    let gamma = gamma_matrix(&legs).unwrap();
+    let nu = Vector6::new(0.0, 0.0, -1000.0, 0.0, 0.0, 0.0);
+    let d = delegate(&gamma, &nu, &[0.1; 4]).unwrap();
+    assert_eq!(d.active, vec![true; 4]);
+    for f in &d.forces {
+        assert!((f + 250.0).abs() < 1e-9, "{:?}", d.forces);
+    }
+}

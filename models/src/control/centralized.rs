@@ -79,8 +79,8 @@ pub struct Delegation {
 
 /// Delegates the desired generalized force `desired` (ν̄, 6 × 1) to the N dampers of `gamma`
 /// (4.104–4.110): every combination H_j of dampers on and off gives f̃_j = (Γ H_j)⁺ ν̄ (4.107);
-/// in increasing error e_j (ties broken by combination index) the first with f̃_ij q̇_i ≤ 0 for
-/// all i (4.110) is chosen.
+/// in increasing error e_j the first with f̃_ij q̇_i ≤ 0 for all i (4.110) is chosen; among
+/// dissipative combinations whose error equals it to 1e-9 of ‖ν̄‖, the smallest force vector.
 pub fn delegate(
     gamma: &DMatrix<f64>,
     desired: &Vector6<f64>,
@@ -118,16 +118,32 @@ pub fn delegate(
         })
         .collect();
     candidates.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-    for (tried, (err, mask, f)) in candidates.into_iter().enumerate() {
-        let finite = err.is_finite() && f.iter().all(|v| v.is_finite());
-        if finite && f.iter().zip(q_dot).all(|(fi, qd)| fi * qd <= 0.0) {
-            return Ok(Delegation {
-                forces: f.iter().copied().collect(),
-                active: (0..n).map(|i| mask & (1 << i) != 0).collect(),
-                error: err,
-                combinations_tried: tried + 1,
-            });
-        }
+    let dissipative = |(err, _, f): &(f64, usize, DVector<f64>)| {
+        err.is_finite()
+            && f.iter().all(|v| v.is_finite())
+            && f.iter().zip(q_dot).all(|(fi, qd)| fi * qd <= 0.0)
+    };
+    if let Some(first) = candidates.iter().position(dissipative) {
+        // (4.109)-(4.110) take the smallest error; combinations that reach the same error (a
+        // symmetric layout reaches a vertical force with either diagonal pair or all four
+        // dampers) would otherwise be ordered by round-off. Among those equal to within 1e-9 of
+        // the request, the smallest force vector wins: it spreads the load and saturates least.
+        let tol = 1e-9 * nu.norm().max(f64::MIN_POSITIVE);
+        let limit = candidates[first].0 + tol;
+        let (tried, (err, mask, f)) = candidates
+            .iter()
+            .enumerate()
+            .skip(first)
+            .take_while(|(_, c)| c.0 <= limit)
+            .filter(|(_, c)| dissipative(c))
+            .min_by(|(_, a), (_, b)| a.2.norm().total_cmp(&b.2.norm()).then(a.1.cmp(&b.1)))
+            .expect("the first dissipative combination qualifies");
+        return Ok(Delegation {
+            forces: f.iter().copied().collect(),
+            active: (0..n).map(|i| mask & (1 << i) != 0).collect(),
+            error: *err,
+            combinations_tried: tried + 1,
+        });
     }
     Err(ControlError::NoDissipativeCombination)
 }
