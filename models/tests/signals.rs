@@ -193,3 +193,24 @@ fn measured_records() {
     .unwrap_err();
     assert!(err.to_string().contains("row 6, column `disp_z_m`"), "{err}");
 }
+
+/// H1 recovers a known linear path: y = 0.4 x delayed by 3 samples has |H1| = 0.4 at every
+/// frequency with input power (the delay only turns the phase).
+#[test]
+fn h1_recovers_a_known_gain() {
+    use models::signals::h1_transmissibility;
+    let rec = synthesize(&DisturbanceKind::Colored.spectrum(), 120.0, 1e-3, 3);
+    let x = &rec.acc[0];
+    let y: Vec<f64> = (0..x.len()).map(|k| if k >= 3 { 0.4 * x[k - 3] } else { 0.0 }).collect();
+    let h = h1_transmissibility(
+        x,
+        &y,
+        1000.0,
+        &WelchOptions { resolution_hz: 0.25, ..Default::default() },
+    );
+    for (&f, &v) in h.frequency_hz.iter().zip(&h.value) {
+        if (1.0..9.5).contains(&f) {
+            assert!((v - 0.4).abs() < 0.01, "{f} Hz: |H1| = {v}");
+        }
+    }
+}
