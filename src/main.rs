@@ -14,6 +14,7 @@ macro_rules! say {
 mod cli;
 mod config;
 mod floor;
+mod master;
 mod metrics_table;
 mod plot;
 mod study;

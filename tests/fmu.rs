@@ -247,3 +247,56 @@ fn readme_lists_every_variable() {
         assert!(readme.contains(&row), "README lacks the row for {}", v.name);
     }
 }
+
+/// Loaded through the `fmi` crate, as the co-simulation master loads it, the FMU reproduces the
+/// library bit for bit in every control mode (the FMU and in-process paths agree exactly).
+#[test]
+fn fmi_crate_import_reproduces_the_library_bit_for_bit() {
+    let out = Command::new(env!("CARGO_BIN_EXE_mrsim"))
+        .arg("fmu")
+        .arg("--check")
+        .arg(fmu_path())
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(text.contains("bit for bit"), "{text}");
+}
+
+/// A third-party FMU missing a documented variable, or declaring one with the wrong causality,
+/// is rejected with a list of what is wrong.
+#[test]
+fn foreign_fmu_with_a_wrong_interface_is_named() {
+    use std::io::{Read, Write};
+    let mut src = zip::ZipArchive::new(std::fs::File::open(fmu_path()).unwrap()).unwrap();
+    let broken = scratch().join("broken.fmu");
+    let mut dst = zip::ZipWriter::new(std::fs::File::create(&broken).unwrap());
+    for i in 0..src.len() {
+        let mut f = src.by_index(i).unwrap();
+        let name = f.name().unwrap().to_string();
+        let mut bytes = Vec::new();
+        f.read_to_end(&mut bytes).unwrap();
+        if name == "modelDescription.xml" {
+            let text = String::from_utf8(bytes).unwrap();
+            let text = text.replace("name=\"force_command_n\"", "name=\"force_cmd\"");
+            let text = text.replacen("causality=\"output\"", "causality=\"local\"", 1);
+            bytes = text.into_bytes();
+        }
+        dst.start_file(name, zip::write::SimpleFileOptions::default()).unwrap();
+        dst.write_all(&bytes).unwrap();
+    }
+    dst.finish().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_mrsim"))
+        .arg("fmu")
+        .arg("--check")
+        .arg(&broken)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{err}");
+    assert!(
+        err.contains("missing Input `force_command_n`")
+            && err.contains("`damper_force_n` has causality"),
+        "{err}"
+    );
+}

@@ -23,6 +23,14 @@ pub struct FmuArgs {
     /// The FMU shared library to package (default: libmrdamperleg.so next to this executable).
     #[arg(long, value_name = "PATH")]
     pub binary: Option<PathBuf>,
+    /// After packaging, load the archive through the `fmi` crate as an importer would and check
+    /// that it reproduces the library bit for bit in every control mode.
+    #[arg(long)]
+    pub verify: bool,
+    /// Check an existing FMU instead of packaging: its interface (every documented input and
+    /// output, with the right causality) and, for ours, the bit-for-bit cross-check.
+    #[arg(long, value_name = "PATH.fmu", conflicts_with_all = ["binary", "verify"])]
+    pub check: Option<PathBuf>,
 }
 
 fn default_binary() -> Result<PathBuf> {
@@ -66,8 +74,91 @@ pub fn package(out: &Path, binary: &Path) -> Result<String> {
     Ok(variables::guid())
 }
 
+/// Drives every control mode of the FMU at `path` and of the library with the same inputs for
+/// 2000 steps of 1 ms; returns the number of compared values. Any difference is an error.
+pub fn cross_check(path: &Path) -> Result<usize> {
+    use crate::master::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
+    use models::control::{ControlMode, Skyhook, SlidingMode};
+    use models::leg::{DamperLeg, LegConfig, LegInputs};
+    let fmu = DamperFmu::load(path)?;
+    let mut compared = 0;
+    for (name, value, _) in variables::CONTROL_MODES {
+        let mode = match value {
+            1 => ControlMode::Off,
+            2 => ControlMode::PassiveOn,
+            3 => ControlMode::Skyhook(Skyhook::default()),
+            4 => ControlMode::SlidingMode(SlidingMode::default()),
+            _ => ControlMode::ForceCommand,
+        };
+        let config = LegConfig {
+            dataset: models::damper::DamperDataSet::builtin("gse")?,
+            q_star_m: -0.0762,
+            mode,
+            phi_max_a: 2.5,
+            coil_lag_s: 0.025,
+            characterization_temperature_c: 50.0,
+        };
+        let params = LegParameters { control_mode: Some(value), ..Default::default() };
+        let mut legs: [Box<dyn LegUnit>; 2] = [
+            Box::new(fmu.instantiate(name, &params)?),
+            Box::new(InProcessLeg::new(DamperLeg::new(config)?)),
+        ];
+        let h = 1e-3;
+        for k in 0..2000 {
+            let t = k as f64 * h;
+            let w = 2.0 * std::f64::consts::PI * 2.0;
+            let u = LegInputs {
+                stroke_m: -0.0762 + 0.006 * (w * t).sin(),
+                stroke_velocity_mps: 0.006 * w * (w * t).cos(),
+                stroke_acceleration_mps2: -0.006 * w * w * (w * t).sin(),
+                upper_velocity_z_mps: 0.06 * (1.7 * w * t).cos(),
+                upper_displacement_z_m: 0.005 * (1.7 * w * t).sin(),
+                force_command_n: -400.0 * (0.6 * w * t).cos(),
+                temperature_c: 30.0 + 20.0 * (0.3 * w * t).sin(),
+            };
+            let mut outs = Vec::with_capacity(2);
+            for leg in legs.iter_mut() {
+                leg.set_inputs(&u)?;
+                outs.push(leg.outputs()?);
+                leg.step(t, h)?;
+            }
+            if outs[0] != outs[1] {
+                bail!(
+                    "mode {name}, t = {t} s: the FMU gives {:?} but the library {:?}",
+                    outs[0],
+                    outs[1]
+                );
+            }
+            compared += 5;
+        }
+    }
+    Ok(compared)
+}
+
 /// Runs `mrsim fmu`.
 pub fn run(a: &FmuArgs) -> Result<()> {
+    if let Some(path) = &a.check {
+        crate::master::DamperFmu::load(path)?;
+        say!("{}: declares every documented input and output", path.display());
+        // Ours (same GUID, so the same variable table) can also be held against the library.
+        let description = std::fs::File::open(path)
+            .ok()
+            .and_then(|f| zip::ZipArchive::new(f).ok())
+            .and_then(|mut z| {
+                let mut s = String::new();
+                std::io::Read::read_to_string(&mut z.by_name("modelDescription.xml").ok()?, &mut s)
+                    .ok()?;
+                Some(s)
+            });
+        if description.is_some_and(|t| t.contains(&variables::guid())) {
+            let n = cross_check(path)?;
+            say!(
+                "{}: reproduces the library bit for bit ({n} values over 5 modes × 2000 steps)",
+                path.display()
+            );
+        }
+        return Ok(());
+    }
     let binary = match &a.binary {
         Some(b) => b.clone(),
         None => default_binary()?,
@@ -77,5 +168,11 @@ pub fn run(a: &FmuArgs) -> Result<()> {
         "wrote {} (FMI 2.0 Co-Simulation, model identifier {MODEL_IDENTIFIER}, GUID {guid})",
         a.out.display()
     );
+    if a.verify {
+        let n = cross_check(&a.out)?;
+        say!(
+            "verified through the fmi crate: {n} output values over 5 modes × 2000 steps equal the library bit for bit"
+        );
+    }
     Ok(())
 }

@@ -1,0 +1,172 @@
+//! A damper-leg FMU loaded through the `fmi` crate: ours or any third-party FMU with the
+//! documented inputs and outputs.
+
+use super::LegUnit;
+use anyhow::{Context, Result, bail};
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::schema::Causality;
+use fmi::traits::FmiImport;
+use models::leg::{LegInputs, LegOutputs};
+use std::collections::HashMap;
+use std::path::Path;
+
+/// The inputs a damper-leg FMU must declare, in [`LegInputs`] order.
+pub const INPUTS: [&str; 7] = [
+    "stroke_m",
+    "stroke_velocity_mps",
+    "stroke_acceleration_mps2",
+    "upper_velocity_z_mps",
+    "upper_displacement_z_m",
+    "force_command_n",
+    "temperature_c",
+];
+
+/// The outputs it must declare, in [`LegOutputs`] order.
+pub const OUTPUTS: [&str; 5] =
+    ["damper_force_n", "current_cmd_a", "current_a", "power_w", "desired_force_n"];
+
+/// A loaded damper-leg FMU, ready to instantiate one instance per leg.
+pub struct DamperFmu {
+    import: Fmi2Import,
+    inputs: [u32; 7],
+    outputs: [u32; 5],
+    parameters: HashMap<String, u32>,
+}
+
+/// Parameters to set on an instance before initialization: reals by name, the control mode
+/// (enumeration value) and the data set.
+#[derive(Debug, Clone, Default)]
+pub struct LegParameters {
+    /// Real parameters by name.
+    pub reals: Vec<(String, f64)>,
+    /// `control_mode` enumeration value, if set.
+    pub control_mode: Option<i32>,
+    /// `dataset`, if set.
+    pub dataset: Option<String>,
+}
+
+impl DamperFmu {
+    /// Loads the FMU at `path` and checks that it declares every documented input and output with
+    /// the right causality; the error lists everything missing or wrong.
+    pub fn load(path: &Path) -> Result<Self> {
+        let import: Fmi2Import = fmi::import::from_path(path)
+            .with_context(|| format!("cannot load the FMU {}", path.display()))?;
+        let md = import.model_description();
+        if md.co_simulation.is_none() {
+            bail!("{}: the FMU has no Co-Simulation interface", path.display());
+        }
+        let vars: HashMap<&str, (&Causality, u32)> = md
+            .model_variables
+            .variables
+            .iter()
+            .map(|v| (v.name.as_str(), (&v.causality, v.value_reference)))
+            .collect();
+        let mut problems = Vec::new();
+        let mut find = |name: &str, want: Causality| -> u32 {
+            match vars.get(name) {
+                None => {
+                    problems.push(format!("missing {want:?} `{name}`"));
+                    0
+                }
+                Some((c, vr)) if **c != want => {
+                    problems.push(format!("`{name}` has causality {c:?}, expected {want:?}"));
+                    *vr
+                }
+                Some((_, vr)) => *vr,
+            }
+        };
+        let inputs = INPUTS.map(|n| find(n, Causality::Input));
+        let outputs = OUTPUTS.map(|n| find(n, Causality::Output));
+        if !problems.is_empty() {
+            bail!("{} cannot serve as a damper leg: {}", path.display(), problems.join("; "));
+        }
+        let parameters = md
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| matches!(v.causality, Causality::Parameter))
+            .map(|v| (v.name.clone(), v.value_reference))
+            .collect();
+        Ok(Self { import, inputs, outputs, parameters })
+    }
+
+    /// Instantiates, parameterizes and initializes one leg named `name`.
+    pub fn instantiate(&self, name: &str, params: &LegParameters) -> Result<FmuLeg> {
+        let mut inst = self
+            .import
+            .instantiate_cs(name, false, false)
+            .with_context(|| format!("{name}: fmi2Instantiate failed"))?;
+        let vr = |n: &str| {
+            self.parameters
+                .get(n)
+                .copied()
+                .with_context(|| format!("{name}: the FMU has no parameter `{n}`"))
+        };
+        for (n, v) in &params.reals {
+            Common::set_real(&mut inst, &[vr(n)?], &[*v])
+                .map_err(|e| anyhow::anyhow!("{name}: setting `{n}` = {v}: {e:?}"))?;
+        }
+        if let Some(mode) = params.control_mode {
+            Common::set_integer(&mut inst, &[vr("control_mode")?], &[mode])
+                .map_err(|e| anyhow::anyhow!("{name}: control_mode = {mode}: {e:?}"))?;
+        }
+        if let Some(ds) = &params.dataset {
+            let value = std::ffi::CString::new(ds.as_str())?;
+            Common::set_string(&mut inst, &[vr("dataset")?], &[value])
+                .map_err(|e| anyhow::anyhow!("{name}: dataset = {ds}: {e:?}"))?;
+        }
+        Common::setup_experiment(&mut inst, None, 0.0, None)
+            .map_err(|e| anyhow::anyhow!("{name}: fmi2SetupExperiment: {e:?}"))?;
+        Common::enter_initialization_mode(&mut inst)
+            .map_err(|e| anyhow::anyhow!("{name}: fmi2EnterInitializationMode: {e:?}"))?;
+        Common::exit_initialization_mode(&mut inst).map_err(|e| {
+            anyhow::anyhow!("{name}: fmi2ExitInitializationMode (see the FMU's log above): {e:?}")
+        })?;
+        Ok(FmuLeg { inst, name: name.into(), inputs: self.inputs, outputs: self.outputs })
+    }
+}
+
+/// One FMU instance driven as a leg.
+pub struct FmuLeg {
+    inst: InstanceCS,
+    name: String,
+    inputs: [u32; 7],
+    outputs: [u32; 5],
+}
+
+impl LegUnit for FmuLeg {
+    fn set_inputs(&mut self, u: &LegInputs) -> Result<()> {
+        let values = [
+            u.stroke_m,
+            u.stroke_velocity_mps,
+            u.stroke_acceleration_mps2,
+            u.upper_velocity_z_mps,
+            u.upper_displacement_z_m,
+            u.force_command_n,
+            u.temperature_c,
+        ];
+        Common::set_real(&mut self.inst, &self.inputs, &values)
+            .map_err(|e| anyhow::anyhow!("{}: fmi2SetReal: {e:?}", self.name))?;
+        Ok(())
+    }
+
+    fn outputs(&mut self) -> Result<LegOutputs> {
+        let mut v = [0.0; 5];
+        Common::get_real(&mut self.inst, &self.outputs, &mut v)
+            .map_err(|e| anyhow::anyhow!("{}: fmi2GetReal: {e:?}", self.name))?;
+        Ok(LegOutputs {
+            force_n: v[0],
+            current_cmd_a: v[1],
+            current_a: v[2],
+            power_w: v[3],
+            desired_force_n: v[4],
+        })
+    }
+
+    fn step(&mut self, t: f64, h: f64) -> Result<()> {
+        CoSimulation::do_step(&self.inst, t, h, true)
+            .map_err(|e| anyhow::anyhow!("{}: fmi2DoStep at t = {t}: {e:?}", self.name))?;
+        Ok(())
+    }
+}
