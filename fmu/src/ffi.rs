@@ -48,12 +48,15 @@ fn log_raw(
 }
 
 impl Component {
-    fn log(&self, status: fmi2Status, category: &str, message: &str) {
-        let enabled = category == "logStatusError"
+    fn enabled(&self, category: &str) -> bool {
+        category == "logStatusError"
             || (self.logging_on
                 && (self.categories.is_empty()
-                    || self.categories.iter().any(|c| c == category || c == "logAll")));
-        if enabled {
+                    || self.categories.iter().any(|c| c == category || c == "logAll")))
+    }
+
+    fn log(&self, status: fmi2Status, category: &str, message: &str) {
+        if self.enabled(category) {
             log_raw(self.logger, self.env, &self.name, status, category, message);
         }
     }
@@ -78,7 +81,10 @@ unsafe fn with(
     let comp = unsafe { &mut *(c as *mut Component) };
     match catch_unwind(AssertUnwindSafe(|| f(comp))) {
         Ok(Ok(status)) => {
-            comp.log(status, "logAll", &format!("{call}: ok"));
+            // Formatted only when someone listens: this path runs on every call of every step.
+            if comp.enabled("logAll") {
+                comp.log(status, "logAll", &format!("{call}: ok"));
+            }
             status
         }
         Ok(Err(e)) => {
@@ -298,9 +304,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     unsafe {
         with(c, "fmi2GetReal", |comp| {
             let (vr, value) = (slice(vr, n, "vr")?, slice_mut(value, n, "value")?);
-            for (r, v) in vr.iter().zip(value.iter_mut()) {
-                *v = comp.inst.get_real(*r)?;
-            }
+            comp.inst.get_reals(vr, value)?;
             Ok(OK)
         })
     }

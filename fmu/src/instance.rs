@@ -123,7 +123,7 @@ pub fn resource_path(uri: &str) -> Result<PathBuf, FmiError> {
 impl Instance {
     /// A new instance; `resources` is the decoded resources folder, if the importer gave one.
     pub fn new(name: String, resources: Option<PathBuf>) -> Self {
-        let reals = variables::variables()
+        let reals = variables::table()
             .iter()
             .filter(|v| matches!(v.kind, variables::Kind::Real { .. }))
             .filter_map(|v| real_start(v).map(|s| (v.vr, s)))
@@ -157,6 +157,17 @@ impl Instance {
     /// The current phase.
     pub fn phase(&self) -> Phase {
         self.values.phase
+    }
+
+    fn phase_error(&self, what: &str) -> FmiError {
+        let allowed = match what.starts_with("setting parameter") {
+            true => "Instantiated, Initialization",
+            false => "Instantiated, Initialization, StepComplete",
+        };
+        FmiError::error(format!(
+            "{what} is not allowed in state {:?} (allowed: [{allowed}])",
+            self.values.phase
+        ))
     }
 
     fn require(&self, call: &str, allowed: &[Phase]) -> Result<(), FmiError> {
@@ -246,8 +257,8 @@ impl Instance {
         DamperLeg::new(config).map_err(|e| FmiError::error(e.to_string()))
     }
 
-    fn variable(vr: u32) -> Option<variables::Variable> {
-        variables::variables().into_iter().find(|v| v.vr == vr)
+    fn variable(vr: u32) -> Option<&'static variables::Variable> {
+        variables::by_vr(vr)
     }
 
     /// fmi2SetReal for one variable.
@@ -264,14 +275,13 @@ impl Instance {
                     v.name
                 )));
             }
-            variables::Causality::Parameter => self.require(
-                &format!("setting parameter `{}`", v.name),
-                &[Phase::Instantiated, Phase::Initialization],
-            )?,
-            variables::Causality::Input => self.require(
-                &format!("setting input `{}`", v.name),
-                &[Phase::Instantiated, Phase::Initialization, Phase::StepComplete],
-            )?,
+            // The message is formatted only on failure: inputs are set on every step.
+            variables::Causality::Parameter => self
+                .require("", &[Phase::Instantiated, Phase::Initialization])
+                .map_err(|_| self.phase_error(&format!("setting parameter `{}`", v.name)))?,
+            variables::Causality::Input => self
+                .require("", &[Phase::Instantiated, Phase::Initialization, Phase::StepComplete])
+                .map_err(|_| self.phase_error(&format!("setting input `{}`", v.name)))?,
         }
         if !value.is_finite() {
             return Err(FmiError::error(format!(
@@ -280,7 +290,17 @@ impl Instance {
             )));
         }
         self.values.reals.insert(vr, value);
-        self.values.inputs = self.inputs_from_reals();
+        let u = &mut self.values.inputs;
+        match vr {
+            vr::STROKE => u.stroke_m = value,
+            vr::STROKE_VELOCITY => u.stroke_velocity_mps = value,
+            vr::STROKE_ACCELERATION => u.stroke_acceleration_mps2 = value,
+            vr::UPPER_VELOCITY_Z => u.upper_velocity_z_mps = value,
+            vr::UPPER_DISPLACEMENT_Z => u.upper_displacement_z_m = value,
+            vr::FORCE_COMMAND => u.force_command_n = value,
+            vr::TEMPERATURE => u.temperature_c = value,
+            _ => {}
+        }
         Ok(())
     }
 
@@ -291,6 +311,39 @@ impl Instance {
         }
         let leg = self.leg.as_ref().expect("built above");
         leg.outputs(&self.values.inputs).map_err(|e| FmiError::error(e.to_string()))
+    }
+
+    /// fmi2GetReal for several variables; the outputs are evaluated once for the whole call.
+    pub fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
+        self.require(
+            "fmi2GetReal",
+            &[Phase::Initialization, Phase::StepComplete, Phase::Terminated],
+        )?;
+        let mut outputs = None;
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let v = Self::variable(vr)
+                .filter(|v| matches!(v.kind, variables::Kind::Real { .. }))
+                .ok_or_else(|| {
+                FmiError::error(format!("fmi2GetReal: no Real variable has value reference {vr}"))
+            })?;
+            if v.causality != variables::Causality::Output {
+                *value = self.values.reals[&vr];
+                continue;
+            }
+            if outputs.is_none() {
+                outputs = Some(self.outputs()?);
+            }
+            let o = outputs.as_ref().expect("set above");
+            *value = match vr {
+                vr::FORCE => o.force_n,
+                vr::CURRENT_CMD => o.current_cmd_a,
+                vr::CURRENT => o.current_a,
+                vr::POWER => o.power_w,
+                vr::DESIRED_FORCE => o.desired_force_n,
+                _ => unreachable!("every output is listed"),
+            };
+        }
+        Ok(())
     }
 
     /// fmi2GetReal for one variable.

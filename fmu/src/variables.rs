@@ -143,8 +143,27 @@ fn real(
     Variable { name, vr, causality, kind: Kind::Real { unit, start }, description }
 }
 
-/// The variable table. Start values come from the library's defaults (5.4, 4.73, 3.5.3).
+/// The variable table, built once. Start values come from the library's defaults (5.4, 4.73,
+/// 3.5.3).
+pub fn table() -> &'static [Variable] {
+    static TABLE: std::sync::OnceLock<Vec<Variable>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(build)
+}
+
+/// The variable with value reference `vr`, if any.
+pub fn by_vr(vr: u32) -> Option<&'static Variable> {
+    static INDEX: std::sync::OnceLock<std::collections::HashMap<u32, usize>> =
+        std::sync::OnceLock::new();
+    let index = INDEX.get_or_init(|| table().iter().enumerate().map(|(i, v)| (v.vr, i)).collect());
+    index.get(&vr).map(|&i| &table()[i])
+}
+
+/// A copy of the variable table.
 pub fn variables() -> Vec<Variable> {
+    table().to_vec()
+}
+
+fn build() -> Vec<Variable> {
     use Causality::*;
     let sky = models::control::Skyhook::default();
     let smc = SlidingMode::default();

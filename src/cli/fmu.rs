@@ -33,7 +33,8 @@ pub struct FmuArgs {
     pub check: Option<PathBuf>,
 }
 
-fn default_binary() -> Result<PathBuf> {
+/// The FMU shared library next to this executable.
+pub fn default_binary() -> Result<PathBuf> {
     let exe = std::env::current_exe().context("cannot locate the mrsim executable")?;
     let dir = exe.parent().context("the mrsim executable has no folder")?;
     for candidate in [dir.join("libmrdamperleg.so"), dir.join("../libmrdamperleg.so")] {

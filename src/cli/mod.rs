@@ -1,9 +1,10 @@
 //! Command-line parsing and dispatch.
 
+mod bench;
 mod damper;
 pub mod disturbance;
 mod fit;
-mod fmu;
+pub mod fmu;
 mod metrics;
 mod modes;
 pub mod seat;
@@ -39,6 +40,9 @@ enum Command {
     /// The 6-DOF studies of chapter 6 on the reference model.
     #[command(subcommand)]
     Study(study::Study),
+    /// Speed figures measured side by side: FMU steps from Rust and fmpy, the seat sweep against
+    /// SciPy and over threads, the reference model's real-time factor.
+    Bench(bench::BenchArgs),
     /// Package the MR damper + leg controller as an FMI 2.0 Co-Simulation FMU.
     Fmu(fmu::FmuArgs),
     /// Modal analysis of a suspension configuration: frequencies, mode shapes, controllability
@@ -57,5 +61,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Seat(args) => seat::run(&args),
         Command::Fit(args) => fit::run(&args),
         Command::Study(s) => study::run(&s),
+        Command::Bench(args) => bench::run(&args),
     }
 }

@@ -1,0 +1,237 @@
+//! `mrsim bench`: speed measured side by side in one run — the FMU step from Rust (through the
+//! `fmi` crate) and from fmpy's Python master, the in-process leg, the seat sweep against a SciPy
+//! `solve_ivp` implementation of the same model and its scaling from 1 to 2 threads, and the
+//! reference model's real-time factor. Figures, not assertions: the machine is shared and noisy,
+//! so ratios measured in the same run are what to compare.
+
+use crate::cli::seat::{self, FrictionArg, OccupantArg, SeatArgs, SeatControl};
+use crate::master::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
+use anyhow::{Context, Result, ensure};
+use clap::Args;
+use models::control::{ControlMode, Skyhook};
+use models::damper::DamperDataSet;
+use models::leg::{DamperLeg, LegConfig, LegInputs};
+use serde_json::json;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+/// Options of `mrsim bench`.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Example:\n  ./scripts/bench        (installs SciPy and fmpy into .venv, then runs `mrsim bench --json out/bench.json`)\n\n\
+Not yet measured: the co-simulation of the whole cabinet (scene + FMUs) and its fmpy-driven\n\
+counterpart, which need the Rapier scene and the master's run loop."
+)]
+pub struct BenchArgs {
+    /// Write every figure as JSON (keys name their unit).
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<PathBuf>,
+    /// The Python with fmpy and SciPy (default: the project virtual environment).
+    #[arg(long, value_name = "PATH")]
+    pub python: Option<PathBuf>,
+    /// FMU steps timed from Rust.
+    #[arg(long, default_value_t = 200_000)]
+    pub steps: usize,
+}
+
+fn leg_inputs(k: usize, h: f64) -> LegInputs {
+    let t = k as f64 * h;
+    LegInputs {
+        stroke_m: -0.0762 + 0.006 * (12.6 * t).sin(),
+        stroke_velocity_mps: 0.075 * (12.6 * t).cos(),
+        upper_velocity_z_mps: 0.06 * (21.4 * t).cos(),
+        temperature_c: 25.0,
+        ..Default::default()
+    }
+}
+
+/// Nanoseconds per set-inputs / outputs / step cycle.
+fn time_leg(leg: &mut dyn LegUnit, steps: usize) -> Result<f64> {
+    let h = 1e-3;
+    let start = Instant::now();
+    for k in 0..steps {
+        leg.set_inputs(&leg_inputs(k, h))?;
+        std::hint::black_box(leg.outputs()?);
+        leg.step(k as f64 * h, h)?;
+    }
+    Ok(start.elapsed().as_nanos() as f64 / steps as f64)
+}
+
+fn python_figure(python: &Path, args: &[&std::ffi::OsStr], what: &str) -> Result<f64> {
+    let out = Command::new(python)
+        .args(args)
+        .output()
+        .with_context(|| format!("{what}: cannot start {}", python.display()))?;
+    ensure!(out.status.success(), "{what} failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    text.lines()
+        .last()
+        .and_then(|l| l.trim().parse().ok())
+        .with_context(|| format!("{what}: no figure in its output:\n{text}"))
+}
+
+fn seat_args(threads: usize) -> SeatArgs {
+    SeatArgs {
+        occupants: vec![OccupantArg::Male50th],
+        temperatures: vec![0.0, 100.0],
+        controls: vec![SeatControl::Off, SeatControl::Skyhook],
+        characterization: vec![50.0],
+        friction: vec![FrictionArg::On],
+        dataset: "efv".into(),
+        freq_min: 0.5,
+        freq_max: 15.0,
+        points: 30,
+        max_cycles: 400,
+        threads: Some(threads),
+        json: None,
+        plot_transmissibility: None,
+        plot_zeta: None,
+    }
+}
+
+/// Runs `mrsim bench`.
+pub fn run(a: &BenchArgs) -> Result<()> {
+    ensure!(a.steps >= 1000, "--steps must be at least 1000");
+    let python = a.python.clone().unwrap_or_else(|| {
+        let venv =
+            std::env::var_os("MRSIM_VENV").map_or_else(|| PathBuf::from(".venv"), PathBuf::from);
+        venv.join("bin/python")
+    });
+    let dir = std::env::temp_dir().join(format!("mrsim-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir)?;
+    let fmu_path = dir.join("MRDamperLeg.fmu");
+    crate::cli::fmu::package(&fmu_path, &crate::cli::fmu::default_binary()?)?;
+
+    // 2: one FMU step from Rust, through the fmi crate as an importer; the same leg in process.
+    let fmu = DamperFmu::load(&fmu_path)?;
+    let mut fmu_leg =
+        fmu.instantiate("bench", &LegParameters { control_mode: Some(3), ..Default::default() })?;
+    let fmu_ns = time_leg(&mut fmu_leg, a.steps)?;
+    let config = LegConfig {
+        dataset: DamperDataSet::builtin("gse")?,
+        q_star_m: -0.0762,
+        mode: ControlMode::Skyhook(Skyhook::default()),
+        phi_max_a: 2.5,
+        coil_lag_s: 0.025,
+        characterization_temperature_c: 50.0,
+    };
+    let mut in_process = InProcessLeg::new(DamperLeg::new(config)?);
+    let in_process_ns = time_leg(&mut in_process, a.steps)?;
+    let fmpy_steps = 20_000.to_string();
+    let fmpy_ns = python_figure(
+        &python,
+        &["benches/fmpy_dostep.py".as_ref(), fmu_path.as_os_str(), fmpy_steps.as_ref()],
+        "fmpy step benchmark",
+    )?;
+
+    // 4: the seat sweep, 1 and 2 threads, against SciPy on the same model.
+    let mut seat_rate = [0.0; 2];
+    let mut per_case_frequency_s = 0.0;
+    for (k, threads) in [1usize, 2].iter().enumerate() {
+        let args = seat_args(*threads);
+        let start = Instant::now();
+        let cases = seat::cases(&args)?;
+        let secs = start.elapsed().as_secs_f64();
+        let n = (cases.len() * args.points) as f64;
+        seat_rate[k] = n / secs;
+        if k == 0 {
+            per_case_frequency_s = secs / n;
+        }
+    }
+    let efv = DamperDataSet::builtin("efv")?;
+    let m = models::seat::Occupant::Male50th.sprung_mass_kg();
+    let plant = efv.model_at(100.0)?;
+    let ctrl = efv.model_at(50.0)?;
+    let model = models::seat::SeatModel {
+        mass_kg: m,
+        k_a: 55e3,
+        plant,
+        controller_model: ctrl,
+        skyhook_gain: Some(models::seat::SeatModel::critical_skyhook_gain(55e3, m)),
+        phi_max_a: efv.phi_max_a,
+        coil_lag_s: efv.coil_lag_s,
+        friction: true,
+    };
+    let q_star = model.static_stroke();
+    let rest = models::damper::LumpedDamper::new(ctrl, q_star)
+        .force_on_body(&models::damper::StrokeState { q: q_star, q_dot: 0.0, q_ddot: 0.0 }, 0.0);
+    let coeffs = json!({
+        "plant": plant.coefficients, "controller": ctrl.coefficients, "mass": m, "k_a": 55e3, "q_star": q_star,
+        "tau": efv.coil_lag_s, "gain": model.skyhook_gain, "phi_max": efv.phi_max_a, "rest_force": rest,
+    });
+    let coeff_path = dir.join("seat.json");
+    std::fs::write(&coeff_path, coeffs.to_string())?;
+    let freqs = "2.0,5.0";
+    let scipy_s = python_figure(
+        &python,
+        &["benches/seat_scipy.py".as_ref(), coeff_path.as_os_str(), freqs.as_ref()],
+        "SciPy seat benchmark",
+    )?;
+    let rust_sky: f64 = {
+        let start = Instant::now();
+        for f in [2.0, 5.0] {
+            std::hint::black_box(model.harmonic_response(f, 400));
+        }
+        start.elapsed().as_secs_f64() / 2.0
+    };
+
+    // 1 (reference model only): the default 60 s experiment's real-time factor.
+    let study =
+        crate::study::Case::new("pyramid, Skyhook", "pyramid", crate::study::Control::Skyhook);
+    let settings = crate::study::Settings {
+        duration_s: 60.0,
+        dt: 1e-3,
+        seed: 1,
+        disturbance: models::signals::DisturbanceKind::Colored,
+    };
+    let floor = crate::study::floor(&settings);
+    let start = Instant::now();
+    crate::study::run_case(&study, &settings, &floor)?;
+    let reference_rtf = 60.0 / start.elapsed().as_secs_f64();
+    let _ = std::fs::remove_dir_all(&dir);
+
+    let figures = json!({
+        "fmu_step_cycle_ns": fmu_ns,
+        "inprocess_step_cycle_ns": in_process_ns,
+        "fmpy_step_cycle_ns": fmpy_ns,
+        "fmpy_vs_rust_step_ratio": fmpy_ns / fmu_ns,
+        "fmu_vs_inprocess_ratio": fmu_ns / in_process_ns,
+        "seat_case_frequencies_per_s_1_thread": seat_rate[0],
+        "seat_case_frequencies_per_s_2_threads": seat_rate[1],
+        "seat_thread_scaling": seat_rate[1] / seat_rate[0],
+        "seat_s_per_case_frequency": per_case_frequency_s,
+        "seat_skyhook_s_per_frequency": rust_sky,
+        "scipy_seat_skyhook_s_per_frequency": scipy_s,
+        "seat_vs_scipy_ratio": scipy_s / rust_sky,
+        "reference_model_realtime_factor": reference_rtf,
+        "cores": std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
+    });
+    say!("mrsim bench (ratios measured side by side in this run)");
+    say!("  FMU step cycle from Rust (fmi crate)   {fmu_ns:>12.0} ns");
+    say!(
+        "  same leg in process                    {in_process_ns:>12.0} ns   (FMU/in-process {:.2}×)",
+        fmu_ns / in_process_ns
+    );
+    say!(
+        "  FMU step cycle from fmpy (Python)      {fmpy_ns:>12.0} ns   (fmpy/Rust {:.1}×)",
+        fmpy_ns / fmu_ns
+    );
+    say!("  seat sweep, 1 thread                   {:>12.1} case-frequencies/s", seat_rate[0]);
+    say!(
+        "  seat sweep, 2 threads                  {:>12.1} case-frequencies/s   (scaling {:.2}×)",
+        seat_rate[1],
+        seat_rate[1] / seat_rate[0]
+    );
+    say!("  seat Skyhook frequency, Rust           {rust_sky:>12.4} s");
+    say!(
+        "  seat Skyhook frequency, SciPy          {scipy_s:>12.4} s   (SciPy/Rust {:.0}×)",
+        scipy_s / rust_sky
+    );
+    say!("  reference model, 60 s Pyramid Skyhook  {reference_rtf:>12.0}× real time");
+    if let Some(path) = &a.json {
+        std::fs::write(path, serde_json::to_string_pretty(&figures)? + "\n")
+            .with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    Ok(())
+}
