@@ -348,27 +348,9 @@ impl Instance {
 
     /// fmi2GetReal for one variable.
     pub fn get_real(&mut self, vr: u32) -> Result<f64, FmiError> {
-        self.require(
-            "fmi2GetReal",
-            &[Phase::Initialization, Phase::StepComplete, Phase::Terminated],
-        )?;
-        let v = Self::variable(vr)
-            .filter(|v| matches!(v.kind, variables::Kind::Real { .. }))
-            .ok_or_else(|| {
-                FmiError::error(format!("fmi2GetReal: no Real variable has value reference {vr}"))
-            })?;
-        if v.causality != variables::Causality::Output {
-            return Ok(self.values.reals[&vr]);
-        }
-        let o = self.outputs()?;
-        Ok(match vr {
-            vr::FORCE => o.force_n,
-            vr::CURRENT_CMD => o.current_cmd_a,
-            vr::CURRENT => o.current_a,
-            vr::POWER => o.power_w,
-            vr::DESIRED_FORCE => o.desired_force_n,
-            _ => unreachable!("every output is listed"),
-        })
+        let mut v = [0.0];
+        self.get_reals(&[vr], &mut v)?;
+        Ok(v[0])
     }
 
     /// fmi2SetInteger (the control-mode enumeration).
