@@ -24,7 +24,8 @@ fn synthesized_psd_follows_its_target() {
                 1.0 / dt,
                 &WelchOptions { resolution_hz: 0.25, ..Default::default() },
             );
-            let lo = spec.low_frequency_limit().max(0.5) + 0.25;
+            // From 0.5 Hz, or one bin above the spectrum's own lower edge where that is higher.
+            let lo = (spec.low_frequency_limit() + 0.25).max(0.5);
             let (mut inside, mut total) = (0, 0);
             for (&f, &s) in psd.frequency_hz.iter().zip(&psd.value) {
                 // Bins whose width straddles a corner of the spectrum are excluded.
