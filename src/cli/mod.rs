@@ -7,6 +7,7 @@ mod fit;
 pub mod fmu;
 mod metrics;
 mod modes;
+mod run;
 pub mod seat;
 mod study;
 
@@ -23,6 +24,9 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Co-simulate a suspension: one damper-leg FMU per leg coupled to the plant; metrics of
+    /// table 5.1.
+    Run(run::RunArgs),
     /// One MR damper on a test rig under a sinusoidal stroke: force, command and actual current,
     /// energy per cycle and equivalent damping; CSV and force-loop plots.
     Damper(damper::DamperArgs),
@@ -53,6 +57,7 @@ enum Command {
 /// Runs the parsed command.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
+        Command::Run(args) => run::run(&args),
         Command::Damper(args) => damper::run(&args),
         Command::Modes(args) => modes::run(&args),
         Command::Fmu(args) => fmu::run(&args),

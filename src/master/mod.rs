@@ -48,3 +48,5 @@ impl LegUnit for InProcessLeg {
         Ok(self.leg.step(&self.inputs, h)?)
     }
 }
+
+pub mod run;

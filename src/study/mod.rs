@@ -15,6 +15,7 @@ use serde::Serialize;
 
 /// Control of a case.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
 pub enum Control {
     /// Control Off (0 A).
     Off,

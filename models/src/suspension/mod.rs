@@ -8,6 +8,7 @@
 //! `urdf/` by [`Suspension::from_urdf`].
 
 mod modes;
+pub mod plant;
 pub mod reference;
 mod urdf;
 

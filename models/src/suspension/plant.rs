@@ -1,0 +1,117 @@
+//! The small-angle rigid-body plant for co-simulation: the payload on its coil springs, moved by a
+//! prescribed floor motion and by damper forces that a master computes outside (from FMUs or in
+//! process) and holds over each communication step. It is the plant half of (4.41); the damper
+//! half lives in the legs.
+
+use super::Suspension;
+use super::reference::FloorMotion;
+use crate::leg::LegInputs;
+use nalgebra::{Matrix6, RowVector6, Vector3, Vector6};
+
+/// The plant state and its matrices.
+#[derive(Debug, Clone)]
+pub struct RigidPlant {
+    mass: Matrix6<f64>,
+    stiffness: Matrix6<f64>,
+    lambda: Vec<RowVector6<f64>>,
+    points: Vec<Vector3<f64>>,
+    q_star: Vec<f64>,
+    static_force: Vec<f64>,
+    time: f64,
+    x: Vector6<f64>,
+    v: Vector6<f64>,
+    a: Vector6<f64>,
+}
+
+impl RigidPlant {
+    /// The plant of `sus` at rest in static equilibrium, where each damper exerts
+    /// `static_force[i]` (its zero-field force at q*, which the springs' preload balances).
+    /// With `geometric` the preload stiffness is included.
+    pub fn new(sus: &Suspension, static_force: Vec<f64>, geometric: bool) -> Self {
+        let cg = sus.cg();
+        let mut stiffness = sus.spring_stiffness();
+        if geometric {
+            stiffness += sus.geometric_stiffness();
+        }
+        Self {
+            mass: sus.mass_matrix(),
+            stiffness,
+            lambda: sus.dampers.iter().map(|d| d.lambda(&cg)).collect(),
+            points: sus.dampers.iter().map(|d| Vector3::from(d.body_point) - cg).collect(),
+            q_star: sus.dampers.iter().map(|d| d.q_star_m).collect(),
+            static_force,
+            time: 0.0,
+            x: Vector6::zeros(),
+            v: Vector6::zeros(),
+            a: Vector6::zeros(),
+        }
+    }
+
+    fn lift(t: &[f64; 3]) -> Vector6<f64> {
+        Vector6::new(t[0], t[1], t[2], 0.0, 0.0, 0.0)
+    }
+
+    fn accel(&self, x: &Vector6<f64>, forces: &[f64], w: &[f64; 3]) -> Vector6<f64> {
+        let mut rhs = self.stiffness * (Self::lift(w) - x);
+        for (i, l) in self.lambda.iter().enumerate() {
+            rhs += l.transpose() * (forces[i] - self.static_force[i]);
+        }
+        self.mass.lu().solve(&rhs).unwrap_or_else(Vector6::zeros)
+    }
+
+    /// Time [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The generalized velocity [m/s, rad/s].
+    pub fn velocity(&self) -> [f64; 6] {
+        self.v.into()
+    }
+
+    /// What leg `i`'s sensors read now (4.58, small angles), at `temperature_c`.
+    pub fn leg_inputs(&self, i: usize, floor: &dyn FloorMotion, temperature_c: f64) -> LegInputs {
+        let (w, wd, wdd) = floor.at(self.time);
+        let l = &self.lambda[i];
+        let (xt, xr) = (self.x.fixed_rows::<3>(0), self.x.fixed_rows::<3>(3));
+        let (vt, vr) = (self.v.fixed_rows::<3>(0), self.v.fixed_rows::<3>(3));
+        let p = &self.points[i];
+        LegInputs {
+            stroke_m: self.q_star[i] + (l * (self.x - Self::lift(&w)))[0],
+            stroke_velocity_mps: (l * (self.v - Self::lift(&wd)))[0],
+            stroke_acceleration_mps2: (l * (self.a - Self::lift(&wdd)))[0],
+            upper_velocity_z_mps: (vt + vr.cross(p))[2],
+            upper_displacement_z_m: (xt + xr.cross(p))[2],
+            force_command_n: 0.0,
+            temperature_c,
+        }
+    }
+
+    /// Advances by `h` with the damper forces on the body `forces` [N] held (classic RK4).
+    pub fn step(&mut self, forces: &[f64], floor: &dyn FloorMotion, h: f64) {
+        let t0 = self.time;
+        let (x, v) = (self.x, self.v);
+        let w = |t: f64| floor.at(t).0;
+        let k1 = (v, self.accel(&x, forces, &w(t0)));
+        let k2v = v + k1.1 * (0.5 * h);
+        let k2 = (k2v, self.accel(&(x + k1.0 * (0.5 * h)), forces, &w(t0 + 0.5 * h)));
+        let k3v = v + k2.1 * (0.5 * h);
+        let k3 = (k3v, self.accel(&(x + k2.0 * (0.5 * h)), forces, &w(t0 + 0.5 * h)));
+        let k4v = v + k3.1 * h;
+        let k4 = (k4v, self.accel(&(x + k3.0 * h), forces, &w(t0 + h)));
+        self.x = x + (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * (h / 6.0);
+        self.v = v + (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * (h / 6.0);
+        self.time = t0 + h;
+        self.a = self.accel(&self.x, forces, &w(self.time));
+    }
+
+    /// Absolute acceleration of body point `p` (from the CG) [m/s²].
+    pub fn point_acceleration(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.a.fixed_rows::<3>(0) + self.a.fixed_rows::<3>(3).cross(p)
+    }
+
+    /// Displacement of body point `p` from its equilibrium position [m].
+    pub fn point_displacement(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.x.fixed_rows::<3>(0) + self.x.fixed_rows::<3>(3).cross(p)
+    }
+}

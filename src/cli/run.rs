@@ -1,0 +1,150 @@
+//! `mrsim run`: the co-simulation of a suspension — one damper-leg FMU per leg (loaded through
+//! the `fmi` crate) coupled to the plant — with the metrics of table 5.1 as table and JSON.
+
+use crate::cli::disturbance::FloorArgs;
+use crate::master::run::{Legs, run as co_simulate};
+use crate::study::{Case, Control};
+use crate::{config, metrics_table};
+use anyhow::{Context, Result, bail, ensure};
+use clap::Args;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Options of `mrsim run`.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Example (the dissertation's experiment, all defaults):\n  mrsim run --json out/run.json\n\n\
+Engine: the small-angle reference plant of chapter 4 (the Rapier scene is not built yet). Legs: our\n\
+MRDamperLeg FMU packaged on the fly, any FMU with the documented variables (--damper-fmu), or the\n\
+library in process (--in-process, to cross-check the FMU: the two give identical results).\n\
+JSON: {\"scenario\", \"metrics\" (SI), \"metrics_display\" (g, in), \"metrics_hat\", \"events\",\n\
+\"wall_time_s\", \"sim_time_s\", \"engine\"}."
+)]
+pub struct RunArgs {
+    /// Configuration: a built-in name or a URDF path.
+    #[arg(long, default_value = "pyramid", value_name = "NAME|PATH")]
+    pub config: String,
+    /// Control law.
+    #[arg(long, value_enum, default_value = "skyhook")]
+    pub control: Control,
+    #[command(flatten)]
+    pub floor: FloorArgs,
+    /// Payload mass [kg] (default: the file's 544 kg).
+    #[arg(long, value_name = "KG")]
+    pub mass: Option<f64>,
+    /// CG height as a fraction of the cabinet height (default: the file's 1/3).
+    #[arg(long, value_name = "FRACTION")]
+    pub cg_fraction: Option<f64>,
+    /// Inertia diagonal "Ixx,Iyy,Izz" [kg m²] for a payload variant the dissertation does not list.
+    #[arg(long, value_name = "IXX,IYY,IZZ", value_delimiter = ',', num_args = 3)]
+    pub inertia: Option<Vec<f64>>,
+    /// Damper operating temperature [°C].
+    #[arg(long, default_value_t = 25.0, value_name = "DEGC", allow_negative_numbers = true)]
+    pub temperature: f64,
+    /// Characterization temperature of the controllers' damper model [°C] (3.5.3).
+    #[arg(long, default_value_t = 50.0, value_name = "DEGC", allow_negative_numbers = true)]
+    pub char_temperature: f64,
+    /// A damper-leg FMU to use instead of ours.
+    #[arg(long, value_name = "PATH.fmu", conflicts_with = "in_process")]
+    pub damper_fmu: Option<PathBuf>,
+    /// Call the damper library in process instead of the FMU (cross-check mode).
+    #[arg(long)]
+    pub in_process: bool,
+    /// Write the results as JSON.
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<PathBuf>,
+}
+
+/// Runs `mrsim run`.
+pub fn run(a: &RunArgs) -> Result<()> {
+    let mut case = Case::new(format!("{} {:?}", a.config, a.control), &a.config, a.control);
+    case.temperature_c = a.temperature;
+    case.characterization_c = a.char_temperature;
+    if a.mass.is_some() || a.cg_fraction.is_some() || a.inertia.is_some() {
+        let sus = config::suspension(&a.config, a.temperature)?;
+        let mass = a.mass.unwrap_or(sus.payload.mass_kg);
+        let fraction = a.cg_fraction.unwrap_or(sus.payload.cg_m[2] / sus.payload_size_m[2]);
+        ensure!(
+            mass > 0.0 && (0.0..=1.0).contains(&fraction),
+            "--mass must be positive and --cg-fraction between 0 and 1"
+        );
+        let inertia = match &a.inertia {
+            Some(i) => [i[0], i[1], i[2]],
+            None => match config::dissertation_inertia(mass, fraction) {
+                Some(i) => i,
+                None => bail!(
+                    "no inertia is known for {mass} kg with the CG at {fraction} of the height: give --inertia IXX,IYY,IZZ"
+                ),
+            },
+        };
+        case.payload = Some((mass, fraction, inertia));
+    }
+    let (floor, _, floor_name) = a.floor.load()?;
+    let dt = a.floor.dt;
+    let duration = if a.floor.record.is_some() { floor.duration() } else { a.floor.duration };
+    let steps = (duration / dt).round() as usize;
+    let packaged;
+    let legs = if a.in_process {
+        Legs::InProcess
+    } else if let Some(p) = &a.damper_fmu {
+        Legs::Fmu(p)
+    } else {
+        let dir = std::env::temp_dir().join(format!("mrsim-run-{}", std::process::id()));
+        std::fs::create_dir_all(&dir)?;
+        packaged = dir.join("MRDamperLeg.fmu");
+        crate::cli::fmu::package(&packaged, &crate::cli::fmu::default_binary()?)?;
+        Legs::Fmu(&packaged)
+    };
+    let legs_label = match &legs {
+        Legs::InProcess => "in process".to_string(),
+        Legs::Fmu(p) => format!("FMU {}", p.display()),
+    };
+    let bar = if std::io::stderr().is_terminal() && steps > 2000 {
+        indicatif::ProgressBar::new(steps as u64)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let start = Instant::now();
+    let outcome = co_simulate(&case, &floor, dt, steps, legs, |k| {
+        if k % 1000 == 0 {
+            bar.set_position(k as u64);
+        }
+    })
+    .with_context(|| format!("co-simulation of {}", case.label))?;
+    bar.finish_and_clear();
+    let wall = start.elapsed().as_secs_f64();
+    say!(
+        "co-simulation: {} with {:?} control, {floor_name} floor, {duration} s at {dt} s steps, legs {legs_label}",
+        a.config,
+        a.control
+    );
+    say!("  wall time {wall:.2} s ({:.0}× real time)", duration / wall);
+    metrics_table::print(&outcome.metrics);
+    for e in &outcome.events {
+        say!("  event at {:.3} s: {} ({})", e.time_s, e.kind, e.element);
+    }
+    if let Some(path) = &a.json {
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir)?;
+        }
+        let v = serde_json::json!({
+            "scenario": {
+                "config": a.config, "control": a.control, "disturbance": floor_name, "duration_s": duration, "step_s": dt,
+                "seed": a.floor.seed, "temperature_c": a.temperature, "characterization_c": a.char_temperature,
+                "payload": case.payload, "legs": legs_label,
+            },
+            "engine": "reference",
+            "mode_frequencies_hz": outcome.mode_frequencies,
+            "metrics": metrics_table::si(&outcome.metrics),
+            "metrics_display": metrics_table::display(&outcome.metrics),
+            "metrics_hat": metrics_table::hat(&outcome.metrics),
+            "events": outcome.events,
+            "wall_time_s": wall,
+            "sim_time_s": duration,
+        });
+        std::fs::write(path, serde_json::to_string_pretty(&v)? + "\n")
+            .with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    Ok(())
+}

@@ -1,0 +1,173 @@
+//! The co-simulation loop: at every communication step the master reads the plant's sensors, sets
+//! each leg's inputs, reads its force (direct feedthrough), steps the legs, applies the forces to
+//! the plant and steps it. Centralized Skyhook runs here and drives the legs in force-command mode.
+
+use super::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
+use crate::config;
+use crate::study::{Case, Control, central_gains, suspension};
+use anyhow::{Context, Result};
+use models::control::{
+    CentralizedSkyhook, ControlMode, Skyhook, SlidingMode, gamma_matrix, sensors::CentralSignals,
+};
+use models::leg::{DamperLeg, LegConfig};
+use models::metrics::{MetricOptions, Metrics, ModeFrequencies, compute};
+use models::signals::FloorRecord;
+use models::suspension::plant::RigidPlant;
+use serde::Serialize;
+use std::path::Path;
+
+/// How the legs are run.
+pub enum Legs<'a> {
+    /// One instance per leg of this FMU.
+    Fmu(&'a Path),
+    /// The library in process (cross-check mode).
+    InProcess,
+}
+
+/// A limit of 5.5.3 crossed during the run.
+#[derive(Debug, Clone, Serialize)]
+pub struct Event {
+    /// Time of the first crossing [s].
+    pub time_s: f64,
+    /// What happened.
+    pub kind: String,
+    /// The leg or spring concerned.
+    pub element: String,
+}
+
+/// The outcome of a run.
+pub struct RunOutcome {
+    /// Metrics of table 5.1 at the top corner.
+    pub metrics: Metrics,
+    /// Band centres.
+    pub mode_frequencies: ModeFrequencies,
+    /// Limits crossed.
+    pub events: Vec<Event>,
+}
+
+/// Runs `case` under `floor` for `steps` steps of `dt`, calling `progress` with the step index.
+pub fn run(
+    case: &Case,
+    floor: &FloorRecord,
+    dt: f64,
+    steps: usize,
+    legs: Legs,
+    mut progress: impl FnMut(usize),
+) -> Result<RunOutcome> {
+    let sus = suspension(case)?;
+    let modes = sus.modes().context("the mass matrix is singular")?;
+    let freqs = ModeFrequencies::from_modes(&modes)
+        .context("the configuration lacks a mode of table 5.1")?;
+    let (mode_value, mode) = match case.control {
+        Control::Off => (1, ControlMode::Off),
+        Control::On => (2, ControlMode::PassiveOn),
+        Control::Skyhook => (3, ControlMode::Skyhook(Skyhook::default())),
+        Control::Smc => (4, ControlMode::SlidingMode(SlidingMode::default())),
+        Control::CentralSkyhook => (5, ControlMode::ForceCommand),
+    };
+    let fmu = match legs {
+        Legs::Fmu(path) => Some(DamperFmu::load(path)?),
+        Legs::InProcess => None,
+    };
+    let mut units: Vec<Box<dyn LegUnit>> = Vec::new();
+    let mut static_force = Vec::new();
+    for d in &sus.dampers {
+        let set = config::dataset(&d.dataset, None)?;
+        let rest = models::damper::LumpedDamper::new(set.model_at(case.temperature_c)?, d.q_star_m)
+            .force_on_body(
+                &models::damper::StrokeState { q: d.q_star_m, q_dot: 0.0, q_ddot: 0.0 },
+                0.0,
+            );
+        static_force.push(rest);
+        units.push(match &fmu {
+            Some(f) => {
+                let params = LegParameters {
+                    reals: vec![
+                        ("q_star_m".into(), d.q_star_m),
+                        ("phi_max_a".into(), set.phi_max_a),
+                        ("coil_lag_s".into(), set.coil_lag_s),
+                        ("characterization_temperature_c".into(), case.characterization_c),
+                    ],
+                    control_mode: Some(mode_value),
+                    dataset: Some(d.dataset.clone()),
+                };
+                Box::new(f.instantiate(&d.name, &params)?)
+            }
+            None => Box::new(InProcessLeg::new(DamperLeg::new(LegConfig {
+                dataset: set.clone(),
+                q_star_m: d.q_star_m,
+                mode,
+                phi_max_a: set.phi_max_a,
+                coil_lag_s: set.coil_lag_s,
+                characterization_temperature_c: case.characterization_c,
+            })?)),
+        });
+    }
+    let central = if case.control == Control::CentralSkyhook {
+        let gamma = gamma_matrix(&sus.leg_geometry())?;
+        Some(CentralizedSkyhook {
+            gains: central_gains(&sus, &gamma, Skyhook::default().gain_n_s_per_m),
+            gamma,
+        })
+    } else {
+        None
+    };
+    let mut plant = RigidPlant::new(&sus, static_force, false);
+    let corner = sus
+        .accelerometer("top_corner")
+        .context("the configuration has no `top_corner` accelerometer")?;
+    let (mut acc, mut rel, mut flo) = (
+        [vec![0.0; steps], vec![0.0; steps], vec![0.0; steps]],
+        [vec![0.0; steps], vec![0.0; steps], vec![0.0; steps]],
+        [vec![0.0; steps], vec![0.0; steps], vec![0.0; steps]],
+    );
+    let mut events: Vec<Event> = Vec::new();
+    let mut forces = vec![0.0; units.len()];
+    let stroke_half = 3.0 * 0.0254; // 5.2.1.1: ±3 in about mid-stroke
+    for k in 0..steps {
+        let t = plant.time();
+        let mut inputs: Vec<_> =
+            (0..units.len()).map(|i| plant.leg_inputs(i, floor, case.temperature_c)).collect();
+        if let Some(law) = &central {
+            let s = CentralSignals {
+                velocity: plant.velocity(),
+                q_dot: inputs.iter().map(|u| u.stroke_velocity_mps).collect(),
+            };
+            let d = law.command_forces(&s)?;
+            for (u, f) in inputs.iter_mut().zip(d.forces) {
+                u.force_command_n = f;
+            }
+        }
+        for (i, (unit, u)) in units.iter_mut().zip(&inputs).enumerate() {
+            unit.set_inputs(u)?;
+            forces[i] = unit.outputs()?.force_n;
+            unit.step(t, dt)?;
+            if (u.stroke_m - sus.dampers[i].q_star_m).abs() > stroke_half
+                && !events.iter().any(|e| e.element == sus.dampers[i].name)
+            {
+                events.push(Event {
+                    time_s: t,
+                    kind: "end-stop contact: stroke beyond ±3 in from mid-stroke".into(),
+                    element: sus.dampers[i].name.clone(),
+                });
+            }
+        }
+        plant.step(&forces, floor, dt);
+        let (w, _, wa) = floor.at(plant.time());
+        let a = plant.point_acceleration(&corner);
+        let d = plant.point_displacement(&corner);
+        for ax in 0..3 {
+            acc[ax][k] = a[ax];
+            rel[ax][k] = d[ax] - w[ax];
+            flo[ax][k] = wa[ax];
+        }
+        anyhow::ensure!(
+            a.iter().all(|v| v.is_finite()),
+            "the co-simulation diverged at t = {} s",
+            plant.time()
+        );
+        progress(k);
+    }
+    let metrics = compute(&acc, &rel, Some(&flo), 1.0 / dt, &freqs, &MetricOptions::default());
+    Ok(RunOutcome { metrics, mode_frequencies: freqs, events })
+}

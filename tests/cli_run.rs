@@ -1,0 +1,50 @@
+//! End-to-end checks of `mrsim run`: the co-simulation through the FMU equals the in-process
+//! cross-check bit for bit, for decentralized and centralized control, and keeps its JSON contract.
+
+mod common;
+
+use common::{mrsim, scratch};
+
+fn run(extra: &[&str], name: &str) -> serde_json::Value {
+    let json = scratch("cli_run", name);
+    let mut args = vec!["run", "--duration", "5", "--json", json.to_str().unwrap()];
+    args.extend_from_slice(extra);
+    let out = mrsim(&args);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap()
+}
+
+/// The FMU path (one instance per leg, loaded through the fmi crate) and the in-process path give
+/// identical metrics: the FMU adds nothing and loses nothing.
+#[test]
+fn fmu_and_in_process_runs_are_identical() {
+    for control in ["skyhook", "central-skyhook", "smc"] {
+        let fmu =
+            run(&["--control", control, "--config", "trapezoid"], &format!("{control}_fmu.json"));
+        let lib = run(
+            &["--control", control, "--config", "trapezoid", "--in-process"],
+            &format!("{control}_lib.json"),
+        );
+        assert_eq!(fmu["metrics"], lib["metrics"], "{control}");
+        for key in ["scenario", "metrics", "metrics_display", "events", "wall_time_s", "sim_time_s"]
+        {
+            assert!(!fmu[key].is_null(), "JSON lacks {key}");
+        }
+        for k in 1..=10 {
+            assert!(fmu["metrics"][format!("m{k}")].as_f64().unwrap().is_finite());
+        }
+    }
+}
+
+/// Skyhook isolates the vertical mode better than Control Off in the co-simulation too (5.6.2).
+#[test]
+fn skyhook_beats_control_off_on_the_vertical_mode() {
+    let off = run(&["--control", "off", "--config", "trapezoid"], "off.json");
+    let sky = run(&["--control", "skyhook", "--config", "trapezoid"], "sky.json");
+    assert!(sky["metrics"]["m5"].as_f64() < off["metrics"]["m5"].as_f64());
+    let bad = mrsim(&["run", "--config", "nosuch"]);
+    assert!(
+        !bad.status.success()
+            && String::from_utf8_lossy(&bad.stderr).contains("unknown configuration")
+    );
+}
