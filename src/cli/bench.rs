@@ -20,8 +20,8 @@ use std::time::Instant;
 #[derive(Debug, Args)]
 #[command(
     after_help = "Example:\n  ./scripts/bench        (installs SciPy and fmpy into .venv, then runs `mrsim bench --json out/bench.json`)\n\n\
-Not yet measured: the co-simulation of the whole cabinet (scene + FMUs) and its fmpy-driven\n\
-counterpart, which need the Rapier scene and the master's run loop."
+The co-simulation runs on the reference plant (the Rapier scene is not built yet) without\n\
+recording (no Rerun yet)."
 )]
 pub struct BenchArgs {
     /// Write every figure as JSON (keys name their unit).
@@ -176,6 +176,45 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         start.elapsed().as_secs_f64() / 2.0
     };
 
+    // 1 and 3: the default 60 s experiment as a co-simulation through the FMUs and in process,
+    // and the same 4-leg co-simulation driven by fmpy with a NumPy plant.
+    let case =
+        crate::study::Case::new("pyramid, Skyhook", "pyramid", crate::study::Control::Skyhook);
+    let cosim_settings = crate::study::Settings {
+        duration_s: 60.0,
+        dt: 1e-3,
+        seed: 1,
+        disturbance: models::signals::DisturbanceKind::Colored,
+    };
+    let cosim_floor =
+        models::signals::synthesize(&cosim_settings.disturbance.spectrum(), 60.0, 1e-3, 1);
+    let mut rtf = [0.0; 2];
+    for (k, legs) in [crate::master::run::Legs::Fmu(&fmu_path), crate::master::run::Legs::InProcess]
+        .into_iter()
+        .enumerate()
+    {
+        let start = Instant::now();
+        crate::master::run::run(&case, &cosim_floor, 1e-3, 60_000, legs, |_| {})?;
+        rtf[k] = 60.0 / start.elapsed().as_secs_f64();
+    }
+    let sus = crate::study::suspension(&case)?;
+    let mut plant_json = crate::master::run::plant_for(&case, &sus)?.export();
+    plant_json["dt"] = json!(1e-3);
+    plant_json["floor"] =
+        json!({"disp": cosim_floor.disp, "vel": cosim_floor.vel, "acc": cosim_floor.acc});
+    let plant_path = dir.join("plant.json");
+    std::fs::write(&plant_path, plant_json.to_string())?;
+    let fmpy_s_per_s = python_figure(
+        &python,
+        &[
+            "benches/fmpy_cosim.py".as_ref(),
+            fmu_path.as_os_str(),
+            plant_path.as_os_str(),
+            "5".as_ref(),
+        ],
+        "fmpy co-simulation benchmark",
+    )?;
+
     // 1 (reference model only): the default 60 s experiment's real-time factor.
     let study =
         crate::study::Case::new("pyramid, Skyhook", "pyramid", crate::study::Control::Skyhook);
@@ -205,6 +244,10 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         "scipy_seat_skyhook_s_per_frequency": scipy_s,
         "seat_vs_scipy_ratio": scipy_s / rust_sky,
         "reference_model_realtime_factor": reference_rtf,
+        "cosim_realtime_factor": rtf[0],
+        "cosim_inprocess_realtime_factor": rtf[1],
+        "fmpy_cosim_realtime_factor": 1.0 / fmpy_s_per_s,
+        "fmpy_cosim_ratio": rtf[0] * fmpy_s_per_s,
         "cores": std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
     });
     say!("mrsim bench (ratios measured side by side in this run)");
@@ -229,6 +272,13 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         scipy_s / rust_sky
     );
     say!("  reference model, 60 s Pyramid Skyhook  {reference_rtf:>12.0}× real time");
+    say!("  co-simulation, 4 FMUs (fmi crate)      {:>12.0}× real time", rtf[0]);
+    say!("  co-simulation, legs in process         {:>12.0}× real time", rtf[1]);
+    say!(
+        "  co-simulation driven by fmpy + NumPy   {:>12.2}× real time   (ours {:.0}× faster)",
+        1.0 / fmpy_s_per_s,
+        rtf[0] * fmpy_s_per_s
+    );
     if let Some(path) = &a.json {
         std::fs::write(path, serde_json::to_string_pretty(&figures)? + "\n")
             .with_context(|| format!("cannot write {}", path.display()))?;

@@ -45,6 +45,22 @@ pub struct RunOutcome {
     pub events: Vec<Event>,
 }
 
+/// The plant of `case`: its suspension with each damper's zero-field static force at q*, which
+/// the springs' preload balances.
+pub fn plant_for(case: &Case, sus: &models::suspension::Suspension) -> Result<RigidPlant> {
+    let mut static_force = Vec::new();
+    for d in &sus.dampers {
+        let set = config::dataset(&d.dataset, None)?;
+        let rest = models::damper::LumpedDamper::new(set.model_at(case.temperature_c)?, d.q_star_m)
+            .force_on_body(
+                &models::damper::StrokeState { q: d.q_star_m, q_dot: 0.0, q_ddot: 0.0 },
+                0.0,
+            );
+        static_force.push(rest);
+    }
+    Ok(RigidPlant::new(sus, static_force, false))
+}
+
 /// Runs `case` under `floor` for `steps` steps of `dt`, calling `progress` with the step index.
 pub fn run(
     case: &Case,
@@ -112,7 +128,7 @@ pub fn run(
     } else {
         None
     };
-    let mut plant = RigidPlant::new(&sus, static_force, false);
+    let mut plant = plant_for(case, &sus)?;
     let corner = sus
         .accelerometer("top_corner")
         .context("the configuration has no `top_corner` accelerometer")?;

@@ -12,6 +12,7 @@ use nalgebra::{Matrix6, RowVector6, Vector3, Vector6};
 #[derive(Debug, Clone)]
 pub struct RigidPlant {
     mass: Matrix6<f64>,
+    mass_inv: Matrix6<f64>,
     stiffness: Matrix6<f64>,
     lambda: Vec<RowVector6<f64>>,
     points: Vec<Vector3<f64>>,
@@ -33,8 +34,10 @@ impl RigidPlant {
         if geometric {
             stiffness += sus.geometric_stiffness();
         }
+        let mass = sus.mass_matrix();
         Self {
-            mass: sus.mass_matrix(),
+            mass,
+            mass_inv: mass.try_inverse().unwrap_or_else(Matrix6::zeros),
             stiffness,
             lambda: sus.dampers.iter().map(|d| d.lambda(&cg)).collect(),
             points: sus.dampers.iter().map(|d| Vector3::from(d.body_point) - cg).collect(),
@@ -56,7 +59,24 @@ impl RigidPlant {
         for (i, l) in self.lambda.iter().enumerate() {
             rhs += l.transpose() * (forces[i] - self.static_force[i]);
         }
-        self.mass.lu().solve(&rhs).unwrap_or_else(Vector6::zeros)
+        // M̄ is constant: its inverse is formed once.
+        self.mass_inv * rhs
+    }
+
+    /// The plant's data for an outside implementation (the fmpy-driven benchmark): mass and
+    /// stiffness matrices, each damper's Λ row, upper point from the CG, q* and static force.
+    pub fn export(&self) -> serde_json::Value {
+        let rows = |m: &Matrix6<f64>| {
+            (0..6).map(|r| (0..6).map(|c| m[(r, c)]).collect::<Vec<_>>()).collect::<Vec<_>>()
+        };
+        serde_json::json!({
+            "mass": rows(&self.mass),
+            "stiffness": rows(&self.stiffness),
+            "lambda": self.lambda.iter().map(|l| l.iter().copied().collect::<Vec<_>>()).collect::<Vec<_>>(),
+            "points": self.points.iter().map(|p| [p.x, p.y, p.z]).collect::<Vec<_>>(),
+            "q_star": self.q_star,
+            "static_force": self.static_force,
+        })
     }
 
     /// Time [s].
