@@ -308,3 +308,29 @@ fn geometric_stiffness_is_the_hessian_of_the_preloaded_potential() {
     assert!((hessian - analytic).amax() < 1e-5 * scale, "FD\n{hessian}\nanalytic\n{analytic}");
     assert!(sus.geometric_stiffness().amax() > 1e-3 * scale, "the preload term must matter here");
 }
+
+/// (4.43)–(4.49): a uniform floor translation held still is an equilibrium of the linear model
+/// when the payload has translated with it (A x + E w = 0), while a payload displaced without the
+/// floor is pulled back (A x ≠ 0); B feeds each command current into its lag state (4.45).
+#[test]
+fn state_space_keeps_a_rigid_translation_in_equilibrium() {
+    let sus = load("trapezoid");
+    let (a, b, e) = sus.state_space().unwrap();
+    let n = sus.dampers.len();
+    assert_eq!((a.nrows(), a.ncols(), b.ncols(), e.ncols()), (12 + n, 12 + n, n, 19));
+    for d in [[0.01, 0.0, 0.0], [0.0, -0.02, 0.0], [0.0, 0.0, 0.005]] {
+        let mut x = nalgebra::DVector::zeros(12 + n);
+        let mut w = nalgebra::DVector::zeros(19);
+        for k in 0..3 {
+            x[k] = d[k];
+            w[k] = d[k];
+        }
+        w[18] = 1.0;
+        let moved_together = (&a * &x + &e * &w).amax();
+        assert!(moved_together < 1e-9, "{d:?}: {moved_together}");
+        assert!((&a * &x).amax() > 1e-3, "a payload displaced alone must feel the springs");
+    }
+    for i in 0..n {
+        assert!((b[(12 + i, i)] - 1.0 / 0.025).abs() < 1e-9);
+    }
+}

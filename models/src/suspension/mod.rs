@@ -191,6 +191,33 @@ impl Suspension {
         DMatrix::from_fn(6, self.dampers.len(), |r, c| self.dampers[c].lambda(&cg)[r])
     }
 
+    /// The linear state space of (4.43)–(4.49) at zero current, about the static equilibrium:
+    /// A ((12 + N)², 4.44, with β̄ = 0 since the field-dependent forces vanish at rest), B
+    /// ((12 + N) × N, 4.45) and E ((12 + N) × 19, 4.46) for w = [w̄; ẇ̄; ẅ̄; 1] (4.49). States are
+    /// deviations from equilibrium, where the static forces of 4.46's last column (f̄_o,0 − f̄_y,0
+    /// + f̄_g) are balanced by the preloads, so that column is zero. Each lag τ is the damper's (4.42).
+    pub fn state_space(&self) -> Option<(DMatrix<f64>, DMatrix<f64>, DMatrix<f64>)> {
+        let n = self.dampers.len();
+        let mu_inv = (self.mass_matrix() + self.damper_inertia()).try_inverse()?;
+        let k = self.spring_stiffness() + self.damper_stiffness();
+        let c = self.damper_damping();
+        let mut a = DMatrix::zeros(12 + n, 12 + n);
+        a.view_mut((0, 6), (6, 6)).fill_with_identity();
+        a.view_mut((6, 0), (6, 6)).copy_from(&(-mu_inv * k));
+        a.view_mut((6, 6), (6, 6)).copy_from(&(-mu_inv * c));
+        let mut b = DMatrix::zeros(12 + n, n);
+        for (i, d) in self.dampers.iter().enumerate() {
+            let tau = if d.coil_lag_s > 0.0 { d.coil_lag_s } else { f64::INFINITY };
+            a[(12 + i, 12 + i)] = -1.0 / tau;
+            b[(12 + i, i)] = 1.0 / tau;
+        }
+        let mut e = DMatrix::zeros(12 + n, 19);
+        e.view_mut((6, 0), (6, 6)).copy_from(&(mu_inv * k));
+        e.view_mut((6, 6), (6, 6)).copy_from(&(mu_inv * c));
+        e.view_mut((6, 12), (6, 6)).copy_from(&(mu_inv * self.damper_inertia()));
+        Some((a, b, e))
+    }
+
     /// The damper attachment geometry relative to the CG, for [`crate::control::gamma_matrix`].
     pub fn leg_geometry(&self) -> Vec<crate::control::LegGeometry> {
         let cg = self.cg();
