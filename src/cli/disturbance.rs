@@ -36,7 +36,13 @@ impl Kind {
 #[derive(Debug, Args)]
 pub struct FloorArgs {
     /// Built-in disturbance to synthesize.
-    #[arg(long, value_enum, default_value = "colored", conflicts_with = "record")]
+    #[arg(
+        long,
+        visible_alias = "disturbance",
+        value_enum,
+        default_value = "colored",
+        conflicts_with = "record"
+    )]
     pub kind: Kind,
     /// A measured floor record (CSV) instead: `time_s` and disp_{x,y,z}_m (or _mm, _in) or
     /// acc_{x,y,z}_mps2 (or _g); a file written by `mrsim disturbance` reads back as is.

@@ -85,6 +85,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
     let duration = if a.floor.record.is_some() { floor.duration() } else { a.floor.duration };
     let steps = (duration / dt).round() as usize;
     let packaged;
+    let mut scratch_dir = None;
     let legs = if a.in_process {
         Legs::InProcess
     } else if let Some(p) = &a.damper_fmu {
@@ -93,6 +94,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
         let dir = std::env::temp_dir().join(format!("mrsim-run-{}", std::process::id()));
         std::fs::create_dir_all(&dir)?;
         packaged = dir.join("MRDamperLeg.fmu");
+        scratch_dir = Some(dir.clone());
         crate::cli::fmu::package(&packaged, &crate::cli::fmu::default_binary()?)?;
         Legs::Fmu(&packaged)
     };
@@ -111,7 +113,12 @@ pub fn run(a: &RunArgs) -> Result<()> {
             bar.set_position(k as u64);
         }
     })
-    .with_context(|| format!("co-simulation of {}", case.label))?;
+    .with_context(|| format!("co-simulation of {}", case.label));
+    if let Some(dir) = &scratch_dir {
+        // The archive packaged for this run only; the legs have been freed with it loaded.
+        let _ = std::fs::remove_dir_all(dir);
+    }
+    let outcome = outcome?;
     bar.finish_and_clear();
     let wall = start.elapsed().as_secs_f64();
     say!(
