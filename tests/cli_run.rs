@@ -7,8 +7,11 @@ use common::{mrsim, scratch};
 
 fn run(extra: &[&str], name: &str) -> serde_json::Value {
     let json = scratch("cli_run", name);
-    let mut args = vec!["run", "--duration", "5", "--json", json.to_str().unwrap()];
+    let mut args = vec!["run", "--json", json.to_str().unwrap()];
     args.extend_from_slice(extra);
+    if !extra.contains(&"--duration") {
+        args.extend_from_slice(&["--duration", "5"]);
+    }
     let out = mrsim(&args);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap()
@@ -47,4 +50,22 @@ fn skyhook_beats_control_off_on_the_vertical_mode() {
         !bad.status.success()
             && String::from_utf8_lossy(&bad.stderr).contains("unknown configuration")
     );
+}
+
+/// The limits of 5.5.3 are reported as events instead of being clipped silently: none in the
+/// first two seconds, while the Colored floor over a minute drives the lightly damped Pyramid
+/// beyond the springs' 5.68 in deflection limit.
+#[test]
+fn limits_are_reported_as_events() {
+    let short = run(&["--duration", "2"], "short.json");
+    assert_eq!(short["events"].as_array().unwrap().len(), 0);
+    let long = run(&["--duration", "60", "--in-process"], "long.json");
+    let events = long["events"].as_array().unwrap();
+    assert!(
+        events.iter().any(|e| e["kind"].as_str().unwrap().contains("spring deflection")),
+        "{events:?}"
+    );
+    for e in events {
+        assert!(e["time_s"].as_f64().unwrap() > 2.0 && e["element"].is_string());
+    }
 }

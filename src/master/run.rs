@@ -140,6 +140,13 @@ pub fn run(
     let mut events: Vec<Event> = Vec::new();
     let mut forces = vec![0.0; units.len()];
     let stroke_half = 3.0 * 0.0254; // 5.2.1.1: ±3 in about mid-stroke
+    let spring_limit = 5.68 * 0.0254; // 5.5.3: deflection no larger than the coil's outer diameter
+    let cg = sus.cg();
+    let seats: Vec<nalgebra::Vector3<f64>> =
+        sus.springs.iter().map(|s| nalgebra::Vector3::from(s.body_point) - cg).collect();
+    // 5.5.3: the CG must stay inside the horizontal perimeter of the springs' floor attachments.
+    let (x_lim, y_lim) =
+        seats.iter().fold((0.0f64, 0.0f64), |(x, y), p| (x.max(p.x.abs()), y.max(p.y.abs())));
     for k in 0..steps {
         let t = plant.time();
         let mut inputs: Vec<_> =
@@ -170,6 +177,26 @@ pub fn run(
         }
         plant.step(&forces, floor, dt);
         let (w, _, wa) = floor.at(plant.time());
+        let wv = nalgebra::Vector3::from(w);
+        for (j, (s, p)) in sus.springs.iter().zip(&seats).enumerate() {
+            let axis = nalgebra::Vector3::from(s.axis).normalize();
+            let deflection =
+                s.preload_compression_m - (plant.point_displacement(p) - wv).dot(&axis);
+            let name = format!("spring{}", j + 1);
+            if deflection.abs() > spring_limit && !events.iter().any(|e| e.element == name) {
+                events.push(Event { time_s: plant.time(), kind: format!("spring deflection {:.3} in beyond the coil's 5.68 in outer diameter (5.5.3)", deflection / 0.0254), element: name });
+            }
+        }
+        let cg_rel = plant.point_displacement(&nalgebra::Vector3::zeros()) - wv;
+        if (cg_rel.x.abs() > x_lim || cg_rel.y.abs() > y_lim)
+            && !events.iter().any(|e| e.element == "cabinet")
+        {
+            events.push(Event {
+                time_s: plant.time(),
+                kind: "CG outside the perimeter of the spring attachments (5.5.3)".into(),
+                element: "cabinet".into(),
+            });
+        }
         let a = plant.point_acceleration(&corner);
         let d = plant.point_displacement(&corner);
         for ax in 0..3 {
