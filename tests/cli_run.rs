@@ -69,3 +69,36 @@ fn limits_are_reported_as_events() {
         assert!(e["time_s"].as_f64().unwrap() > 2.0 && e["element"].is_string());
     }
 }
+
+/// A TOML scenario sets the options by name and the command line overrides it; an unknown key
+/// is an error naming it.
+#[test]
+fn scenario_file_and_overrides() {
+    let file = scratch("cli_run", "case.toml");
+    std::fs::write(&file, "config = \"trapezoid\"\ncontrol = \"off\"\nduration = 3.0\nkind = \"launch\"\nmass = 272.0\n").unwrap();
+    let v = run(
+        &[
+            "--scenario",
+            file.to_str().unwrap(),
+            "--control",
+            "skyhook",
+            "--in-process",
+            "--duration",
+            "3",
+        ],
+        "scenario.json",
+    );
+    let s = &v["scenario"];
+    assert_eq!(
+        (s["config"].as_str(), s["control"].as_str(), s["disturbance"].as_str()),
+        (Some("trapezoid"), Some("skyhook"), Some("launch"))
+    );
+    assert_eq!(s["payload"][0].as_f64(), Some(272.0));
+    let bad = scratch("cli_run", "bad.toml");
+    std::fs::write(&bad, "confg = \"vee\"\n").unwrap();
+    let out = mrsim(&["run", "--scenario", bad.to_str().unwrap()]);
+    assert!(
+        !out.status.success()
+            && String::from_utf8_lossy(&out.stderr).contains("unknown field `confg`")
+    );
+}

@@ -55,9 +55,14 @@ enum Command {
 }
 
 /// Runs the parsed command.
-pub fn run(cli: Cli) -> anyhow::Result<()> {
+pub fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
     match cli.command {
-        Command::Run(args) => run::run(&args),
+        Command::Run(mut args) => {
+            // Options given on the command line override a scenario file's values.
+            let sub = matches.subcommand_matches("run").expect("the run subcommand was parsed");
+            run::apply_scenario(&mut args, sub)?;
+            run::run(&args)
+        }
         Command::Damper(args) => damper::run(&args),
         Command::Modes(args) => modes::run(&args),
         Command::Fmu(args) => fmu::run(&args),

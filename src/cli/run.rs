@@ -54,6 +54,92 @@ pub struct RunArgs {
     /// Write the results as JSON.
     #[arg(long, value_name = "PATH")]
     pub json: Option<PathBuf>,
+    /// A TOML scenario file setting any of these options by name (`config = "vee"`,
+    /// `control = "smc"`, `kind = "launch"`, `duration = 30.0`, `mass = 272.0`, …); options given
+    /// on the command line override it.
+    #[arg(long, value_name = "PATH.toml")]
+    pub scenario: Option<PathBuf>,
+}
+
+/// A scenario file: the options of `mrsim run` by name.
+#[derive(Debug, Default, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Scenario {
+    config: Option<String>,
+    control: Option<String>,
+    kind: Option<String>,
+    disturbance: Option<String>,
+    record: Option<PathBuf>,
+    duration: Option<f64>,
+    dt: Option<f64>,
+    seed: Option<u64>,
+    mass: Option<f64>,
+    cg_fraction: Option<f64>,
+    inertia: Option<[f64; 3]>,
+    temperature: Option<f64>,
+    char_temperature: Option<f64>,
+    damper_fmu: Option<PathBuf>,
+    in_process: Option<bool>,
+    json: Option<PathBuf>,
+}
+
+/// Fills the options not given on the command line (`matches`) from `--scenario`.
+pub fn apply_scenario(a: &mut RunArgs, matches: &clap::ArgMatches) -> Result<()> {
+    let Some(path) = a.scenario.clone() else { return Ok(()) };
+    let text = std::fs::read_to_string(&path)
+        .with_context(|| format!("cannot read the scenario {}", path.display()))?;
+    let s: Scenario =
+        toml::from_str(&text).map_err(|e| anyhow::anyhow!("scenario {}: {e}", path.display()))?;
+    let given = |id: &str| matches.value_source(id) == Some(clap::parser::ValueSource::CommandLine);
+    use clap::ValueEnum;
+    macro_rules! take {
+        ($field:ident, $id:literal, $target:expr) => {
+            if let Some(v) = s.$field.clone() {
+                if !given($id) {
+                    $target = v;
+                }
+            }
+        };
+    }
+    take!(config, "config", a.config);
+    if let Some(c) = s.control.as_ref().filter(|_| !given("control")) {
+        a.control = Control::from_str(c, true)
+            .map_err(|e| anyhow::anyhow!("scenario {}: control: {e}", path.display()))?;
+    }
+    if let Some(k) = s.kind.as_ref().or(s.disturbance.as_ref()).filter(|_| !given("kind")) {
+        a.floor.kind = crate::cli::disturbance::Kind::from_str(k, true)
+            .map_err(|e| anyhow::anyhow!("scenario {}: kind: {e}", path.display()))?;
+    }
+    if s.record.is_some() && !given("record") {
+        a.floor.record = s.record.clone();
+    }
+    take!(duration, "duration", a.floor.duration);
+    take!(dt, "dt", a.floor.dt);
+    take!(seed, "seed", a.floor.seed);
+    take!(temperature, "temperature", a.temperature);
+    take!(char_temperature, "char_temperature", a.char_temperature);
+    take!(in_process, "in_process", a.in_process);
+    if s.mass.is_some() && !given("mass") {
+        a.mass = s.mass;
+    }
+    if s.cg_fraction.is_some() && !given("cg_fraction") {
+        a.cg_fraction = s.cg_fraction;
+    }
+    if let Some(i) = s.inertia.filter(|_| !given("inertia")) {
+        a.inertia = Some(i.to_vec());
+    }
+    if s.damper_fmu.is_some() && !given("damper_fmu") {
+        a.damper_fmu = s.damper_fmu.clone();
+    }
+    if s.json.is_some() && !given("json") {
+        a.json = s.json.clone();
+    }
+    ensure!(
+        !(a.in_process && a.damper_fmu.is_some()),
+        "scenario {}: in_process and damper_fmu exclude each other",
+        path.display()
+    );
+    Ok(())
 }
 
 /// Runs `mrsim run`.
