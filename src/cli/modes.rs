@@ -2,7 +2,7 @@
 //! frequencies, mode shapes, controllability (6.2) and effectiveness factors (6.3–6.5).
 
 use crate::config;
-use anyhow::{Context, Result, bail, ensure};
+use anyhow::{Context, Result};
 use clap::Args;
 use serde::Serialize;
 use std::path::PathBuf;
@@ -22,16 +22,8 @@ pub struct ModesArgs {
     /// Damper temperature for the zero-field parameters [°C].
     #[arg(long, default_value_t = 25.0, value_name = "DEGC", allow_negative_numbers = true)]
     pub temperature: f64,
-    /// Payload mass [kg] (default: the file's).
-    #[arg(long, value_name = "KG")]
-    pub mass: Option<f64>,
-    /// CG height as a fraction of the cabinet height (default: the file's).
-    #[arg(long, value_name = "FRACTION")]
-    pub cg_fraction: Option<f64>,
-    /// Inertia diagonal about the CG "Ixx,Iyy,Izz" [kg m²]; needed with --mass or --cg-fraction
-    /// unless the variant is one of the dissertation's (544 kg at 1/3 or 1/2, 272 kg at 1/3).
-    #[arg(long, value_name = "IXX,IYY,IZZ", value_delimiter = ',', num_args = 3)]
-    pub inertia: Option<Vec<f64>>,
+    #[command(flatten)]
+    pub payload: config::PayloadArgs,
     /// Add the geometric (preload) stiffness the dissertation's linear model leaves out: the
     /// spring and damper forces that carry the weight lose lever arm as the cabinet rocks.
     #[arg(long)]
@@ -67,28 +59,8 @@ struct ModesReport {
 /// Runs `mrsim modes`.
 pub fn run(a: &ModesArgs) -> Result<()> {
     let mut sus = config::suspension(&a.config, a.temperature)?;
-    if a.mass.is_some() || a.cg_fraction.is_some() || a.inertia.is_some() {
-        let mass = a.mass.unwrap_or(sus.payload.mass_kg);
-        ensure!(mass.is_finite() && mass > 0.0, "--mass must be positive, got {mass}");
+    if let Some((mass, fraction, inertia)) = a.payload.variant(&sus)? {
         let height = sus.payload_size_m[2];
-        let fraction = a.cg_fraction.unwrap_or(sus.payload.cg_m[2] / height);
-        ensure!(
-            (0.0..=1.0).contains(&fraction),
-            "--cg-fraction must be between 0 and 1, got {fraction}"
-        );
-        let inertia = match &a.inertia {
-            Some(i) => [i[0], i[1], i[2]],
-            None => match config::dissertation_inertia(mass, fraction) {
-                Some(i) => i,
-                None => bail!(
-                    "no inertia is known for {mass} kg with the CG at {fraction} of the height: give --inertia IXX,IYY,IZZ"
-                ),
-            },
-        };
-        ensure!(
-            inertia.iter().all(|v| v.is_finite() && *v > 0.0),
-            "--inertia values must be positive"
-        );
         sus = sus.with_payload(mass, fraction * height, inertia);
     }
     let modes = sus.modes_with(a.gravity_stiffness).context("the mass matrix is singular")?;

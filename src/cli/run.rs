@@ -5,7 +5,7 @@ use crate::cli::disturbance::FloorArgs;
 use crate::master::run::{Legs, run as co_simulate};
 use crate::study::{Case, Control};
 use crate::{config, metrics_table};
-use anyhow::{Context, Result, bail, ensure};
+use anyhow::{Context, Result, ensure};
 use clap::Args;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -30,15 +30,8 @@ pub struct RunArgs {
     pub control: Control,
     #[command(flatten)]
     pub floor: FloorArgs,
-    /// Payload mass [kg] (default: the file's 544 kg).
-    #[arg(long, value_name = "KG")]
-    pub mass: Option<f64>,
-    /// CG height as a fraction of the cabinet height (default: the file's 1/3).
-    #[arg(long, value_name = "FRACTION")]
-    pub cg_fraction: Option<f64>,
-    /// Inertia diagonal "Ixx,Iyy,Izz" [kg m²] for a payload variant the dissertation does not list.
-    #[arg(long, value_name = "IXX,IYY,IZZ", value_delimiter = ',', num_args = 3)]
-    pub inertia: Option<Vec<f64>>,
+    #[command(flatten)]
+    pub payload: config::PayloadArgs,
     /// Damper operating temperature [°C].
     #[arg(long, default_value_t = 25.0, value_name = "DEGC", allow_negative_numbers = true)]
     pub temperature: f64,
@@ -120,13 +113,13 @@ pub fn apply_scenario(a: &mut RunArgs, matches: &clap::ArgMatches) -> Result<()>
     take!(char_temperature, "char_temperature", a.char_temperature);
     take!(in_process, "in_process", a.in_process);
     if s.mass.is_some() && !given("mass") {
-        a.mass = s.mass;
+        a.payload.mass = s.mass;
     }
     if s.cg_fraction.is_some() && !given("cg_fraction") {
-        a.cg_fraction = s.cg_fraction;
+        a.payload.cg_fraction = s.cg_fraction;
     }
     if let Some(i) = s.inertia.filter(|_| !given("inertia")) {
-        a.inertia = Some(i.to_vec());
+        a.payload.inertia = Some(i.to_vec());
     }
     if s.damper_fmu.is_some() && !given("damper_fmu") {
         a.damper_fmu = s.damper_fmu.clone();
@@ -147,25 +140,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
     let mut case = Case::new(format!("{} {:?}", a.config, a.control), &a.config, a.control);
     case.temperature_c = a.temperature;
     case.characterization_c = a.char_temperature;
-    if a.mass.is_some() || a.cg_fraction.is_some() || a.inertia.is_some() {
-        let sus = config::suspension(&a.config, a.temperature)?;
-        let mass = a.mass.unwrap_or(sus.payload.mass_kg);
-        let fraction = a.cg_fraction.unwrap_or(sus.payload.cg_m[2] / sus.payload_size_m[2]);
-        ensure!(
-            mass > 0.0 && (0.0..=1.0).contains(&fraction),
-            "--mass must be positive and --cg-fraction between 0 and 1"
-        );
-        let inertia = match &a.inertia {
-            Some(i) => [i[0], i[1], i[2]],
-            None => match config::dissertation_inertia(mass, fraction) {
-                Some(i) => i,
-                None => bail!(
-                    "no inertia is known for {mass} kg with the CG at {fraction} of the height: give --inertia IXX,IYY,IZZ"
-                ),
-            },
-        };
-        case.payload = Some((mass, fraction, inertia));
-    }
+    case.payload = a.payload.variant(&config::suspension(&a.config, a.temperature)?)?;
     let (floor, _, floor_name) = a.floor.load()?;
     let dt = a.floor.dt;
     let duration = if a.floor.record.is_some() { floor.duration() } else { a.floor.duration };

@@ -86,15 +86,8 @@ pub fn run(
         Legs::InProcess => None,
     };
     let mut units: Vec<Box<dyn LegUnit>> = Vec::new();
-    let mut static_force = Vec::new();
     for d in &sus.dampers {
         let set = config::dataset(&d.dataset, None)?;
-        let rest = models::damper::LumpedDamper::new(set.model_at(case.temperature_c)?, d.q_star_m)
-            .force_on_body(
-                &models::damper::StrokeState { q: d.q_star_m, q_dot: 0.0, q_ddot: 0.0 },
-                0.0,
-            );
-        static_force.push(rest);
         units.push(match &fmu {
             Some(f) => {
                 let params = LegParameters {
