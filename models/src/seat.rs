@@ -122,7 +122,7 @@ impl SeatModel {
         let q_star = self.static_stroke();
         let plant = LumpedDamper::new(plant_q, q_star);
         let m = self.mass_kg;
-        let rest = plant.force_on_body(&StrokeState { q: q_star, q_dot: 0.0, q_ddot: 0.0 }, 0.0);
+        let rest = plant.rest_force(0.0);
         let mode = match self.skyhook_gain {
             None => ControlMode::Off,
             Some(g) => ControlMode::Skyhook(Skyhook { gain_n_s_per_m: g }),

@@ -154,8 +154,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         friction: true,
     };
     let q_star = model.static_stroke();
-    let rest = models::damper::LumpedDamper::new(ctrl, q_star)
-        .force_on_body(&models::damper::StrokeState { q: q_star, q_dot: 0.0, q_ddot: 0.0 }, 0.0);
+    let rest = models::damper::LumpedDamper::new(ctrl, q_star).rest_force(0.0);
     let coeffs = json!({
         "plant": plant.coefficients, "controller": ctrl.coefficients, "mass": m, "k_a": 55e3, "q_star": q_star,
         "tau": efv.coil_lag_s, "gain": model.skyhook_gain, "phi_max": efv.phi_max_a, "rest_force": rest,

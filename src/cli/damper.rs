@@ -204,8 +204,7 @@ pub fn run(a: &DamperArgs) -> Result<()> {
         // over the following step (zero-order hold, exact lag 4.42).
         let phi = lag.current();
         let f_body = plant.force_on_body(&s, phi);
-        let rest = StrokeState { q: q_star, q_dot: 0.0, q_ddot: 0.0 };
-        let force = -(f_body - plant.force_on_body(&rest, phi));
+        let force = -(f_body - plant.rest_force(phi));
         samples.push(Sample {
             time_s: t,
             stroke_m: s.q,

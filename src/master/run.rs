@@ -51,12 +51,9 @@ pub fn plant_for(case: &Case, sus: &models::suspension::Suspension) -> Result<Ri
     let mut static_force = Vec::new();
     for d in &sus.dampers {
         let set = config::dataset(&d.dataset, None)?;
-        let rest = models::damper::LumpedDamper::new(set.model_at(case.temperature_c)?, d.q_star_m)
-            .force_on_body(
-                &models::damper::StrokeState { q: d.q_star_m, q_dot: 0.0, q_ddot: 0.0 },
-                0.0,
-            );
-        static_force.push(rest);
+        let damper =
+            models::damper::LumpedDamper::new(set.model_at(case.temperature_c)?, d.q_star_m);
+        static_force.push(damper.rest_force(0.0));
     }
     Ok(RigidPlant::new(sus, static_force, false))
 }

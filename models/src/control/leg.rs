@@ -2,7 +2,7 @@
 //! characterization temperature, 3.5.3) and the inverse model that turns force into current.
 
 use super::{Skyhook, SlidingMode, sensors::LegSignals};
-use crate::damper::{InverseOutcome, LumpedDamper, StrokeState};
+use crate::damper::{InverseOutcome, LumpedDamper};
 use serde::{Deserialize, Serialize};
 
 /// The control law a leg runs.
@@ -86,8 +86,7 @@ impl LegController {
     /// The static force on the body at rest at q* and zero field, `f0 − k_d q*` of (4.22) [N]:
     /// the part of the damper force the springs balance at equilibrium (5.8).
     pub fn static_force(&self) -> f64 {
-        let rest = StrokeState { q: self.model.q_star, q_dot: 0.0, q_ddot: 0.0 };
-        self.model.force_on_body(&rest, 0.0)
+        self.model.rest_force(0.0)
     }
 
     /// One control step: desired force, then command current through (4.53–4.56).

@@ -154,6 +154,12 @@ impl LumpedDamper {
         ((s.q_dot + lambda1 * (s.q - self.q_star)) * lambda2).tanh()
     }
 
+    /// The force on the body at rest at q* with current `phi` [A]: `f0 − k_d q*` of (4.22),
+    /// the static part of the damper force that the springs' preload balances at equilibrium (5.8).
+    pub fn rest_force(&self, phi: f64) -> f64 {
+        self.force_on_body(&StrokeState { q: self.q_star, q_dot: 0.0, q_ddot: 0.0 }, phi)
+    }
+
     /// Mechanical power the damper dissipates [W]: `−f_d q̇`, positive when the force on the
     /// body opposes the stroke velocity.
     pub fn dissipated_power(&self, s: &StrokeState, phi: f64) -> f64 {

@@ -126,10 +126,7 @@ impl ReferenceSimulation {
         let cg = sus.cg();
         let lambda: Vec<_> = sus.dampers.iter().map(|d| d.lambda(&cg)).collect();
         let points = sus.dampers.iter().map(|d| Vector3::from(d.body_point) - cg).collect();
-        let rest = |p: &LumpedDamper| {
-            p.force_on_body(&StrokeState { q: p.q_star, q_dot: 0.0, q_ddot: 0.0 }, 0.0)
-        };
-        let static_force = plants.iter().map(rest).collect();
+        let static_force = plants.iter().map(|p| p.rest_force(0.0)).collect();
         let lags = sus.dampers.iter().map(|d| CoilLag::new(d.coil_lag_s, 0.0)).collect();
         let mut stiffness = sus.spring_stiffness();
         if geometric {
