@@ -25,6 +25,8 @@ fn damper(body_point: [f64; 3], floor_point: [f64; 3], k_d0: f64, c_po0: f64) ->
         m_f0: 0.0,
         model: None,
         coil_lag_s: 0.025,
+        cylinder: Default::default(),
+        rod: Default::default(),
     }
 }
 

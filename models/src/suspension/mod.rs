@@ -7,6 +7,7 @@
 //! displacement is x̄ = [x, y, z, φ, θ, ψ] (4.1). A [`Suspension`] is read from the URDF files in
 //! `urdf/` by [`Suspension::from_urdf`].
 
+pub mod limits;
 mod modes;
 pub mod plant;
 pub mod reference;
@@ -44,6 +45,19 @@ pub struct CoilSpring {
     pub preload_compression_m: f64,
 }
 
+/// Mass properties of one rigid link of a damper leg (the cylinder or the rod), in the link's
+/// joint frame whose z axis is the damper axis.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct LegLink {
+    /// Mass [kg].
+    pub mass_kg: f64,
+    /// Centre of mass along the damper axis from the link frame's origin [m]: the floor pivot
+    /// for the cylinder, the rod end at the cabinet for the rod (negative: toward the floor).
+    pub com_m: f64,
+    /// Inertia about the centre of mass [kg m²]: transverse (ixx = iyy) and axial (izz).
+    pub inertia_kg_m2: [f64; 2],
+}
+
 /// One MR damper's attachment geometry, its data set and its zero-field linear parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DamperLink {
@@ -69,6 +83,12 @@ pub struct DamperLink {
     pub model: Option<crate::damper::CurrentQuadratic>,
     /// Coil lag τ [s] of the data set (4.42).
     pub coil_lag_s: f64,
+    /// The leg's cylinder link (with its universal joint's cross lumped in), from the URDF.
+    #[serde(default)]
+    pub cylinder: LegLink,
+    /// The leg's rod link, from the URDF.
+    #[serde(default)]
+    pub rod: LegLink,
 }
 
 impl DamperLink {

@@ -85,6 +85,14 @@ impl Suspension {
     /// [`Suspension::modes`], optionally including the geometric (preload) stiffness.
     pub fn modes_with(&self, geometric: bool) -> Option<Vec<Mode>> {
         let a = self.passive_state_matrix_with(geometric)?;
+        Some(self.modes_of(&a))
+    }
+
+    /// The modes of any 12 × 12 passive state matrix `[[0, I], [−μ⁻¹K, −μ⁻¹C]]` of this
+    /// suspension's payload (the reference model's, or a physics engine's linearization), named,
+    /// ordered and rated as [`Suspension::modes`] does.
+    pub fn modes_of(&self, a: &DMatrix<f64>) -> Vec<Mode> {
+        let a = a.clone();
         let eig = a.clone().complex_eigenvalues();
         let mut raw: Vec<(Complex<f64>, DVector<Complex<f64>>)> =
             eig.iter().filter(|l| l.im > 1e-9).map(|&l| (l, eigenvector(&a, l))).collect();
@@ -155,7 +163,7 @@ impl Suspension {
             .collect();
         keyed.sort_by_key(|(key, _)| *key);
         modes = keyed.into_iter().map(|(_, m)| m).collect();
-        Some(modes)
+        modes
     }
 
     /// ε_j of (6.4): the mean over dampers of |v_dᵀ l*| / (|v_d| |l*|), with v_d the motion of

@@ -3,7 +3,7 @@
 //! `drake:ball_constraint`, `mrsim:mr_damper`, `mrsim:accelerometer`) in a second XML pass, since
 //! urdf-rs drops elements it does not know.
 
-use super::{CoilSpring, DamperLink, Payload, Suspension};
+use super::{CoilSpring, DamperLink, LegLink, Payload, Suspension};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use std::collections::HashMap;
 
@@ -379,6 +379,59 @@ impl Suspension {
             if (rod_end - p_bq).norm() > 1e-6 {
                 return Err(r.err(describe(*ball), format!("the ball constraint is open at equilibrium: rod end {rod_end:?} vs payload point {p_bq:?} (m)")));
             }
+            // The leg's moving links: the rod (child of the stroke joint) and the cylinder (its
+            // parent), whose frames' z axes are the stroke axis; the cross of the universal
+            // joint sits at the floor pivot and is lumped into the cylinder.
+            let leg_link = |name: &str, lumped: &[&str]| -> Result<LegLink, SuspensionError> {
+                let element = format!("<link name=\"{name}\">");
+                let link = links.get(name).ok_or_else(|| {
+                    r.err(describe(m), format!("names the unknown link `{name}`"))
+                })?;
+                let i = &link.inertial;
+                let extra: f64 =
+                    lumped.iter().filter_map(|l| links.get(l)).map(|l| l.inertial.mass.value).sum();
+                let mass = i.mass.value + extra;
+                if !mass.is_finite() || i.mass.value <= 0.0 {
+                    return Err(r.err(
+                        element,
+                        format!("a damper leg link needs a positive mass, got {}", i.mass.value),
+                    ));
+                }
+                let com = Vector3::from(i.origin.xyz.0);
+                if com.x.abs() > 1e-9 || com.y.abs() > 1e-9 {
+                    return Err(r.err(element, "a damper leg link's centre of mass must lie on the damper axis (its frame's z axis)"));
+                }
+                let iz = &i.inertia;
+                if iz.ixx < 0.0
+                    || iz.izz < 0.0
+                    || (iz.ixx - iz.iyy).abs() > 1e-9 * iz.ixx.max(1e-12)
+                {
+                    return Err(r.err(
+                        element,
+                        "a damper leg link must be axisymmetric (ixx = iyy ≥ 0, izz ≥ 0)",
+                    ));
+                }
+                Ok(LegLink {
+                    mass_kg: mass,
+                    com_m: com.z * i.mass.value / mass,
+                    inertia_kg_m2: [iz.ixx, iz.izz],
+                })
+            };
+            let cylinder_name = j.parent.link.as_str();
+            let crosses: Vec<&str> = {
+                let mut v = Vec::new();
+                let mut l = cylinder_name;
+                while let Some(pj) = parent_joint.get(l) {
+                    if pj.parent.link == floor {
+                        break;
+                    }
+                    v.push(pj.parent.link.as_str());
+                    l = pj.parent.link.as_str();
+                }
+                v
+            };
+            let cylinder = leg_link(cylinder_name, &crosses)?;
+            let rod_link = leg_link(rod, &[])?;
             let q_star_m: f64 = r
                 .attr(m, "q_star_m")?
                 .parse()
@@ -394,6 +447,8 @@ impl Suspension {
                 m_f0: 0.0,
                 model: None,
                 coil_lag_s: 0.0,
+                cylinder,
+                rod: rod_link,
             });
         }
         if springs.is_empty() && dampers.is_empty() {

@@ -1,0 +1,105 @@
+//! The working limits of a suspension as events, not silent clipping: damper end stops (±3 in of
+//! stroke about mid-stroke, 5.2.1.1) and the stability limits of 5.5.3 (spring deflection no
+//! larger than the coil's 5.68 in outer diameter; the CG inside the perimeter of the springs).
+//! Every plant (the reference plant and the Rapier scene) reports through one [`LimitMonitor`].
+
+use super::Suspension;
+use nalgebra::Vector3;
+use serde::Serialize;
+
+/// Half the damper stroke about mid-stroke [m] (5.2.1.1: 6 in in all).
+pub const STROKE_HALF_M: f64 = 3.0 * 0.0254;
+/// Largest spring deflection from its free length [m] (5.5.3: the coil's outer diameter, 5.68 in).
+pub const SPRING_LIMIT_M: f64 = 5.68 * 0.0254;
+
+/// A limit crossed during a run (reported once per element, at its first crossing).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Event {
+    /// Time of the first crossing [s].
+    pub time_s: f64,
+    /// What happened.
+    pub kind: String,
+    /// The leg, spring or body concerned.
+    pub element: String,
+}
+
+/// What a plant reports of its state for the limit checks.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct LimitReading<'a> {
+    /// Each damper's stroke from its mid-stroke q* [m].
+    pub stroke_from_mid_m: &'a [f64],
+    /// Each spring's axial compression from its free length [m].
+    pub spring_compression_m: &'a [f64],
+    /// The CG's horizontal displacement relative to the floor [m] (x, y).
+    pub cg_offset_m: [f64; 2],
+}
+
+/// Watches the limits of one suspension and keeps the events.
+#[derive(Debug, Clone)]
+pub struct LimitMonitor {
+    legs: Vec<String>,
+    perimeter: (f64, f64),
+    events: Vec<Event>,
+}
+
+impl LimitMonitor {
+    /// A monitor for `sus`: the CG perimeter is the rectangle through the spring seats about the
+    /// CG (5.5.3).
+    pub fn new(sus: &Suspension) -> Self {
+        let cg = sus.cg();
+        let perimeter = sus.springs.iter().fold((0.0f64, 0.0f64), |(x, y), s| {
+            let p = Vector3::from(s.body_point) - cg;
+            (x.max(p.x.abs()), y.max(p.y.abs()))
+        });
+        Self {
+            legs: sus.dampers.iter().map(|d| d.name.clone()).collect(),
+            perimeter,
+            events: Vec::new(),
+        }
+    }
+
+    fn once(&mut self, time_s: f64, element: String, kind: impl FnOnce() -> String) {
+        if !self.events.iter().any(|e| e.element == element) {
+            self.events.push(Event { time_s, kind: kind(), element });
+        }
+    }
+
+    /// Checks one reading at `time_s`.
+    pub fn check(&mut self, time_s: f64, r: &LimitReading) {
+        for (i, &q) in r.stroke_from_mid_m.iter().enumerate() {
+            if q.abs() > STROKE_HALF_M {
+                let name = self.legs.get(i).cloned().unwrap_or_else(|| format!("leg{}", i + 1));
+                self.once(time_s, name, || {
+                    "end-stop contact: stroke beyond ±3 in from mid-stroke".into()
+                });
+            }
+        }
+        for (j, &d) in r.spring_compression_m.iter().enumerate() {
+            if d.abs() > SPRING_LIMIT_M {
+                self.once(time_s, format!("spring{}", j + 1), || {
+                    format!(
+                        "spring deflection {:.3} in beyond the coil's 5.68 in outer diameter (5.5.3)",
+                        d / 0.0254
+                    )
+                });
+            }
+        }
+        let [x, y] = r.cg_offset_m;
+        if !self.perimeter.0.is_nan() && (x.abs() > self.perimeter.0 || y.abs() > self.perimeter.1)
+        {
+            self.once(time_s, "cabinet".into(), || {
+                "CG outside the perimeter of the spring attachments (5.5.3)".into()
+            });
+        }
+    }
+
+    /// The events so far, in order of occurrence.
+    pub fn events(&self) -> &[Event] {
+        &self.events
+    }
+
+    /// Takes the events.
+    pub fn into_events(self) -> Vec<Event> {
+        self.events
+    }
+}

@@ -1,0 +1,38 @@
+//! The Rapier (f64) multibody scene of a suspension, built from the same [`Suspension`] (read
+//! from the URDF files of `urdf/`) as the reference model of chapter 4.
+//!
+//! - [`Scene`]: a kinematic floor moved by the floor motion w̄(t), the cabinet, each damper leg
+//!   as a cylinder–prismatic–rod chain on a universal joint at the floor and a spherical joint at
+//!   the cabinet (impulse joints by default; a reduced-coordinate multibody on request,
+//!   [`LegChain`]), the coil springs as three-axis linear springs (4.12), gravity. It
+//!   starts at the static equilibrium of (5.8)–(5.10): springs preloaded, dampers at mid-stroke.
+//! - Sensors ([`LegReading`], [`Scene::point_acceleration`], [`Scene::velocity`]) for the leg
+//!   controllers (4.58), centralized control (4.89) and the metrics of table 5.1; actuators: an
+//!   axial force per damper, equal and opposite at its two ends ([`Scene::step`]).
+//! - Events instead of clipping: end stops and the limits of 5.5.3
+//!   ([`models::suspension::limits`]).
+//! - [`Scene::linearize`]: the engine's own linearization, whose modes are compared with the
+//!   reference model's.
+//!
+//! ```no_run
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! use models::suspension::{Suspension, reference::StillFloor};
+//! let sus = Suspension::from_urdf("pyramid.urdf", &std::fs::read_to_string("urdf/pyramid.urdf")?)?;
+//! let rest = vec![0.0; sus.dampers.len()];
+//! let mut scene = scene::Scene::new(&sus, &rest, scene::SceneOptions::default())?;
+//! for _ in 0..1000 {
+//!     scene.step(&rest, &StillFloor, 1e-3)?;
+//! }
+//! # Ok(()) }
+//! ```
+//!
+//! [`Suspension`]: models::suspension::Suspension
+
+mod error;
+mod linearize;
+pub mod statics;
+mod world;
+
+pub use error::SceneError;
+pub use linearize::Linearization;
+pub use world::{Energy, LegChain, LegReading, Scene, SceneOptions};

@@ -1,0 +1,109 @@
+//! Quasi-static force elements of the scene, shared by the Rapier stepping, the static
+//! equilibrium and the scene's own linearization: the three-axis linear coil spring (4.12) and
+//! the damper leg as a pinned strut with its own weight.
+
+use nalgebra::{Isometry3, Matrix3, Vector3};
+
+/// Standard gravity [m/s²].
+pub const G: f64 = 9.806_65;
+
+/// A coil spring as a three-axis linear spring (4.12): `K = k_l I + (k_a − k_l) a aᵀ` in the
+/// floor's axes, between a free-end point fixed to the floor and a seat fixed to the cabinet. The
+/// force on the cabinet is `K (A − C)`; it stores `½ (A − C)ᵀ K (A − C)` and dissipates nothing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Spring {
+    /// Free end A in the floor frame [m] (the URDF's `frameA`, moved by the preload solution).
+    pub free_end: Vector3<f64>,
+    /// Seat C in the cabinet frame [m].
+    pub seat: Vector3<f64>,
+    /// Spring axis in the floor frame (unit).
+    pub axis: Vector3<f64>,
+    /// Stiffness matrix in the floor frame [N/m].
+    pub k: Matrix3<f64>,
+}
+
+impl Spring {
+    /// A spring of axial stiffness `k_a` and lateral `k_l` along `axis`.
+    pub fn new(
+        free_end: Vector3<f64>,
+        seat: Vector3<f64>,
+        axis: Vector3<f64>,
+        k_a: f64,
+        k_l: f64,
+    ) -> Self {
+        let a = axis.normalize();
+        let k = Matrix3::identity() * k_l + a * a.transpose() * (k_a - k_l);
+        Self { free_end, seat, axis: a, k }
+    }
+
+    /// Stretch `A − C` in world coordinates for floor and cabinet poses.
+    pub fn stretch(&self, floor: &Isometry3<f64>, cabinet: &Isometry3<f64>) -> Vector3<f64> {
+        floor.transform_point(&self.free_end.into()).coords
+            - cabinet.transform_point(&self.seat.into()).coords
+    }
+
+    /// Force on the cabinet at its seat [N] (world axes; the floor does not rotate).
+    pub fn force(&self, floor: &Isometry3<f64>, cabinet: &Isometry3<f64>) -> Vector3<f64> {
+        self.k * self.stretch(floor, cabinet)
+    }
+
+    /// Axial compression from the free length [m] (positive: compressed).
+    pub fn compression(&self, floor: &Isometry3<f64>, cabinet: &Isometry3<f64>) -> f64 {
+        self.stretch(floor, cabinet).dot(&self.axis)
+    }
+
+    /// Stored energy [J].
+    pub fn energy(&self, floor: &Isometry3<f64>, cabinet: &Isometry3<f64>) -> f64 {
+        let d = self.stretch(floor, cabinet);
+        0.5 * d.dot(&(self.k * d))
+    }
+}
+
+/// A damper leg's mass distribution along its axis, for its weight and inertia.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LegMass {
+    /// Cylinder mass [kg] (the universal joint's cross lumped in).
+    pub cylinder_kg: f64,
+    /// Cylinder centre of mass from the floor pivot along the axis [m].
+    pub cylinder_com_m: f64,
+    /// Cylinder transverse inertia about its centre of mass [kg m²].
+    pub cylinder_inertia: f64,
+    /// Rod mass [kg].
+    pub rod_kg: f64,
+    /// Rod centre of mass from the cabinet pin along the axis [m] (negative: toward the floor).
+    pub rod_com_m: f64,
+    /// Rod transverse inertia about its centre of mass [kg m²].
+    pub rod_inertia: f64,
+}
+
+impl LegMass {
+    /// Force on the cabinet at the pin [N] of a leg from floor pivot `pivot` to pin `pin` whose
+    /// damper pushes the two apart with `axial` [N], in static balance with gravity: the rod's
+    /// weight reduces the push along the axis, and the moment of both links' weight about the
+    /// pivot is carried by a force across the axis at the pin (the universal joint carries no
+    /// swing moment).
+    pub fn pin_force(&self, pivot: &Vector3<f64>, pin: &Vector3<f64>, axial: f64) -> Vector3<f64> {
+        let span = pin - pivot;
+        let len = span.norm();
+        let u = span / len;
+        let g = Vector3::new(0.0, 0.0, -G);
+        // Moment arm-weighted weight G of the whole leg about the pivot: M = u × G.
+        let weight_moment =
+            g * (self.cylinder_kg * self.cylinder_com_m + self.rod_kg * (len + self.rod_com_m));
+        let across = (weight_moment - u * u.dot(&weight_moment)) / len;
+        u * (axial + self.rod_kg * g.dot(&u)) + across
+    }
+
+    /// Effective mass of the leg at its pin [kg], as a 3 × 3 matrix in world axes for a leg of
+    /// length `len` along `u`: the rod moves with the pin along the axis, and both links swing
+    /// about the pivot with the pin's motion across it.
+    pub fn pin_mass(&self, u: &Vector3<f64>, len: f64) -> Matrix3<f64> {
+        let across = (self.rod_kg * (len + self.rod_com_m).powi(2)
+            + self.rod_inertia
+            + self.cylinder_kg * self.cylinder_com_m.powi(2)
+            + self.cylinder_inertia)
+            / (len * len);
+        let axial = u * u.transpose();
+        axial * self.rod_kg + (Matrix3::identity() - axial) * across
+    }
+}

@@ -1,0 +1,727 @@
+//! The Rapier (f64) world of one suspension: a kinematic floor moved by the prescribed floor
+//! motion w̄(t), the cabinet as a dynamic body with the URDF's mass, CG and inertia, each damper
+//! leg as a two-link multibody (cylinder, prismatic stroke, rod) hung from the floor by a
+//! universal joint and closed onto the cabinet by a spherical impulse joint, and the coil
+//! springs as three-axis linear springs (4.12) applied as forces. Gravity acts on every body.
+
+use crate::SceneError;
+use crate::statics::{G, LegMass, Spring};
+use models::leg::LegInputs;
+use models::suspension::Suspension;
+use models::suspension::limits::{LimitMonitor, LimitReading};
+use models::suspension::reference::FloorMotion;
+use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
+use rapier3d_f64::prelude::*;
+
+/// How a damper leg's cylinder and rod are joined at the stroke.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LegChain {
+    /// A prismatic impulse joint, like the leg's universal and spherical joints. Energy is
+    /// conserved (below 0.1 % over 60 s, tested).
+    #[default]
+    ImpulseJoints,
+    /// A reduced-coordinate multibody (cylinder root, prismatic link). Rapier 0.36's multibody
+    /// integration dissipates energy at this step size — about 14 % of the vibration energy in
+    /// 10 s at 1 ms (`cargo run -p mrsim-scene --example energy_drift`) — damping the physics
+    /// does not have, so it is not the default.
+    Multibody,
+}
+
+/// How the scene integrates.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SceneOptions {
+    /// The stroke joint's formulation.
+    pub leg_chain: LegChain,
+    /// Rapier steps per communication step. The springs' forces are re-evaluated at each one,
+    /// the damper forces are held (they come from outside); semi-implicit Euler with fresh
+    /// forces is symplectic, so with one substep — every force fresh — it adds no numerical
+    /// damping. Held damper stiffness over several substeps slowly feeds energy in.
+    pub substeps: usize,
+    /// Projected Gauss–Seidel sweeps per Rapier step for the impulse joints that close the legs.
+    pub joint_iterations: usize,
+}
+
+impl Default for SceneOptions {
+    fn default() -> Self {
+        Self { leg_chain: LegChain::ImpulseJoints, substeps: 1, joint_iterations: 4 }
+    }
+}
+
+/// One damper leg's bodies and geometry.
+#[derive(Debug, Clone)]
+pub(crate) struct LegBodies {
+    pub(crate) name: String,
+    pub(crate) cylinder: RigidBodyHandle,
+    pub(crate) rod: RigidBodyHandle,
+    /// Floor pivot D in the floor frame [m].
+    pub(crate) pivot: Vector3<f64>,
+    /// Pin d on the cabinet, in the cabinet frame [m].
+    pub(crate) pin: Vector3<f64>,
+    /// Length at mid-stroke (equilibrium) [m].
+    pub(crate) length_eq: f64,
+    /// q* [m].
+    pub(crate) q_star: f64,
+    pub(crate) mass: LegMass,
+}
+
+/// What one leg's sensors read (4.58): stroke, stroke rate and acceleration, and the upper
+/// attachment's absolute motion in the cabinet's body frame.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct LegReading {
+    /// Stroke q [m] from full extension (q* at rest).
+    pub stroke_m: f64,
+    /// q̇ [m/s].
+    pub stroke_velocity_mps: f64,
+    /// q̈ [m/s²] (over the last step).
+    pub stroke_acceleration_mps2: f64,
+    /// Upper attachment velocity in body axes [m/s].
+    pub upper_velocity_body_mps: [f64; 3],
+    /// Upper attachment acceleration in body axes [m/s²].
+    pub upper_acceleration_body_mps2: [f64; 3],
+    /// Upper attachment displacement from its equilibrium position, in body axes [m].
+    pub upper_displacement_body_m: [f64; 3],
+    /// Damper axis in world coordinates (unit, floor to cabinet).
+    pub axis: [f64; 3],
+}
+
+/// Mechanical energy relative to the static equilibrium [J].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Energy {
+    /// Kinetic energy of the cabinet and the leg links.
+    pub kinetic_j: f64,
+    /// Strain energy of the coil springs.
+    pub spring_j: f64,
+    /// Gravitational potential energy of all bodies.
+    pub gravity_j: f64,
+}
+
+impl Energy {
+    /// The sum.
+    pub fn total_j(&self) -> f64 {
+        self.kinetic_j + self.spring_j + self.gravity_j
+    }
+}
+
+/// The Rapier scene of one suspension.
+pub struct Scene {
+    world: PhysicsWorld,
+    options: SceneOptions,
+    floor: RigidBodyHandle,
+    cabinet: RigidBodyHandle,
+    pub(crate) legs: Vec<LegBodies>,
+    pub(crate) springs: Vec<Spring>,
+    pub(crate) cg: Vector3<f64>,
+    pub(crate) mass_kg: f64,
+    pub(crate) inertia: Matrix3<f64>,
+    pub(crate) rest_forces: Vec<f64>,
+    pub(crate) damper_stiffness: Vec<f64>,
+    pub(crate) damper_damping: Vec<f64>,
+    accelerometers: Vec<(String, Vector3<f64>)>,
+    preload_correction_m: f64,
+    time: f64,
+    floor_offset: Vector3<f64>,
+    cabinet_accel: (Vector3<f64>, Vector3<f64>),
+    stroke_accel: Vec<f64>,
+    equilibrium_energy: (f64, f64),
+    external: (Vector3<f64>, Vector3<f64>),
+    monitor: LimitMonitor,
+}
+
+pub(crate) fn to_glam(v: &Vector3<f64>) -> Vector {
+    Vector::new(v.x, v.y, v.z)
+}
+
+pub(crate) fn from_glam(v: Vector) -> Vector3<f64> {
+    Vector3::new(v.x, v.y, v.z)
+}
+
+pub(crate) fn iso_from_pose(p: &Pose) -> Isometry3<f64> {
+    let q = p.rotation;
+    Isometry3::from_parts(
+        Translation3::from(from_glam(p.translation)),
+        UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z)),
+    )
+}
+
+fn pose_from_iso(i: &Isometry3<f64>) -> Pose {
+    let q = i.rotation.quaternion();
+    Pose::from_parts(to_glam(&i.translation.vector), Rotation::from_xyzw(q.i, q.j, q.k, q.w))
+}
+
+fn positive(element: &str, mass_kg: f64) -> Result<(), SceneError> {
+    if mass_kg.is_finite() && mass_kg > 0.0 {
+        Ok(())
+    } else {
+        Err(SceneError::Mass { element: element.into(), mass_kg })
+    }
+}
+
+impl Scene {
+    /// The scene of `sus` at its static equilibrium, where damper `i` exerts `rest_forces[i]`
+    /// (its zero-field force at q*, [`models::damper::LumpedDamper::rest_force`]). The damper
+    /// parameters of `sus` ([`Suspension::with_damper_parameters`]) serve the linearization.
+    ///
+    /// The URDF's spring free ends come from (5.8)–(5.10) for the payload alone; the leg links'
+    /// own weight shifts that balance slightly, so the free ends are moved by the smallest
+    /// amount that makes the drawn pose (dampers at mid-stroke) the exact equilibrium — what
+    /// choosing the mounting height l_b of (5.10) does for the real legs.
+    pub fn new(
+        sus: &Suspension,
+        rest_forces: &[f64],
+        options: SceneOptions,
+    ) -> Result<Self, SceneError> {
+        positive("cabinet", sus.payload.mass_kg)?;
+        if rest_forces.len() != sus.dampers.len() {
+            return Err(SceneError::Invalid {
+                element: "dampers".into(),
+                message: format!(
+                    "{} rest forces for {} dampers",
+                    rest_forces.len(),
+                    sus.dampers.len()
+                ),
+            });
+        }
+        if options.substeps == 0 || options.joint_iterations == 0 {
+            return Err(SceneError::Invalid {
+                element: "scene options".into(),
+                message: "substeps and joint iterations must be at least 1".into(),
+            });
+        }
+        let inertia = Matrix3::from(sus.payload.inertia_kg_m2).transpose();
+        if inertia.symmetric_eigenvalues().iter().any(|&e| e.is_nan() || e <= 0.0) {
+            return Err(SceneError::Invalid {
+                element: "cabinet".into(),
+                message: "inertia tensor must be positive definite".into(),
+            });
+        }
+        let cg = sus.cg();
+        let mut legs_geo = Vec::new();
+        for d in &sus.dampers {
+            let pivot = Vector3::from(d.floor_point);
+            let pin = Vector3::from(d.body_point);
+            let len = (pin - pivot).norm();
+            if len.is_nan() || len <= 1e-6 {
+                return Err(SceneError::ZeroLengthLeg { leg: d.name.clone() });
+            }
+            positive(&format!("damper leg `{}` cylinder", d.name), d.cylinder.mass_kg)?;
+            positive(&format!("damper leg `{}` rod", d.name), d.rod.mass_kg)?;
+            let mass = LegMass {
+                cylinder_kg: d.cylinder.mass_kg,
+                cylinder_com_m: d.cylinder.com_m,
+                cylinder_inertia: d.cylinder.inertia_kg_m2[0],
+                rod_kg: d.rod.mass_kg,
+                rod_com_m: d.rod.com_m,
+                rod_inertia: d.rod.inertia_kg_m2[0],
+            };
+            legs_geo.push((d, pivot, pin, len, mass));
+        }
+        let mut springs: Vec<Spring> = sus
+            .springs
+            .iter()
+            .map(|s| {
+                let axis = Vector3::from(s.axis).normalize();
+                let seat = Vector3::from(s.body_point);
+                Spring::new(
+                    seat + axis * s.preload_compression_m,
+                    seat,
+                    axis,
+                    s.axial_n_per_m,
+                    s.lateral_n_per_m,
+                )
+            })
+            .collect();
+
+        // Static balance at the drawn pose: the wrench about the CG left over by the URDF's
+        // preloads, then the least-norm move of the free ends that cancels it.
+        let id = Isometry3::identity();
+        let mut force = Vector3::new(0.0, 0.0, -G * sus.payload.mass_kg);
+        let mut moment = Vector3::zeros();
+        for s in &springs {
+            let f = s.force(&id, &id);
+            force += f;
+            moment += (s.seat - cg).cross(&f);
+        }
+        for ((_, pivot, pin, _, mass), &rest) in legs_geo.iter().zip(rest_forces) {
+            let f = mass.pin_force(pivot, pin, rest);
+            force += f;
+            moment += (pin - cg).cross(&f);
+        }
+        let residual = DVector::from_iterator(6, force.iter().chain(moment.iter()).copied());
+        let mut jac = DMatrix::zeros(6, 3 * springs.len());
+        for (j, s) in springs.iter().enumerate() {
+            let r = models::suspension::skew(&(s.seat - cg));
+            jac.view_mut((0, 3 * j), (3, 3)).copy_from(&s.k);
+            jac.view_mut((3, 3 * j), (3, 3)).copy_from(&(r * s.k));
+        }
+        let jjt = &jac * jac.transpose();
+        let shift =
+            jjt.clone().cholesky().map(|c| jac.transpose() * c.solve(&(-&residual))).ok_or_else(
+                || {
+                    SceneError::Equilibrium(
+                        "the springs cannot balance the payload in all six directions".into(),
+                    )
+                },
+            )?;
+        let mut preload_correction_m: f64 = 0.0;
+        for (j, s) in springs.iter_mut().enumerate() {
+            let d = Vector3::new(shift[3 * j], shift[3 * j + 1], shift[3 * j + 2]);
+            preload_correction_m = preload_correction_m.max(d.norm());
+            s.free_end += d;
+        }
+
+        let mut world = PhysicsWorld::new();
+        world.gravity = Vector::new(0.0, 0.0, -G);
+        let floor = world
+            .insert_body(RigidBodyBuilder::kinematic_position_based().can_sleep(false).build());
+        let cabinet = world.insert_body(
+            RigidBodyBuilder::dynamic()
+                .can_sleep(false)
+                .additional_mass_properties(MassProperties::with_inertia_matrix(
+                    to_glam(&cg),
+                    sus.payload.mass_kg,
+                    Matrix::from_cols_array(&[
+                        inertia[(0, 0)],
+                        inertia[(1, 0)],
+                        inertia[(2, 0)],
+                        inertia[(0, 1)],
+                        inertia[(1, 1)],
+                        inertia[(2, 1)],
+                        inertia[(0, 2)],
+                        inertia[(1, 2)],
+                        inertia[(2, 2)],
+                    ]),
+                ))
+                .build(),
+        );
+        let mut legs = Vec::new();
+        for (d, pivot, pin, len, mass) in legs_geo {
+            let u = (pin - pivot) / len;
+            let rot = UnitQuaternion::rotation_between(&Vector3::z(), &u).unwrap_or_else(|| {
+                UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
+            });
+            let link = |at: Vector3<f64>, m: f64, com: f64, it: f64, ia: f64| {
+                RigidBodyBuilder::dynamic()
+                    .can_sleep(false)
+                    .pose(pose_from_iso(&Isometry3::from_parts(at.into(), rot)))
+                    .additional_mass_properties(MassProperties::new(
+                        Vector::new(0.0, 0.0, com),
+                        m,
+                        Vector::new(it, it, ia.max(1e-9)),
+                    ))
+                    .build()
+            };
+            let cylinder = world.insert_body(link(
+                pivot,
+                d.cylinder.mass_kg,
+                d.cylinder.com_m,
+                d.cylinder.inertia_kg_m2[0],
+                d.cylinder.inertia_kg_m2[1],
+            ));
+            let rod = world.insert_body(link(
+                pin,
+                d.rod.mass_kg,
+                d.rod.com_m,
+                d.rod.inertia_kg_m2[0],
+                d.rod.inertia_kg_m2[1],
+            ));
+            let stroke = PrismaticJointBuilder::new(Vector::Z)
+                .local_anchor1(Vector::new(0.0, 0.0, len))
+                .local_anchor2(Vector::ZERO)
+                .build();
+            match options.leg_chain {
+                LegChain::ImpulseJoints => {
+                    world.insert_impulse_joint(cylinder, rod, stroke);
+                }
+                LegChain::Multibody => {
+                    let handle =
+                        world.insert_multibody_joint(cylinder, rod, stroke).ok_or_else(|| {
+                            SceneError::Invalid {
+                                element: format!("damper leg `{}`", d.name),
+                                message: "its stroke joint would close a loop".into(),
+                            }
+                        })?;
+                    if let Some((mb, _)) = world.multibody_joints.get_mut(handle) {
+                        // Rapier damps free angular DOFs by default; the physics has none.
+                        mb.damping_mut().fill(0.0);
+                    }
+                }
+            }
+            // Universal joint at the floor: the leg swings freely but cannot spin about its
+            // axis (the joint frames' X axis is the leg axis).
+            let x_to_z = UnitQuaternion::rotation_between(&Vector3::x(), &Vector3::z())
+                .expect("not opposite");
+            let frame_floor = Isometry3::from_parts(pivot.into(), rot * x_to_z);
+            let universal =
+                GenericJointBuilder::new(JointAxesMask::LIN_AXES | JointAxesMask::ANG_X)
+                    .local_frame1(pose_from_iso(&frame_floor))
+                    .local_frame2(pose_from_iso(&Isometry3::from_parts(
+                        Translation3::identity(),
+                        x_to_z,
+                    )))
+                    .contacts_enabled(false)
+                    .build();
+            world.insert_impulse_joint(floor, cylinder, universal);
+            let ball = SphericalJointBuilder::new()
+                .local_anchor1(Vector::ZERO)
+                .local_anchor2(to_glam(&pin))
+                .contacts_enabled(false)
+                .build();
+            world.insert_impulse_joint(rod, cabinet, ball);
+            legs.push(LegBodies {
+                name: d.name.clone(),
+                cylinder,
+                rod,
+                pivot,
+                pin,
+                length_eq: len,
+                q_star: d.q_star_m,
+                mass,
+            });
+        }
+        world.integration_parameters.num_solver_iterations = 1;
+        world.integration_parameters.num_internal_pgs_iterations = options.joint_iterations;
+        world.integration_parameters.warmstart_joints = true;
+        world.integration_parameters.max_ccd_substeps = 0;
+        // Fold the additional mass properties in before anything reads them.
+        for h in [cabinet].into_iter().chain(legs.iter().flat_map(|l| [l.cylinder, l.rod])) {
+            let colliders = &world.colliders;
+            if let Some(rb) = world.bodies.get_mut(h) {
+                rb.recompute_mass_properties_from_colliders(colliders);
+            }
+        }
+        let n_legs = legs.len();
+        let mut scene = Self {
+            world,
+            options,
+            floor,
+            cabinet,
+            legs,
+            springs,
+            cg,
+            mass_kg: sus.payload.mass_kg,
+            inertia,
+            rest_forces: rest_forces.to_vec(),
+            damper_stiffness: sus.dampers.iter().map(|d| d.k_d0).collect(),
+            damper_damping: sus.dampers.iter().map(|d| d.c_po0).collect(),
+            accelerometers: sus
+                .accelerometers
+                .iter()
+                .map(|(n, p)| (n.clone(), Vector3::from(*p)))
+                .collect(),
+            preload_correction_m,
+            time: 0.0,
+            floor_offset: Vector3::zeros(),
+            cabinet_accel: (Vector3::zeros(), Vector3::zeros()),
+            stroke_accel: vec![0.0; n_legs],
+            equilibrium_energy: (0.0, 0.0),
+            external: (Vector3::zeros(), Vector3::zeros()),
+            monitor: LimitMonitor::new(sus),
+        };
+        scene.equilibrium_energy = (scene.raw_spring_energy(), scene.raw_gravity_energy());
+        Ok(scene)
+    }
+
+    /// The options the scene was built with.
+    pub fn options(&self) -> SceneOptions {
+        self.options
+    }
+
+    /// Time [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Largest move of a spring free end that the exact static balance needed [m].
+    pub fn preload_correction_m(&self) -> f64 {
+        self.preload_correction_m
+    }
+
+    /// Number of damper legs.
+    pub fn leg_count(&self) -> usize {
+        self.legs.len()
+    }
+
+    fn body(&self, h: RigidBodyHandle) -> &RigidBody {
+        &self.world.bodies[h]
+    }
+
+    /// Pose of the floor frame.
+    pub fn floor_pose(&self) -> Isometry3<f64> {
+        iso_from_pose(self.body(self.floor).position())
+    }
+
+    /// Pose of the cabinet frame (the identity at equilibrium).
+    pub fn cabinet_pose(&self) -> Isometry3<f64> {
+        iso_from_pose(self.body(self.cabinet).position())
+    }
+
+    /// Poses of every body, by name: `floor`, `cabinet`, then each leg's `<leg>_cylinder` and
+    /// `<leg>_rod`.
+    pub fn body_poses(&self) -> Vec<(String, Isometry3<f64>)> {
+        let mut v = vec![
+            ("floor".to_string(), self.floor_pose()),
+            ("cabinet".to_string(), self.cabinet_pose()),
+        ];
+        for l in &self.legs {
+            v.push((
+                format!("{}_cylinder", l.name),
+                iso_from_pose(self.body(l.cylinder).position()),
+            ));
+            v.push((format!("{}_rod", l.name), iso_from_pose(self.body(l.rod).position())));
+        }
+        v
+    }
+
+    /// Leg `i`'s floor pivot and cabinet pin in world coordinates [m].
+    pub fn leg_ends(&self, i: usize) -> (Vector3<f64>, Vector3<f64>) {
+        let l = &self.legs[i];
+        (
+            iso_from_pose(self.body(l.cylinder).position()).translation.vector,
+            iso_from_pose(self.body(l.rod).position()).translation.vector,
+        )
+    }
+
+    /// Spring `j`'s free end (on the floor) and seat (on the cabinet) in world coordinates [m].
+    pub fn spring_ends(&self, j: usize) -> (Vector3<f64>, Vector3<f64>) {
+        let s = &self.springs[j];
+        (
+            self.floor_pose().transform_point(&s.free_end.into()).coords,
+            self.cabinet_pose().transform_point(&s.seat.into()).coords,
+        )
+    }
+
+    /// Number of coil springs.
+    pub fn spring_count(&self) -> usize {
+        self.springs.len()
+    }
+
+    /// Each spring's axial compression from its free length [m].
+    pub fn spring_compressions(&self) -> Vec<f64> {
+        let (f, c) = (self.floor_pose(), self.cabinet_pose());
+        self.springs.iter().map(|s| s.compression(&f, &c)).collect()
+    }
+
+    /// Each spring's force on the cabinet [N] (world axes).
+    pub fn spring_forces(&self) -> Vec<Vector3<f64>> {
+        let (f, c) = (self.floor_pose(), self.cabinet_pose());
+        self.springs.iter().map(|s| s.force(&f, &c)).collect()
+    }
+
+    /// CG position in world coordinates [m].
+    pub fn cg_position(&self) -> Vector3<f64> {
+        from_glam(self.body(self.cabinet).center_of_mass())
+    }
+
+    /// CG velocity and angular velocity, world axes: the generalized velocity [v; ω] of 4.89.
+    pub fn velocity(&self) -> [f64; 6] {
+        let b = self.body(self.cabinet);
+        let (v, w) = (b.linvel(), b.angvel());
+        [v.x, v.y, v.z, w.x, w.y, w.z]
+    }
+
+    /// CG acceleration and angular acceleration over the last step, world axes.
+    pub fn acceleration(&self) -> [f64; 6] {
+        let (a, al) = self.cabinet_accel;
+        [a.x, a.y, a.z, al.x, al.y, al.z]
+    }
+
+    /// Absolute acceleration of cabinet point `p` (cabinet frame) [m/s²], world axes.
+    pub fn point_acceleration(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        let pose = self.cabinet_pose();
+        let r = pose.rotation * (p - self.cg);
+        let w = from_glam(self.body(self.cabinet).angvel());
+        let (a, al) = self.cabinet_accel;
+        a + al.cross(&r) + w.cross(&w.cross(&r))
+    }
+
+    /// Absolute velocity of cabinet point `p` (cabinet frame) [m/s], world axes.
+    pub fn point_velocity(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        let at = self.cabinet_pose().transform_point(&(*p).into()).coords;
+        from_glam(self.body(self.cabinet).velocity_at_point(to_glam(&at)))
+    }
+
+    /// Displacement of cabinet point `p` (cabinet frame) from its equilibrium position [m].
+    pub fn point_displacement(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.cabinet_pose().transform_point(&(*p).into()).coords - p
+    }
+
+    /// A named accelerometer's location in the cabinet frame (`top_corner`, `cg`, …).
+    pub fn accelerometer(&self, name: &str) -> Option<Vector3<f64>> {
+        self.accelerometers.iter().find(|(n, _)| n == name).map(|(_, p)| *p)
+    }
+
+    /// Current floor displacement w̄ [m].
+    pub fn floor_displacement(&self) -> Vector3<f64> {
+        self.floor_offset
+    }
+
+    /// What leg `i`'s sensors read now.
+    pub fn leg_reading(&self, i: usize) -> LegReading {
+        let l = &self.legs[i];
+        let cyl = self.body(l.cylinder);
+        let rod = self.body(l.rod);
+        let (d, p) = (from_glam(cyl.position().translation), from_glam(rod.position().translation));
+        let span = p - d;
+        let u = span.normalize();
+        let rel = from_glam(rod.velocity_at_point(to_glam(&p)))
+            - from_glam(cyl.velocity_at_point(to_glam(&d)));
+        let pose = self.cabinet_pose();
+        let to_body = pose.rotation.inverse();
+        LegReading {
+            stroke_m: l.q_star + span.norm() - l.length_eq,
+            stroke_velocity_mps: rel.dot(&u),
+            stroke_acceleration_mps2: self.stroke_accel[i],
+            upper_velocity_body_mps: (to_body * self.point_velocity(&l.pin)).into(),
+            upper_acceleration_body_mps2: (to_body * self.point_acceleration(&l.pin)).into(),
+            upper_displacement_body_m: (to_body * self.point_displacement(&l.pin)).into(),
+            axis: u.into(),
+        }
+    }
+
+    /// Leg `i`'s inputs as the damper unit takes them, at `temperature_c`.
+    pub fn leg_inputs(&self, i: usize, temperature_c: f64) -> LegInputs {
+        let r = self.leg_reading(i);
+        LegInputs {
+            stroke_m: r.stroke_m,
+            stroke_velocity_mps: r.stroke_velocity_mps,
+            stroke_acceleration_mps2: r.stroke_acceleration_mps2,
+            upper_velocity_z_mps: r.upper_velocity_body_mps[2],
+            upper_displacement_z_m: r.upper_displacement_body_m[2],
+            force_command_n: 0.0,
+            temperature_c,
+        }
+    }
+
+    fn raw_spring_energy(&self) -> f64 {
+        let (f, c) = (self.floor_pose(), self.cabinet_pose());
+        self.springs.iter().map(|s| s.energy(&f, &c)).sum()
+    }
+
+    fn dynamic_bodies(&self) -> impl Iterator<Item = RigidBodyHandle> + '_ {
+        std::iter::once(self.cabinet).chain(self.legs.iter().flat_map(|l| [l.cylinder, l.rod]))
+    }
+
+    fn raw_gravity_energy(&self) -> f64 {
+        self.dynamic_bodies()
+            .map(|h| {
+                let b = self.body(h);
+                b.mass() * G * b.center_of_mass().z
+            })
+            .sum()
+    }
+
+    /// Mechanical energy relative to the static equilibrium (the damper forces' work is the
+    /// caller's: they come from outside the scene).
+    pub fn energy(&self) -> Energy {
+        Energy {
+            kinetic_j: self.dynamic_bodies().map(|h| self.body(h).kinetic_energy()).sum(),
+            spring_j: self.raw_spring_energy() - self.equilibrium_energy.0,
+            gravity_j: self.raw_gravity_energy() - self.equilibrium_energy.1,
+        }
+    }
+
+    /// Sets an external force [N] and torque [N m] at the CG (world axes), applied on top of
+    /// the springs and dampers at every following step until changed — a shaker or a hammer
+    /// blow for free-response and static-load experiments.
+    pub fn set_external_wrench(&mut self, force: [f64; 3], torque: [f64; 3]) {
+        self.external = (Vector3::from(force), Vector3::from(torque));
+    }
+
+    /// Advances the scene by `h` [s] with damper `i` pushing its two ends apart with `forces[i]`
+    /// [N] (positive pushes the cabinet away from the floor), held over the step, the floor
+    /// following `floor`. Returns an error if the state stops being finite.
+    pub fn step(
+        &mut self,
+        forces: &[f64],
+        floor: &dyn FloorMotion,
+        h: f64,
+    ) -> Result<(), SceneError> {
+        let n = self.options.substeps;
+        let dt = h / n as f64;
+        self.world.integration_parameters.dt = dt;
+        let v0 = self.velocity();
+        let qd0: Vec<f64> =
+            (0..self.legs.len()).map(|i| self.leg_reading(i).stroke_velocity_mps).collect();
+        for s in 0..n {
+            let t1 = self.time + (s + 1) as f64 * dt;
+            let (w, _, _) = floor.at(t1);
+            if let Some(b) = self.world.bodies.get_mut(self.floor) {
+                b.set_next_kinematic_translation(Vector::new(w[0], w[1], w[2]));
+            }
+            self.apply_forces(forces);
+            self.world.step();
+            self.floor_offset = Vector3::from(w);
+        }
+        self.time += h;
+        let v1 = self.velocity();
+        let acc: [f64; 6] = std::array::from_fn(|k| (v1[k] - v0[k]) / h);
+        self.cabinet_accel =
+            (Vector3::new(acc[0], acc[1], acc[2]), Vector3::new(acc[3], acc[4], acc[5]));
+        for (i, qd) in qd0.iter().enumerate() {
+            self.stroke_accel[i] = (self.leg_reading(i).stroke_velocity_mps - qd) / h;
+        }
+        if !acc.iter().chain(&v1).all(|x| x.is_finite()) {
+            return Err(SceneError::Diverged {
+                time_s: self.time,
+                what: "cabinet velocity".into(),
+            });
+        }
+        let strokes: Vec<f64> = (0..self.legs.len())
+            .map(|i| self.leg_reading(i).stroke_m - self.legs[i].q_star)
+            .collect();
+        let compressions = self.spring_compressions();
+        let cg_rel = self.cg_position() - self.cg - self.floor_offset;
+        let reading = LimitReading {
+            stroke_from_mid_m: &strokes,
+            spring_compression_m: &compressions,
+            cg_offset_m: [cg_rel.x, cg_rel.y],
+        };
+        self.monitor.check(self.time, &reading);
+        Ok(())
+    }
+
+    fn apply_forces(&mut self, damper: &[f64]) {
+        let floor = self.floor_pose();
+        let cabinet = self.cabinet_pose();
+        let spring: Vec<(Vector3<f64>, Vector3<f64>)> = self
+            .springs
+            .iter()
+            .map(|s| (s.force(&floor, &cabinet), cabinet.transform_point(&s.seat.into()).coords))
+            .collect();
+        let ends: Vec<(Vector3<f64>, Vector3<f64>)> =
+            (0..self.legs.len()).map(|i| self.leg_ends(i)).collect();
+        for h in self.dynamic_bodies().collect::<Vec<_>>() {
+            if let Some(b) = self.world.bodies.get_mut(h) {
+                b.reset_forces(false);
+                b.reset_torques(false);
+            }
+        }
+        let cg = self.cg_position();
+        if let Some(b) = self.world.bodies.get_mut(self.cabinet) {
+            for (f, at) in &spring {
+                b.add_force_at_point(to_glam(f), to_glam(at), false);
+            }
+            b.add_force_at_point(to_glam(&self.external.0), to_glam(&cg), false);
+            b.add_torque(to_glam(&self.external.1), false);
+        }
+        for (i, l) in self.legs.iter().enumerate() {
+            let (d, p) = ends[i];
+            let u = (p - d).normalize();
+            let f = damper.get(i).copied().unwrap_or(0.0);
+            // The damper acts along its own axis between the rod (at the pin) and the cylinder
+            // (at the pivot): equal and opposite, so it does no net work on the leg pair's
+            // rigid motion.
+            if let Some(b) = self.world.bodies.get_mut(l.rod) {
+                b.add_force_at_point(to_glam(&(u * f)), to_glam(&p), false);
+            }
+            if let Some(b) = self.world.bodies.get_mut(l.cylinder) {
+                b.add_force_at_point(to_glam(&(-u * f)), to_glam(&d), false);
+            }
+        }
+    }
+
+    /// The limits crossed so far (end stops, 5.5.3).
+    pub fn events(&self) -> &[models::suspension::limits::Event] {
+        self.monitor.events()
+    }
+}
