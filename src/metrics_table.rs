@@ -62,3 +62,20 @@ pub fn print(m: &Metrics) {
         say!("  pseudo-transmissibility (6.4): {}", text.join("  "));
     }
 }
+
+/// The metrics (and the events of the run) as a markdown document for the recording.
+pub fn markdown(m: &Metrics, events: &[models::suspension::limits::Event]) -> String {
+    let d = m.display();
+    let mut s = String::from("# Metrics (table 5.1), top corner\n\n| | | value | SI |\n|---|---|---:|---:|\n");
+    for (k, (name, desc)) in NAMES.iter().enumerate() {
+        let (unit, si_unit) = if k == 9 { ("in", "m") } else { ("g", "m/s²") };
+        s += &format!("| {name} | {desc} | {:.4} {unit} | {:.4} {si_unit} |\n", d[k], m.m[k]);
+    }
+    if !events.is_empty() {
+        s += "\n## Events\n\n";
+        for e in events {
+            s += &format!("- {:.3} s, {}: {}\n", e.time_s, e.element, e.kind);
+        }
+    }
+    s
+}

@@ -34,6 +34,7 @@ fn suspension(m: f64, springs: Vec<CoilSpring>, dampers: Vec<DamperLink>) -> Sus
     Suspension {
         name: "test".into(),
         payload_size_m: [1.0, 0.7, 2.1],
+        payload_box_center_m: [0.0; 3],
         accelerometers: vec![],
         payload: payload(m),
         springs,

@@ -620,6 +620,27 @@ impl Scene {
         }
     }
 
+    /// Starts at equilibrium relative to the floor where `floor` begins: every body shifted by
+    /// w̄(0) and moving with ẇ̄(0) (a record need not start at rest or at zero). Call before the
+    /// first step.
+    pub fn start_on(&mut self, floor: &dyn FloorMotion) {
+        let (w, wd, _) = floor.at(self.time);
+        let (w, wd) = (Vector3::from(w), Vector3::from(wd));
+        if let Some(b) = self.world.bodies.get_mut(self.floor) {
+            b.set_position(Pose::from_translation(to_glam(&w)), true);
+        }
+        for h in self.dynamic_bodies().collect::<Vec<_>>() {
+            if let Some(b) = self.world.bodies.get_mut(h) {
+                let p = *b.position();
+                b.set_position(Pose::from_parts(p.translation + to_glam(&w), p.rotation), true);
+                b.set_linvel(to_glam(&wd), true);
+                b.set_angvel(Vector::ZERO, true);
+            }
+        }
+        self.floor_offset = w;
+        self.equilibrium_energy = (self.raw_spring_energy(), self.raw_gravity_energy());
+    }
+
     /// Sets an external force [N] and torque [N m] at the CG (world axes), applied on top of
     /// the springs and dampers at every following step until changed — a shaker or a hammer
     /// blow for free-response and static-load experiments.

@@ -275,6 +275,9 @@ fn small_forced_response_matches_the_reference_ode() {
     let mut reference =
         ReferenceSimulation::new(&sus, dampers.clone(), Controllers::Decentralized(off), dt, true);
     let mut scene = Scene::new(&sus, &rest, SceneOptions::default()).unwrap();
+    // Both start at equilibrium on the floor where it begins (the record starts off zero).
+    reference.start_on(&floor);
+    scene.start_on(&floor);
     let steps = (duration / dt) as usize;
     let (mut ss_ref, mut ss_scene) = ([0.0; 3], [0.0; 3]);
     for k in 0..steps {

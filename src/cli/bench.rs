@@ -193,7 +193,11 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         .enumerate()
     {
         let start = Instant::now();
-        crate::master::run::run(&case, &cosim_floor, 1e-3, 60_000, legs, |_| {})?;
+        let options = crate::master::run::RunOptions {
+            engine: crate::master::plant::Engine::Reference,
+            record_every: 0,
+        };
+        crate::master::run::run(&case, &cosim_floor, 1e-3, 60_000, legs, options, |_| {}, |_| Ok(()))?;
         rtf[k] = 60.0 / start.elapsed().as_secs_f64();
     }
     let sus = crate::study::suspension(&case)?;

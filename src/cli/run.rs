@@ -2,7 +2,8 @@
 //! the `fmi` crate) coupled to the plant — with the metrics of table 5.1 as table and JSON.
 
 use crate::cli::disturbance::FloorArgs;
-use crate::master::run::{Legs, run as co_simulate};
+use crate::master::plant::Engine;
+use crate::master::run::{Legs, RunOptions, layout, run as co_simulate};
 use crate::study::{Case, Control};
 use crate::{config, metrics_table};
 use anyhow::{Context, Result, ensure};
@@ -15,11 +16,15 @@ use std::time::Instant;
 #[derive(Debug, Args)]
 #[command(
     after_help = "Example (the dissertation's experiment, all defaults):\n  mrsim run --json out/run.json\n\n\
-Engine: the small-angle reference plant of chapter 4 (the Rapier scene is not built yet). Legs: our\n\
-MRDamperLeg FMU packaged on the fly, any FMU with the documented variables (--damper-fmu), or the\n\
-library in process (--in-process, to cross-check the FMU: the two give identical results).\n\
+Engine: the Rapier scene built from the URDF (default) or the small-angle reference plant of\n\
+chapter 4 (--engine reference). Legs: our MRDamperLeg FMU packaged on the fly, any FMU with the\n\
+documented variables (--damper-fmu), or the library in process (--in-process, to cross-check the\n\
+FMU: the two give identical results).\n\
+Recording: a Rerun .rrd with its default blueprint (3D scene, time series, metrics), frames at\n\
+--record-hz on the sim_time timeline; open it with `rerun out/run.rrd`.\n\
 JSON: {\"scenario\", \"metrics\" (SI), \"metrics_display\" (g, in), \"metrics_hat\", \"events\",\n\
-\"wall_time_s\", \"sim_time_s\", \"engine\"}."
+\"wall_time_s\", \"sim_time_s\", \"engine\", \"rrd\", \"trajectory\" (the recorded cabinet poses)}.\n\
+Outputs are written only when the run succeeds; a failed run leaves none of them behind."
 )]
 pub struct RunArgs {
     /// Configuration: a built-in name or a URDF path.
@@ -44,9 +49,21 @@ pub struct RunArgs {
     /// Call the damper library in process instead of the FMU (cross-check mode).
     #[arg(long)]
     pub in_process: bool,
+    /// The plant coupled to the legs.
+    #[arg(long, value_enum, default_value = "scene")]
+    pub engine: Engine,
     /// Write the results as JSON.
     #[arg(long, value_name = "PATH")]
     pub json: Option<PathBuf>,
+    /// Write the Rerun recording here.
+    #[arg(long, value_name = "PATH.rrd", default_value = "out/run.rrd", conflicts_with = "no_rrd")]
+    pub rrd: PathBuf,
+    /// Do not write a recording.
+    #[arg(long)]
+    pub no_rrd: bool,
+    /// Frames per simulated second in the recording (decimated from the step).
+    #[arg(long, value_name = "HZ", default_value_t = 100.0)]
+    pub record_hz: f64,
     /// A TOML scenario file setting any of these options by name (`config = "vee"`,
     /// `control = "smc"`, `kind = "launch"`, `duration = 30.0`, `mass = 272.0`, …); options given
     /// on the command line override it.
@@ -74,6 +91,10 @@ struct Scenario {
     damper_fmu: Option<PathBuf>,
     in_process: Option<bool>,
     json: Option<PathBuf>,
+    engine: Option<String>,
+    rrd: Option<PathBuf>,
+    no_rrd: Option<bool>,
+    record_hz: Option<f64>,
 }
 
 /// Fills the options not given on the command line (`matches`) from `--scenario`.
@@ -127,6 +148,13 @@ pub fn apply_scenario(a: &mut RunArgs, matches: &clap::ArgMatches) -> Result<()>
     if s.json.is_some() && !given("json") {
         a.json = s.json.clone();
     }
+    if let Some(e) = s.engine.as_ref().filter(|_| !given("engine")) {
+        a.engine = Engine::from_str(e, true)
+            .map_err(|e| anyhow::anyhow!("scenario {}: engine: {e}", path.display()))?;
+    }
+    take!(rrd, "rrd", a.rrd);
+    take!(no_rrd, "no_rrd", a.no_rrd);
+    take!(record_hz, "record_hz", a.record_hz);
     ensure!(
         !(a.in_process && a.damper_fmu.is_some()),
         "scenario {}: in_process and damper_fmu exclude each other",
@@ -168,18 +196,71 @@ pub fn run(a: &RunArgs) -> Result<()> {
     } else {
         indicatif::ProgressBar::hidden()
     };
-    let start = Instant::now();
-    let outcome = co_simulate(&case, &floor, dt, steps, legs, |k| {
-        if k % 1000 == 0 {
-            bar.set_position(k as u64);
+    ensure!(
+        a.record_hz.is_finite() && a.record_hz > 0.0,
+        "--record-hz must be a positive number of frames per second, got {}",
+        a.record_hz
+    );
+    // Stale outputs of an earlier run must not survive a failed one looking complete.
+    for p in a.json.iter().chain((!a.no_rrd).then_some(&a.rrd)) {
+        if p.exists() {
+            std::fs::remove_file(p).with_context(|| format!("cannot replace {}", p.display()))?;
         }
-    })
+    }
+    let sus = crate::study::suspension(&case)?;
+    let phi_max = sus
+        .dampers
+        .iter()
+        .filter_map(|d| config::dataset(&d.dataset, None).ok())
+        .map(|s| s.phi_max_a)
+        .fold(0.0, f64::max);
+    let mut recorder = if a.no_rrd {
+        None
+    } else {
+        Some(viewer::RunRecorder::create(&a.rrd, &layout(&sus, phi_max))?)
+    };
+    let record_every = ((1.0 / a.record_hz) / dt).round().max(1.0) as usize;
+    let mut trajectory = Vec::new();
+    let options = RunOptions { engine: a.engine, record_every };
+    let start = Instant::now();
+    let outcome = co_simulate(
+        &case,
+        &floor,
+        dt,
+        steps,
+        legs,
+        options,
+        |k| {
+            if k % 1000 == 0 {
+                bar.set_position(k as u64);
+            }
+        },
+        |f| {
+            trajectory.push(serde_json::json!({
+                "time_s": f.time_s,
+                "position_m": f.cabinet_translation_m,
+                "quaternion_xyzw": f.cabinet_quaternion_xyzw,
+            }));
+            if let Some(r) = recorder.as_mut() {
+                r.log_frame(f)?;
+            }
+            Ok(())
+        },
+    )
     .with_context(|| format!("co-simulation of {}", case.label));
     if let Some(dir) = &scratch_dir {
         // The archive packaged for this run only; the legs have been freed with it loaded.
         let _ = std::fs::remove_dir_all(dir);
     }
-    let outcome = outcome?;
+    let outcome = match outcome {
+        Ok(o) => o,
+        Err(e) => {
+            if let Some(r) = recorder.take() {
+                r.abandon();
+            }
+            return Err(e);
+        }
+    };
     bar.finish_and_clear();
     let wall = start.elapsed().as_secs_f64();
     say!(
@@ -192,6 +273,15 @@ pub fn run(a: &RunArgs) -> Result<()> {
     for e in &outcome.events {
         say!("  event at {:.3} s: {} ({})", e.time_s, e.kind, e.element);
     }
+    let rrd = match recorder {
+        Some(r) => {
+            let frames = r.frames();
+            let path = r.finish(&metrics_table::markdown(&outcome.metrics, &outcome.events))?;
+            say!("  recording: {} ({frames} frames; open with `rerun {}`)", path.display(), path.display());
+            Some(path)
+        }
+        None => None,
+    };
     if let Some(path) = &a.json {
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
             std::fs::create_dir_all(dir)?;
@@ -200,9 +290,11 @@ pub fn run(a: &RunArgs) -> Result<()> {
             "scenario": {
                 "config": a.config, "control": a.control, "disturbance": floor_name, "duration_s": duration, "step_s": dt,
                 "seed": a.floor.seed, "temperature_c": a.temperature, "characterization_c": a.char_temperature,
-                "payload": case.payload, "legs": legs_label,
+                "payload": case.payload, "legs": legs_label, "engine": a.engine, "record_hz": a.record_hz,
             },
-            "engine": "reference",
+            "engine": a.engine,
+            "rrd": rrd,
+            "trajectory": trajectory,
             "mode_frequencies_hz": outcome.mode_frequencies,
             "metrics": metrics_table::si(&outcome.metrics),
             "metrics_display": metrics_table::display(&outcome.metrics),

@@ -49,4 +49,5 @@ impl LegUnit for InProcessLeg {
     }
 }
 
+pub mod plant;
 pub mod run;

@@ -2,6 +2,7 @@
 //! each leg's inputs, reads its force (direct feedthrough), steps the legs, applies the forces to
 //! the plant and steps it. Centralized Skyhook runs here and drives the legs in force-command mode.
 
+use super::plant::{Engine, Plant, ReferencePlant, ScenePlant};
 use super::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
 use crate::config;
 use crate::study::{Case, Control, central_gains, suspension};
@@ -12,8 +13,10 @@ use models::control::{
 use models::leg::{DamperLeg, LegConfig};
 use models::metrics::{MetricOptions, Metrics, ModeFrequencies, compute};
 use models::signals::FloorRecord;
+use models::suspension::Suspension;
+use models::suspension::limits::{Event, LimitMonitor, LimitReading};
 use models::suspension::plant::RigidPlant;
-use serde::Serialize;
+use nalgebra::Vector3;
 use std::path::Path;
 
 /// How the legs are run.
@@ -22,17 +25,6 @@ pub enum Legs<'a> {
     Fmu(&'a Path),
     /// The library in process (cross-check mode).
     InProcess,
-}
-
-/// A limit of 5.5.3 crossed during the run.
-#[derive(Debug, Clone, Serialize)]
-pub struct Event {
-    /// Time of the first crossing [s].
-    pub time_s: f64,
-    /// What happened.
-    pub kind: String,
-    /// The leg or spring concerned.
-    pub element: String,
 }
 
 /// The outcome of a run.
@@ -45,27 +37,69 @@ pub struct RunOutcome {
     pub events: Vec<Event>,
 }
 
-/// The plant of `case`: its suspension with each damper's zero-field static force at q*, which
-/// the springs' preload balances.
-pub fn plant_for(case: &Case, sus: &models::suspension::Suspension) -> Result<RigidPlant> {
-    let mut static_force = Vec::new();
-    for d in &sus.dampers {
-        let set = config::dataset(&d.dataset, None)?;
-        let damper =
-            models::damper::LumpedDamper::new(set.model_at(case.temperature_c)?, d.q_star_m);
-        static_force.push(damper.rest_force(0.0));
-    }
-    Ok(RigidPlant::new(sus, static_force, false))
+/// Each damper's zero-field static force at q* in `case`, which the springs' preload balances.
+pub fn rest_forces(case: &Case, sus: &Suspension) -> Result<Vec<f64>> {
+    sus.dampers
+        .iter()
+        .map(|d| {
+            let set = config::dataset(&d.dataset, None)?;
+            Ok(models::damper::LumpedDamper::new(set.model_at(case.temperature_c)?, d.q_star_m)
+                .rest_force(0.0))
+        })
+        .collect()
 }
 
-/// Runs `case` under `floor` for `steps` steps of `dt`, calling `progress` with the step index.
+/// The reference plant of `case` (for the benchmark's export of its matrices).
+pub fn plant_for(case: &Case, sus: &Suspension) -> Result<RigidPlant> {
+    Ok(RigidPlant::new(sus, rest_forces(case, sus)?, false))
+}
+
+/// The plant of `case` on `engine`.
+pub fn make_plant(engine: Engine, case: &Case, sus: &Suspension) -> Result<Box<dyn Plant>> {
+    let rest = rest_forces(case, sus)?;
+    Ok(match engine {
+        Engine::Scene => Box::new(ScenePlant::new(sus, &rest)?),
+        Engine::Reference => Box::new(ReferencePlant::new(sus, rest)),
+    })
+}
+
+/// The recording layout of a suspension.
+pub fn layout(sus: &Suspension, phi_max_a: f64) -> viewer::RunLayout {
+    let floor_z = sus.dampers.iter().map(|d| d.floor_point[2]).fold(f64::INFINITY, f64::min);
+    let weight = sus.payload.mass_kg * scene::statics::G;
+    viewer::RunLayout {
+        name: sus.name.clone(),
+        cabinet_size_m: sus.payload_size_m,
+        cabinet_box_center_m: sus.payload_box_center_m,
+        floor_z_m: if floor_z.is_finite() { floor_z } else { 0.0 },
+        legs: sus.dampers.iter().map(|d| d.name.clone()).collect(),
+        springs: sus.springs.len(),
+        max_force_n: (weight / sus.dampers.len().max(1) as f64).max(1.0),
+        max_current_a: phi_max_a,
+        trail_scale: 10.0,
+    }
+}
+
+/// How a run is made.
+#[derive(Debug, Clone, Copy)]
+pub struct RunOptions {
+    /// The plant.
+    pub engine: Engine,
+    /// Hand a frame to the recorder every this many steps (0: never).
+    pub record_every: usize,
+}
+
+/// Runs `case` under `floor` for `steps` steps of `dt` on `options.engine`, calling `progress`
+/// with the step index and `on_frame` with every `options.record_every`-th state.
 pub fn run(
     case: &Case,
     floor: &FloorRecord,
     dt: f64,
     steps: usize,
     legs: Legs,
+    options: RunOptions,
     mut progress: impl FnMut(usize),
+    mut on_frame: impl FnMut(&viewer::Frame) -> Result<()>,
 ) -> Result<RunOutcome> {
     let sus = suspension(case)?;
     let modes = sus.modes().context("the mass matrix is singular")?;
@@ -83,8 +117,10 @@ pub fn run(
         Legs::InProcess => None,
     };
     let mut units: Vec<Box<dyn LegUnit>> = Vec::new();
+    let mut phi_max: f64 = 0.0;
     for d in &sus.dampers {
         let set = config::dataset(&d.dataset, None)?;
+        phi_max = phi_max.max(set.phi_max_a);
         units.push(match &fmu {
             Some(f) => {
                 let params = LegParameters {
@@ -118,25 +154,57 @@ pub fn run(
     } else {
         None
     };
-    let mut plant = plant_for(case, &sus)?;
-    let corner = sus
-        .accelerometer("top_corner")
-        .context("the configuration has no `top_corner` accelerometer")?;
+    let mut plant = make_plant(options.engine, case, &sus)?;
+    plant.start_on(floor);
+    let corner = Vector3::from(
+        sus.accelerometers
+            .iter()
+            .find(|(n, _)| n == "top_corner")
+            .context("the configuration has no `top_corner` accelerometer")?
+            .1,
+    );
     let (mut acc, mut rel, mut flo) = (
         [vec![0.0; steps], vec![0.0; steps], vec![0.0; steps]],
         [vec![0.0; steps], vec![0.0; steps], vec![0.0; steps]],
         [vec![0.0; steps], vec![0.0; steps], vec![0.0; steps]],
     );
-    let mut events: Vec<Event> = Vec::new();
+    let mut monitor = LimitMonitor::new(&sus);
     let mut forces = vec![0.0; units.len()];
-    let stroke_half = 3.0 * 0.0254; // 5.2.1.1: ±3 in about mid-stroke
-    let spring_limit = 5.68 * 0.0254; // 5.5.3: deflection no larger than the coil's outer diameter
+    let mut currents = vec![0.0; units.len()];
     let cg = sus.cg();
-    let seats: Vec<nalgebra::Vector3<f64>> =
-        sus.springs.iter().map(|s| nalgebra::Vector3::from(s.body_point) - cg).collect();
-    // 5.5.3: the CG must stay inside the horizontal perimeter of the springs' floor attachments.
-    let (x_lim, y_lim) =
-        seats.iter().fold((0.0f64, 0.0f64), |(x, y), p| (x.max(p.x.abs()), y.max(p.y.abs())));
+    let frame = |plant: &dyn Plant, forces: &[f64], currents: &[f64], a: &Vector3<f64>| {
+        let g = plant.geometry(floor);
+        let q = g.cabinet.rotation.quaternion();
+        viewer::Frame {
+            time_s: plant.time(),
+            cabinet_translation_m: g.cabinet.translation.vector.into(),
+            cabinet_quaternion_xyzw: [q.i, q.j, q.k, q.w],
+            floor_offset_m: g.floor_offset.into(),
+            legs: g
+                .legs
+                .iter()
+                .enumerate()
+                .map(|(i, (d, p))| viewer::LegFrame {
+                    pivot_m: (*d).into(),
+                    pin_m: (*p).into(),
+                    force_n: forces[i],
+                    current_a: currents[i],
+                    stroke_m: plant.leg_inputs(i, floor, case.temperature_c).stroke_m
+                        - sus.dampers[i].q_star_m,
+                })
+                .collect(),
+            springs: g
+                .springs
+                .iter()
+                .map(|(a, c, f)| viewer::SpringFrame { free_end_m: (*a).into(), seat_m: (*c).into(), force_n: *f })
+                .collect(),
+            corner_m: g.cabinet.transform_point(&corner.into()).coords.into(),
+            corner_accel_mps2: (*a).into(),
+        }
+    };
+    if options.record_every > 0 {
+        on_frame(&frame(plant.as_ref(), &forces, &currents, &Vector3::zeros()))?;
+    }
     for k in 0..steps {
         let t = plant.time();
         let mut inputs: Vec<_> =
@@ -153,40 +221,27 @@ pub fn run(
         }
         for (i, (unit, u)) in units.iter_mut().zip(&inputs).enumerate() {
             unit.set_inputs(u)?;
-            forces[i] = unit.outputs()?.force_n;
+            let out = unit.outputs()?;
+            forces[i] = out.force_n;
+            currents[i] = out.current_a;
             unit.step(t, dt)?;
-            if (u.stroke_m - sus.dampers[i].q_star_m).abs() > stroke_half
-                && !events.iter().any(|e| e.element == sus.dampers[i].name)
-            {
-                events.push(Event {
-                    time_s: t,
-                    kind: "end-stop contact: stroke beyond ±3 in from mid-stroke".into(),
-                    element: sus.dampers[i].name.clone(),
-                });
-            }
         }
-        plant.step(&forces, floor, dt);
+        plant.step(&forces, floor, dt)?;
         let (w, _, wa) = floor.at(plant.time());
-        let wv = nalgebra::Vector3::from(w);
-        for (j, (s, p)) in sus.springs.iter().zip(&seats).enumerate() {
-            let axis = nalgebra::Vector3::from(s.axis).normalize();
-            let deflection =
-                s.preload_compression_m - (plant.point_displacement(p) - wv).dot(&axis);
-            let name = format!("spring{}", j + 1);
-            if deflection.abs() > spring_limit && !events.iter().any(|e| e.element == name) {
-                events.push(Event { time_s: plant.time(), kind: format!("spring deflection {:.3} in beyond the coil's 5.68 in outer diameter (5.5.3)", deflection / 0.0254), element: name });
-            }
-        }
-        let cg_rel = plant.point_displacement(&nalgebra::Vector3::zeros()) - wv;
-        if (cg_rel.x.abs() > x_lim || cg_rel.y.abs() > y_lim)
-            && !events.iter().any(|e| e.element == "cabinet")
-        {
-            events.push(Event {
-                time_s: plant.time(),
-                kind: "CG outside the perimeter of the spring attachments (5.5.3)".into(),
-                element: "cabinet".into(),
-            });
-        }
+        let wv = Vector3::from(w);
+        let strokes: Vec<f64> = (0..units.len())
+            .map(|i| plant.leg_inputs(i, floor, case.temperature_c).stroke_m - sus.dampers[i].q_star_m)
+            .collect();
+        let compressions = plant.spring_compressions(floor);
+        let cg_rel = plant.point_displacement(&cg) - wv;
+        monitor.check(
+            plant.time(),
+            &LimitReading {
+                stroke_from_mid_m: &strokes,
+                spring_compression_m: &compressions,
+                cg_offset_m: [cg_rel.x, cg_rel.y],
+            },
+        );
         let a = plant.point_acceleration(&corner);
         let d = plant.point_displacement(&corner);
         for ax in 0..3 {
@@ -199,8 +254,11 @@ pub fn run(
             "the co-simulation diverged at t = {} s",
             plant.time()
         );
+        if options.record_every > 0 && (k + 1) % options.record_every == 0 {
+            on_frame(&frame(plant.as_ref(), &forces, &currents, &a))?;
+        }
         progress(k);
     }
     let metrics = compute(&acc, &rel, Some(&flo), 1.0 / dt, &freqs, &MetricOptions::default());
-    Ok(RunOutcome { metrics, mode_frequencies: freqs, events })
+    Ok(RunOutcome { metrics, mode_frequencies: freqs, events: monitor.into_events() })
 }

@@ -180,6 +180,7 @@ pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result
     };
     let mut sim = ReferenceSimulation::new(&sus, plants, controllers, settings.dt, false)
         .with_force_scale(case.force_scale);
+    sim.start_on(floor);
     let corner = sus
         .accelerometer("top_corner")
         .context("the configuration has no `top_corner` accelerometer")?;

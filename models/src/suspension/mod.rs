@@ -118,6 +118,9 @@ pub struct Suspension {
     pub name: String,
     /// Outer size of the payload box [m] (x, y, z), from the payload's visual box.
     pub payload_size_m: [f64; 3],
+    /// Centre of the payload's visual box in the payload frame [m].
+    #[serde(default)]
+    pub payload_box_center_m: [f64; 3],
     /// Named accelerometer locations in the payload frame [m] (`top_corner`, `cg`, …).
     pub accelerometers: Vec<(String, [f64; 3])>,
     /// The payload.

@@ -79,6 +79,19 @@ impl RigidPlant {
         })
     }
 
+    /// Starts at equilibrium relative to the floor where `floor` begins: displaced with w̄(0)
+    /// and moving with ẇ̄(0) (a record need not start at rest or at zero).
+    pub fn start_on(&mut self, floor: &dyn FloorMotion) {
+        let (w, wd, _) = floor.at(self.time);
+        self.x = Self::lift(&w);
+        self.v = Self::lift(&wd);
+    }
+
+    /// The generalized displacement from equilibrium [x, y, z, φ, θ, ψ] (4.1) [m, rad].
+    pub fn displacement(&self) -> [f64; 6] {
+        self.x.into()
+    }
+
     /// Time [s].
     pub fn time(&self) -> f64 {
         self.time

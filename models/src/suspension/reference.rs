@@ -157,6 +157,13 @@ impl ReferenceSimulation {
         self
     }
 
+    /// Starts at equilibrium relative to the floor where `floor` begins: displaced with w̄(0)
+    /// and moving with ẇ̄(0) (a record need not start at rest or at zero).
+    pub fn start_on(&mut self, floor: &dyn FloorMotion) {
+        let (w, wd, _) = floor.at(self.time);
+        self.set_state([w[0], w[1], w[2], 0.0, 0.0, 0.0], [wd[0], wd[1], wd[2], 0.0, 0.0, 0.0]);
+    }
+
     /// Sets the initial displacement and velocity from equilibrium.
     pub fn set_state(&mut self, displacement: [f64; 6], velocity: [f64; 6]) {
         self.x = Vector6::from(displacement);

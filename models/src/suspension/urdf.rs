@@ -239,14 +239,14 @@ impl Suspension {
             inertia_kg_m2: tensor.transpose().into(),
             cg_m: inertial.origin.xyz.0,
         };
-        let payload_size_m = payload_link
+        let (payload_size_m, payload_box_center_m) = payload_link
             .visual
             .iter()
             .find_map(|v| match &v.geometry {
-                urdf_rs::Geometry::Box { size } => Some(size.0),
+                urdf_rs::Geometry::Box { size } => Some((size.0, v.origin.xyz.0)),
                 _ => None,
             })
-            .unwrap_or([0.0; 3]);
+            .unwrap_or(([0.0; 3], [0.0; 3]));
         let payload_pose = global[payload_name];
         // A point given in `link`'s frame, expressed in the payload frame at equilibrium.
         let in_payload = |link: &str, p: Isometry3<f64>| payload_pose.inverse() * global[link] * p;
@@ -469,6 +469,7 @@ impl Suspension {
         Ok(Suspension {
             name: robot.name.clone(),
             payload_size_m,
+            payload_box_center_m,
             accelerometers,
             payload,
             springs,

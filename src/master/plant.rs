@@ -1,0 +1,208 @@
+//! The plants the master can couple to the damper legs, behind one interface: the Rapier scene
+//! (`scene`, the default) and the small-angle reference plant of chapter 4 (`reference`). Both
+//! take held axial damper forces and give the sensor readings of 4.58/4.89 and table 5.1.
+
+use anyhow::Result;
+use models::leg::LegInputs;
+use models::suspension::Suspension;
+use models::suspension::plant::RigidPlant;
+use models::suspension::reference::FloorMotion;
+use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+use serde::Serialize;
+
+/// Which plant a run couples to the legs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Engine {
+    /// The Rapier multibody scene built from the URDF (large motion, gravity on the tilted
+    /// cabinet, leg masses).
+    Scene,
+    /// The small-angle reference plant of chapter 4 (4.41).
+    Reference,
+}
+
+/// Where the bodies are, for the recording.
+#[derive(Debug, Clone)]
+pub struct Geometry {
+    /// The cabinet frame's pose (identity at equilibrium).
+    pub cabinet: Isometry3<f64>,
+    /// Floor displacement w̄ [m].
+    pub floor_offset: Vector3<f64>,
+    /// Each leg's floor pivot and cabinet pin, world [m].
+    pub legs: Vec<(Vector3<f64>, Vector3<f64>)>,
+    /// Each spring's free end and seat, world [m], and its force magnitude [N].
+    pub springs: Vec<(Vector3<f64>, Vector3<f64>, f64)>,
+}
+
+/// A plant as the master drives it. Points are in the cabinet frame.
+pub trait Plant {
+    /// Time [s].
+    fn time(&self) -> f64;
+    /// Starts at equilibrium relative to where `floor` begins (before the first step).
+    fn start_on(&mut self, floor: &dyn FloorMotion);
+    /// Leg `i`'s sensor readings.
+    fn leg_inputs(&self, i: usize, floor: &dyn FloorMotion, temperature_c: f64) -> LegInputs;
+    /// Generalized velocity [v_CG; ω] (4.89).
+    fn velocity(&self) -> [f64; 6];
+    /// Advances by `h` with the damper forces held.
+    fn step(&mut self, forces: &[f64], floor: &dyn FloorMotion, h: f64) -> Result<()>;
+    /// Absolute acceleration of point `p` [m/s²].
+    fn point_acceleration(&self, p: &Vector3<f64>) -> Vector3<f64>;
+    /// Displacement of point `p` from equilibrium [m].
+    fn point_displacement(&self, p: &Vector3<f64>) -> Vector3<f64>;
+    /// Each spring's axial compression from its free length [m].
+    fn spring_compressions(&self, floor: &dyn FloorMotion) -> Vec<f64>;
+    /// Body positions for the recording.
+    fn geometry(&self, floor: &dyn FloorMotion) -> Geometry;
+}
+
+/// The reference plant with the suspension it was built from.
+pub struct ReferencePlant {
+    plant: RigidPlant,
+    sus: Suspension,
+}
+
+impl ReferencePlant {
+    /// The reference plant of `sus` whose dampers rest with `rest_forces`.
+    pub fn new(sus: &Suspension, rest_forces: Vec<f64>) -> Self {
+        Self { plant: RigidPlant::new(sus, rest_forces, false), sus: sus.clone() }
+    }
+
+    fn pose(&self) -> Isometry3<f64> {
+        let x = self.plant.displacement();
+        let rot = UnitQuaternion::from_scaled_axis(Vector3::new(x[3], x[4], x[5]));
+        let cg = self.sus.cg();
+        Isometry3::from_parts((cg + Vector3::new(x[0], x[1], x[2]) - rot * cg).into(), rot)
+    }
+}
+
+impl Plant for ReferencePlant {
+    fn time(&self) -> f64 {
+        self.plant.time()
+    }
+
+    fn start_on(&mut self, floor: &dyn FloorMotion) {
+        self.plant.start_on(floor);
+    }
+
+    fn leg_inputs(&self, i: usize, floor: &dyn FloorMotion, temperature_c: f64) -> LegInputs {
+        self.plant.leg_inputs(i, floor, temperature_c)
+    }
+
+    fn velocity(&self) -> [f64; 6] {
+        self.plant.velocity()
+    }
+
+    fn step(&mut self, forces: &[f64], floor: &dyn FloorMotion, h: f64) -> Result<()> {
+        self.plant.step(forces, floor, h);
+        Ok(())
+    }
+
+    fn point_acceleration(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.plant.point_acceleration(&(p - self.sus.cg()))
+    }
+
+    fn point_displacement(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.plant.point_displacement(&(p - self.sus.cg()))
+    }
+
+    fn spring_compressions(&self, floor: &dyn FloorMotion) -> Vec<f64> {
+        let w = Vector3::from(floor.at(self.time()).0);
+        self.sus
+            .springs
+            .iter()
+            .map(|s| {
+                let axis = Vector3::from(s.axis).normalize();
+                s.preload_compression_m - (self.point_displacement(&s.body_point.into()) - w).dot(&axis)
+            })
+            .collect()
+    }
+
+    fn geometry(&self, floor: &dyn FloorMotion) -> Geometry {
+        let w = Vector3::from(floor.at(self.time()).0);
+        let pose = self.pose();
+        let compressions = self.spring_compressions(floor);
+        Geometry {
+            cabinet: pose,
+            floor_offset: w,
+            legs: self
+                .sus
+                .dampers
+                .iter()
+                .map(|d| (Vector3::from(d.floor_point) + w, pose.transform_point(&d.body_point.into()).coords))
+                .collect(),
+            springs: self
+                .sus
+                .springs
+                .iter()
+                .zip(compressions)
+                .map(|(s, c)| {
+                    let seat = Vector3::from(s.body_point);
+                    let free = seat + Vector3::from(s.axis).normalize() * s.preload_compression_m + w;
+                    (free, pose.transform_point(&seat.into()).coords, s.axial_n_per_m * c.abs())
+                })
+                .collect(),
+        }
+    }
+}
+
+/// The Rapier scene.
+pub struct ScenePlant {
+    scene: scene::Scene,
+}
+
+impl ScenePlant {
+    /// The scene of `sus` whose dampers rest with `rest_forces`.
+    pub fn new(sus: &Suspension, rest_forces: &[f64]) -> Result<Self> {
+        Ok(Self { scene: scene::Scene::new(sus, rest_forces, scene::SceneOptions::default())? })
+    }
+}
+
+impl Plant for ScenePlant {
+    fn time(&self) -> f64 {
+        self.scene.time()
+    }
+
+    fn start_on(&mut self, floor: &dyn FloorMotion) {
+        self.scene.start_on(floor);
+    }
+
+    fn leg_inputs(&self, i: usize, _floor: &dyn FloorMotion, temperature_c: f64) -> LegInputs {
+        self.scene.leg_inputs(i, temperature_c)
+    }
+
+    fn velocity(&self) -> [f64; 6] {
+        self.scene.velocity()
+    }
+
+    fn step(&mut self, forces: &[f64], floor: &dyn FloorMotion, h: f64) -> Result<()> {
+        Ok(self.scene.step(forces, floor, h)?)
+    }
+
+    fn point_acceleration(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.scene.point_acceleration(p)
+    }
+
+    fn point_displacement(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.scene.point_displacement(p)
+    }
+
+    fn spring_compressions(&self, _floor: &dyn FloorMotion) -> Vec<f64> {
+        self.scene.spring_compressions()
+    }
+
+    fn geometry(&self, _floor: &dyn FloorMotion) -> Geometry {
+        let forces = self.scene.spring_forces();
+        Geometry {
+            cabinet: self.scene.cabinet_pose(),
+            floor_offset: self.scene.floor_displacement(),
+            legs: (0..self.scene.leg_count()).map(|i| self.scene.leg_ends(i)).collect(),
+            springs: (0..self.scene.spring_count())
+                .map(|j| {
+                    let (a, c) = self.scene.spring_ends(j);
+                    (a, c, forces[j].norm())
+                })
+                .collect(),
+        }
+    }
+}

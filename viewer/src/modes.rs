@@ -1,0 +1,183 @@
+//! Mode shapes as animations: each mode in its own 3D view of a grid, the cabinet (with its
+//! springs and dampers) oscillating in the mode's shape over a translucent undeformed cabinet,
+//! all views driven by one looping `phase` timeline, each titled with the mode's name,
+//! frequency and effectiveness ε (6.4).
+
+use crate::{ViewerError, commit, open, paths, rerun_err};
+use re_sdk::blueprint::components::{LoopMode, PlayState};
+use re_sdk::blueprint::{Blueprint, ContainerLike, Grid, Spatial3DView, TimePanel};
+use re_sdk_types::archetypes::{Boxes3D, LineStrips3D, Transform3D, ViewCoordinates};
+use re_sdk_types::components::FillMode;
+use re_sdk_types::datatypes::Quaternion;
+use std::path::{Path, PathBuf};
+
+/// The suspension at rest, for drawing its modes (world axes = cabinet frame at equilibrium).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModesLayout {
+    /// Configuration name.
+    pub name: String,
+    /// Cabinet box size [m].
+    pub cabinet_size_m: [f64; 3],
+    /// Box centre in the cabinet frame [m].
+    pub cabinet_box_center_m: [f64; 3],
+    /// CG in the cabinet frame [m].
+    pub cg_m: [f64; 3],
+    /// Each damper leg's floor pivot and cabinet pin [m].
+    pub legs: Vec<([f64; 3], [f64; 3])>,
+    /// Each spring's free end (floor) and seat (cabinet) [m].
+    pub springs: Vec<([f64; 3], [f64; 3])>,
+    /// Largest displacement of a box corner in the animation [m].
+    pub amplitude_m: f64,
+    /// Frames per cycle on the `phase` timeline.
+    pub frames_per_cycle: usize,
+}
+
+/// One mode to animate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeShape {
+    /// Mode name ("1st rocking x", …).
+    pub name: String,
+    /// Frequency [Hz].
+    pub frequency_hz: f64,
+    /// Effectiveness factor ε (6.4).
+    pub effectiveness: f64,
+    /// Shape [x, y, z, φ, θ, ψ] at the CG [m, rad].
+    pub shape: [f64; 6],
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+
+fn norm(a: [f64; 3]) -> f64 {
+    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
+}
+
+/// Rotates `p` by the rotation vector `r` (Rodrigues).
+fn rotate(r: [f64; 3], p: [f64; 3]) -> [f64; 3] {
+    let a = norm(r);
+    if a < 1e-15 {
+        return p;
+    }
+    let k = r.map(|c| c / a);
+    let kxp = cross(k, p);
+    let kdp = k[0] * p[0] + k[1] * p[1] + k[2] * p[2];
+    std::array::from_fn(|i| p[i] * a.cos() + kxp[i] * a.sin() + k[i] * kdp * (1.0 - a.cos()))
+}
+
+fn quaternion(r: [f64; 3]) -> [f32; 4] {
+    let a = norm(r);
+    if a < 1e-15 {
+        return [0.0, 0.0, 0.0, 1.0];
+    }
+    let s = (a / 2.0).sin() / a;
+    [(r[0] * s) as f32, (r[1] * s) as f32, (r[2] * s) as f32, (a / 2.0).cos() as f32]
+}
+
+/// Entity of mode `k` (0-based).
+pub fn mode_entity(k: usize) -> String {
+    format!("{}/mode{}", paths::MODES, k + 1)
+}
+
+fn title(m: &ModeShape) -> String {
+    format!("{} — {:.2} Hz, ε = {:.2}", m.name, m.frequency_hz, m.effectiveness)
+}
+
+/// Writes the animated `modes` of `layout` to `path` (via `path.partial`).
+pub fn record_modes(
+    path: impl AsRef<Path>,
+    layout: &ModesLayout,
+    modes: &[ModeShape],
+) -> Result<PathBuf, ViewerError> {
+    let path = path.as_ref().to_path_buf();
+    let columns = (modes.len() as f64).sqrt().ceil().max(1.0) as u32;
+    let views: Vec<ContainerLike> = modes
+        .iter()
+        .enumerate()
+        .map(|(k, m)| Spatial3DView::new(title(m)).with_origin(format!("/{}", mode_entity(k))).into())
+        .collect();
+    let blueprint = Blueprint::new(Grid::new(views).with_grid_columns(columns))
+        .with_auto_layout(false)
+        .with_auto_views(false)
+        .with_time_panel(
+            TimePanel::new()
+                .with_timeline(paths::PHASE)
+                .with_fps(layout.frames_per_cycle as f64)
+                .with_play_state(PlayState::Playing)
+                .with_loop_mode(LoopMode::All),
+        );
+    let (rec, partial) = open(&path, "mrsim-modes", blueprint)?;
+    let err = rerun_err(&path);
+    let half = layout.cabinet_size_m.map(|s| (s / 2.0) as f32);
+    let center = layout.cabinet_box_center_m.map(|c| c as f32);
+    let cg = layout.cg_m;
+    let corners: Vec<[f64; 3]> = (0..8)
+        .map(|b| {
+            std::array::from_fn(|i| {
+                let sign = if b >> i & 1 == 1 { 1.0 } else { -1.0 };
+                layout.cabinet_box_center_m[i] + sign * layout.cabinet_size_m[i] / 2.0 - cg[i]
+            })
+        })
+        .collect();
+    for (k, m) in modes.iter().enumerate() {
+        let root = mode_entity(k);
+        rec.log_static(root.clone(), &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(&err)?;
+        rec.log_static(
+            format!("{root}/undeformed"),
+            &Boxes3D::from_centers_and_half_sizes([center], [half])
+                .with_colors([[200u8, 200, 210, 60]])
+                .with_fill_mode(FillMode::Solid),
+        )
+        .map_err(&err)?;
+        rec.log_static(
+            format!("{root}/cabinet/box"),
+            &Boxes3D::from_centers_and_half_sizes([center], [half])
+                .with_colors([[255u8, 140, 30, 255]])
+                .with_labels([title(m)]),
+        )
+        .map_err(&err)?;
+        let t = [m.shape[0], m.shape[1], m.shape[2]];
+        let r = [m.shape[3], m.shape[4], m.shape[5]];
+        let biggest = corners
+            .iter()
+            .map(|c| {
+                let rc = cross(r, *c);
+                norm([t[0] + rc[0], t[1] + rc[1], t[2] + rc[2]])
+            })
+            .fold(0.0, f64::max);
+        let scale = layout.amplitude_m / biggest.max(1e-12);
+        for j in 0..layout.frames_per_cycle {
+            let s = scale * (2.0 * std::f64::consts::PI * j as f64 / layout.frames_per_cycle as f64).sin();
+            let rot = r.map(|c| c * s);
+            let moved = |p: [f64; 3]| -> [f32; 3] {
+                let rel = [p[0] - cg[0], p[1] - cg[1], p[2] - cg[2]];
+                let q = rotate(rot, rel);
+                std::array::from_fn(|i| (cg[i] + t[i] * s + q[i]) as f32)
+            };
+            rec.set_time_sequence(paths::PHASE, j as i64);
+            let origin = moved([0.0; 3]);
+            rec.log(
+                format!("{root}/cabinet"),
+                &Transform3D::from_translation_rotation(origin, Quaternion::from_xyzw(quaternion(rot))),
+            )
+            .map_err(&err)?;
+            let f32s = |p: [f64; 3]| p.map(|c| c as f32);
+            rec.log(
+                format!("{root}/legs"),
+                &LineStrips3D::new(layout.legs.iter().map(|(a, b)| vec![f32s(*a), moved(*b)]))
+                    .with_colors([[255u8, 120, 0, 255]])
+                    .with_radii([0.012f32]),
+            )
+            .map_err(&err)?;
+            rec.log(
+                format!("{root}/springs"),
+                &LineStrips3D::new(layout.springs.iter().map(|(a, b)| vec![f32s(*a), moved(*b)]))
+                    .with_colors([[60u8, 110, 230, 255]])
+                    .with_radii([0.02f32]),
+            )
+            .map_err(&err)?;
+        }
+    }
+    commit(rec, &partial, &path)?;
+    Ok(path)
+}
