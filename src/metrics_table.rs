@@ -66,7 +66,9 @@ pub fn print(m: &Metrics) {
 /// The metrics (and the events of the run) as a markdown document for the recording.
 pub fn markdown(m: &Metrics, events: &[models::suspension::limits::Event]) -> String {
     let d = m.display();
-    let mut s = String::from("# Metrics (table 5.1), top corner\n\n| | | value | SI |\n|---|---|---:|---:|\n");
+    let mut s = String::from(
+        "# Metrics (table 5.1), top corner\n\n| | | value | SI |\n|---|---|---:|---:|\n",
+    );
     for (k, (name, desc)) in NAMES.iter().enumerate() {
         let (unit, si_unit) = if k == 9 { ("in", "m") } else { ("g", "m/s²") };
         s += &format!("| {name} | {desc} | {:.4} {unit} | {:.4} {si_unit} |\n", d[k], m.m[k]);

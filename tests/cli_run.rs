@@ -1,13 +1,18 @@
 //! End-to-end checks of `mrsim run`: the co-simulation through the FMU equals the in-process
-//! cross-check bit for bit, for decentralized and centralized control, and keeps its JSON contract.
+//! cross-check bit for bit, for decentralized and centralized control, on both engines; its JSON
+//! contract; its Rerun recording read back by the Python rerun-sdk; the modes recording; errors.
 
 mod common;
 
-use common::{mrsim, scratch};
+use common::{mrsim, python, root, run_tool, scratch};
+use std::process::Command;
 
 fn run(extra: &[&str], name: &str) -> serde_json::Value {
     let json = scratch("cli_run", name);
     let mut args = vec!["run", "--json", json.to_str().unwrap()];
+    if !extra.contains(&"--rrd") {
+        args.push("--no-rrd");
+    }
     args.extend_from_slice(extra);
     if !extra.contains(&"--duration") {
         args.extend_from_slice(&["--duration", "5"]);
@@ -18,17 +23,24 @@ fn run(extra: &[&str], name: &str) -> serde_json::Value {
 }
 
 /// The FMU path (one instance per leg, loaded through the fmi crate) and the in-process path give
-/// identical metrics: the FMU adds nothing and loses nothing.
+/// identical metrics and cabinet trajectories on the Rapier scene and on the reference plant:
+/// the FMU adds nothing and loses nothing (equality is exact, stronger than 1e-12 relative).
 #[test]
 fn fmu_and_in_process_runs_are_identical() {
-    for control in ["skyhook", "central-skyhook", "smc"] {
-        let fmu =
-            run(&["--control", control, "--config", "trapezoid"], &format!("{control}_fmu.json"));
-        let lib = run(
-            &["--control", control, "--config", "trapezoid", "--in-process"],
-            &format!("{control}_lib.json"),
-        );
-        assert_eq!(fmu["metrics"], lib["metrics"], "{control}");
+    for (control, engine) in [
+        ("skyhook", "scene"),
+        ("central-skyhook", "scene"),
+        ("smc", "scene"),
+        ("skyhook", "reference"),
+    ] {
+        let base = ["--control", control, "--config", "trapezoid", "--engine", engine];
+        let fmu = run(&base, &format!("{control}_{engine}_fmu.json"));
+        let mut with_lib = base.to_vec();
+        with_lib.push("--in-process");
+        let lib = run(&with_lib, &format!("{control}_{engine}_lib.json"));
+        assert_eq!(fmu["metrics"], lib["metrics"], "{control} on {engine}");
+        assert_eq!(fmu["trajectory"], lib["trajectory"], "{control} on {engine}");
+        assert_eq!(fmu["engine"].as_str(), Some(engine));
         for key in ["scenario", "metrics", "metrics_display", "events", "wall_time_s", "sim_time_s"]
         {
             assert!(!fmu[key].is_null(), "JSON lacks {key}");
@@ -101,4 +113,87 @@ fn scenario_file_and_overrides() {
         !out.status.success()
             && String::from_utf8_lossy(&out.stderr).contains("unknown field `confg`")
     );
+}
+
+/// The recording of a run, read back with the Python rerun-sdk of the same version: the
+/// entities of the layout, one frame per 1/record-hz of simulated time, cabinet poses equal to
+/// the JSON trajectory, the time series, the metrics document and the default blueprint.
+#[test]
+fn run_recording_reads_back_in_the_rerun_sdk() {
+    let rrd = scratch("cli_run", "run.rrd");
+    let v = run(&["--duration", "3", "--rrd", rrd.to_str().unwrap()], "recorded.json");
+    assert_eq!(v["rrd"].as_str(), rrd.to_str());
+    assert_eq!(v["trajectory"].as_array().unwrap().len(), 301);
+    let json = scratch("cli_run", "recorded.json");
+    let text = run_tool(
+        Command::new(python())
+            .arg(root().join("tests/python/read_rrd.py"))
+            .arg("run")
+            .arg(&rrd)
+            .arg(&json),
+        "read_rrd.py run",
+    );
+    assert!(text.contains("301 cabinet poses match"), "{text}");
+}
+
+/// `mrsim modes --rrd`: six animated modes, one 3D view each titled with frequency and ε, all
+/// driven by one looping phase timeline — for both sources of modes.
+#[test]
+fn modes_recording_animates_six_modes() {
+    for source in ["reference", "scene"] {
+        let rrd = scratch("cli_run", &format!("modes_{source}.rrd"));
+        let out = mrsim(&["modes", "--source", source, "--rrd", rrd.to_str().unwrap()]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let text = run_tool(
+            Command::new(python())
+                .arg(root().join("tests/python/read_rrd.py"))
+                .arg("modes")
+                .arg(&rrd)
+                .arg("6"),
+            "read_rrd.py modes",
+        );
+        assert!(text.contains("6 animated modes"), "{text}");
+    }
+}
+
+/// Bad input is a clear error with a non-zero exit, and a failed run leaves no output that looks
+/// complete: a stale recording and JSON of an earlier run are removed, no partial file remains.
+#[test]
+fn failed_runs_leave_no_outputs() {
+    let rrd = scratch("cli_run", "failed.rrd");
+    let json = scratch("cli_run", "failed.json");
+    std::fs::write(&rrd, "stale").unwrap();
+    std::fs::write(&json, "stale").unwrap();
+    let fmu = scratch("cli_run", "not_an.fmu");
+    std::fs::write(&fmu, "not a zip").unwrap();
+    let out = mrsim(&[
+        "run",
+        "--duration",
+        "1",
+        "--damper-fmu",
+        fmu.to_str().unwrap(),
+        "--rrd",
+        rrd.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(!out.status.success());
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("not_an.fmu"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(!rrd.exists() && !json.exists(), "stale outputs survived a failed run");
+    let mut partial = rrd.clone().into_os_string();
+    partial.push(".partial");
+    assert!(!std::path::Path::new(&partial).exists());
+    for (args, needle) in [
+        (vec!["run", "--engine", "bullet"], "bullet"),
+        (vec!["run", "--record-hz", "0", "--no-rrd"], "--record-hz"),
+        (vec!["modes", "--source", "scene", "--gravity-stiffness"], "gravity"),
+    ] {
+        let out = mrsim(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success() && err.contains(needle), "{args:?}: {err}");
+    }
 }

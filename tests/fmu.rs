@@ -11,14 +11,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::OnceLock;
 
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn python() -> PathBuf {
-    let venv = std::env::var_os("MRSIM_VENV").map_or_else(|| root().join(".venv"), PathBuf::from);
-    venv.join("bin/python")
-}
+mod common;
+use common::{python, root, run_tool};
 
 fn scratch() -> PathBuf {
     let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("fmu");
@@ -48,16 +42,7 @@ fn fmu_path() -> &'static Path {
 }
 
 fn run_python(args: &[&std::ffi::OsStr], what: &str) -> String {
-    let out = Command::new(python()).args(args).output().unwrap_or_else(|e| {
-        panic!(
-            "{what}: cannot start {} ({e}); run scripts/test, which installs the tools",
-            python().display()
-        )
-    });
-    let text =
-        format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
-    assert!(out.status.success(), "{what} failed:\n{text}");
-    text
+    run_tool(Command::new(python()).args(args), what)
 }
 
 fn config(mode: i32) -> LegConfig {

@@ -4,33 +4,17 @@
 //! `check_urdf` comes from Debian's liburdfdom-tools and yourdfpy from the project virtual
 //! environment; `scripts/test` installs both. A missing tool fails these tests.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
 
 const CONFIGS: [&str; 5] = ["pyramid", "vertical", "trapezoid", "vee", "hexapod"];
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
 
 fn urdf_files() -> Vec<PathBuf> {
     CONFIGS.iter().map(|c| root().join("urdf").join(format!("{c}.urdf"))).collect()
 }
 
-fn venv_python() -> PathBuf {
-    let venv = std::env::var_os("MRSIM_VENV").map_or_else(|| root().join(".venv"), PathBuf::from);
-    venv.join("bin").join("python")
-}
-
-fn run(cmd: &mut Command, what: &str) -> String {
-    let out = cmd.output().unwrap_or_else(|e| {
-        panic!("{what} could not be started ({e}); run scripts/test, which installs it")
-    });
-    let text =
-        format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
-    assert!(out.status.success(), "{what} failed:\n{text}");
-    text
-}
+mod common;
+use common::{python as venv_python, root, run_tool as run};
 
 /// urdfdom's `check_urdf` parses every configuration into a tree rooted at the floor.
 #[test]

@@ -197,7 +197,16 @@ pub fn run(a: &BenchArgs) -> Result<()> {
             engine: crate::master::plant::Engine::Reference,
             record_every: 0,
         };
-        crate::master::run::run(&case, &cosim_floor, 1e-3, 60_000, legs, options, |_| {}, |_| Ok(()))?;
+        crate::master::run::run(
+            &case,
+            &cosim_floor,
+            1e-3,
+            60_000,
+            legs,
+            options,
+            |_| {},
+            |_| Ok(()),
+        )?;
         rtf[k] = 60.0 / start.elapsed().as_secs_f64();
     }
     let sus = crate::study::suspension(&case)?;

@@ -10,7 +10,7 @@ use std::path::PathBuf;
 /// Options of `mrsim modes`.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Examples:\n  mrsim modes --config pyramid\n  mrsim modes --config urdf/vee.urdf --json vee_modes.json\n  mrsim modes --config trapezoid --mass 272 --cg-fraction 0.3333333\n\n\
+    after_help = "Examples:\n  mrsim modes --config pyramid\n  mrsim modes --source scene --rrd out/modes.rrd\n  mrsim modes --config urdf/vee.urdf --json vee_modes.json\n  mrsim modes --config trapezoid --mass 272 --cg-fraction 0.3333333\n\n\
 Shapes are [x, y, z, phi, theta, psi] at the CG in metres and radians, normalized so that the largest\n\
 component is 1. JSON: {\"config\", \"modes\": [{\"name\", \"frequency_hz\", \"damping_ratio\", \"shape\",\n\
 \"effectiveness\", \"controllable\", ...}], \"effectiveness_mean\"}."
@@ -28,9 +28,27 @@ pub struct ModesArgs {
     /// spring and damper forces that carry the weight lose lever arm as the cabinet rocks.
     #[arg(long)]
     pub gravity_stiffness: bool,
+    /// Where the modes come from: the reference model of chapter 4 (4.44) or the Rapier scene's
+    /// own linearization (finite differences of its forces about the static equilibrium, leg
+    /// masses and gravity stiffness included).
+    #[arg(long, value_enum, default_value = "reference")]
+    pub source: Source,
     /// Write the table as JSON.
     #[arg(long, value_name = "PATH")]
     pub json: Option<PathBuf>,
+    /// Write every mode shape animated, one 3D view each, into this Rerun recording.
+    #[arg(long, value_name = "PATH.rrd")]
+    pub rrd: Option<PathBuf>,
+}
+
+/// Source of the modes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Source {
+    /// The small-angle reference model.
+    Reference,
+    /// The Rapier scene's linearization.
+    Scene,
 }
 
 #[derive(Serialize)]
@@ -52,6 +70,7 @@ struct ModesReport {
     cg_height_m: f64,
     damper_temperature_c: f64,
     gravity_stiffness: bool,
+    source: Source,
     modes: Vec<ModeRow>,
     effectiveness_mean: f64,
 }
@@ -63,7 +82,30 @@ pub fn run(a: &ModesArgs) -> Result<()> {
         let height = sus.payload_size_m[2];
         sus = sus.with_payload(mass, fraction * height, inertia);
     }
-    let modes = sus.modes_with(a.gravity_stiffness).context("the mass matrix is singular")?;
+    let modes = match a.source {
+        Source::Reference => {
+            sus.modes_with(a.gravity_stiffness).context("the mass matrix is singular")?
+        }
+        Source::Scene => {
+            anyhow::ensure!(
+                !a.gravity_stiffness,
+                "--gravity-stiffness applies to the reference model; the scene always has gravity"
+            );
+            let rest = sus
+                .dampers
+                .iter()
+                .map(|d| {
+                    let set = config::dataset(&d.dataset, None)?;
+                    Ok(models::damper::LumpedDamper::new(set.model_at(a.temperature)?, d.q_star_m)
+                        .rest_force(0.0))
+                })
+                .collect::<Result<Vec<f64>>>()?;
+            let scene = scene::Scene::new(&sus, &rest, scene::SceneOptions::default())?;
+            let a =
+                scene.linearize().state_matrix().context("the scene's mass matrix is singular")?;
+            sus.modes_of(&a)
+        }
+    };
     let rows: Vec<ModeRow> = modes
         .iter()
         .map(|m| ModeRow {
@@ -83,7 +125,8 @@ pub fn run(a: &ModesArgs) -> Result<()> {
         payload_mass_kg: sus.payload.mass_kg,
         cg_height_m: sus.payload.cg_m[2],
         damper_temperature_c: a.temperature,
-        gravity_stiffness: a.gravity_stiffness,
+        gravity_stiffness: a.gravity_stiffness || a.source == Source::Scene,
+        source: a.source,
         modes: rows,
         effectiveness_mean: mean,
     };
@@ -95,7 +138,11 @@ pub fn run(a: &ModesArgs) -> Result<()> {
         sus.springs.len(),
         sus.dampers.len(),
         a.temperature,
-        if a.gravity_stiffness { ", with gravity stiffness" } else { "" }
+        match a.source {
+            Source::Scene => ", the Rapier scene's linearization",
+            Source::Reference if a.gravity_stiffness => ", reference model with gravity stiffness",
+            Source::Reference => ", reference model",
+        }
     );
     say!(
         "  {:<22} {:>8} {:>7} {:>6} {:>12}   shape [x y z phi theta psi]",
@@ -121,6 +168,44 @@ pub fn run(a: &ModesArgs) -> Result<()> {
     if let Some(path) = &a.json {
         std::fs::write(path, serde_json::to_string_pretty(&report)? + "\n")
             .with_context(|| format!("cannot write {}", path.display()))?;
+    }
+    if let Some(path) = &a.rrd {
+        let layout = viewer::ModesLayout {
+            name: sus.name.clone(),
+            cabinet_size_m: sus.payload_size_m,
+            cabinet_box_center_m: sus.payload_box_center_m,
+            cg_m: sus.payload.cg_m,
+            legs: sus.dampers.iter().map(|d| (d.floor_point, d.body_point)).collect(),
+            springs: sus
+                .springs
+                .iter()
+                .map(|s| {
+                    let free: [f64; 3] = std::array::from_fn(|k| {
+                        s.body_point[k] + s.axis[k] * s.preload_compression_m
+                    });
+                    (free, s.body_point)
+                })
+                .collect(),
+            amplitude_m: 0.15,
+            frames_per_cycle: 48,
+        };
+        let shapes: Vec<viewer::ModeShape> = report
+            .modes
+            .iter()
+            .map(|m| viewer::ModeShape {
+                name: m.name.clone(),
+                frequency_hz: m.frequency_hz,
+                effectiveness: m.effectiveness,
+                shape: m.shape,
+            })
+            .collect();
+        let written = viewer::record_modes(path, &layout, &shapes)?;
+        say!(
+            "  recording: {} ({} modes animated; open with `rerun {}`)",
+            written.display(),
+            shapes.len(),
+            written.display()
+        );
     }
     Ok(())
 }

@@ -277,7 +277,11 @@ pub fn run(a: &RunArgs) -> Result<()> {
         Some(r) => {
             let frames = r.frames();
             let path = r.finish(&metrics_table::markdown(&outcome.metrics, &outcome.events))?;
-            say!("  recording: {} ({frames} frames; open with `rerun {}`)", path.display(), path.display());
+            say!(
+                "  recording: {} ({frames} frames; open with `rerun {}`)",
+                path.display(),
+                path.display()
+            );
             Some(path)
         }
         None => None,

@@ -113,7 +113,8 @@ impl Plant for ReferencePlant {
             .iter()
             .map(|s| {
                 let axis = Vector3::from(s.axis).normalize();
-                s.preload_compression_m - (self.point_displacement(&s.body_point.into()) - w).dot(&axis)
+                s.preload_compression_m
+                    - (self.point_displacement(&s.body_point.into()) - w).dot(&axis)
             })
             .collect()
     }
@@ -129,7 +130,12 @@ impl Plant for ReferencePlant {
                 .sus
                 .dampers
                 .iter()
-                .map(|d| (Vector3::from(d.floor_point) + w, pose.transform_point(&d.body_point.into()).coords))
+                .map(|d| {
+                    (
+                        Vector3::from(d.floor_point) + w,
+                        pose.transform_point(&d.body_point.into()).coords,
+                    )
+                })
                 .collect(),
             springs: self
                 .sus
@@ -138,7 +144,8 @@ impl Plant for ReferencePlant {
                 .zip(compressions)
                 .map(|(s, c)| {
                     let seat = Vector3::from(s.body_point);
-                    let free = seat + Vector3::from(s.axis).normalize() * s.preload_compression_m + w;
+                    let free =
+                        seat + Vector3::from(s.axis).normalize() * s.preload_compression_m + w;
                     (free, pose.transform_point(&seat.into()).coords, s.axial_n_per_m * c.abs())
                 })
                 .collect(),

@@ -196,7 +196,11 @@ pub fn run(
             springs: g
                 .springs
                 .iter()
-                .map(|(a, c, f)| viewer::SpringFrame { free_end_m: (*a).into(), seat_m: (*c).into(), force_n: *f })
+                .map(|(a, c, f)| viewer::SpringFrame {
+                    free_end_m: (*a).into(),
+                    seat_m: (*c).into(),
+                    force_n: *f,
+                })
                 .collect(),
             corner_m: g.cabinet.transform_point(&corner.into()).coords.into(),
             corner_accel_mps2: (*a).into(),
@@ -230,7 +234,9 @@ pub fn run(
         let (w, _, wa) = floor.at(plant.time());
         let wv = Vector3::from(w);
         let strokes: Vec<f64> = (0..units.len())
-            .map(|i| plant.leg_inputs(i, floor, case.temperature_c).stroke_m - sus.dampers[i].q_star_m)
+            .map(|i| {
+                plant.leg_inputs(i, floor, case.temperature_c).stroke_m - sus.dampers[i].q_star_m
+            })
             .collect();
         let compressions = plant.spring_compressions(floor);
         let cg_rel = plant.point_displacement(&cg) - wv;

@@ -15,3 +15,26 @@ pub fn scratch(suite: &str, name: &str) -> PathBuf {
     std::fs::create_dir_all(&dir).unwrap();
     dir.join(name)
 }
+
+/// The repository root.
+pub fn root() -> &'static std::path::Path {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The project virtual environment's Python (`MRSIM_VENV`, else `.venv`), where `scripts/test`
+/// installs the Python test tools.
+pub fn python() -> PathBuf {
+    let venv = std::env::var_os("MRSIM_VENV").map_or_else(|| root().join(".venv"), PathBuf::from);
+    venv.join("bin").join("python")
+}
+
+/// Runs `cmd`, failing loudly if it cannot start or fails; returns stdout and stderr.
+pub fn run_tool(cmd: &mut Command, what: &str) -> String {
+    let out = cmd.output().unwrap_or_else(|e| {
+        panic!("{what} could not be started ({e}); run scripts/test, which installs it")
+    });
+    let text =
+        format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "{what} failed:\n{text}");
+    text
+}

@@ -98,7 +98,8 @@ pub(crate) fn open(
 ) -> Result<(re_sdk::RecordingStream, std::path::PathBuf), ViewerError> {
     let shown = path.display().to_string();
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|source| ViewerError::Io { path: shown.clone(), source })?;
+        std::fs::create_dir_all(dir)
+            .map_err(|source| ViewerError::Io { path: shown.clone(), source })?;
     }
     let mut partial = path.as_os_str().to_owned();
     partial.push(".partial");
@@ -119,12 +120,15 @@ pub(crate) fn commit(
     path: &std::path::Path,
 ) -> Result<(), ViewerError> {
     let shown = path.display().to_string();
-    rec.flush_blocking().map_err(|e| ViewerError::Rerun { path: shown.clone(), message: e.to_string() })?;
+    rec.flush_blocking()
+        .map_err(|e| ViewerError::Rerun { path: shown.clone(), message: e.to_string() })?;
     drop(rec);
     std::fs::rename(partial, path).map_err(|source| ViewerError::Io { path: shown, source })
 }
 
-pub(crate) fn rerun_err(path: &std::path::Path) -> impl Fn(re_sdk::RecordingStreamError) -> ViewerError + use<> {
+pub(crate) fn rerun_err(
+    path: &std::path::Path,
+) -> impl Fn(re_sdk::RecordingStreamError) -> ViewerError + use<> {
     let path = path.display().to_string();
     move |e| ViewerError::Rerun { path: path.clone(), message: e.to_string() }
 }

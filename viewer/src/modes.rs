@@ -94,7 +94,9 @@ pub fn record_modes(
     let views: Vec<ContainerLike> = modes
         .iter()
         .enumerate()
-        .map(|(k, m)| Spatial3DView::new(title(m)).with_origin(format!("/{}", mode_entity(k))).into())
+        .map(|(k, m)| {
+            Spatial3DView::new(title(m)).with_origin(format!("/{}", mode_entity(k))).into()
+        })
         .collect();
     let blueprint = Blueprint::new(Grid::new(views).with_grid_columns(columns))
         .with_auto_layout(false)
@@ -147,7 +149,8 @@ pub fn record_modes(
             .fold(0.0, f64::max);
         let scale = layout.amplitude_m / biggest.max(1e-12);
         for j in 0..layout.frames_per_cycle {
-            let s = scale * (2.0 * std::f64::consts::PI * j as f64 / layout.frames_per_cycle as f64).sin();
+            let s = scale
+                * (2.0 * std::f64::consts::PI * j as f64 / layout.frames_per_cycle as f64).sin();
             let rot = r.map(|c| c * s);
             let moved = |p: [f64; 3]| -> [f32; 3] {
                 let rel = [p[0] - cg[0], p[1] - cg[1], p[2] - cg[2]];
@@ -158,7 +161,10 @@ pub fn record_modes(
             let origin = moved([0.0; 3]);
             rec.log(
                 format!("{root}/cabinet"),
-                &Transform3D::from_translation_rotation(origin, Quaternion::from_xyzw(quaternion(rot))),
+                &Transform3D::from_translation_rotation(
+                    origin,
+                    Quaternion::from_xyzw(quaternion(rot)),
+                ),
             )
             .map_err(&err)?;
             let f32s = |p: [f64; 3]| p.map(|c| c as f32);

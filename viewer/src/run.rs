@@ -108,13 +108,25 @@ fn f32s(v: [f64; 3]) -> [f32; 3] {
 fn blueprint(name: &str) -> Blueprint {
     Blueprint::new(
         Horizontal::new([
-            Spatial3DView::new(format!("{name}: suspension")).with_origin(format!("/{}", paths::WORLD)).into(),
+            Spatial3DView::new(format!("{name}: suspension"))
+                .with_origin(format!("/{}", paths::WORLD))
+                .into(),
             Vertical::new([
-                TimeSeriesView::new("Top-corner acceleration [m/s²]").with_origin(format!("/{}", paths::ACCEL)).into(),
-                TimeSeriesView::new("Damper stroke from mid-stroke [m]").with_origin(format!("/{}", paths::STROKE)).into(),
-                TimeSeriesView::new("Damper force [N]").with_origin(format!("/{}", paths::FORCE)).into(),
-                TimeSeriesView::new("Coil current [A]").with_origin(format!("/{}", paths::CURRENT)).into(),
-                TextDocumentView::new("Metrics (table 5.1)").with_origin(format!("/{}", paths::METRICS)).into(),
+                TimeSeriesView::new("Top-corner acceleration [m/s²]")
+                    .with_origin(format!("/{}", paths::ACCEL))
+                    .into(),
+                TimeSeriesView::new("Damper stroke from mid-stroke [m]")
+                    .with_origin(format!("/{}", paths::STROKE))
+                    .into(),
+                TimeSeriesView::new("Damper force [N]")
+                    .with_origin(format!("/{}", paths::FORCE))
+                    .into(),
+                TimeSeriesView::new("Coil current [A]")
+                    .with_origin(format!("/{}", paths::CURRENT))
+                    .into(),
+                TextDocumentView::new("Metrics (table 5.1)")
+                    .with_origin(format!("/{}", paths::METRICS))
+                    .into(),
             ])
             .into(),
         ])
@@ -168,10 +180,18 @@ impl RunRecorder {
         };
         for (k, axis) in ["x", "y", "z"].iter().enumerate() {
             let rgb = [[220, 60, 60], [60, 170, 60], [60, 90, 220]][k];
-            series(format!("{}/{axis}", paths::ACCEL), &format!("a_{axis} [m/s²]"), rgb).map_err(&err)?;
+            series(format!("{}/{axis}", paths::ACCEL), &format!("a_{axis} [m/s²]"), rgb)
+                .map_err(&err)?;
         }
         for (i, leg) in layout.legs.iter().enumerate() {
-            let rgb = [[230, 120, 30], [40, 150, 200], [150, 80, 200], [90, 170, 70], [200, 60, 120], [120, 120, 40]][i % 6];
+            let rgb = [
+                [230, 120, 30],
+                [40, 150, 200],
+                [150, 80, 200],
+                [90, 170, 70],
+                [200, 60, 120],
+                [120, 120, 40],
+            ][i % 6];
             for (root, unit) in [(paths::STROKE, "m"), (paths::FORCE, "N"), (paths::CURRENT, "A")] {
                 series(format!("{root}/{leg}"), &format!("{leg} [{unit}]"), rgb).map_err(&err)?;
             }
@@ -195,10 +215,14 @@ impl RunRecorder {
         let q = f.cabinet_quaternion_xyzw.map(|x| x as f32);
         rec.log(
             paths::CABINET,
-            &Transform3D::from_translation_rotation(f32s(f.cabinet_translation_m), Quaternion::from_xyzw(q)),
+            &Transform3D::from_translation_rotation(
+                f32s(f.cabinet_translation_m),
+                Quaternion::from_xyzw(q),
+            ),
         )
         .map_err(&err)?;
-        rec.log(paths::FLOOR, &Transform3D::from_translation(f32s(f.floor_offset_m))).map_err(&err)?;
+        rec.log(paths::FLOOR, &Transform3D::from_translation(f32s(f.floor_offset_m)))
+            .map_err(&err)?;
         let l = &self.layout;
         for (name, leg) in l.legs.iter().zip(&f.legs) {
             rec.log(
@@ -222,9 +246,12 @@ impl RunRecorder {
                     .with_colors([color::force(leg.force_n, l.max_force_n)]),
             )
             .map_err(&err)?;
-            rec.log(format!("{}/{name}", paths::STROKE), &Scalars::single(leg.stroke_m)).map_err(&err)?;
-            rec.log(format!("{}/{name}", paths::FORCE), &Scalars::single(leg.force_n)).map_err(&err)?;
-            rec.log(format!("{}/{name}", paths::CURRENT), &Scalars::single(leg.current_a)).map_err(&err)?;
+            rec.log(format!("{}/{name}", paths::STROKE), &Scalars::single(leg.stroke_m))
+                .map_err(&err)?;
+            rec.log(format!("{}/{name}", paths::FORCE), &Scalars::single(leg.force_n))
+                .map_err(&err)?;
+            rec.log(format!("{}/{name}", paths::CURRENT), &Scalars::single(leg.current_a))
+                .map_err(&err)?;
         }
         for (j, s) in f.springs.iter().enumerate() {
             rec.log(
@@ -236,7 +263,8 @@ impl RunRecorder {
             .map_err(&err)?;
         }
         for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-            rec.log(format!("{}/{axis}", paths::ACCEL), &Scalars::single(f.corner_accel_mps2[k])).map_err(&err)?;
+            rec.log(format!("{}/{axis}", paths::ACCEL), &Scalars::single(f.corner_accel_mps2[k]))
+                .map_err(&err)?;
         }
         let rest = *self.corner_rest.get_or_insert(f.corner_m);
         let shown: [f32; 3] =
@@ -270,7 +298,9 @@ impl RunRecorder {
     /// Logs the metrics document and closes the file, moving it into place.
     pub fn finish(self, metrics_markdown: &str) -> Result<PathBuf, ViewerError> {
         let err = rerun_err(&self.path);
-        self.rec.log_static(paths::METRICS, &TextDocument::from_markdown(metrics_markdown)).map_err(&err)?;
+        self.rec
+            .log_static(paths::METRICS, &TextDocument::from_markdown(metrics_markdown))
+            .map_err(&err)?;
         commit(self.rec, &self.partial, &self.path)?;
         Ok(self.path)
     }
