@@ -197,3 +197,46 @@ fn failed_runs_leave_no_outputs() {
         assert!(!out.status.success() && err.contains(needle), "{args:?}: {err}");
     }
 }
+
+/// `mrsim compare`: every configuration × control as co-simulations on one floor, in one table
+/// and JSON; on each configuration Skyhook isolates the vertical mode better than Control Off
+/// (5.6.2), and a compared case equals the same case run alone (the parallel runs share nothing).
+#[test]
+fn compare_runs_every_case_on_one_floor() {
+    let json = scratch("cli_run", "compare.json");
+    let radar = scratch("cli_run", "compare.svg");
+    let out = mrsim(&[
+        "compare",
+        "--configs",
+        "vertical,trapezoid",
+        "--controls",
+        "off,skyhook",
+        "--duration",
+        "5",
+        "--json",
+        json.to_str().unwrap(),
+        "--radar",
+        radar.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let cases = v["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 4);
+    let m5 = |config: &str, control: &str| {
+        cases.iter().find(|c| c["config"] == config && c["control"] == control).unwrap()["metrics"]
+            ["m5"]
+            .as_f64()
+            .unwrap()
+    };
+    for config in ["vertical", "trapezoid"] {
+        assert!(m5(config, "skyhook") < m5(config, "off"), "{config}");
+    }
+    for control in ["off", "skyhook"] {
+        assert!(radar.with_file_name(format!("compare-{control}.svg")).exists());
+    }
+    let alone = run(&["--config", "trapezoid", "--control", "skyhook"], "alone.json");
+    let together =
+        cases.iter().find(|c| c["config"] == "trapezoid" && c["control"] == "skyhook").unwrap();
+    assert_eq!(alone["metrics"], together["metrics"]);
+}

@@ -33,7 +33,33 @@ pub struct FmuArgs {
     pub check: Option<PathBuf>,
 }
 
-/// The FMU shared library next to this executable.
+/// Our FMU packaged into a private temporary folder for one run, removed when dropped.
+pub struct TemporaryFmu {
+    dir: PathBuf,
+    /// The packaged archive.
+    pub path: PathBuf,
+}
+
+impl TemporaryFmu {
+    /// Packages the FMU next to the running executable's library.
+    pub fn package() -> Result<Self> {
+        let dir = std::env::temp_dir().join(format!("mrsim-run-{}", std::process::id()));
+        std::fs::create_dir_all(&dir)
+            .with_context(|| format!("cannot create {}", dir.display()))?;
+        let path = dir.join("MRDamperLeg.fmu");
+        let me = Self { dir, path };
+        package(&me.path, &default_binary()?)?;
+        Ok(me)
+    }
+}
+
+impl Drop for TemporaryFmu {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
+}
+
+/// Our FMU's shared library, next to the running executable.
 pub fn default_binary() -> Result<PathBuf> {
     let exe = std::env::current_exe().context("cannot locate the mrsim executable")?;
     let dir = exe.parent().context("the mrsim executable has no folder")?;

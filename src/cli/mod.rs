@@ -1,6 +1,7 @@
 //! Command-line parsing and dispatch.
 
 mod bench;
+mod compare;
 mod damper;
 pub mod disturbance;
 mod fit;
@@ -50,8 +51,12 @@ enum Command {
     /// Package the MR damper + leg controller as an FMI 2.0 Co-Simulation FMU.
     Fmu(fmu::FmuArgs),
     /// Modal analysis of a suspension configuration: frequencies, mode shapes, controllability
-    /// and damper effectiveness (chapter 6).
+    /// and damper effectiveness (chapter 6), from the reference model or the Rapier scene;
+    /// optionally animated in a Rerun recording.
     Modes(modes::ModesArgs),
+    /// Every configuration under every control law on one disturbance, as co-simulations side
+    /// by side (table 6.2's shape) with radar plots; parallel over the cores.
+    Compare(compare::CompareArgs),
 }
 
 /// Runs the parsed command.
@@ -72,5 +77,6 @@ pub fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
         Command::Fit(args) => fit::run(&args),
         Command::Study(s) => study::run(&s),
         Command::Bench(args) => bench::run(&args),
+        Command::Compare(args) => compare::run(&args),
     }
 }

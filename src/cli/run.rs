@@ -173,19 +173,16 @@ pub fn run(a: &RunArgs) -> Result<()> {
     let dt = a.floor.dt;
     let duration = if a.floor.record.is_some() { floor.duration() } else { a.floor.duration };
     let steps = (duration / dt).round() as usize;
-    let packaged;
-    let mut scratch_dir = None;
-    let legs = if a.in_process {
-        Legs::InProcess
-    } else if let Some(p) = &a.damper_fmu {
-        Legs::Fmu(p)
+    let packaged = if a.in_process || a.damper_fmu.is_some() {
+        None
     } else {
-        let dir = std::env::temp_dir().join(format!("mrsim-run-{}", std::process::id()));
-        std::fs::create_dir_all(&dir)?;
-        packaged = dir.join("MRDamperLeg.fmu");
-        scratch_dir = Some(dir.clone());
-        crate::cli::fmu::package(&packaged, &crate::cli::fmu::default_binary()?)?;
-        Legs::Fmu(&packaged)
+        Some(crate::cli::fmu::TemporaryFmu::package()?)
+    };
+    let legs = match (&packaged, &a.damper_fmu) {
+        _ if a.in_process => Legs::InProcess,
+        (_, Some(p)) => Legs::Fmu(p),
+        (Some(t), None) => Legs::Fmu(&t.path),
+        (None, None) => unreachable!("packaged above"),
     };
     let legs_label = match &legs {
         Legs::InProcess => "in process".to_string(),
@@ -248,10 +245,6 @@ pub fn run(a: &RunArgs) -> Result<()> {
         },
     )
     .with_context(|| format!("co-simulation of {}", case.label));
-    if let Some(dir) = &scratch_dir {
-        // The archive packaged for this run only; the legs have been freed with it loaded.
-        let _ = std::fs::remove_dir_all(dir);
-    }
     let outcome = match outcome {
         Ok(o) => o,
         Err(e) => {
