@@ -63,11 +63,33 @@ pub struct FloorArgs {
     /// Sample period [s] (the simulation step).
     #[arg(long, default_value_t = 1e-3, value_name = "S")]
     pub dt: f64,
+    /// Scale the floor motion (displacement, velocity, acceleration) by this factor; 0.01 runs
+    /// a disturbance at 1 % of its amplitude, where the small-angle model holds.
+    #[arg(long, default_value_t = 1.0, value_name = "FACTOR")]
+    pub scale: f64,
 }
 
 impl FloorArgs {
     /// The floor record and, when synthesized, its target spectrum.
     pub fn load(&self) -> Result<(FloorRecord, Option<FloorSpectrum>, String)> {
+        ensure!(
+            self.scale.is_finite() && self.scale > 0.0,
+            "--scale must be a positive factor, got {}",
+            self.scale
+        );
+        let (mut rec, spec, name) = self.load_unscaled()?;
+        if self.scale != 1.0 {
+            for axis in rec.disp.iter_mut().chain(rec.vel.iter_mut()).chain(rec.acc.iter_mut()) {
+                axis.iter_mut().for_each(|v| *v *= self.scale);
+            }
+            // The target spectrum describes the unscaled floor; a scaled one has none.
+            let _ = spec;
+            return Ok((rec, None, format!("{name} ×{}", self.scale)));
+        }
+        Ok((rec, spec, name))
+    }
+
+    fn load_unscaled(&self) -> Result<(FloorRecord, Option<FloorSpectrum>, String)> {
         ensure!(
             self.dt.is_finite() && self.dt > 0.0 && self.dt <= 0.05,
             "--dt must be positive and at most 0.05 s, got {}",

@@ -83,6 +83,7 @@ struct Scenario {
     duration: Option<f64>,
     dt: Option<f64>,
     seed: Option<u64>,
+    scale: Option<f64>,
     mass: Option<f64>,
     cg_fraction: Option<f64>,
     inertia: Option<[f64; 3]>,
@@ -130,6 +131,7 @@ pub fn apply_scenario(a: &mut RunArgs, matches: &clap::ArgMatches) -> Result<()>
     take!(duration, "duration", a.floor.duration);
     take!(dt, "dt", a.floor.dt);
     take!(seed, "seed", a.floor.seed);
+    take!(scale, "scale", a.floor.scale);
     take!(temperature, "temperature", a.temperature);
     take!(char_temperature, "char_temperature", a.char_temperature);
     take!(in_process, "in_process", a.in_process);
@@ -286,7 +288,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
         let v = serde_json::json!({
             "scenario": {
                 "config": a.config, "control": a.control, "disturbance": floor_name, "duration_s": duration, "step_s": dt,
-                "seed": a.floor.seed, "temperature_c": a.temperature, "characterization_c": a.char_temperature,
+                "seed": a.floor.seed, "floor_scale": a.floor.scale, "temperature_c": a.temperature, "characterization_c": a.char_temperature,
                 "payload": case.payload, "legs": legs_label, "engine": a.engine, "record_hz": a.record_hz,
             },
             "engine": a.engine,

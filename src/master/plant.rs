@@ -63,9 +63,11 @@ pub struct ReferencePlant {
 }
 
 impl ReferencePlant {
-    /// The reference plant of `sus` whose dampers rest with `rest_forces`.
+    /// The reference plant of `sus` whose dampers rest with `rest_forces`, with the gravity
+    /// (preload) stiffness that the scene has by construction, so that the two engines model the
+    /// same physics and differ only where the small-angle assumptions fail.
     pub fn new(sus: &Suspension, rest_forces: Vec<f64>) -> Self {
-        Self { plant: RigidPlant::new(sus, rest_forces, false), sus: sus.clone() }
+        Self { plant: RigidPlant::new(sus, rest_forces, true), sus: sus.clone() }
     }
 
     fn pose(&self) -> Isometry3<f64> {

@@ -102,7 +102,9 @@ pub fn run(
     mut on_frame: impl FnMut(&viewer::Frame) -> Result<()>,
 ) -> Result<RunOutcome> {
     let sus = suspension(case)?;
-    let modes = sus.modes().context("the mass matrix is singular")?;
+    // Table 5.1's bands are centred on the modes of the plant's physics, which includes the
+    // gravity (preload) stiffness on both engines.
+    let modes = sus.modes_with(true).context("the mass matrix is singular")?;
     let freqs = ModeFrequencies::from_modes(&modes)
         .context("the configuration lacks a mode of table 5.1")?;
     let (mode_value, mode) = match case.control {
