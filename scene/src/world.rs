@@ -43,7 +43,7 @@ pub struct SceneOptions {
 
 impl Default for SceneOptions {
     fn default() -> Self {
-        Self { leg_chain: LegChain::ImpulseJoints, substeps: 1, joint_iterations: 4 }
+        Self { leg_chain: LegChain::ImpulseJoints, substeps: 1, joint_iterations: 2 }
     }
 }
 
@@ -124,6 +124,7 @@ pub struct Scene {
     stroke_accel: Vec<f64>,
     equilibrium_energy: (f64, f64),
     external: (Vector3<f64>, Vector3<f64>),
+    readings: Vec<LegReading>,
     monitor: LimitMonitor,
 }
 
@@ -415,9 +416,11 @@ impl Scene {
             stroke_accel: vec![0.0; n_legs],
             equilibrium_energy: (0.0, 0.0),
             external: (Vector3::zeros(), Vector3::zeros()),
+            readings: Vec::new(),
             monitor: LimitMonitor::new(sus),
         };
         scene.equilibrium_energy = (scene.raw_spring_energy(), scene.raw_gravity_energy());
+        scene.refresh_readings();
         Ok(scene)
     }
 
@@ -557,6 +560,15 @@ impl Scene {
 
     /// What leg `i`'s sensors read now.
     pub fn leg_reading(&self, i: usize) -> LegReading {
+        self.readings[i]
+    }
+
+    /// Re-reads every leg's sensors from the bodies (after any change of state).
+    fn refresh_readings(&mut self) {
+        self.readings = (0..self.legs.len()).map(|i| self.read_leg(i)).collect();
+    }
+
+    fn read_leg(&self, i: usize) -> LegReading {
         let l = &self.legs[i];
         let cyl = self.body(l.cylinder);
         let rod = self.body(l.rod);
@@ -639,6 +651,7 @@ impl Scene {
         }
         self.floor_offset = w;
         self.equilibrium_energy = (self.raw_spring_energy(), self.raw_gravity_energy());
+        self.refresh_readings();
     }
 
     /// Sets an external force [N] and torque [N m] at the CG (world axes), applied on top of
@@ -679,8 +692,9 @@ impl Scene {
         self.cabinet_accel =
             (Vector3::new(acc[0], acc[1], acc[2]), Vector3::new(acc[3], acc[4], acc[5]));
         for (i, qd) in qd0.iter().enumerate() {
-            self.stroke_accel[i] = (self.leg_reading(i).stroke_velocity_mps - qd) / h;
+            self.stroke_accel[i] = (self.read_leg(i).stroke_velocity_mps - qd) / h;
         }
+        self.refresh_readings();
         if !acc.iter().chain(&v1).all(|x| x.is_finite()) {
             return Err(SceneError::Diverged {
                 time_s: self.time,

@@ -20,8 +20,9 @@ use std::time::Instant;
 #[derive(Debug, Args)]
 #[command(
     after_help = "Example:\n  ./scripts/bench        (installs SciPy and fmpy into .venv, then runs `mrsim bench --json out/bench.json`)\n\n\
-The co-simulation runs on the reference plant (the Rapier scene is not built yet) without\n\
-recording (no Rerun yet)."
+The default experiment is timed as `mrsim run` makes it (Rapier scene, 4 FMUs, .rrd written),\n\
+with the loop's breakdown; the fmpy-driven co-simulation, whose plant is a NumPy small-angle\n\
+model, is compared with ours on the reference plant (like with like)."
 )]
 pub struct BenchArgs {
     /// Write every figure as JSON (keys name their unit).
@@ -209,6 +210,45 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         )?;
         rtf[k] = 60.0 / start.elapsed().as_secs_f64();
     }
+    // 1: the default experiment as `mrsim run` makes it — the Rapier scene, recording on (the
+    // .rrd written and closed inside the timed span) — through the FMUs and in process, with
+    // the loop's breakdown.
+    let mut scene_rtf = [0.0; 2];
+    let mut breakdown = None;
+    for (k, legs) in [crate::master::run::Legs::Fmu(&fmu_path), crate::master::run::Legs::InProcess]
+        .into_iter()
+        .enumerate()
+    {
+        let sus = crate::study::suspension(&case)?;
+        let phi_max = models::damper::DamperDataSet::builtin("gse")?.phi_max_a;
+        let rrd = dir.join(format!("bench{k}.rrd"));
+        let start = Instant::now();
+        let mut recorder =
+            viewer::RunRecorder::create(&rrd, &crate::master::run::layout(&sus, phi_max))?;
+        let options = crate::master::run::RunOptions {
+            engine: crate::master::plant::Engine::Scene,
+            record_every: 10,
+        };
+        let outcome = crate::master::run::run(
+            &case,
+            &cosim_floor,
+            1e-3,
+            60_000,
+            legs,
+            options,
+            |_| {},
+            |f| Ok(recorder.log_frame(f)?),
+        )?;
+        let finish = Instant::now();
+        recorder.finish(&crate::metrics_table::markdown(&outcome.metrics, &outcome.events))?;
+        let finish_s = finish.elapsed().as_secs_f64();
+        let total = start.elapsed().as_secs_f64();
+        scene_rtf[k] = 60.0 / total;
+        if k == 0 {
+            breakdown = Some((outcome.timings, finish_s, total));
+        }
+    }
+    let (tm, finish_s, scene_total_s) = breakdown.context("the FMU run")?;
     let sus = crate::study::suspension(&case)?;
     let mut plant_json = crate::master::run::plant_for(&case, &sus)?.export();
     plant_json["dt"] = json!(1e-3);
@@ -260,6 +300,16 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         "cosim_inprocess_realtime_factor": rtf[1],
         "fmpy_cosim_realtime_factor": 1.0 / fmpy_s_per_s,
         "fmpy_cosim_ratio": rtf[0] * fmpy_s_per_s,
+        "scene_cosim_recording_realtime_factor": scene_rtf[0],
+        "scene_cosim_recording_inprocess_realtime_factor": scene_rtf[1],
+        "scene_cosim_wall_s": scene_total_s,
+        "scene_cosim_breakdown_s": {
+            "scene_step_s": tm.plant_step_s,
+            "fmu_calls_s": tm.legs_s,
+            "sensors_and_metrics_s": tm.sensors_s,
+            "frame_capture_s": tm.recording_s,
+            "recording_write_s": finish_s,
+        },
         "cores": std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
     });
     say!("mrsim bench (ratios measured side by side in this run)");
@@ -284,8 +334,22 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         scipy_s / rust_sky
     );
     say!("  reference model, 60 s Pyramid Skyhook  {reference_rtf:>12.0}× real time");
-    say!("  co-simulation, 4 FMUs (fmi crate)      {:>12.0}× real time", rtf[0]);
-    say!("  co-simulation, legs in process         {:>12.0}× real time", rtf[1]);
+    say!(
+        "  default run: scene + 4 FMUs + .rrd     {:>12.0}× real time   (in process {:.0}×)",
+        scene_rtf[0],
+        scene_rtf[1]
+    );
+    let pct = |x: f64| 100.0 * x / scene_total_s;
+    say!(
+        "    breakdown: scene step {:.0} %, FMU calls {:.0} %, sensors and metrics {:.0} %, frames {:.0} %, writing the .rrd {:.0} %",
+        pct(tm.plant_step_s),
+        pct(tm.legs_s),
+        pct(tm.sensors_s),
+        pct(tm.recording_s),
+        pct(finish_s)
+    );
+    say!("  co-simulation, reference plant, 4 FMUs {:>11.0}× real time", rtf[0]);
+    say!("  co-simulation, reference plant, in process {:>7.0}× real time", rtf[1]);
     say!(
         "  co-simulation driven by fmpy + NumPy   {:>12.2}× real time   (ours {:.0}× faster)",
         1.0 / fmpy_s_per_s,

@@ -264,6 +264,15 @@ pub fn run(a: &RunArgs) -> Result<()> {
         a.control
     );
     say!("  wall time {wall:.2} s ({:.0}× real time)", duration / wall);
+    let tm = &outcome.timings;
+    let share = |x: f64| 100.0 * x / tm.total_s.max(1e-12);
+    say!(
+        "  loop time: plant {:.0} %, legs {:.0} %, sensors and metrics {:.0} %, recording {:.0} %",
+        share(tm.plant_step_s),
+        share(tm.legs_s),
+        share(tm.sensors_s),
+        share(tm.recording_s)
+    );
     metrics_table::print(&outcome.metrics);
     for e in &outcome.events {
         say!("  event at {:.3} s: {} ({})", e.time_s, e.kind, e.element);
@@ -300,6 +309,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
             "metrics_hat": metrics_table::hat(&outcome.metrics),
             "events": outcome.events,
             "wall_time_s": wall,
+            "timings": outcome.timings,
             "sim_time_s": duration,
         });
         std::fs::write(path, serde_json::to_string_pretty(&v)? + "\n")

@@ -18,6 +18,7 @@ use models::suspension::limits::{Event, LimitMonitor, LimitReading};
 use models::suspension::plant::RigidPlant;
 use nalgebra::Vector3;
 use std::path::Path;
+use std::time::Instant;
 
 /// How the legs are run.
 pub enum Legs<'a> {
@@ -25,6 +26,21 @@ pub enum Legs<'a> {
     Fmu(&'a Path),
     /// The library in process (cross-check mode).
     InProcess,
+}
+
+/// Where a run's wall time went [s].
+#[derive(Debug, Clone, Copy, Default, serde::Serialize)]
+pub struct Timings {
+    /// Stepping the plant (the Rapier scene or the reference ODE).
+    pub plant_step_s: f64,
+    /// The damper legs: setting inputs, reading outputs and stepping (FMU calls or in process).
+    pub legs_s: f64,
+    /// Reading the sensors, the centralized law, limit checks and the metric series.
+    pub sensors_s: f64,
+    /// Building and logging the recorded frames.
+    pub recording_s: f64,
+    /// The whole loop.
+    pub total_s: f64,
 }
 
 /// The outcome of a run.
@@ -35,6 +51,8 @@ pub struct RunOutcome {
     pub mode_frequencies: ModeFrequencies,
     /// Limits crossed.
     pub events: Vec<Event>,
+    /// Where the wall time went.
+    pub timings: Timings,
 }
 
 /// Each damper's zero-field static force at q* in `case`, which the springs' preload balances.
@@ -208,10 +226,19 @@ pub fn run(
             corner_accel_mps2: (*a).into(),
         }
     };
+    let mut timings = Timings::default();
+    let started = Instant::now();
     if options.record_every > 0 {
         on_frame(&frame(plant.as_ref(), &forces, &currents, &Vector3::zeros()))?;
     }
+    timings.recording_s += started.elapsed().as_secs_f64();
     for k in 0..steps {
+        let mut clock = Instant::now();
+        let mut lap = |into: &mut f64| {
+            let now = Instant::now();
+            *into += (now - clock).as_secs_f64();
+            clock = now;
+        };
         let t = plant.time();
         let mut inputs: Vec<_> =
             (0..units.len()).map(|i| plant.leg_inputs(i, floor, case.temperature_c)).collect();
@@ -225,6 +252,7 @@ pub fn run(
                 u.force_command_n = f;
             }
         }
+        lap(&mut timings.sensors_s);
         for (i, (unit, u)) in units.iter_mut().zip(&inputs).enumerate() {
             unit.set_inputs(u)?;
             let out = unit.outputs()?;
@@ -232,7 +260,9 @@ pub fn run(
             currents[i] = out.current_a;
             unit.step(t, dt)?;
         }
+        lap(&mut timings.legs_s);
         plant.step(&forces, floor, dt)?;
+        lap(&mut timings.plant_step_s);
         let (w, _, wa) = floor.at(plant.time());
         let wv = Vector3::from(w);
         let strokes: Vec<f64> = (0..units.len())
@@ -262,11 +292,14 @@ pub fn run(
             "the co-simulation diverged at t = {} s",
             plant.time()
         );
+        lap(&mut timings.sensors_s);
         if options.record_every > 0 && (k + 1) % options.record_every == 0 {
             on_frame(&frame(plant.as_ref(), &forces, &currents, &a))?;
         }
+        lap(&mut timings.recording_s);
         progress(k);
     }
+    timings.total_s = started.elapsed().as_secs_f64();
     let metrics = compute(&acc, &rel, Some(&flo), 1.0 / dt, &freqs, &MetricOptions::default());
-    Ok(RunOutcome { metrics, mode_frequencies: freqs, events: monitor.into_events() })
+    Ok(RunOutcome { metrics, mode_frequencies: freqs, events: monitor.into_events(), timings })
 }

@@ -70,20 +70,22 @@ def check_run(rrd, json_path):
     if len(recs) != 1:
         fail(f"expected one recording, found {len(recs)}")
     ents = chunks_by_entity(reader, recs[0])
-    legs = sorted(p.split("/")[-1] for p in ents if p.startswith("/world/legs/"))
-    springs = sorted(p for p in ents if p.startswith("/world/springs/"))
-    if not legs or not springs:
-        fail(f"no legs or springs in {sorted(ents)}")
+    legs = sorted(p.split("/")[-1] for p in ents if p.startswith("/plots/stroke/"))
+    if not legs:
+        fail(f"no damper series in {sorted(ents)}")
     expected = ["/world/cabinet", "/world/cabinet/box", "/world/floor", "/world/floor/slab",
-                "/world/top_corner_trail", "/metrics"]
+                "/world/legs", "/world/springs", "/world/forces", "/world/top_corner_trail",
+                "/metrics"]
     expected += [f"/plots/top_corner_accel/{a}" for a in "xyz"]
     for leg in legs:
-        expected += [f"/world/forces/{leg}", f"/plots/stroke/{leg}", f"/plots/force/{leg}",
-                     f"/plots/current/{leg}"]
+        expected += [f"/plots/stroke/{leg}", f"/plots/force/{leg}", f"/plots/current/{leg}"]
     missing = [e for e in expected if e not in ents]
     if missing:
         fail(f"missing entities {missing}")
-    print(f"ok: entities ({len(legs)} legs, {len(springs)} springs)")
+    strips = column(ents["/world/legs"], "LineStrips3D:strips")
+    if len(strips[0]) != len(legs):
+        fail(f"{len(strips[0])} leg lines for {len(legs)} legs")
+    print(f"ok: entities ({len(legs)} legs)")
 
     traj = run["trajectory"]
     cab = ents["/world/cabinet"]

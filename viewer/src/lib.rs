@@ -42,11 +42,11 @@ pub mod paths {
     pub const CABINET: &str = "world/cabinet";
     /// The cabinet's box, child of [`CABINET`].
     pub const CABINET_BOX: &str = "world/cabinet/box";
-    /// Damper legs as lines, one child per leg, coloured by coil current.
+    /// Damper legs as line strips (one per leg, labelled), coloured by coil current.
     pub const LEGS: &str = "world/legs";
-    /// Coil springs as lines, one child per spring, coloured by force.
+    /// Coil springs as line strips (one per spring), coloured by force.
     pub const SPRINGS: &str = "world/springs";
-    /// Damper force arrows at the cabinet pins.
+    /// Damper force arrows at the cabinet pins, one per leg.
     pub const FORCES: &str = "world/forces";
     /// The top corner's recent path, its displacement magnified.
     pub const TRAIL: &str = "world/top_corner_trail";

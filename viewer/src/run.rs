@@ -8,6 +8,8 @@ use re_sdk::RecordingStream;
 use re_sdk::blueprint::{
     Blueprint, Horizontal, Spatial3DView, TextDocumentView, TimePanel, TimeSeriesView, Vertical,
 };
+use re_sdk::log::TimeColumn;
+use re_sdk_types::SerializationResult;
 use re_sdk_types::archetypes::{
     Arrows3D, Boxes3D, LineStrips3D, Scalars, SeriesLines, TextDocument, Transform3D,
     ViewCoordinates,
@@ -137,7 +139,9 @@ fn blueprint(name: &str) -> Blueprint {
     .with_time_panel(TimePanel::new().with_timeline(paths::SIM_TIME))
 }
 
-/// Writes a run's recording frame by frame.
+/// Writes a run's recording. The frames are kept as they come and sent as columns when the
+/// recording is finished — one chunk per entity instead of one log call per entity and frame,
+/// which keeps recording cheap beside the simulation.
 pub struct RunRecorder {
     rec: RecordingStream,
     path: PathBuf,
@@ -145,12 +149,28 @@ pub struct RunRecorder {
     layout: RunLayout,
     trail: VecDeque<[f32; 3]>,
     corner_rest: Option<[f64; 3]>,
-    frames: usize,
+    times: Vec<f64>,
+    cabinet: (Vec<[f32; 3]>, Vec<[f32; 4]>),
+    floor: Vec<[f32; 3]>,
+    legs: (Vec<[[f32; 3]; 2]>, Vec<[u8; 4]>),
+    force_arrows: Vec<[f32; 3]>,
+    force_origins: Vec<[f32; 3]>,
+    force_colors: Vec<[u8; 4]>,
+    springs: (Vec<[[f32; 3]; 2]>, Vec<[u8; 4]>),
+    trails: Vec<Vec<[f32; 3]>>,
+    accel: [Vec<f64>; 3],
+    stroke: Vec<Vec<f64>>,
+    force: Vec<Vec<f64>>,
+    current: Vec<Vec<f64>>,
 }
+
+/// Frames of trail kept (1 s at the default 100 frames per second).
+const TRAIL_FRAMES: usize = 100;
 
 impl RunRecorder {
     /// Creates the recording at `path` (written as `path.partial` until [`RunRecorder::finish`])
-    /// and logs the static parts: axes, floor slab, cabinet box, series styles.
+    /// and logs the static parts: axes, floor slab, cabinet box, line widths, labels, series
+    /// styles.
     pub fn create(path: impl AsRef<Path>, layout: &RunLayout) -> Result<Self, ViewerError> {
         let path = path.as_ref().to_path_buf();
         let (rec, partial) = open(&path, "mrsim", blueprint(&layout.name))?;
@@ -175,6 +195,22 @@ impl RunRecorder {
             .with_fill_mode(FillMode::Solid),
         )
         .map_err(&err)?;
+        rec.log_static(
+            paths::LEGS,
+            &LineStrips3D::update_fields()
+                .with_radii([0.012f32])
+                .with_labels(layout.legs.iter().cloned()),
+        )
+        .map_err(&err)?;
+        rec.log_static(paths::SPRINGS, &LineStrips3D::update_fields().with_radii([0.02f32]))
+            .map_err(&err)?;
+        rec.log_static(
+            paths::TRAIL,
+            &LineStrips3D::update_fields()
+                .with_colors([[250u8, 200, 40, 255]])
+                .with_labels([format!("top corner ×{}", layout.trail_scale)]),
+        )
+        .map_err(&err)?;
         let series = |entity: String, name: &str, rgb: [u8; 3]| {
             rec.log_static(entity, &SeriesLines::new().with_names([name]).with_colors([rgb]))
         };
@@ -196,6 +232,7 @@ impl RunRecorder {
                 series(format!("{root}/{leg}"), &format!("{leg} [{unit}]"), rgb).map_err(&err)?;
             }
         }
+        let n = layout.legs.len();
         Ok(Self {
             rec,
             path,
@@ -203,90 +240,90 @@ impl RunRecorder {
             layout: layout.clone(),
             trail: VecDeque::new(),
             corner_rest: None,
-            frames: 0,
+            times: Vec::new(),
+            cabinet: Default::default(),
+            floor: Vec::new(),
+            legs: Default::default(),
+            force_arrows: Vec::new(),
+            force_origins: Vec::new(),
+            force_colors: Vec::new(),
+            springs: Default::default(),
+            trails: Vec::new(),
+            accel: Default::default(),
+            stroke: vec![Vec::new(); n],
+            force: vec![Vec::new(); n],
+            current: vec![Vec::new(); n],
         })
     }
 
-    /// Logs one frame at its simulation time.
+    /// Adds one frame at its simulation time. Every frame must have the layout's legs and
+    /// springs.
     pub fn log_frame(&mut self, f: &Frame) -> Result<(), ViewerError> {
-        let err = rerun_err(&self.path);
-        let rec = &self.rec;
-        rec.set_duration_secs(paths::SIM_TIME, f.time_s.max(0.0));
-        let q = f.cabinet_quaternion_xyzw.map(|x| x as f32);
-        rec.log(
-            paths::CABINET,
-            &Transform3D::from_translation_rotation(
-                f32s(f.cabinet_translation_m),
-                Quaternion::from_xyzw(q),
-            ),
-        )
-        .map_err(&err)?;
-        rec.log(paths::FLOOR, &Transform3D::from_translation(f32s(f.floor_offset_m)))
-            .map_err(&err)?;
         let l = &self.layout;
-        for (name, leg) in l.legs.iter().zip(&f.legs) {
-            rec.log(
-                format!("{}/{name}", paths::LEGS),
-                &LineStrips3D::new([[f32s(leg.pivot_m), f32s(leg.pin_m)]])
-                    .with_colors([color::current(leg.current_a, l.max_current_a)])
-                    .with_radii([0.012f32]),
-            )
-            .map_err(&err)?;
-            let u = {
-                let d: Vec<f64> = (0..3).map(|k| leg.pin_m[k] - leg.pivot_m[k]).collect();
-                let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt().max(1e-12);
-                [d[0] / n, d[1] / n, d[2] / n]
-            };
-            // 0.25 m of arrow per max_force of push on the cabinet.
-            let scale = 0.25 * leg.force_n / l.max_force_n.max(1e-9);
-            rec.log(
-                format!("{}/{name}", paths::FORCES),
-                &Arrows3D::from_vectors([f32s(u.map(|c| c * scale))])
-                    .with_origins([f32s(leg.pin_m)])
-                    .with_colors([color::force(leg.force_n, l.max_force_n)]),
-            )
-            .map_err(&err)?;
-            rec.log(format!("{}/{name}", paths::STROKE), &Scalars::single(leg.stroke_m))
-                .map_err(&err)?;
-            rec.log(format!("{}/{name}", paths::FORCE), &Scalars::single(leg.force_n))
-                .map_err(&err)?;
-            rec.log(format!("{}/{name}", paths::CURRENT), &Scalars::single(leg.current_a))
-                .map_err(&err)?;
+        if f.legs.len() != l.legs.len() || f.springs.len() != l.springs {
+            return Err(ViewerError::Rerun {
+                path: self.path.display().to_string(),
+                message: format!(
+                    "a frame with {} legs and {} springs in a layout of {} and {}",
+                    f.legs.len(),
+                    f.springs.len(),
+                    l.legs.len(),
+                    l.springs
+                ),
+            });
         }
-        for (j, s) in f.springs.iter().enumerate() {
-            rec.log(
-                format!("{}/spring{}", paths::SPRINGS, j + 1),
-                &LineStrips3D::new([[f32s(s.free_end_m), f32s(s.seat_m)]])
-                    .with_colors([color::force(s.force_n, 2.0 * l.max_force_n)])
-                    .with_radii([0.02f32]),
-            )
-            .map_err(&err)?;
+        self.times.push(f.time_s.max(0.0));
+        self.cabinet.0.push(f32s(f.cabinet_translation_m));
+        self.cabinet.1.push(f.cabinet_quaternion_xyzw.map(|x| x as f32));
+        self.floor.push(f32s(f.floor_offset_m));
+        for leg in &f.legs {
+            self.legs.0.push([f32s(leg.pivot_m), f32s(leg.pin_m)]);
+            self.legs.1.push(color::current(leg.current_a, l.max_current_a));
+            // 0.25 m of arrow per max_force of push on the cabinet, along the leg.
+            let d: [f64; 3] = std::array::from_fn(|k| leg.pin_m[k] - leg.pivot_m[k]);
+            let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt().max(1e-12);
+            let scale = 0.25 * leg.force_n / l.max_force_n.max(1e-9) / n;
+            self.force_arrows.push(f32s(d.map(|c| c * scale)));
+            self.force_origins.push(f32s(leg.pin_m));
+            self.force_colors.push(color::force(leg.force_n, l.max_force_n));
         }
-        for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-            rec.log(format!("{}/{axis}", paths::ACCEL), &Scalars::single(f.corner_accel_mps2[k]))
-                .map_err(&err)?;
+        for s in &f.springs {
+            self.springs.0.push([f32s(s.free_end_m), f32s(s.seat_m)]);
+            self.springs.1.push(color::force(s.force_n, 2.0 * l.max_force_n));
         }
         let rest = *self.corner_rest.get_or_insert(f.corner_m);
         let shown: [f32; 3] =
             std::array::from_fn(|k| (rest[k] + l.trail_scale * (f.corner_m[k] - rest[k])) as f32);
         self.trail.push_back(shown);
-        if self.trail.len() > 200 {
+        if self.trail.len() > TRAIL_FRAMES {
             self.trail.pop_front();
         }
-        rec.log(
-            paths::TRAIL,
-            &LineStrips3D::new([self.trail.iter().copied().collect::<Vec<_>>()])
-                .with_colors([[250u8, 200, 40, 255]])
-                .with_labels([format!("top corner ×{}", l.trail_scale)]),
-        )
-        .map_err(&err)?;
-        self.frames += 1;
+        self.trails.push(self.trail.iter().copied().collect());
+        for k in 0..3 {
+            self.accel[k].push(f.corner_accel_mps2[k]);
+        }
+        for (i, leg) in f.legs.iter().enumerate() {
+            self.stroke[i].push(leg.stroke_m);
+            self.force[i].push(leg.force_n);
+            self.current[i].push(leg.current_a);
+        }
         Ok(())
     }
 
     /// Frames logged so far.
     pub fn frames(&self) -> usize {
-        self.frames
+        self.times.len()
+    }
+
+    fn send<I>(&self, entity: &str, columns: SerializationResult<I>) -> Result<(), ViewerError>
+    where
+        I: IntoIterator<Item = re_sdk_types::SerializedComponentColumn>,
+    {
+        let shown = self.path.display().to_string();
+        let columns = columns
+            .map_err(|e| ViewerError::Rerun { path: shown.clone(), message: e.to_string() })?;
+        let time = TimeColumn::new_duration_secs(paths::SIM_TIME, self.times.iter().copied());
+        self.rec.send_columns(entity, [time], columns).map_err(rerun_err(&self.path))
     }
 
     /// Gives up on the recording: closes it and deletes the partial file.
@@ -295,12 +332,69 @@ impl RunRecorder {
         let _ = std::fs::remove_file(&self.partial);
     }
 
-    /// Logs the metrics document and closes the file, moving it into place.
+    /// Sends the frames as columns, logs the metrics document and closes the file, moving it
+    /// into place.
     pub fn finish(self, metrics_markdown: &str) -> Result<PathBuf, ViewerError> {
-        let err = rerun_err(&self.path);
+        let frames = self.times.len();
+        let per_frame = |n: usize| std::iter::repeat_n(n, frames);
+        let (legs, springs) = (self.layout.legs.len(), self.layout.springs);
+        self.send(
+            paths::CABINET,
+            Transform3D::update_fields()
+                .with_many_translation(self.cabinet.0.iter().copied())
+                .with_many_quaternion(self.cabinet.1.iter().map(|q| Quaternion::from_xyzw(*q)))
+                .columns_of_unit_batches(),
+        )?;
+        self.send(
+            paths::FLOOR,
+            Transform3D::update_fields()
+                .with_many_translation(self.floor.iter().copied())
+                .columns_of_unit_batches(),
+        )?;
+        self.send(
+            paths::LEGS,
+            LineStrips3D::new(self.legs.0.iter().copied())
+                .with_colors(self.legs.1.iter().copied())
+                .columns(per_frame(legs)),
+        )?;
+        self.send(
+            paths::FORCES,
+            Arrows3D::from_vectors(self.force_arrows.iter().copied())
+                .with_origins(self.force_origins.iter().copied())
+                .with_colors(self.force_colors.iter().copied())
+                .columns(per_frame(legs)),
+        )?;
+        self.send(
+            paths::SPRINGS,
+            LineStrips3D::new(self.springs.0.iter().copied())
+                .with_colors(self.springs.1.iter().copied())
+                .columns(per_frame(springs)),
+        )?;
+        self.send(
+            paths::TRAIL,
+            LineStrips3D::new(self.trails.iter().cloned()).columns(per_frame(1)),
+        )?;
+        for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+            self.send(
+                &format!("{}/{axis}", paths::ACCEL),
+                Scalars::new(self.accel[k].iter().copied()).columns_of_unit_batches(),
+            )?;
+        }
+        for (i, leg) in self.layout.legs.iter().enumerate() {
+            for (root, values) in [
+                (paths::STROKE, &self.stroke[i]),
+                (paths::FORCE, &self.force[i]),
+                (paths::CURRENT, &self.current[i]),
+            ] {
+                self.send(
+                    &format!("{root}/{leg}"),
+                    Scalars::new(values.iter().copied()).columns_of_unit_batches(),
+                )?;
+            }
+        }
         self.rec
             .log_static(paths::METRICS, &TextDocument::from_markdown(metrics_markdown))
-            .map_err(&err)?;
+            .map_err(rerun_err(&self.path))?;
         commit(self.rec, &self.partial, &self.path)?;
         Ok(self.path)
     }
