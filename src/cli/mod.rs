@@ -8,6 +8,7 @@ mod fit;
 pub mod fmu;
 mod metrics;
 mod modes;
+mod report;
 mod run;
 pub mod seat;
 mod study;
@@ -57,6 +58,9 @@ enum Command {
     /// Every configuration under every control law on one disturbance, as co-simulations side
     /// by side (table 6.2's shape) with radar plots; parallel over the cores.
     Compare(compare::CompareArgs),
+    /// Regenerate docs/validation.md from the studies: the dissertation's tables beside ours,
+    /// with every difference explained (`--check` compares instead of writing).
+    Report(report::ReportArgs),
 }
 
 /// Runs the parsed command.
@@ -78,5 +82,6 @@ pub fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
         Command::Study(s) => study::run(&s),
         Command::Bench(args) => bench::run(&args),
         Command::Compare(args) => compare::run(&args),
+        Command::Report(args) => report::run(&args),
     }
 }

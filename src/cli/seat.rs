@@ -99,16 +99,16 @@ pub struct SeatArgs {
 /// One case of the study, as in the JSON contract.
 #[derive(Debug, Clone, Serialize)]
 pub struct Case {
-    occupant: String,
-    temperature_c: f64,
-    control: String,
-    characterization_c: f64,
+    pub(crate) occupant: String,
+    pub(crate) temperature_c: f64,
+    pub(crate) control: String,
+    pub(crate) characterization_c: f64,
     friction: bool,
     sprung_mass_kg: f64,
     skyhook_gain_n_s_per_m: Option<f64>,
-    resonance_hz: f64,
-    peak_transmissibility: f64,
-    steady_state_reached: bool,
+    pub(crate) resonance_hz: f64,
+    pub(crate) peak_transmissibility: f64,
+    pub(crate) steady_state_reached: bool,
     frequencies_hz: Vec<f64>,
     transmissibility: Vec<f64>,
     zeta_eq: Vec<f64>,

@@ -1,0 +1,302 @@
+//! `mrsim report`: regenerates docs/validation.md from the studies. The document's prose — the
+//! dissertation's tables and the explanation of every difference — is a template compiled into
+//! the binary (`src/cli/report.md`); every number of ours in it is a `{{key:decimals}}`
+//! placeholder filled from a fresh computation: modes and effectiveness (chapter 6), the seat
+//! study (chapter 3), the 6-DOF studies, and co-simulations on both engines (table 5.4, the
+//! scene against the reference model).
+
+use crate::cli::disturbance::{FloorArgs, Kind};
+use crate::cli::seat::{FrictionArg, OccupantArg, SeatArgs, SeatControl};
+use crate::cli::study::{self, Study, StudyArgs};
+use crate::config;
+use crate::master::plant::Engine;
+use crate::master::run::{Legs, RunOptions, rest_forces, run as co_simulate};
+use crate::study::{Case, Control};
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use rayon::prelude::*;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+const TEMPLATE: &str = include_str!("report.md");
+const CONFIGS: [&str; 5] = ["pyramid", "vertical", "trapezoid", "vee", "hexapod"];
+
+/// Options of `mrsim report`.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Example:\n  mrsim report                 (rewrites docs/validation.md)\n  \
+mrsim report --check         (fails if docs/validation.md is not what the code computes)\n\n\
+Runs everything the document reports — about half a minute on two cores — with the defaults of\n\
+each command (seed 1, 60 s, 1 ms). Deterministic: the same code gives the same file."
+)]
+pub struct ReportArgs {
+    /// Where to write the document.
+    #[arg(long, default_value = "docs/validation.md", value_name = "PATH")]
+    pub out: PathBuf,
+    /// Do not write: compare with the existing file and fail on any difference.
+    #[arg(long)]
+    pub check: bool,
+}
+
+/// Our numbers by key.
+#[derive(Default)]
+struct Values(BTreeMap<String, f64>);
+
+impl Values {
+    fn set(&mut self, key: impl Into<String>, v: f64) {
+        self.0.insert(key.into(), v);
+    }
+
+    fn get(&self, key: &str) -> Result<f64> {
+        self.0.get(key).copied().with_context(|| format!("the report computes no `{key}`"))
+    }
+
+    fn metrics(&mut self, prefix: &str, m: &models::metrics::Metrics) {
+        for (k, v) in m.display().iter().enumerate() {
+            self.set(format!("{prefix}.m{}", k + 1), *v);
+        }
+        if let Some(h) = m.m_hat {
+            for (k, v) in h.iter().enumerate() {
+                self.set(format!("{prefix}.mhat{}", k + 1), *v);
+            }
+        }
+    }
+}
+
+/// Fills `{{key}}` (three decimals) and `{{key:N}}` placeholders.
+fn render(template: &str, v: &Values) -> Result<String> {
+    let mut out = String::with_capacity(template.len());
+    let mut rest = template;
+    while let Some(start) = rest.find("{{") {
+        out.push_str(&rest[..start]);
+        let end = rest[start..].find("}}").context("an unclosed {{ in the report template")?;
+        let inner = &rest[start + 2..start + end];
+        let (key, spec) = inner.rsplit_once(':').unwrap_or((inner, "3"));
+        let (signed, digits) = match spec.strip_prefix('+') {
+            Some(d) => (true, d),
+            None => (false, spec),
+        };
+        let decimals: usize = digits.parse().with_context(|| format!("`{inner}`: decimals"))?;
+        let x = v.get(key.trim())?;
+        // Round first so that a value that rounds to zero prints without a sign.
+        let scale = 10f64.powi(decimals as i32);
+        let x = (x * scale).round() / scale;
+        let x = if x == 0.0 { 0.0 } else { x };
+        let text = if signed { format!("{x:+.decimals$}") } else { format!("{x:.decimals$}") };
+        out.push_str(&text.replace('-', "−"));
+        rest = &rest[start + end + 2..];
+    }
+    out.push_str(rest);
+    Ok(out)
+}
+
+fn modes(v: &mut Values) -> Result<()> {
+    for c in CONFIGS {
+        let sus = config::suspension(c, 25.0)?;
+        let modes = sus.modes().context("singular mass matrix")?;
+        for (k, m) in modes.iter().take(6).enumerate() {
+            v.set(format!("modes.{c}.{k}.f"), m.frequency_hz);
+            v.set(format!("modes.{c}.{k}.eps"), m.effectiveness);
+            v.set(format!("modes.{c}.{k}.zeta"), m.damping_ratio);
+            for (j, s) in m.shape.iter().enumerate() {
+                v.set(format!("modes.{c}.{k}.shape{j}"), *s);
+            }
+            v.set(format!("modes.{c}.{k}.rank"), m.controllability_rank as f64);
+        }
+        let mean = modes.iter().take(6).map(|m| m.effectiveness).sum::<f64>() / 6.0;
+        v.set(format!("modes.{c}.eps_mean"), mean);
+        v.set(format!("modes.{c}.states"), (12 + sus.dampers.len()) as f64);
+        let gravity = sus.modes_with(true).context("singular mass matrix")?;
+        for (k, m) in gravity.iter().take(6).enumerate() {
+            v.set(format!("modes_g.{c}.{k}.f"), m.frequency_hz);
+        }
+        let case = Case::new(c, c, Control::Off);
+        let scene =
+            scene::Scene::new(&sus, &rest_forces(&case, &sus)?, scene::SceneOptions::default())?;
+        let a = scene.linearize().state_matrix().context("singular scene mass matrix")?;
+        for (k, m) in sus.modes_of(&a).iter().take(6).enumerate() {
+            v.set(format!("scene_modes.{c}.{k}.f"), m.frequency_hz);
+        }
+        v.set(format!("scene.{c}.preload_correction_mm"), 1e3 * scene.preload_correction_m());
+    }
+    Ok(())
+}
+
+fn seat(v: &mut Values) -> Result<()> {
+    let args = SeatArgs {
+        occupants: vec![OccupantArg::Male50th],
+        temperatures: vec![0.0, 100.0],
+        controls: vec![SeatControl::Off, SeatControl::Skyhook],
+        characterization: vec![50.0, 0.0],
+        friction: vec![FrictionArg::On],
+        dataset: "efv".into(),
+        freq_min: 0.5,
+        freq_max: 15.0,
+        points: 60,
+        max_cycles: 400,
+        threads: None,
+        json: None,
+        plot_transmissibility: None,
+        plot_zeta: None,
+    };
+    let cases = crate::cli::seat::cases(&args)?;
+    for c in &cases {
+        let key = format!("seat.{}.{}.{}", c.control, c.temperature_c, c.characterization_c);
+        v.set(format!("{key}.f"), c.resonance_hz);
+        v.set(format!("{key}.peak"), c.peak_transmissibility);
+    }
+    let off = v.get("seat.off.100.50.peak")? / v.get("seat.off.0.50.peak")?;
+    v.set("seat.passive_ratio", off);
+    let sky = v.get("seat.skyhook.100.50.peak")? / v.get("seat.skyhook.0.50.peak")?;
+    v.set("seat.skyhook_rise_pct", 100.0 * (sky - 1.0));
+    Ok(())
+}
+
+fn studies(v: &mut Values) -> Result<()> {
+    let args = || StudyArgs {
+        disturbance: Kind::Colored,
+        duration: 60.0,
+        dt: 1e-3,
+        seed: 1,
+        json: None,
+        radar: None,
+    };
+    for (name, s) in [
+        ("configurations", Study::Configurations(args())),
+        ("control", Study::Control(args())),
+        ("perturbations", Study::Perturbations(args())),
+        ("baseline", Study::Baseline(args())),
+    ] {
+        let (_, results) = study::results(&s)?;
+        for (i, r) in results.iter().enumerate() {
+            v.metrics(&format!("study.{name}.{i}"), &r.metrics);
+        }
+    }
+    // Perturbations: cases 0–4 Control Off (1200 lb, 600 lb, CG 1/2, 0 °C, 100 °C), 5–9 Skyhook.
+    let rise = |v: &Values, cold: usize, hot: usize| -> Result<f64> {
+        Ok(100.0
+            * (v.get(&format!("study.perturbations.{hot}.m5"))?
+                / v.get(&format!("study.perturbations.{cold}.m5"))?
+                - 1.0))
+    };
+    let (off, sky) = (rise(v, 3, 4)?, rise(v, 8, 9)?);
+    v.set("pert.m5_rise_off_pct", off);
+    v.set("pert.m5_rise_sky_pct", sky);
+    // Baseline: case 0 Klembczyk, 2 Trapezoid Skyhook.
+    let drop = 100.0 * (1.0 - v.get("study.baseline.2.m8")? / v.get("study.baseline.0.m8")?);
+    v.set("baseline.m8_drop_sky_pct", drop);
+    Ok(())
+}
+
+fn floor(kind: Kind, scale: f64) -> Result<models::signals::FloorRecord> {
+    let args = FloorArgs {
+        kind,
+        record: None,
+        record_units: None,
+        record_highpass: 0.1,
+        duration: 60.0,
+        seed: 1,
+        dt: 1e-3,
+        scale,
+    };
+    Ok(args.load()?.0)
+}
+
+fn runs(v: &mut Values) -> Result<()> {
+    let measured = floor(Kind::ColoredMeasured, 1.0)?;
+    let colored = floor(Kind::Colored, 1.0)?;
+    let small = floor(Kind::Colored, 0.01)?;
+    let mut jobs = Vec::new();
+    for engine in [Engine::Scene, Engine::Reference] {
+        let e = if engine == Engine::Scene { "scene" } else { "reference" };
+        for (c, control) in
+            [("off", Control::Off), ("skyhook", Control::Skyhook), ("smc", Control::Smc)]
+        {
+            jobs.push((format!("t54.{e}.{c}"), engine, control, &measured));
+        }
+        jobs.push((format!("small.{e}"), engine, Control::Off, &small));
+        jobs.push((format!("full.{e}"), engine, Control::Off, &colored));
+    }
+    let results = jobs
+        .par_iter()
+        .map(|(key, engine, control, floor)| {
+            let case = Case::new(key.clone(), "pyramid", *control);
+            let options = RunOptions { engine: *engine, record_every: 0 };
+            let out = co_simulate(
+                &case,
+                floor,
+                1e-3,
+                60_000,
+                Legs::InProcess,
+                options,
+                |_| {},
+                |_| Ok(()),
+            )
+            .with_context(|| key.clone())?;
+            Ok((key.clone(), out))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    for (key, out) in &results {
+        v.metrics(key, &out.metrics);
+        v.set(format!("{key}.events"), out.events.len() as f64);
+        if let Some(first) = out.events.iter().map(|e| e.time_s).reduce(f64::min) {
+            v.set(format!("{key}.first_event_s"), first);
+        }
+    }
+    for k in 1..=10 {
+        for set in ["small", "full"] {
+            let d = v.get(&format!("{set}.scene.m{k}"))?
+                / v.get(&format!("{set}.reference.m{k}"))?
+                - 1.0;
+            v.set(format!("{set}.diff.m{k}"), 100.0 * d);
+        }
+    }
+    let mut cuts = Vec::new();
+    for c in ["skyhook", "smc"] {
+        for m in ["m3", "m4", "m5"] {
+            cuts.push(
+                100.0
+                    * (1.0
+                        - v.get(&format!("t54.scene.{c}.{m}"))?
+                            / v.get(&format!("t54.scene.off.{m}"))?),
+            );
+        }
+    }
+    v.set("t54.cut_min_pct", cuts.iter().copied().fold(f64::INFINITY, f64::min));
+    v.set("t54.cut_max_pct", cuts.iter().copied().fold(f64::NEG_INFINITY, f64::max));
+    Ok(())
+}
+
+/// Runs `mrsim report`.
+pub fn run(a: &ReportArgs) -> Result<()> {
+    let mut v = Values::default();
+    modes(&mut v)?;
+    seat(&mut v)?;
+    studies(&mut v)?;
+    runs(&mut v)?;
+    let text = render(TEMPLATE, &v)?;
+    if a.check {
+        let old = std::fs::read_to_string(&a.out)
+            .with_context(|| format!("cannot read {}", a.out.display()))?;
+        if old != text {
+            let line = old
+                .lines()
+                .zip(text.lines())
+                .position(|(x, y)| x != y)
+                .unwrap_or_else(|| old.lines().count().min(text.lines().count()));
+            bail!(
+                "{} is not what the code computes (first difference at line {}): run `mrsim report`",
+                a.out.display(),
+                line + 1
+            );
+        }
+        say!("{} is current", a.out.display());
+        return Ok(());
+    }
+    if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)?;
+    }
+    std::fs::write(&a.out, text).with_context(|| format!("cannot write {}", a.out.display()))?;
+    say!("wrote {} ({} numbers computed)", a.out.display(), v.0.len());
+    Ok(())
+}

@@ -1,0 +1,25 @@
+//! `mrsim report` regenerates docs/validation.md from the studies; the committed file must be
+//! what the code computes, so every number in it traces to a computation (and a change to the
+//! physics that moves a published comparison shows up as a failing check, not a stale document).
+
+mod common;
+
+use common::{mrsim, root};
+
+#[test]
+fn validation_document_is_current() {
+    let doc = root().join("docs/validation.md");
+    let out = mrsim(&["report", "--check", "--out", doc.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // A document that differs is an error naming the first differing line.
+    let stale = common::scratch("cli_report", "stale.md");
+    std::fs::write(&stale, std::fs::read_to_string(&doc).unwrap().replacen("0.", "9.", 1)).unwrap();
+    let out = mrsim(&["report", "--check", "--out", stale.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && err.contains("first difference at line"), "{err}");
+}
