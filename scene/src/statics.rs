@@ -77,6 +77,18 @@ pub struct LegMass {
 }
 
 impl LegMass {
+    /// The mass distribution of a damper leg read from the URDF.
+    pub fn of(d: &models::suspension::DamperLink) -> Self {
+        Self {
+            cylinder_kg: d.cylinder.mass_kg,
+            cylinder_com_m: d.cylinder.com_m,
+            cylinder_inertia: d.cylinder.inertia_kg_m2[0],
+            rod_kg: d.rod.mass_kg,
+            rod_com_m: d.rod.com_m,
+            rod_inertia: d.rod.inertia_kg_m2[0],
+        }
+    }
+
     /// Force on the cabinet at the pin [N] of a leg from floor pivot `pivot` to pin `pin` whose
     /// damper pushes the two apart with `axial` [N], in static balance with gravity: the rod's
     /// weight reduces the push along the axis, and the moment of both links' weight about the

@@ -206,15 +206,7 @@ impl Scene {
             }
             positive(&format!("damper leg `{}` cylinder", d.name), d.cylinder.mass_kg)?;
             positive(&format!("damper leg `{}` rod", d.name), d.rod.mass_kg)?;
-            let mass = LegMass {
-                cylinder_kg: d.cylinder.mass_kg,
-                cylinder_com_m: d.cylinder.com_m,
-                cylinder_inertia: d.cylinder.inertia_kg_m2[0],
-                rod_kg: d.rod.mass_kg,
-                rod_com_m: d.rod.com_m,
-                rod_inertia: d.rod.inertia_kg_m2[0],
-            };
-            legs_geo.push((d, pivot, pin, len, mass));
+            legs_geo.push((d, pivot, pin, len, LegMass::of(d)));
         }
         let mut springs: Vec<Spring> = sus
             .springs
@@ -300,31 +292,23 @@ impl Scene {
             let rot = UnitQuaternion::rotation_between(&Vector3::z(), &u).unwrap_or_else(|| {
                 UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
             });
-            let link = |at: Vector3<f64>, m: f64, com: f64, it: f64, ia: f64| {
+            let link = |at: Vector3<f64>, l: &models::suspension::LegLink| {
                 RigidBodyBuilder::dynamic()
                     .can_sleep(false)
                     .pose(pose_from_iso(&Isometry3::from_parts(at.into(), rot)))
                     .additional_mass_properties(MassProperties::new(
-                        Vector::new(0.0, 0.0, com),
-                        m,
-                        Vector::new(it, it, ia.max(1e-9)),
+                        Vector::new(0.0, 0.0, l.com_m),
+                        l.mass_kg,
+                        Vector::new(
+                            l.inertia_kg_m2[0],
+                            l.inertia_kg_m2[0],
+                            l.inertia_kg_m2[1].max(1e-9),
+                        ),
                     ))
                     .build()
             };
-            let cylinder = world.insert_body(link(
-                pivot,
-                d.cylinder.mass_kg,
-                d.cylinder.com_m,
-                d.cylinder.inertia_kg_m2[0],
-                d.cylinder.inertia_kg_m2[1],
-            ));
-            let rod = world.insert_body(link(
-                pin,
-                d.rod.mass_kg,
-                d.rod.com_m,
-                d.rod.inertia_kg_m2[0],
-                d.rod.inertia_kg_m2[1],
-            ));
+            let cylinder = world.insert_body(link(pivot, &d.cylinder));
+            let rod = world.insert_body(link(pin, &d.rod));
             let stroke = PrismaticJointBuilder::new(Vector::Z)
                 .local_anchor1(Vector::new(0.0, 0.0, len))
                 .local_anchor2(Vector::ZERO)

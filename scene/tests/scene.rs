@@ -125,14 +125,7 @@ fn reference_undamped(sus: &Suspension) -> (Vec<f64>, DMatrix<f64>) {
     for d in &sus.dampers {
         let (pivot, pin) = (Vector3::from(d.floor_point), Vector3::from(d.body_point));
         let len = (pin - pivot).norm();
-        let legs = scene::statics::LegMass {
-            cylinder_kg: d.cylinder.mass_kg,
-            cylinder_com_m: d.cylinder.com_m,
-            cylinder_inertia: d.cylinder.inertia_kg_m2[0],
-            rod_kg: d.rod.mass_kg,
-            rod_com_m: d.rod.com_m,
-            rod_inertia: d.rod.inertia_kg_m2[0],
-        };
+        let legs = scene::statics::LegMass::of(d);
         let mut e = nalgebra::Matrix3x6::zeros();
         e.fixed_view_mut::<3, 3>(0, 0).copy_from(&nalgebra::Matrix3::identity());
         e.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-models::suspension::skew(&(pin - cg))));

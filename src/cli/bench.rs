@@ -194,19 +194,13 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         .enumerate()
     {
         let start = Instant::now();
-        let options = crate::master::run::RunOptions {
-            engine: crate::master::plant::Engine::Reference,
-            record_every: 0,
-        };
-        crate::master::run::run(
+        crate::master::run::run_unrecorded(
             &case,
             &cosim_floor,
             1e-3,
             60_000,
             legs,
-            options,
-            |_| {},
-            |_| Ok(()),
+            crate::master::plant::Engine::Reference,
         )?;
         rtf[k] = 60.0 / start.elapsed().as_secs_f64();
     }

@@ -4,7 +4,7 @@
 
 use crate::cli::disturbance::FloorArgs;
 use crate::master::plant::Engine;
-use crate::master::run::{Legs, RunOptions, run as co_simulate};
+use crate::master::run::{Legs, run_unrecorded};
 use crate::study::{Case, Control};
 use crate::{metrics_table, plot};
 use anyhow::{Context, Result, ensure};
@@ -107,17 +107,8 @@ pub fn run(a: &CompareArgs) -> Result<()> {
                 None => Legs::InProcess,
             };
             let start = std::time::Instant::now();
-            let outcome = co_simulate(
-                &case,
-                &floor,
-                dt,
-                steps,
-                legs,
-                RunOptions { engine: a.engine, record_every: 0 },
-                |_| {},
-                |_| Ok(()),
-            )
-            .with_context(|| format!("{config} with {control:?}"))?;
+            let outcome = run_unrecorded(&case, &floor, dt, steps, legs, a.engine)
+                .with_context(|| format!("{config} with {control:?}"))?;
             Ok(Row {
                 config: config.clone(),
                 control: *control,

@@ -10,7 +10,7 @@ use crate::cli::seat::{FrictionArg, OccupantArg, SeatArgs, SeatControl};
 use crate::cli::study::{self, Study, StudyArgs};
 use crate::config;
 use crate::master::plant::Engine;
-use crate::master::run::{Legs, RunOptions, rest_forces, run as co_simulate};
+use crate::master::run::{Legs, rest_forces, run_unrecorded};
 use crate::study::{Case, Control};
 use anyhow::{Context, Result, bail};
 use clap::Args;
@@ -221,18 +221,8 @@ fn runs(v: &mut Values) -> Result<()> {
         .par_iter()
         .map(|(key, engine, control, floor)| {
             let case = Case::new(key.clone(), "pyramid", *control);
-            let options = RunOptions { engine: *engine, record_every: 0 };
-            let out = co_simulate(
-                &case,
-                floor,
-                1e-3,
-                60_000,
-                Legs::InProcess,
-                options,
-                |_| {},
-                |_| Ok(()),
-            )
-            .with_context(|| key.clone())?;
+            let out = run_unrecorded(&case, floor, 1e-3, 60_000, Legs::InProcess, *engine)
+                .with_context(|| key.clone())?;
             Ok((key.clone(), out))
         })
         .collect::<Result<Vec<_>>>()?;

@@ -107,6 +107,18 @@ pub struct RunOptions {
     pub record_every: usize,
 }
 
+/// [`run`] on `engine` without progress reports or recording (studies, comparisons, benchmarks).
+pub fn run_unrecorded(
+    case: &Case,
+    floor: &FloorRecord,
+    dt: f64,
+    steps: usize,
+    legs: Legs,
+    engine: Engine,
+) -> Result<RunOutcome> {
+    run(case, floor, dt, steps, legs, RunOptions { engine, record_every: 0 }, |_| {}, |_| Ok(()))
+}
+
 /// Runs `case` under `floor` for `steps` steps of `dt` on `options.engine`, calling `progress`
 /// with the step index and `on_frame` with every `options.record_every`-th state.
 pub fn run(
