@@ -26,8 +26,8 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Co-simulate a suspension: one damper-leg FMU per leg coupled to the plant; metrics of
-    /// table 5.1.
+    /// Co-simulate a suspension: the Rapier scene (or the reference plant) with one damper-leg
+    /// FMU per leg; metrics of table 5.1, JSON and a Rerun recording.
     Run(run::RunArgs),
     /// One MR damper on a test rig under a sinusoidal stroke: force, command and actual current,
     /// energy per cycle and equivalent damping; CSV and force-loop plots.
@@ -46,8 +46,9 @@ enum Command {
     /// The 6-DOF studies of chapter 6 on the reference model.
     #[command(subcommand)]
     Study(study::Study),
-    /// Speed figures measured side by side: FMU steps from Rust and fmpy, the seat sweep against
-    /// SciPy and over threads, the reference model's real-time factor.
+    /// Speed figures measured side by side: the default experiment as `mrsim run` makes it (with
+    /// its breakdown), FMU steps from Rust and fmpy, the fmpy-driven co-simulation, the seat sweep
+    /// against SciPy and over threads.
     Bench(bench::BenchArgs),
     /// Package the MR damper + leg controller as an FMI 2.0 Co-Simulation FMU.
     Fmu(fmu::FmuArgs),
