@@ -117,25 +117,24 @@ pub fn suspension(case: &Case) -> Result<Suspension> {
     Ok(sus)
 }
 
-/// Centralized Skyhook gains (reconstructed: 6.3 gives no values). The decentralized law damps
-/// each upper attachment's vertical velocity with gain `g`; summed over the legs that is the
-/// generalized damping g Σ Jᵢᵀ e_z e_zᵀ Jᵢ, whose diagonal gives z (N g), φ (g Σ yᵢ²) and
-/// θ (g Σ xᵢ²). The DOFs it leaves undamped — x, y and ψ — get g (Γ Γᵀ)_kk, what a skyhook along
-/// each damper's own axis would exert. Both strategies thus work at the same authority.
+/// Centralized Skyhook gains (reconstructed: 6.3 gives no values), at the decentralized law's
+/// authority. The decentralized law pushes along each damper's axis (Λ_iᵀ) with −g times its
+/// upper attachment's vertical velocity (e_zᵀ J_i ẋ̄); summed over the legs that is the
+/// generalized damping g Σ Λ_iᵀ e_zᵀ J_i, whose diagonal gives the z, φ and θ gains. The DOFs it
+/// leaves undamped — x, y and ψ — get g (Γ Γᵀ)_kk, what a skyhook along each damper's own axis
+/// would exert.
 pub fn central_gains(sus: &Suspension, gamma: &nalgebra::DMatrix<f64>, g: f64) -> [f64; 6] {
     let cg = sus.cg();
-    let pts: Vec<nalgebra::Vector3<f64>> =
-        sus.dampers.iter().map(|d| nalgebra::Vector3::from(d.body_point) - cg).collect();
     let ggt = gamma * gamma.transpose();
-    let n = pts.len() as f64;
-    [
-        g * ggt[(0, 0)],
-        g * ggt[(1, 1)],
-        n * g,
-        g * pts.iter().map(|p| p.y * p.y).sum::<f64>(),
-        g * pts.iter().map(|p| p.x * p.x).sum::<f64>(),
-        g * ggt[(5, 5)],
-    ]
+    // The decentralized law's generalized damping: damper i pushes along its axis (Λ_iᵀ) with
+    // −g times its upper point's vertical velocity (e_zᵀ J_i ẋ).
+    let mut d = nalgebra::Matrix6::<f64>::zeros();
+    for l in &sus.dampers {
+        let p = nalgebra::Vector3::from(l.body_point) - cg;
+        let vz = nalgebra::RowVector6::new(0.0, 0.0, 1.0, p.y, -p.x, 0.0);
+        d += l.lambda(&cg).transpose() * vz * g;
+    }
+    [g * ggt[(0, 0)], g * ggt[(1, 1)], d[(2, 2)], d[(3, 3)], d[(4, 4)], g * ggt[(5, 5)]]
 }
 
 /// Runs one case on the reference model under `floor` and computes its metrics.
