@@ -49,8 +49,19 @@ pub fn suspension(spec: &str, temperature_c: f64) -> Result<Suspension> {
             (path.display().to_string(), text, path.parent().map(Path::to_path_buf))
         }
     };
-    let sus = Suspension::from_urdf(&origin, &text)?;
-    sus.with_damper_parameters(temperature_c, |d| dataset(d, base.as_deref()))
+    let mut sus = Suspension::from_urdf(&origin, &text)?;
+    // A data-set path in the URDF is relative to the URDF's folder: resolve it once here, so
+    // every later lookup (plants, legs, the FMU's parameter) reads the same file.
+    if let Some(b) = &base {
+        for d in &mut sus.dampers {
+            if (d.dataset.ends_with(".toml") || d.dataset.contains('/'))
+                && Path::new(&d.dataset).is_relative()
+            {
+                d.dataset = b.join(&d.dataset).display().to_string();
+            }
+        }
+    }
+    sus.with_damper_parameters(temperature_c, |d| dataset(d, None))
         .with_context(|| format!("{origin}: damper data set"))
 }
 

@@ -187,6 +187,20 @@ fn failed_runs_leave_no_outputs() {
     let mut partial = rrd.clone().into_os_string();
     partial.push(".partial");
     assert!(!std::path::Path::new(&partial).exists());
+    // Also when the failure comes before any simulation (an invalid step).
+    std::fs::write(&rrd, "stale").unwrap();
+    std::fs::write(&json, "stale").unwrap();
+    let out = mrsim(&[
+        "run",
+        "--dt",
+        "0.1",
+        "--rrd",
+        rrd.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(!out.status.success() && String::from_utf8_lossy(&out.stderr).contains("--dt"));
+    assert!(!rrd.exists() && !json.exists(), "stale outputs survived an early failure");
     for (args, needle) in [
         (vec!["run", "--engine", "bullet"], "bullet"),
         (vec!["run", "--record-hz", "0", "--no-rrd"], "--record-hz"),

@@ -12,7 +12,8 @@ pub const G: f64 = 9.806_65;
 /// force on the cabinet is `K (A − C)`; it stores `½ (A − C)ᵀ K (A − C)` and dissipates nothing.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Spring {
-    /// Free end A in the floor frame [m] (the URDF's `frameA`, moved by the preload solution).
+    /// Free end A in the floor frame [m]: the seat moved along the axis by the URDF's static
+    /// compression (the offset of its frames A and C), then by the scene's preload solution.
     pub free_end: Vector3<f64>,
     /// Seat C in the cabinet frame [m].
     pub seat: Vector3<f64>,

@@ -1,7 +1,8 @@
 //! The Rapier (f64) world of one suspension: a kinematic floor moved by the prescribed floor
 //! motion w̄(t), the cabinet as a dynamic body with the URDF's mass, CG and inertia, each damper
-//! leg as a two-link multibody (cylinder, prismatic stroke, rod) hung from the floor by a
-//! universal joint and closed onto the cabinet by a spherical impulse joint, and the coil
+//! leg as a two-link chain (cylinder, prismatic stroke, rod; impulse joints by default, a
+//! multibody on request, [`LegChain`]) hung from the floor by a universal joint and closed onto
+//! the cabinet by a spherical impulse joint, and the coil
 //! springs as three-axis linear springs (4.12) applied as forces. Gravity acts on every body.
 
 use crate::SceneError;
@@ -532,8 +533,10 @@ impl Scene {
         self.cabinet_pose().transform_point(&(*p).into()).coords - p
     }
 
-    /// A named accelerometer's location in the cabinet frame (`top_corner`, `cg`, …).
-    pub fn accelerometer(&self, name: &str) -> Option<Vector3<f64>> {
+    /// A named accelerometer's location in the cabinet frame (`top_corner`, `cg`, …) — the
+    /// frame [`Scene::point_acceleration`] takes (unlike `Suspension::accelerometer`, which is
+    /// from the CG).
+    pub fn accelerometer_in_cabinet(&self, name: &str) -> Option<Vector3<f64>> {
         self.accelerometers.iter().find(|(n, _)| n == name).map(|(_, p)| *p)
     }
 
@@ -654,6 +657,12 @@ impl Scene {
         floor: &dyn FloorMotion,
         h: f64,
     ) -> Result<(), SceneError> {
+        if forces.len() != self.legs.len() {
+            return Err(SceneError::Invalid {
+                element: "damper forces".into(),
+                message: format!("{} forces for {} damper legs", forces.len(), self.legs.len()),
+            });
+        }
         let n = self.options.substeps;
         let dt = h / n as f64;
         self.world.integration_parameters.dt = dt;
@@ -675,10 +684,13 @@ impl Scene {
         let acc: [f64; 6] = std::array::from_fn(|k| (v1[k] - v0[k]) / h);
         self.cabinet_accel =
             (Vector3::new(acc[0], acc[1], acc[2]), Vector3::new(acc[3], acc[4], acc[5]));
-        for (i, qd) in qd0.iter().enumerate() {
-            self.stroke_accel[i] = (self.read_leg(i).stroke_velocity_mps - qd) / h;
-        }
+        // Read every leg once: the stroke acceleration is the change of its rate over the step.
         self.refresh_readings();
+        for (i, qd) in qd0.iter().enumerate() {
+            let a = (self.readings[i].stroke_velocity_mps - qd) / h;
+            self.stroke_accel[i] = a;
+            self.readings[i].stroke_acceleration_mps2 = a;
+        }
         if !acc.iter().chain(&v1).all(|x| x.is_finite()) {
             return Err(SceneError::Diverged {
                 time_s: self.time,
@@ -726,7 +738,7 @@ impl Scene {
         for (i, l) in self.legs.iter().enumerate() {
             let (d, p) = ends[i];
             let u = (p - d).normalize();
-            let f = damper.get(i).copied().unwrap_or(0.0);
+            let f = damper[i];
             // The damper acts along its own axis between the rod (at the pin) and the cylinder
             // (at the pivot): equal and opposite, so it does no net work on the leg pair's
             // rigid motion.

@@ -305,6 +305,9 @@ fn malformed_scenes_name_the_element() {
     s.dampers[2].rod.mass_kg = 0.0;
     let e = Scene::new(&s, &rest, SceneOptions::default()).err().unwrap().to_string();
     assert!(e.contains(&sus.dampers[2].name) && e.contains("rod") && e.contains("mass"), "{e}");
+    let mut scene = Scene::new(&sus, &rest, SceneOptions::default()).unwrap();
+    let e = scene.step(&rest[..1], &StillFloor, 1e-3).err().unwrap().to_string();
+    assert!(e.contains("damper forces"), "{e}");
     let mut s = sus.clone();
     s.payload.mass_kg = 0.0;
     let e = Scene::new(&s, &rest, SceneOptions::default()).err().unwrap().to_string();

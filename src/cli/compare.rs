@@ -18,7 +18,8 @@ use std::path::{Path, PathBuf};
     after_help = "Example (all five configurations × Off, Skyhook, SMC, centralized Skyhook):\n  \
 mrsim compare --json out/compare.json --radar out/compare.svg\n\n\
 Every case sees the same floor (same kind, duration and seed). --radar PATH.svg writes one radar plot\n\
-per control law, PATH-<control>.svg. JSON: {\"settings\", \"cases\": [{\"config\", \"control\",\n\
+per control law, PATH-<control>.svg. The dampers are the configurations' own (the Hexapod's six\n\
+are not scaled by 4/6 as in `mrsim study configurations`). JSON: {\"settings\", \"cases\": [{\"config\", \"control\",\n\
 \"metrics\" (SI), \"metrics_display\" (g, in), \"events\", \"wall_time_s\"}]}."
 )]
 pub struct CompareArgs {
@@ -151,7 +152,8 @@ pub fn run(a: &CompareArgs) -> Result<()> {
     }
     if let Some(path) = &a.json {
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir)?;
+            std::fs::create_dir_all(dir)
+                .with_context(|| format!("cannot create {}", dir.display()))?;
         }
         let cases: Vec<serde_json::Value> = rows
             .iter()

@@ -43,9 +43,27 @@ pub struct TemporaryFmu {
 impl TemporaryFmu {
     /// Packages the FMU next to the running executable's library.
     pub fn package() -> Result<Self> {
-        let dir = std::env::temp_dir().join(format!("mrsim-run-{}", std::process::id()));
-        std::fs::create_dir_all(&dir)
-            .with_context(|| format!("cannot create {}", dir.display()))?;
+        // A fresh folder of our own: `create_dir` fails on one that already exists (planted or
+        // another run's), and the counter keeps two packagings in one process apart.
+        static COUNT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let mut attempt = 0;
+        let dir = loop {
+            let n = COUNT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            let nanos = std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(0, |d| d.subsec_nanos());
+            let dir =
+                std::env::temp_dir().join(format!("mrsim-run-{}-{n}-{nanos}", std::process::id()));
+            match std::fs::create_dir(&dir) {
+                Ok(()) => break dir,
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && attempt < 100 => {
+                    attempt += 1;
+                }
+                Err(e) => {
+                    return Err(e).with_context(|| format!("cannot create {}", dir.display()));
+                }
+            }
+        };
         let path = dir.join("MRDamperLeg.fmu");
         let me = Self { dir, path };
         package(&me.path, &default_binary()?)?;

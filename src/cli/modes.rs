@@ -100,7 +100,8 @@ pub fn run(a: &ModesArgs) -> Result<()> {
                         .rest_force(0.0))
                 })
                 .collect::<Result<Vec<f64>>>()?;
-            let scene = scene::Scene::new(&sus, &rest, scene::SceneOptions::default())?;
+            let scene = scene::Scene::new(&sus, &rest, scene::SceneOptions::default())
+                .with_context(|| format!("the Rapier scene of {}", a.config))?;
             let a =
                 scene.linearize().state_matrix().context("the scene's mass matrix is singular")?;
             sus.modes_of(&a)

@@ -284,7 +284,7 @@ pub fn run(a: &ReportArgs) -> Result<()> {
         return Ok(());
     }
     if let Some(dir) = a.out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir)?;
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     }
     std::fs::write(&a.out, text).with_context(|| format!("cannot write {}", a.out.display()))?;
     say!("wrote {} ({} numbers computed)", a.out.display(), v.0.len());

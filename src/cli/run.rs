@@ -80,6 +80,8 @@ struct Scenario {
     kind: Option<String>,
     disturbance: Option<String>,
     record: Option<PathBuf>,
+    record_units: Option<String>,
+    record_highpass: Option<f64>,
     duration: Option<f64>,
     dt: Option<f64>,
     seed: Option<u64>,
@@ -125,16 +127,26 @@ pub fn apply_scenario(a: &mut RunArgs, matches: &clap::ArgMatches) -> Result<()>
         a.floor.kind = crate::cli::disturbance::Kind::from_str(k, true)
             .map_err(|e| anyhow::anyhow!("scenario {}: kind: {e}", path.display()))?;
     }
-    if s.record.is_some() && !given("record") {
+    // An option given on the command line also overrides the file's conflicting ones.
+    if s.record.is_some() && !given("record") && !given("kind") {
         a.floor.record = s.record.clone();
     }
+    if let Some(u) = s.record_units.as_ref().filter(|_| !given("record_units")) {
+        a.floor.record_units = Some(
+            crate::floor::RecordUnits::from_str(u, true)
+                .map_err(|e| anyhow::anyhow!("scenario {}: record_units: {e}", path.display()))?,
+        );
+    }
+    take!(record_highpass, "record_highpass", a.floor.record_highpass);
     take!(duration, "duration", a.floor.duration);
     take!(dt, "dt", a.floor.dt);
     take!(seed, "seed", a.floor.seed);
     take!(scale, "scale", a.floor.scale);
     take!(temperature, "temperature", a.temperature);
     take!(char_temperature, "char_temperature", a.char_temperature);
-    take!(in_process, "in_process", a.in_process);
+    if !given("damper_fmu") {
+        take!(in_process, "in_process", a.in_process);
+    }
     if s.mass.is_some() && !given("mass") {
         a.payload.mass = s.mass;
     }
@@ -144,7 +156,7 @@ pub fn apply_scenario(a: &mut RunArgs, matches: &clap::ArgMatches) -> Result<()>
     if let Some(i) = s.inertia.filter(|_| !given("inertia")) {
         a.payload.inertia = Some(i.to_vec());
     }
-    if s.damper_fmu.is_some() && !given("damper_fmu") {
+    if s.damper_fmu.is_some() && !given("damper_fmu") && !given("in_process") {
         a.damper_fmu = s.damper_fmu.clone();
     }
     if s.json.is_some() && !given("json") {
@@ -155,7 +167,9 @@ pub fn apply_scenario(a: &mut RunArgs, matches: &clap::ArgMatches) -> Result<()>
             .map_err(|e| anyhow::anyhow!("scenario {}: engine: {e}", path.display()))?;
     }
     take!(rrd, "rrd", a.rrd);
-    take!(no_rrd, "no_rrd", a.no_rrd);
+    if !given("rrd") {
+        take!(no_rrd, "no_rrd", a.no_rrd);
+    }
     take!(record_hz, "record_hz", a.record_hz);
     ensure!(
         !(a.in_process && a.damper_fmu.is_some()),
@@ -167,6 +181,18 @@ pub fn apply_scenario(a: &mut RunArgs, matches: &clap::ArgMatches) -> Result<()>
 
 /// Runs `mrsim run`.
 pub fn run(a: &RunArgs) -> Result<()> {
+    // Stale outputs of an earlier run must not survive a failed one looking complete: remove
+    // them before anything can fail.
+    for p in a.json.iter().chain((!a.no_rrd).then_some(&a.rrd)) {
+        if p.exists() {
+            std::fs::remove_file(p).with_context(|| format!("cannot replace {}", p.display()))?;
+        }
+    }
+    ensure!(
+        a.record_hz.is_finite() && a.record_hz > 0.0,
+        "--record-hz must be a positive number of frames per second, got {}",
+        a.record_hz
+    );
     let mut case = Case::new(format!("{} {:?}", a.config, a.control), &a.config, a.control);
     case.temperature_c = a.temperature;
     case.characterization_c = a.char_temperature;
@@ -195,24 +221,11 @@ pub fn run(a: &RunArgs) -> Result<()> {
     } else {
         indicatif::ProgressBar::hidden()
     };
-    ensure!(
-        a.record_hz.is_finite() && a.record_hz > 0.0,
-        "--record-hz must be a positive number of frames per second, got {}",
-        a.record_hz
-    );
-    // Stale outputs of an earlier run must not survive a failed one looking complete.
-    for p in a.json.iter().chain((!a.no_rrd).then_some(&a.rrd)) {
-        if p.exists() {
-            std::fs::remove_file(p).with_context(|| format!("cannot replace {}", p.display()))?;
-        }
-    }
     let sus = crate::study::suspension(&case)?;
-    let phi_max = sus
-        .dampers
-        .iter()
-        .filter_map(|d| config::dataset(&d.dataset, None).ok())
-        .map(|s| s.phi_max_a)
-        .fold(0.0, f64::max);
+    let mut phi_max: f64 = 0.0;
+    for d in &sus.dampers {
+        phi_max = phi_max.max(config::dataset(&d.dataset, None)?.phi_max_a);
+    }
     let mut recorder = if a.no_rrd {
         None
     } else {
@@ -277,24 +290,19 @@ pub fn run(a: &RunArgs) -> Result<()> {
     for e in &outcome.events {
         say!("  event at {:.3} s: {} ({})", e.time_s, e.kind, e.element);
     }
-    let rrd = match recorder {
-        Some(r) => {
-            let frames = r.frames();
-            let path = r.finish(&metrics_table::markdown(&outcome.metrics, &outcome.events))?;
-            say!(
-                "  recording: {} ({frames} frames; open with `rerun {}`)",
-                path.display(),
-                path.display()
-            );
-            Some(path)
-        }
-        None => None,
-    };
-    if let Some(path) = &a.json {
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir)?;
-        }
-        let v = serde_json::json!({
+    let rrd = (!a.no_rrd).then(|| a.rrd.clone());
+    // The JSON goes to `PATH.partial` first; both outputs are moved into place only when both
+    // are complete.
+    let json_partial = match &a.json {
+        Some(path) => {
+            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+                std::fs::create_dir_all(dir)
+                    .with_context(|| format!("cannot create {}", dir.display()))?;
+            }
+            let mut partial = path.clone().into_os_string();
+            partial.push(".partial");
+            let partial = PathBuf::from(partial);
+            let v = serde_json::json!({
             "scenario": {
                 "config": a.config, "control": a.control, "disturbance": floor_name, "duration_s": duration, "step_s": dt,
                 "seed": a.floor.seed, "floor_scale": a.floor.scale, "temperature_c": a.temperature, "characterization_c": a.char_temperature,
@@ -311,8 +319,31 @@ pub fn run(a: &RunArgs) -> Result<()> {
             "wall_time_s": wall,
             "timings": outcome.timings,
             "sim_time_s": duration,
-        });
-        std::fs::write(path, serde_json::to_string_pretty(&v)? + "\n")
+            });
+            std::fs::write(&partial, serde_json::to_string_pretty(&v)? + "\n")
+                .with_context(|| format!("cannot write {}", partial.display()))?;
+            Some((partial, path))
+        }
+        None => None,
+    };
+    if let Some(r) = recorder {
+        let frames = r.frames();
+        match r.finish(&metrics_table::markdown(&outcome.metrics, &outcome.events)) {
+            Ok(path) => say!(
+                "  recording: {} ({frames} frames; open with `rerun {}`)",
+                path.display(),
+                path.display()
+            ),
+            Err(e) => {
+                if let Some((partial, _)) = &json_partial {
+                    let _ = std::fs::remove_file(partial);
+                }
+                return Err(e.into());
+            }
+        }
+    }
+    if let Some((partial, path)) = json_partial {
+        std::fs::rename(&partial, path)
             .with_context(|| format!("cannot write {}", path.display()))?;
     }
     Ok(())

@@ -131,6 +131,10 @@ pub fn run(
     mut progress: impl FnMut(usize),
     mut on_frame: impl FnMut(&viewer::Frame) -> Result<()>,
 ) -> Result<RunOutcome> {
+    anyhow::ensure!(
+        case.force_scale == 1.0 && case.damper_override.is_none(),
+        "the co-simulation runs the legs' own dampers: force scaling and damper overrides are study options"
+    );
     let sus = suspension(case)?;
     // Table 5.1's bands are centred on the modes of the plant's physics, which includes the
     // gravity (preload) stiffness on both engines.
@@ -149,10 +153,8 @@ pub fn run(
         Legs::InProcess => None,
     };
     let mut units: Vec<Box<dyn LegUnit>> = Vec::new();
-    let mut phi_max: f64 = 0.0;
     for d in &sus.dampers {
         let set = config::dataset(&d.dataset, None)?;
-        phi_max = phi_max.max(set.phi_max_a);
         units.push(match &fmu {
             Some(f) => {
                 let params = LegParameters {

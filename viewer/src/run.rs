@@ -333,8 +333,17 @@ impl RunRecorder {
     }
 
     /// Sends the frames as columns, logs the metrics document and closes the file, moving it
-    /// into place.
+    /// into place; on an error the partial file is deleted.
     pub fn finish(self, metrics_markdown: &str) -> Result<PathBuf, ViewerError> {
+        let partial = self.partial.clone();
+        let result = self.finish_inner(metrics_markdown);
+        if result.is_err() {
+            let _ = std::fs::remove_file(&partial);
+        }
+        result
+    }
+
+    fn finish_inner(self, metrics_markdown: &str) -> Result<PathBuf, ViewerError> {
         let frames = self.times.len();
         let per_frame = |n: usize| std::iter::repeat_n(n, frames);
         let (legs, springs) = (self.layout.legs.len(), self.layout.springs);

@@ -38,7 +38,7 @@ pub struct LimitReading<'a> {
 #[derive(Debug, Clone)]
 pub struct LimitMonitor {
     legs: Vec<String>,
-    perimeter: (f64, f64),
+    perimeter: Option<(f64, f64)>,
     events: Vec<Event>,
 }
 
@@ -47,9 +47,12 @@ impl LimitMonitor {
     /// CG (5.5.3).
     pub fn new(sus: &Suspension) -> Self {
         let cg = sus.cg();
-        let perimeter = sus.springs.iter().fold((0.0f64, 0.0f64), |(x, y), s| {
-            let p = Vector3::from(s.body_point) - cg;
-            (x.max(p.x.abs()), y.max(p.y.abs()))
+        // No springs, no perimeter to leave.
+        let perimeter = (!sus.springs.is_empty()).then(|| {
+            sus.springs.iter().fold((0.0f64, 0.0f64), |(x, y), s| {
+                let p = Vector3::from(s.body_point) - cg;
+                (x.max(p.x.abs()), y.max(p.y.abs()))
+            })
         });
         Self {
             legs: sus.dampers.iter().map(|d| d.name.clone()).collect(),
@@ -85,8 +88,7 @@ impl LimitMonitor {
             }
         }
         let [x, y] = r.cg_offset_m;
-        if !self.perimeter.0.is_nan() && (x.abs() > self.perimeter.0 || y.abs() > self.perimeter.1)
-        {
+        if self.perimeter.is_some_and(|(px, py)| x.abs() > px || y.abs() > py) {
             self.once(time_s, "cabinet".into(), || {
                 "CG outside the perimeter of the spring attachments (5.5.3)".into()
             });
