@@ -2,7 +2,9 @@
 //! equilibrium and the scene's own linearization: the three-axis linear coil spring (4.12) and
 //! the damper leg as a pinned strut with its own weight.
 
-use nalgebra::{Isometry3, Matrix3, Vector3};
+use crate::SceneError;
+use models::suspension::Suspension;
+use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Vector3};
 
 /// Standard gravity [m/s²].
 pub const G: f64 = 9.806_65;
@@ -119,4 +121,66 @@ impl LegMass {
         let axial = u * u.transpose();
         axial * self.rod_kg + (Matrix3::identity() - axial) * across
     }
+}
+
+/// The coil springs of `sus` preloaded so that the drawn pose — dampers at mid-stroke, each
+/// exerting `rest_forces[i]` — is the exact static equilibrium with gravity on the payload and
+/// on the leg links (5.8)–(5.10), and the largest move of a free end from the URDF's [m]. The
+/// URDF's free ends balance the payload alone; the least-norm move of the free ends cancels the
+/// wrench about the CG the legs' weight leaves (choosing the mounting heights l_b of 5.10).
+pub fn balanced_springs(
+    sus: &Suspension,
+    rest_forces: &[f64],
+) -> Result<(Vec<Spring>, f64), SceneError> {
+    let cg = sus.cg();
+    let mut springs: Vec<Spring> = sus
+        .springs
+        .iter()
+        .map(|s| {
+            let axis = Vector3::from(s.axis).normalize();
+            let seat = Vector3::from(s.body_point);
+            Spring::new(
+                seat + axis * s.preload_compression_m,
+                seat,
+                axis,
+                s.axial_n_per_m,
+                s.lateral_n_per_m,
+            )
+        })
+        .collect();
+    let id = Isometry3::identity();
+    let mut force = Vector3::new(0.0, 0.0, -G * sus.payload.mass_kg);
+    let mut moment = Vector3::zeros();
+    for s in &springs {
+        let f = s.force(&id, &id);
+        force += f;
+        moment += (s.seat - cg).cross(&f);
+    }
+    for (d, &rest) in sus.dampers.iter().zip(rest_forces) {
+        let (pivot, pin) = (Vector3::from(d.floor_point), Vector3::from(d.body_point));
+        let f = LegMass::of(d).pin_force(&pivot, &pin, rest);
+        force += f;
+        moment += (pin - cg).cross(&f);
+    }
+    let residual = DVector::from_iterator(6, force.iter().chain(moment.iter()).copied());
+    let mut jac = DMatrix::zeros(6, 3 * springs.len());
+    for (j, s) in springs.iter().enumerate() {
+        let r = models::suspension::skew(&(s.seat - cg));
+        jac.view_mut((0, 3 * j), (3, 3)).copy_from(&s.k);
+        jac.view_mut((3, 3 * j), (3, 3)).copy_from(&(r * s.k));
+    }
+    let jjt = &jac * jac.transpose();
+    let shift =
+        jjt.cholesky().map(|c| jac.transpose() * c.solve(&(-&residual))).ok_or_else(|| {
+            SceneError::Equilibrium(
+                "the springs cannot balance the payload in all six directions".into(),
+            )
+        })?;
+    let mut correction: f64 = 0.0;
+    for (j, s) in springs.iter_mut().enumerate() {
+        let d = Vector3::new(shift[3 * j], shift[3 * j + 1], shift[3 * j + 2]);
+        correction = correction.max(d.norm());
+        s.free_end += d;
+    }
+    Ok((springs, correction))
 }

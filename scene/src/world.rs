@@ -11,7 +11,7 @@ use models::leg::LegInputs;
 use models::suspension::Suspension;
 use models::suspension::limits::{LimitMonitor, LimitReading};
 use models::suspension::reference::FloorMotion;
-use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
 use rapier3d_f64::prelude::*;
 
 /// How a damper leg's cylinder and rod are joined at the stroke.
@@ -209,59 +209,7 @@ impl Scene {
             positive(&format!("damper leg `{}` rod", d.name), d.rod.mass_kg)?;
             legs_geo.push((d, pivot, pin, len, LegMass::of(d)));
         }
-        let mut springs: Vec<Spring> = sus
-            .springs
-            .iter()
-            .map(|s| {
-                let axis = Vector3::from(s.axis).normalize();
-                let seat = Vector3::from(s.body_point);
-                Spring::new(
-                    seat + axis * s.preload_compression_m,
-                    seat,
-                    axis,
-                    s.axial_n_per_m,
-                    s.lateral_n_per_m,
-                )
-            })
-            .collect();
-
-        // Static balance at the drawn pose: the wrench about the CG left over by the URDF's
-        // preloads, then the least-norm move of the free ends that cancels it.
-        let id = Isometry3::identity();
-        let mut force = Vector3::new(0.0, 0.0, -G * sus.payload.mass_kg);
-        let mut moment = Vector3::zeros();
-        for s in &springs {
-            let f = s.force(&id, &id);
-            force += f;
-            moment += (s.seat - cg).cross(&f);
-        }
-        for ((_, pivot, pin, _, mass), &rest) in legs_geo.iter().zip(rest_forces) {
-            let f = mass.pin_force(pivot, pin, rest);
-            force += f;
-            moment += (pin - cg).cross(&f);
-        }
-        let residual = DVector::from_iterator(6, force.iter().chain(moment.iter()).copied());
-        let mut jac = DMatrix::zeros(6, 3 * springs.len());
-        for (j, s) in springs.iter().enumerate() {
-            let r = models::suspension::skew(&(s.seat - cg));
-            jac.view_mut((0, 3 * j), (3, 3)).copy_from(&s.k);
-            jac.view_mut((3, 3 * j), (3, 3)).copy_from(&(r * s.k));
-        }
-        let jjt = &jac * jac.transpose();
-        let shift =
-            jjt.clone().cholesky().map(|c| jac.transpose() * c.solve(&(-&residual))).ok_or_else(
-                || {
-                    SceneError::Equilibrium(
-                        "the springs cannot balance the payload in all six directions".into(),
-                    )
-                },
-            )?;
-        let mut preload_correction_m: f64 = 0.0;
-        for (j, s) in springs.iter_mut().enumerate() {
-            let d = Vector3::new(shift[3 * j], shift[3 * j + 1], shift[3 * j + 2]);
-            preload_correction_m = preload_correction_m.max(d.norm());
-            s.free_end += d;
-        }
+        let (springs, preload_correction_m) = crate::statics::balanced_springs(sus, rest_forces)?;
 
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, 0.0, -G);

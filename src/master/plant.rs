@@ -60,14 +60,18 @@ pub trait Plant {
 pub struct ReferencePlant {
     plant: RigidPlant,
     sus: Suspension,
+    /// The springs preloaded for this payload's equilibrium (the plant's own assumption), for
+    /// the limit checks and the recording.
+    springs: Vec<scene::statics::Spring>,
 }
 
 impl ReferencePlant {
     /// The reference plant of `sus` whose dampers rest with `rest_forces`, with the gravity
     /// (preload) stiffness that the scene has by construction, so that the two engines model the
     /// same physics and differ only where the small-angle assumptions fail.
-    pub fn new(sus: &Suspension, rest_forces: Vec<f64>) -> Self {
-        Self { plant: RigidPlant::new(sus, rest_forces, true), sus: sus.clone() }
+    pub fn new(sus: &Suspension, rest_forces: Vec<f64>) -> Result<Self> {
+        let (springs, _) = scene::statics::balanced_springs(sus, &rest_forces)?;
+        Ok(Self { plant: RigidPlant::new(sus, rest_forces, true), sus: sus.clone(), springs })
     }
 
     fn pose(&self) -> Isometry3<f64> {
@@ -75,6 +79,11 @@ impl ReferencePlant {
         let rot = UnitQuaternion::from_scaled_axis(Vector3::new(x[3], x[4], x[5]));
         let cg = self.sus.cg();
         Isometry3::from_parts((cg + Vector3::new(x[0], x[1], x[2]) - rot * cg).into(), rot)
+    }
+
+    fn floor_pose(&self, floor: &dyn FloorMotion) -> Isometry3<f64> {
+        let w = floor.at(self.time()).0;
+        Isometry3::translation(w[0], w[1], w[2])
     }
 }
 
@@ -109,46 +118,35 @@ impl Plant for ReferencePlant {
     }
 
     fn spring_compressions(&self, floor: &dyn FloorMotion) -> Vec<f64> {
-        let w = Vector3::from(floor.at(self.time()).0);
-        self.sus
-            .springs
-            .iter()
-            .map(|s| {
-                let axis = Vector3::from(s.axis).normalize();
-                s.preload_compression_m
-                    - (self.point_displacement(&s.body_point.into()) - w).dot(&axis)
-            })
-            .collect()
+        let (f, c) = (self.floor_pose(floor), self.pose());
+        self.springs.iter().map(|s| s.compression(&f, &c)).collect()
     }
 
     fn geometry(&self, floor: &dyn FloorMotion) -> Geometry {
-        let w = Vector3::from(floor.at(self.time()).0);
-        let pose = self.pose();
-        let compressions = self.spring_compressions(floor);
+        let (f, pose) = (self.floor_pose(floor), self.pose());
         Geometry {
             cabinet: pose,
-            floor_offset: w,
+            floor_offset: f.translation.vector,
             legs: self
                 .sus
                 .dampers
                 .iter()
                 .map(|d| {
                     (
-                        Vector3::from(d.floor_point) + w,
+                        f.transform_point(&d.floor_point.into()).coords,
                         pose.transform_point(&d.body_point.into()).coords,
                     )
                 })
                 .collect(),
             springs: self
-                .sus
                 .springs
                 .iter()
-                .zip(compressions)
-                .map(|(s, c)| {
-                    let seat = Vector3::from(s.body_point);
-                    let free =
-                        seat + Vector3::from(s.axis).normalize() * s.preload_compression_m + w;
-                    (free, pose.transform_point(&seat.into()).coords, s.axial_n_per_m * c.abs())
+                .map(|s| {
+                    (
+                        f.transform_point(&s.free_end.into()).coords,
+                        pose.transform_point(&s.seat.into()).coords,
+                        s.force(&f, &pose).norm(),
+                    )
                 })
                 .collect(),
         }

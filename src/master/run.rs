@@ -77,7 +77,7 @@ pub fn make_plant(engine: Engine, case: &Case, sus: &Suspension) -> Result<Box<d
     let rest = rest_forces(case, sus)?;
     Ok(match engine {
         Engine::Scene => Box::new(ScenePlant::new(sus, &rest)?),
-        Engine::Reference => Box::new(ReferencePlant::new(sus, rest)),
+        Engine::Reference => Box::new(ReferencePlant::new(sus, rest)?),
     })
 }
 
