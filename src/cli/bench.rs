@@ -102,7 +102,11 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let dir = std::env::temp_dir().join(format!("mrsim-bench-{}", std::process::id()));
     std::fs::create_dir_all(&dir)?;
     let fmu_path = dir.join("MRDamperLeg.fmu");
-    crate::cli::fmu::package(&fmu_path, &crate::cli::fmu::default_binary()?)?;
+    crate::cli::fmu::package_with(
+        &fmu_path,
+        &crate::cli::fmu::default_binary()?,
+        zip::CompressionMethod::Stored,
+    )?;
 
     // 2: one FMU step from Rust, through the fmi crate as an importer; the same leg in process.
     let fmu = DamperFmu::load(&fmu_path)?;

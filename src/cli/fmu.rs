@@ -66,7 +66,7 @@ impl TemporaryFmu {
         };
         let path = dir.join("MRDamperLeg.fmu");
         let me = Self { dir, path };
-        package(&me.path, &default_binary()?)?;
+        package_with(&me.path, &default_binary()?, zip::CompressionMethod::Stored)?;
         Ok(me)
     }
 }
@@ -95,6 +95,13 @@ pub fn default_binary() -> Result<PathBuf> {
 
 /// Writes the FMU archive `out` from the shared library `binary`; returns the GUID.
 pub fn package(out: &Path, binary: &Path) -> Result<String> {
+    package_with(out, binary, zip::CompressionMethod::Deflated)
+}
+
+/// [`package`] with a given compression: the archives `mrsim run` and `mrsim bench` package for
+/// their own use are stored uncompressed, since deflating and inflating the 20 MB library took
+/// longer than a whole co-simulation.
+pub fn package_with(out: &Path, binary: &Path, method: zip::CompressionMethod) -> Result<String> {
     let so = std::fs::read(binary)
         .with_context(|| format!("cannot read the FMU library {}", binary.display()))?;
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
@@ -103,7 +110,7 @@ pub fn package(out: &Path, binary: &Path) -> Result<String> {
     let file =
         std::fs::File::create(out).with_context(|| format!("cannot write {}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
-    let deflate = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let deflate = SimpleFileOptions::default().compression_method(method);
     let mut add = |name: &str, bytes: &[u8]| -> Result<()> {
         zip.start_file(name, deflate).with_context(|| format!("cannot add {name}"))?;
         zip.write_all(bytes).with_context(|| format!("cannot add {name}"))?;
