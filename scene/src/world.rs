@@ -150,6 +150,14 @@ fn pose_from_iso(i: &Isometry3<f64>) -> Pose {
     Pose::from_parts(to_glam(&i.translation.vector), Rotation::from_xyzw(q.i, q.j, q.k, q.w))
 }
 
+/// The cabinet and every leg link.
+fn dynamic_handles(
+    cabinet: RigidBodyHandle,
+    legs: &[LegBodies],
+) -> impl Iterator<Item = RigidBodyHandle> + '_ {
+    std::iter::once(cabinet).chain(legs.iter().flat_map(|l| [l.cylinder, l.rod]))
+}
+
 fn positive(element: &str, mass_kg: f64) -> Result<(), SceneError> {
     if mass_kg.is_finite() && mass_kg > 0.0 {
         Ok(())
@@ -545,7 +553,7 @@ impl Scene {
     }
 
     fn dynamic_bodies(&self) -> impl Iterator<Item = RigidBodyHandle> + '_ {
-        std::iter::once(self.cabinet).chain(self.legs.iter().flat_map(|l| [l.cylinder, l.rod]))
+        dynamic_handles(self.cabinet, &self.legs)
     }
 
     fn raw_gravity_energy(&self) -> f64 {
@@ -576,8 +584,9 @@ impl Scene {
         if let Some(b) = self.world.bodies.get_mut(self.floor) {
             b.set_position(Pose::from_translation(to_glam(&w)), true);
         }
-        for h in self.dynamic_bodies().collect::<Vec<_>>() {
-            if let Some(b) = self.world.bodies.get_mut(h) {
+        let bodies = &mut self.world.bodies;
+        for h in dynamic_handles(self.cabinet, &self.legs) {
+            if let Some(b) = bodies.get_mut(h) {
                 let p = *b.position();
                 b.set_position(Pose::from_parts(p.translation + to_glam(&w), p.rotation), true);
                 b.set_linvel(to_glam(&wd), true);
@@ -669,8 +678,10 @@ impl Scene {
             .collect();
         let ends: Vec<(Vector3<f64>, Vector3<f64>)> =
             (0..self.legs.len()).map(|i| self.leg_ends(i)).collect();
-        for h in self.dynamic_bodies().collect::<Vec<_>>() {
-            if let Some(b) = self.world.bodies.get_mut(h) {
+        // Every dynamic body carries user forces only from this step (Rapier keeps them).
+        let bodies = &mut self.world.bodies;
+        for h in dynamic_handles(self.cabinet, &self.legs) {
+            if let Some(b) = bodies.get_mut(h) {
                 b.reset_forces(false);
                 b.reset_torques(false);
             }

@@ -218,11 +218,9 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         .enumerate()
     {
         let sus = crate::study::suspension(&case)?;
-        let phi_max = models::damper::DamperDataSet::builtin("gse")?.phi_max_a;
         let rrd = dir.join(format!("bench{k}.rrd"));
         let start = Instant::now();
-        let mut recorder =
-            viewer::RunRecorder::create(&rrd, &crate::master::run::layout(&sus, phi_max))?;
+        let mut recorder = viewer::RunRecorder::create(&rrd, &crate::master::run::layout(&sus)?)?;
         let options = crate::master::run::RunOptions {
             engine: crate::master::plant::Engine::Scene,
             record_every: 10,
@@ -265,18 +263,11 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         "fmpy co-simulation benchmark",
     )?;
 
-    // 1 (reference model only): the default 60 s experiment's real-time factor.
-    let study =
-        crate::study::Case::new("pyramid, Skyhook", "pyramid", crate::study::Control::Skyhook);
-    let settings = crate::study::Settings {
-        duration_s: 60.0,
-        dt: 1e-3,
-        seed: 1,
-        disturbance: models::signals::DisturbanceKind::Colored,
-    };
-    let floor = crate::study::floor(&settings);
+    // 1 (reference model only): the default 60 s experiment's real-time factor, on the floor
+    // `mrsim study` synthesizes for the same settings.
+    let floor = crate::study::floor(&cosim_settings);
     let start = Instant::now();
-    crate::study::run_case(&study, &settings, &floor)?;
+    crate::study::run_case(&case, &cosim_settings, &floor)?;
     let reference_rtf = 60.0 / start.elapsed().as_secs_f64();
     let _ = std::fs::remove_dir_all(&dir);
 

@@ -91,15 +91,7 @@ pub fn run(a: &ModesArgs) -> Result<()> {
                 !a.gravity_stiffness,
                 "--gravity-stiffness applies to the reference model; the scene always has gravity"
             );
-            let rest = sus
-                .dampers
-                .iter()
-                .map(|d| {
-                    let set = config::dataset(&d.dataset, None)?;
-                    Ok(models::damper::LumpedDamper::new(set.model_at(a.temperature)?, d.q_star_m)
-                        .rest_force(0.0))
-                })
-                .collect::<Result<Vec<f64>>>()?;
+            let rest = crate::master::run::rest_forces(&sus, a.temperature)?;
             let scene = scene::Scene::new(&sus, &rest, scene::SceneOptions::default())
                 .with_context(|| format!("the Rapier scene of {}", a.config))?;
             let a =

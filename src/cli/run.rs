@@ -222,15 +222,8 @@ pub fn run(a: &RunArgs) -> Result<()> {
         indicatif::ProgressBar::hidden()
     };
     let sus = crate::study::suspension(&case)?;
-    let mut phi_max: f64 = 0.0;
-    for d in &sus.dampers {
-        phi_max = phi_max.max(config::dataset(&d.dataset, None)?.phi_max_a);
-    }
-    let mut recorder = if a.no_rrd {
-        None
-    } else {
-        Some(viewer::RunRecorder::create(&a.rrd, &layout(&sus, phi_max))?)
-    };
+    let mut recorder =
+        if a.no_rrd { None } else { Some(viewer::RunRecorder::create(&a.rrd, &layout(&sus)?)?) };
     let record_every = ((1.0 / a.record_hz) / dt).round().max(1.0) as usize;
     let mut trajectory = Vec::new();
     let options = RunOptions { engine: a.engine, record_every };

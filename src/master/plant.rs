@@ -5,6 +5,7 @@
 use anyhow::Result;
 use models::leg::LegInputs;
 use models::suspension::Suspension;
+use models::suspension::limits::{Event, LimitMonitor, LimitReading};
 use models::suspension::plant::RigidPlant;
 use models::suspension::reference::FloorMotion;
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
@@ -50,8 +51,8 @@ pub trait Plant {
     fn point_acceleration(&self, p: &Vector3<f64>) -> Vector3<f64>;
     /// Displacement of point `p` from equilibrium [m].
     fn point_displacement(&self, p: &Vector3<f64>) -> Vector3<f64>;
-    /// Each spring's axial compression from its free length [m].
-    fn spring_compressions(&self, floor: &dyn FloorMotion) -> Vec<f64>;
+    /// The limits crossed so far (end stops, 5.5.3), checked after every step.
+    fn events(&self) -> &[Event];
     /// Body positions for the recording.
     fn geometry(&self, floor: &dyn FloorMotion) -> Geometry;
 }
@@ -63,6 +64,7 @@ pub struct ReferencePlant {
     /// The springs preloaded for this payload's equilibrium (the plant's own assumption), for
     /// the limit checks and the recording.
     springs: Vec<scene::statics::Spring>,
+    monitor: LimitMonitor,
 }
 
 impl ReferencePlant {
@@ -71,7 +73,12 @@ impl ReferencePlant {
     /// same physics and differ only where the small-angle assumptions fail.
     pub fn new(sus: &Suspension, rest_forces: Vec<f64>) -> Result<Self> {
         let (springs, _) = scene::statics::balanced_springs(sus, &rest_forces)?;
-        Ok(Self { plant: RigidPlant::new(sus, rest_forces, true), sus: sus.clone(), springs })
+        Ok(Self {
+            plant: RigidPlant::new(sus, rest_forces, true),
+            sus: sus.clone(),
+            springs,
+            monitor: LimitMonitor::new(sus),
+        })
     }
 
     fn pose(&self) -> Isometry3<f64> {
@@ -106,6 +113,18 @@ impl Plant for ReferencePlant {
 
     fn step(&mut self, forces: &[f64], floor: &dyn FloorMotion, h: f64) -> Result<()> {
         self.plant.step(forces, floor, h);
+        let strokes: Vec<f64> = (0..self.sus.dampers.len())
+            .map(|i| self.plant.leg_inputs(i, floor, 0.0).stroke_m - self.sus.dampers[i].q_star_m)
+            .collect();
+        let (f, c) = (self.floor_pose(floor), self.pose());
+        let compressions: Vec<f64> = self.springs.iter().map(|s| s.compression(&f, &c)).collect();
+        let cg_rel = self.point_displacement(&self.sus.cg()) - f.translation.vector;
+        let reading = LimitReading {
+            stroke_from_mid_m: &strokes,
+            spring_compression_m: &compressions,
+            cg_offset_m: [cg_rel.x, cg_rel.y],
+        };
+        self.monitor.check(self.plant.time(), &reading);
         Ok(())
     }
 
@@ -117,9 +136,8 @@ impl Plant for ReferencePlant {
         self.plant.point_displacement(&(p - self.sus.cg()))
     }
 
-    fn spring_compressions(&self, floor: &dyn FloorMotion) -> Vec<f64> {
-        let (f, c) = (self.floor_pose(floor), self.pose());
-        self.springs.iter().map(|s| s.compression(&f, &c)).collect()
+    fn events(&self) -> &[Event] {
+        self.monitor.events()
     }
 
     fn geometry(&self, floor: &dyn FloorMotion) -> Geometry {
@@ -194,8 +212,8 @@ impl Plant for ScenePlant {
         self.scene.point_displacement(p)
     }
 
-    fn spring_compressions(&self, _floor: &dyn FloorMotion) -> Vec<f64> {
-        self.scene.spring_compressions()
+    fn events(&self) -> &[Event] {
+        self.scene.events()
     }
 
     fn geometry(&self, _floor: &dyn FloorMotion) -> Geometry {

@@ -5,16 +5,16 @@
 use super::plant::{Engine, Plant, ReferencePlant, ScenePlant};
 use super::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
 use crate::config;
-use crate::study::{Case, Control, central_gains, suspension};
+use crate::study::{Case, Control, CornerRecord, central_gains, suspension};
 use anyhow::{Context, Result};
 use models::control::{
     CentralizedSkyhook, ControlMode, Skyhook, SlidingMode, gamma_matrix, sensors::CentralSignals,
 };
 use models::leg::{DamperLeg, LegConfig};
-use models::metrics::{MetricOptions, Metrics, ModeFrequencies, compute};
+use models::metrics::{Metrics, ModeFrequencies};
 use models::signals::FloorRecord;
 use models::suspension::Suspension;
-use models::suspension::limits::{Event, LimitMonitor, LimitReading};
+use models::suspension::limits::Event;
 use models::suspension::plant::RigidPlant;
 use nalgebra::Vector3;
 use std::path::Path;
@@ -55,13 +55,14 @@ pub struct RunOutcome {
     pub timings: Timings,
 }
 
-/// Each damper's zero-field static force at q* in `case`, which the springs' preload balances.
-pub fn rest_forces(case: &Case, sus: &Suspension) -> Result<Vec<f64>> {
+/// Each damper's zero-field static force at q* at `temperature_c`, which the springs' preload
+/// balances.
+pub fn rest_forces(sus: &Suspension, temperature_c: f64) -> Result<Vec<f64>> {
     sus.dampers
         .iter()
         .map(|d| {
             let set = config::dataset(&d.dataset, None)?;
-            Ok(models::damper::LumpedDamper::new(set.model_at(case.temperature_c)?, d.q_star_m)
+            Ok(models::damper::LumpedDamper::new(set.model_at(temperature_c)?, d.q_star_m)
                 .rest_force(0.0))
         })
         .collect()
@@ -69,23 +70,28 @@ pub fn rest_forces(case: &Case, sus: &Suspension) -> Result<Vec<f64>> {
 
 /// The reference plant of `case` (for the benchmark's export of its matrices).
 pub fn plant_for(case: &Case, sus: &Suspension) -> Result<RigidPlant> {
-    Ok(RigidPlant::new(sus, rest_forces(case, sus)?, false))
+    Ok(RigidPlant::new(sus, rest_forces(sus, case.temperature_c)?, false))
 }
 
 /// The plant of `case` on `engine`.
 pub fn make_plant(engine: Engine, case: &Case, sus: &Suspension) -> Result<Box<dyn Plant>> {
-    let rest = rest_forces(case, sus)?;
+    let rest = rest_forces(sus, case.temperature_c)?;
     Ok(match engine {
         Engine::Scene => Box::new(ScenePlant::new(sus, &rest)?),
         Engine::Reference => Box::new(ReferencePlant::new(sus, rest)?),
     })
 }
 
-/// The recording layout of a suspension.
-pub fn layout(sus: &Suspension, phi_max_a: f64) -> viewer::RunLayout {
+/// The recording layout of a suspension (colours saturate at the largest φ_max of its dampers
+/// and at the payload's weight shared by the legs).
+pub fn layout(sus: &Suspension) -> Result<viewer::RunLayout> {
+    let mut phi_max: f64 = 0.0;
+    for d in &sus.dampers {
+        phi_max = phi_max.max(config::dataset(&d.dataset, None)?.phi_max_a);
+    }
     let floor_z = sus.dampers.iter().map(|d| d.floor_point[2]).fold(f64::INFINITY, f64::min);
     let weight = sus.payload.mass_kg * scene::statics::G;
-    viewer::RunLayout {
+    Ok(viewer::RunLayout {
         name: sus.name.clone(),
         cabinet_size_m: sus.payload_size_m,
         cabinet_box_center_m: sus.payload_box_center_m,
@@ -93,9 +99,9 @@ pub fn layout(sus: &Suspension, phi_max_a: f64) -> viewer::RunLayout {
         legs: sus.dampers.iter().map(|d| d.name.clone()).collect(),
         springs: sus.springs.len(),
         max_force_n: (weight / sus.dampers.len().max(1) as f64).max(1.0),
-        max_current_a: phi_max_a,
+        max_current_a: phi_max,
         trail_scale: 10.0,
-    }
+    })
 }
 
 /// How a run is made.
@@ -197,15 +203,9 @@ pub fn run(
             .context("the configuration has no `top_corner` accelerometer")?
             .1,
     );
-    let (mut acc, mut rel, mut flo) = (
-        [vec![0.0; steps], vec![0.0; steps], vec![0.0; steps]],
-        [vec![0.0; steps], vec![0.0; steps], vec![0.0; steps]],
-        [vec![0.0; steps], vec![0.0; steps], vec![0.0; steps]],
-    );
-    let mut monitor = LimitMonitor::new(&sus);
+    let mut record = CornerRecord::new(steps);
     let mut forces = vec![0.0; units.len()];
     let mut currents = vec![0.0; units.len()];
-    let cg = sus.cg();
     let frame = |plant: &dyn Plant, forces: &[f64], currents: &[f64], a: &Vector3<f64>| {
         let g = plant.geometry(floor);
         let q = g.cabinet.rotation.quaternion();
@@ -278,29 +278,8 @@ pub fn run(
         plant.step(&forces, floor, dt)?;
         lap(&mut timings.plant_step_s);
         let (w, _, wa) = floor.at(plant.time());
-        let wv = Vector3::from(w);
-        let strokes: Vec<f64> = (0..units.len())
-            .map(|i| {
-                plant.leg_inputs(i, floor, case.temperature_c).stroke_m - sus.dampers[i].q_star_m
-            })
-            .collect();
-        let compressions = plant.spring_compressions(floor);
-        let cg_rel = plant.point_displacement(&cg) - wv;
-        monitor.check(
-            plant.time(),
-            &LimitReading {
-                stroke_from_mid_m: &strokes,
-                spring_compression_m: &compressions,
-                cg_offset_m: [cg_rel.x, cg_rel.y],
-            },
-        );
         let a = plant.point_acceleration(&corner);
-        let d = plant.point_displacement(&corner);
-        for ax in 0..3 {
-            acc[ax][k] = a[ax];
-            rel[ax][k] = d[ax] - w[ax];
-            flo[ax][k] = wa[ax];
-        }
+        record.record(k, &a, &plant.point_displacement(&corner), &w, &wa);
         anyhow::ensure!(
             a.iter().all(|v| v.is_finite()),
             "the co-simulation diverged at t = {} s",
@@ -314,6 +293,6 @@ pub fn run(
         progress(k);
     }
     timings.total_s = started.elapsed().as_secs_f64();
-    let metrics = compute(&acc, &rel, Some(&flo), 1.0 / dt, &freqs, &MetricOptions::default());
-    Ok(RunOutcome { metrics, mode_frequencies: freqs, events: monitor.into_events(), timings })
+    let metrics = record.metrics(dt, &freqs);
+    Ok(RunOutcome { metrics, mode_frequencies: freqs, events: plant.events().to_vec(), timings })
 }

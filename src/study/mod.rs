@@ -11,6 +11,7 @@ use models::metrics::{MetricOptions, Metrics, ModeFrequencies, compute};
 use models::signals::{FloorRecord, synthesize};
 use models::suspension::Suspension;
 use models::suspension::reference::{Controllers, ReferenceSimulation};
+use nalgebra::Vector3;
 use serde::Serialize;
 
 /// Control of a case.
@@ -184,23 +185,17 @@ pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result
         .accelerometer("top_corner")
         .context("the configuration has no `top_corner` accelerometer")?;
     let steps = (settings.duration_s / settings.dt).round() as usize;
-    let (mut acc, mut rel, mut flo) = (axes(steps), axes(steps), axes(steps));
+    let mut record = CornerRecord::new(steps);
     for k in 0..steps {
         let report = sim.step(floor)?;
         let (w, _, wa) = floor.at(report.time_s);
         let a = sim.point_acceleration(&corner);
-        let d = sim.point_displacement(&corner);
-        for ax in 0..3 {
-            acc[ax][k] = a[ax];
-            rel[ax][k] = d[ax] - w[ax];
-            flo[ax][k] = wa[ax];
-        }
+        record.record(k, &a, &sim.point_displacement(&corner), &w, &wa);
         if !a.iter().all(|v| v.is_finite()) {
             bail!("{}: the simulation diverged at t = {} s", case.label, report.time_s);
         }
     }
-    let metrics =
-        compute(&acc, &rel, Some(&flo), 1.0 / settings.dt, &freqs, &MetricOptions::default());
+    let metrics = record.metrics(settings.dt, &freqs);
     Ok(CaseResult {
         label: case.label.clone(),
         mode_frequencies_hz: freqs,
@@ -209,8 +204,42 @@ pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result
     })
 }
 
-fn axes(n: usize) -> [Vec<f64>; 3] {
-    [vec![0.0; n], vec![0.0; n], vec![0.0; n]]
+/// The top corner's series that table 5.1's metrics are computed from, one sample per step:
+/// absolute acceleration, displacement relative to the floor, and the floor's acceleration.
+pub struct CornerRecord {
+    acc: [Vec<f64>; 3],
+    rel: [Vec<f64>; 3],
+    flo: [Vec<f64>; 3],
+}
+
+impl CornerRecord {
+    /// Room for `steps` samples.
+    pub fn new(steps: usize) -> Self {
+        let axes = || [vec![0.0; steps], vec![0.0; steps], vec![0.0; steps]];
+        Self { acc: axes(), rel: axes(), flo: axes() }
+    }
+
+    /// Sample `k`: the corner's acceleration `a` and displacement `d`, the floor's displacement
+    /// `w` and acceleration `wa`.
+    pub fn record(
+        &mut self,
+        k: usize,
+        a: &Vector3<f64>,
+        d: &Vector3<f64>,
+        w: &[f64; 3],
+        wa: &[f64; 3],
+    ) {
+        for ax in 0..3 {
+            self.acc[ax][k] = a[ax];
+            self.rel[ax][k] = d[ax] - w[ax];
+            self.flo[ax][k] = wa[ax];
+        }
+    }
+
+    /// The metrics of table 5.1 for samples `dt` apart, bands centred on `freqs`.
+    pub fn metrics(&self, dt: f64, freqs: &ModeFrequencies) -> Metrics {
+        compute(&self.acc, &self.rel, Some(&self.flo), 1.0 / dt, freqs, &MetricOptions::default())
+    }
 }
 
 /// The floor record of the settings.
