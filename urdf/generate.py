@@ -49,6 +49,11 @@ GAP = L_MID * math.sin(math.radians(45))
 BODY_R = 0.419  # m, plan radius of the upper attachments (inside the 0.70 m side)
 BODY_DIAG = BODY_R / math.sqrt(2)
 
+# Reconstructed (6.2.2): the Trapezoid's floor points on the diagonals at this fraction of the top
+# radius, so that its 1st rocking effectiveness factors "nearly match" the Vertical layout's (see
+# CONFIGS below).
+TRAPEZOID_FLOOR_FRACTION = 0.9
+
 # Leg hardware (reconstructed, only the physics engine uses them): steel cylinder of the 51.5 mm
 # bore damper (5.2.1.1), piston rod, universal-joint cross.
 M_CYLINDER, M_ROD, M_CROSS = 2.5, 0.8, 0.05
@@ -118,10 +123,15 @@ CONFIGS = {
          for sx, sy in [(1, 1), (-1, 1), (-1, -1), (1, -1)]],
     ),
     "trapezoid": (
-        "Trapezoid (6.2.2, fig. 6.3): a truncated pyramid whose floor points are separated, "
-        "here on the diagonals at half the top radius (reconstructed), which steepens the "
-        "dampers to 66 degrees and recesses the floor points.",
-        diagonal_legs(None, floor_radius=BODY_R / 2),
+        "Trapezoid (6.2.2, fig. 6.3): a truncated pyramid whose floor points are moved toward "
+        "the centre like the Pyramid's but kept apart. Reconstructed from 6.2.2's stated trend: "
+        "the floor points sit on the diagonals at 0.9 of the top radius, where the 1st rocking "
+        "effectiveness factors come to 0.89 and 0.92 of the Vertical layout's (6.2.2: they "
+        "'nearly match'; table 6.1's own ratios are 0.92 and 0.93) while the 2nd rocking ones "
+        "stay 1.2 times the Vertical's ('enhancing'); the dampers stand at 85 degrees with "
+        "recessed floor points. (At half the top radius, the first reconstruction, the 1st "
+        "rocking factors were only 0.48 and 0.62 of the Vertical's, against the text.)",
+        diagonal_legs(None, floor_radius=TRAPEZOID_FLOOR_FRACTION * BODY_R),
     ),
     "vee": (
         "Vee (6.2.2, fig. 6.4): dampers at 45 degrees in the planes of the two long sides, each "
