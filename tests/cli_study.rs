@@ -89,12 +89,26 @@ fn baseline() {
     }
 }
 
-/// The centralized and decentralized Skyhook cases both run and report (6.3). Whether centralized
-/// wins on the rotational modes depends on its gains, which the dissertation does not give; see
-/// docs/validation.md.
+/// Fig. 6.8 and 6.3: on the Trapezoid, centralized Skyhook (4.111) attenuates every rotational
+/// mode better than decentralized Skyhook (4.64) — m1–m4 and m6 — while the vertical mode m5 and
+/// the high-frequency isolation m7 come out about the same for both (within 10 %). The gains are
+/// sized by rule (`CentralizedSkyhook::for_suspension`), not fitted to this outcome.
 #[test]
-fn control_runs() {
+fn centralized_beats_decentralized_on_rotational_modes() {
     let v = study("control");
     assert_eq!(v["cases"].as_array().unwrap().len(), 2);
-    assert!(m(case(&v, "centralized Skyhook"), "m8").is_finite());
+    let dec = case(&v, "decentralized Skyhook");
+    let cen = case(&v, "centralized Skyhook");
+    for k in ["m1", "m2", "m3", "m4", "m6"] {
+        assert!(
+            m(cen, k) < m(dec, k),
+            "{k}: centralized {} vs decentralized {}",
+            m(cen, k),
+            m(dec, k)
+        );
+    }
+    for k in ["m5", "m7"] {
+        let ratio = m(cen, k) / m(dec, k);
+        assert!((ratio - 1.0).abs() < 0.1, "{k}: centralized / decentralized = {ratio}");
+    }
 }

@@ -337,3 +337,45 @@ fn state_space_keeps_a_rigid_translation_in_equilibrium() {
         assert!((b[(12 + i, i)] - 1.0 / 0.025).abs() < 1e-9);
     }
 }
+
+/// 6.3: "if the system experienced only the vertical translation mode … both the centralized and
+/// decentralized control laws [would] command similar control inputs to each damper". With the
+/// z gain of `CentralizedSkyhook::for_suspension`, pure vertical motion gives every damper of
+/// every layout exactly the decentralized Skyhook force −G ż (4.64), through the delegation of
+/// (4.104–4.110) on one path and leg by leg on the other.
+#[test]
+fn centralized_and_decentralized_skyhook_agree_in_pure_vertical_motion() {
+    use models::control::{
+        CentralizedSkyhook, Skyhook, sensors::CentralSignals, sensors::LegSignals,
+    };
+    use models::damper::StrokeState;
+    let sky = Skyhook::default();
+    for name in ["pyramid", "vertical", "trapezoid", "vee", "hexapod"] {
+        let sus = load(name);
+        let law = CentralizedSkyhook::for_suspension(&sus, sky.gain_n_s_per_m).unwrap();
+        for z_dot in [0.2, -0.35] {
+            let velocity = [0.0, 0.0, z_dot, 0.0, 0.0, 0.0];
+            let cg = sus.cg();
+            let q_dot: Vec<f64> = sus
+                .dampers
+                .iter()
+                .map(|d| (d.lambda(&cg) * nalgebra::Vector6::from(velocity))[0])
+                .collect();
+            let central = law.command_forces(&CentralSignals { velocity, q_dot: q_dot.clone() });
+            let central = central.unwrap().forces;
+            for (i, qd) in q_dot.iter().enumerate() {
+                let leg = LegSignals {
+                    stroke: StrokeState { q: 0.0, q_dot: *qd, q_ddot: 0.0 },
+                    vel_z_mps: z_dot,
+                    disp_z_m: 0.0,
+                };
+                let decentral = sky.desired_force(&leg);
+                assert!(
+                    (central[i] - decentral).abs() < 1e-9 * decentral.abs(),
+                    "{name} damper {i}: centralized {} N, decentralized {decentral} N",
+                    central[i]
+                );
+            }
+        }
+    }
+}

@@ -151,6 +151,9 @@ fn seat(v: &mut Values) -> Result<()> {
     Ok(())
 }
 
+/// The further floor seeds on which the report repeats the control study (fig. 6.8).
+const CONTROL_SEEDS: std::ops::RangeInclusive<u64> = 2..=5;
+
 fn studies(v: &mut Values) -> Result<()> {
     let args = || StudyArgs {
         disturbance: Kind::Colored,
@@ -170,6 +173,33 @@ fn studies(v: &mut Values) -> Result<()> {
         for (i, r) in results.iter().enumerate() {
             v.metrics(&format!("study.{name}.{i}"), &r.metrics);
         }
+    }
+    // Fig. 6.8 on further floor realizations: the centralized / decentralized ratio of each
+    // metric, worst case over the seeds, so the document shows the conclusion is not one seed's.
+    let mut worst_rotation = f64::NEG_INFINITY;
+    let mut spread = [(f64::INFINITY, f64::NEG_INFINITY); 3];
+    for seed in CONTROL_SEEDS {
+        let (_, r) = study::results(&Study::Control(StudyArgs { seed, ..args() }))?;
+        let (dec, cen) = (r[0].metrics.display(), r[1].metrics.display());
+        for k in [0, 1, 2, 3, 5] {
+            worst_rotation = worst_rotation.max(cen[k] / dec[k]);
+        }
+        for (s, k) in spread.iter_mut().zip([4, 6, 9]) {
+            *s = (s.0.min(cen[k] / dec[k]), s.1.max(cen[k] / dec[k]));
+        }
+    }
+    v.set("control_seeds.worst_rotation", worst_rotation);
+    let trapezoid = crate::study::suspension(&Case::new("", "trapezoid", Control::CentralSkyhook))?;
+    let law = models::control::CentralizedSkyhook::for_suspension(
+        &trapezoid,
+        models::control::Skyhook::default().gain_n_s_per_m,
+    )?;
+    for (k, g) in law.gains.iter().enumerate() {
+        v.set(format!("central.gain.{k}"), *g);
+    }
+    for (name, (lo, hi)) in ["m5", "m7", "m10"].iter().zip(spread) {
+        v.set(format!("control_seeds.{name}_min"), lo);
+        v.set(format!("control_seeds.{name}_max"), hi);
     }
     // Perturbations: cases 0–4 Control Off (1200 lb, 600 lb, CG 1/2, 0 °C, 100 °C), 5–9 Skyhook.
     let rise = |v: &Values, cold: usize, hot: usize| -> Result<f64> {

@@ -5,10 +5,10 @@
 use super::plant::{Engine, Plant, ReferencePlant, ScenePlant};
 use super::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
 use crate::config;
-use crate::study::{Case, Control, CornerRecord, central_gains, suspension};
+use crate::study::{Case, Control, CornerRecord, suspension};
 use anyhow::{Context, Result};
 use models::control::{
-    CentralizedSkyhook, ControlMode, Skyhook, SlidingMode, gamma_matrix, sensors::CentralSignals,
+    CentralizedSkyhook, ControlMode, Skyhook, SlidingMode, sensors::CentralSignals,
 };
 use models::leg::{DamperLeg, LegConfig};
 use models::metrics::{Metrics, ModeFrequencies};
@@ -186,11 +186,7 @@ pub fn run(
         });
     }
     let central = if case.control == Control::CentralSkyhook {
-        let gamma = gamma_matrix(&sus.leg_geometry())?;
-        Some(CentralizedSkyhook {
-            gains: central_gains(&sus, &gamma, Skyhook::default().gain_n_s_per_m),
-            gamma,
-        })
+        Some(CentralizedSkyhook::for_suspension(&sus, Skyhook::default().gain_n_s_per_m)?)
     } else {
         None
     };

@@ -118,26 +118,6 @@ pub fn suspension(case: &Case) -> Result<Suspension> {
     Ok(sus)
 }
 
-/// Centralized Skyhook gains (reconstructed: 6.3 gives no values), at the decentralized law's
-/// authority. The decentralized law pushes along each damper's axis (Λ_iᵀ) with −g times its
-/// upper attachment's vertical velocity (e_zᵀ J_i ẋ̄); summed over the legs that is the
-/// generalized damping g Σ Λ_iᵀ e_zᵀ J_i, whose diagonal gives the z, φ and θ gains. The DOFs it
-/// leaves undamped — x, y and ψ — get g (Γ Γᵀ)_kk, what a skyhook along each damper's own axis
-/// would exert.
-pub fn central_gains(sus: &Suspension, gamma: &nalgebra::DMatrix<f64>, g: f64) -> [f64; 6] {
-    let cg = sus.cg();
-    let ggt = gamma * gamma.transpose();
-    // The decentralized law's generalized damping: damper i pushes along its axis (Λ_iᵀ) with
-    // −g times its upper point's vertical velocity (e_zᵀ J_i ẋ).
-    let mut d = nalgebra::Matrix6::<f64>::zeros();
-    for l in &sus.dampers {
-        let p = nalgebra::Vector3::from(l.body_point) - cg;
-        let vz = nalgebra::RowVector6::new(0.0, 0.0, 1.0, p.y, -p.x, 0.0);
-        d += l.lambda(&cg).transpose() * vz * g;
-    }
-    [g * ggt[(0, 0)], g * ggt[(1, 1)], d[(2, 2)], d[(3, 3)], d[(4, 4)], g * ggt[(5, 5)]]
-}
-
 /// Runs one case on the reference model under `floor` and computes its metrics.
 pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result<CaseResult> {
     let sus = suspension(case)?;
@@ -169,11 +149,7 @@ pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result
         legs.push(LegController::new(mode, model, set.phi_max_a));
     }
     let controllers = if case.control == Control::CentralSkyhook {
-        let gamma = models::control::gamma_matrix(&sus.leg_geometry())?;
-        let law = CentralizedSkyhook {
-            gains: central_gains(&sus, &gamma, Skyhook::default().gain_n_s_per_m),
-            gamma,
-        };
+        let law = CentralizedSkyhook::for_suspension(&sus, Skyhook::default().gain_n_s_per_m)?;
         Controllers::Centralized { law, legs }
     } else {
         Controllers::Decentralized(legs)

@@ -3,6 +3,7 @@
 //! (4.104–4.110), and centralized Skyhook (4.111).
 
 use super::sensors::CentralSignals;
+use crate::suspension::Suspension;
 use nalgebra::{DMatrix, DVector, Vector3, Vector6};
 use serde::Serialize;
 
@@ -159,6 +160,48 @@ pub struct CentralizedSkyhook {
 }
 
 impl CentralizedSkyhook {
+    /// Centralized Skyhook for `sus`, with gains sized from the decentralized Skyhook gain `g`
+    /// of 5.4 (reconstructed: 4.3.2.1 and 6.3 give no values).
+    ///
+    /// - z: the vertical generalized damping the decentralized law exerts, Σ g Λ_iᵀ e_zᵀ J_i
+    ///   (each damper pushing along its axis with −g times its top point's vertical velocity), so
+    ///   that in pure vertical motion both laws command the same forces (6.3's reading of m5).
+    /// - φ, θ, ψ: one fictitious skyhook damper per rotation (fig. 4.9), sized as chapter 3 sizes
+    ///   C_sky, by a damping ratio (3.4): the ratio ζ_z = C_z / (2 √(K_zz M_zz)) the z gain gives
+    ///   the vertical DOF, so C_k = 2 ζ_z √(K_kk M_kk) with K = K̄ + k̄_d,0 and M = M̄ + m̄_f,0
+    ///   (4.33) about the CG.
+    /// - x, y: g (Γ Γᵀ)_kk, what a skyhook along each damper's own axis would exert. Sizing them
+    ///   by ζ_z as well would work against the rocking modes: four dampers below the cabinet
+    ///   produce a horizontal force at the CG only together with a pitch or roll moment of the
+    ///   opposite sense (Γ's x and θ rows are proportional with a negative factor), so a strong
+    ///   horizontal demand cancels part of the rotational one in the delegation (4.104–4.110).
+    ///
+    /// Γ is taken at static equilibrium (4.3.2). A DOF with no stiffness or inertia gets no gain.
+    pub fn for_suspension(sus: &Suspension, g: f64) -> Result<Self, ControlError> {
+        let gamma = gamma_matrix(&sus.leg_geometry())?;
+        let cg = sus.cg();
+        let mut vertical = 0.0;
+        for l in &sus.dampers {
+            // The decentralized command −g e_zᵀ J_i ẋ̄ (e_zᵀ J_i ẋ̄ = ż + φ̇ y_i − θ̇ x_i) pushed
+            // along Λ_iᵀ puts g u_z,i (Λ_i's z entry) on the diagonal's z element.
+            vertical += g * l.lambda(&cg)[2];
+        }
+        let k = sus.spring_stiffness() + sus.damper_stiffness();
+        let m = sus.mass_matrix() + sus.damper_inertia();
+        let critical = |i: usize| 2.0 * (k[(i, i)].max(0.0) * m[(i, i)].max(0.0)).sqrt();
+        let zeta_z = if critical(2) > 0.0 { vertical / critical(2) } else { 0.0 };
+        let ggt = &gamma * gamma.transpose();
+        let gains = [
+            g * ggt[(0, 0)],
+            g * ggt[(1, 1)],
+            vertical,
+            zeta_z * critical(3),
+            zeta_z * critical(4),
+            zeta_z * critical(5),
+        ];
+        Ok(Self { gains, gamma })
+    }
+
     /// The desired generalized force ν̄ = −G ẋ̄ (4.111).
     pub fn desired_generalized_force(&self, s: &CentralSignals) -> Vector6<f64> {
         Vector6::from_fn(|k, _| -self.gains[k] * s.velocity[k])
