@@ -107,6 +107,11 @@ fn centralized_beats_decentralized_on_rotational_modes() {
             m(dec, k)
         );
     }
+    let gains = &cen["central_gains"];
+    for k in ["z_n_s_per_m", "phi_n_m_s_per_rad", "theta_n_m_s_per_rad"] {
+        assert!(gains[k].as_f64().is_some_and(|g| g > 0.0), "{k} in {gains}");
+    }
+    assert!(dec["central_gains"].is_null());
     for k in ["m5", "m7"] {
         let ratio = m(cen, k) / m(dec, k);
         assert!((ratio - 1.0).abs() < 0.1, "{k}: centralized / decentralized = {ratio}");

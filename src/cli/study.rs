@@ -226,6 +226,20 @@ pub fn run(study: &Study) -> Result<()> {
         line.push_str(&format!(" {:>w$.2}", r.effectiveness_mean, w = width));
     }
     say!("{line}");
+    for r in &results {
+        if let Some(g) = r.central_gains {
+            say!(
+                "  {} gains (4.111): x, y, z {:.0}, {:.0}, {:.0} N s/m; φ, θ, ψ {:.0}, {:.0}, {:.0} N m s/rad",
+                r.label,
+                g[0],
+                g[1],
+                g[2],
+                g[3],
+                g[4],
+                g[5]
+            );
+        }
+    }
     if let Some(path) = &a.json {
         let cases: Vec<serde_json::Value> = results
             .iter()
@@ -237,6 +251,14 @@ pub fn run(study: &Study) -> Result<()> {
                     "metrics": metrics_table::si(&r.metrics),
                     "metrics_display": metrics_table::display(&r.metrics),
                     "metrics_hat": metrics_table::hat(&r.metrics),
+                    "central_gains": r.central_gains.map(|g| serde_json::json!({
+                        "x_n_s_per_m": g[0],
+                        "y_n_s_per_m": g[1],
+                        "z_n_s_per_m": g[2],
+                        "phi_n_m_s_per_rad": g[3],
+                        "theta_n_m_s_per_rad": g[4],
+                        "psi_n_m_s_per_rad": g[5],
+                    })),
                 })
             })
             .collect();

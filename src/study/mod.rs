@@ -95,6 +95,9 @@ pub struct CaseResult {
     pub effectiveness_mean: f64,
     /// The metrics.
     pub metrics: Metrics,
+    /// The gain matrix diagonal G of centralized Skyhook (4.111), for that control law:
+    /// x, y, z [N s/m], φ, θ, ψ [N m s/rad].
+    pub central_gains: Option<[f64; 6]>,
 }
 
 /// Builds the case's suspension with its damper parameters.
@@ -148,8 +151,10 @@ pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result
         plants.push(plant);
         legs.push(LegController::new(mode, model, set.phi_max_a));
     }
+    let mut central_gains = None;
     let controllers = if case.control == Control::CentralSkyhook {
         let law = CentralizedSkyhook::for_suspension(&sus, Skyhook::default().gain_n_s_per_m)?;
+        central_gains = Some(law.gains);
         Controllers::Centralized { law, legs }
     } else {
         Controllers::Decentralized(legs)
@@ -177,6 +182,7 @@ pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result
         mode_frequencies_hz: freqs,
         effectiveness_mean,
         metrics,
+        central_gains,
     })
 }
 
