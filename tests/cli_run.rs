@@ -48,6 +48,9 @@ fn fmu_and_in_process_runs_are_identical() {
         for k in 1..=10 {
             assert!(fmu["metrics"][format!("m{k}")].as_f64().unwrap().is_finite());
         }
+        // The centralized law reports the gains it ran with (4.111); the leg laws have none.
+        let theta_gain = fmu["central_gains"]["theta_n_m_s_per_rad"].as_f64();
+        assert_eq!(theta_gain.is_some_and(|g| g > 0.0), control == "central-skyhook", "{control}");
     }
 }
 

@@ -309,6 +309,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
             "metrics_display": metrics_table::display(&outcome.metrics),
             "metrics_hat": metrics_table::hat(&outcome.metrics),
             "events": outcome.events,
+            "central_gains": outcome.central_gains.as_ref().map(crate::cli::study::central_gains_json),
             "wall_time_s": wall,
             "timings": outcome.timings,
             "sim_time_s": duration,

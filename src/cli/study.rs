@@ -155,6 +155,18 @@ pub fn results(study: &Study) -> Result<(Settings, Vec<CaseResult>)> {
     Ok((settings, results))
 }
 
+/// The centralized Skyhook gain diagonal (4.111) as JSON, each key naming its unit.
+pub fn central_gains_json(g: &[f64; 6]) -> serde_json::Value {
+    serde_json::json!({
+        "x_n_s_per_m": g[0],
+        "y_n_s_per_m": g[1],
+        "z_n_s_per_m": g[2],
+        "phi_n_m_s_per_rad": g[3],
+        "theta_n_m_s_per_rad": g[4],
+        "psi_n_m_s_per_rad": g[5],
+    })
+}
+
 /// Runs `mrsim study …`.
 pub fn run(study: &Study) -> Result<()> {
     let a = args(study);
@@ -251,14 +263,7 @@ pub fn run(study: &Study) -> Result<()> {
                     "metrics": metrics_table::si(&r.metrics),
                     "metrics_display": metrics_table::display(&r.metrics),
                     "metrics_hat": metrics_table::hat(&r.metrics),
-                    "central_gains": r.central_gains.map(|g| serde_json::json!({
-                        "x_n_s_per_m": g[0],
-                        "y_n_s_per_m": g[1],
-                        "z_n_s_per_m": g[2],
-                        "phi_n_m_s_per_rad": g[3],
-                        "theta_n_m_s_per_rad": g[4],
-                        "psi_n_m_s_per_rad": g[5],
-                    })),
+                    "central_gains": r.central_gains.as_ref().map(central_gains_json),
                 })
             })
             .collect();

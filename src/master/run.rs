@@ -53,6 +53,9 @@ pub struct RunOutcome {
     pub events: Vec<Event>,
     /// Where the wall time went.
     pub timings: Timings,
+    /// The gain diagonal of centralized Skyhook (4.111) when the run used it: x, y, z [N s/m],
+    /// φ, θ, ψ [N m s/rad].
+    pub central_gains: Option<[f64; 6]>,
 }
 
 /// Each damper's zero-field static force at q* at `temperature_c`, which the springs' preload
@@ -290,5 +293,11 @@ pub fn run(
     }
     timings.total_s = started.elapsed().as_secs_f64();
     let metrics = record.metrics(dt, &freqs);
-    Ok(RunOutcome { metrics, mode_frequencies: freqs, events: plant.events().to_vec(), timings })
+    Ok(RunOutcome {
+        metrics,
+        mode_frequencies: freqs,
+        events: plant.events().to_vec(),
+        timings,
+        central_gains: central.as_ref().map(|law| law.gains),
+    })
 }
