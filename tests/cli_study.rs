@@ -4,7 +4,13 @@
 use std::path::PathBuf;
 use std::process::Command;
 
+/// `mrsim study <which>` over 20 s, long enough for the conclusions these tests check.
 fn study(which: &str) -> serde_json::Value {
+    study_for(which, "20")
+}
+
+/// `mrsim study <which>` over `duration_s` seconds, read back from its JSON.
+fn study_for(which: &str, duration_s: &str) -> serde_json::Value {
     let json = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("study_{which}.json"));
     let radar = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("study_{which}.svg"));
     let out = Command::new(env!("CARGO_BIN_EXE_mrsim"))
@@ -12,7 +18,7 @@ fn study(which: &str) -> serde_json::Value {
             "study",
             which,
             "--duration",
-            "20",
+            duration_s,
             "--json",
             json.to_str().unwrap(),
             "--radar",
@@ -91,11 +97,12 @@ fn baseline() {
 
 /// Fig. 6.8 and 6.3: on the Trapezoid, centralized Skyhook (4.111) attenuates every rotational
 /// mode better than decentralized Skyhook (4.64) — m1–m4 and m6 — while the vertical mode m5 and
-/// the high-frequency isolation m7 come out about the same for both (within 10 %). The gains are
-/// sized by rule (`CentralizedSkyhook::for_suspension`), not fitted to this outcome.
+/// the high-frequency isolation m7 come out about the same for both (within 10 %), over the 60 s
+/// that docs/validation.md reports. The centralized gains are reconstructed
+/// (`CentralizedSkyhook::for_suspension`; validation.md compares the sizing rules considered).
 #[test]
 fn centralized_beats_decentralized_on_rotational_modes() {
-    let v = study("control");
+    let v = study_for("control", "60");
     assert_eq!(v["cases"].as_array().unwrap().len(), 2);
     let dec = case(&v, "decentralized Skyhook");
     let cen = case(&v, "centralized Skyhook");

@@ -49,10 +49,17 @@ GAP = L_MID * math.sin(math.radians(45))
 BODY_R = 0.419  # m, plan radius of the upper attachments (inside the 0.70 m side)
 BODY_DIAG = BODY_R / math.sqrt(2)
 
-# Reconstructed (6.2.2): the Trapezoid's floor points on the diagonals at this fraction of the top
-# radius, so that its 1st rocking effectiveness factors "nearly match" the Vertical layout's (see
-# CONFIGS below).
+# Reconstructed (6.2.2, quantified by table 6.1): the Trapezoid's floor points on the diagonals at
+# this fraction of the top radius, where its 1st rocking effectiveness factors come to about the
+# Trapezoid/Vertical ratios of table 6.1 (0.92, 0.93), the text's "nearly match". Revised from
+# 0.5, which gave 0.48 and 0.62 of our Vertical layout's, against the text.
 TRAPEZOID_FLOOR_FRACTION = 0.9
+
+
+def trapezoid_lean_deg():
+    """Angle of the Trapezoid's dampers from vertical at mid-stroke."""
+    horizontal = BODY_R * (1.0 - TRAPEZOID_FLOOR_FRACTION)
+    return math.degrees(math.asin(horizontal / L_MID))
 
 # Leg hardware (reconstructed, only the physics engine uses them): steel cylinder of the 51.5 mm
 # bore damper (5.2.1.1), piston rod, universal-joint cross.
@@ -124,13 +131,13 @@ CONFIGS = {
     ),
     "trapezoid": (
         "Trapezoid (6.2.2, fig. 6.3): a truncated pyramid whose floor points are moved toward "
-        "the centre like the Pyramid's but kept apart. Reconstructed from 6.2.2's stated trend: "
-        "the floor points sit on the diagonals at 0.9 of the top radius, where the 1st rocking "
-        "effectiveness factors come to 0.89 and 0.92 of the Vertical layout's (6.2.2: they "
-        "'nearly match'; table 6.1's own ratios are 0.92 and 0.93) while the 2nd rocking ones "
-        "stay 1.2 times the Vertical's ('enhancing'); the dampers stand at 85 degrees with "
-        "recessed floor points. (At half the top radius, the first reconstruction, the 1st "
-        "rocking factors were only 0.48 and 0.62 of the Vertical's, against the text.)",
+        "the centre like the Pyramid's but kept apart. Reconstructed, and revised once: 6.2.2 "
+        "says its 1st rocking and vertical effectiveness factors 'nearly match' the Vertical "
+        "layout's while its 2nd rocking ones are higher; the floor points sit on the diagonals "
+        f"at {TRAPEZOID_FLOOR_FRACTION} of the top radius, where the 1st rocking factors come to "
+        "about the Trapezoid/Vertical ratios of table 6.1 (docs/validation.md computes them). "
+        f"The dampers lean {trapezoid_lean_deg():.1f} degrees from vertical and the floor points "
+        "are recessed.",
         diagonal_legs(None, floor_radius=TRAPEZOID_FLOOR_FRACTION * BODY_R),
     ),
     "vee": (

@@ -379,3 +379,52 @@ fn centralized_and_decentralized_skyhook_agree_in_pure_vertical_motion() {
         }
     }
 }
+
+/// The decentralized Skyhook's generalized damping matrix D (ν̄ = −D ẋ̄) agrees with the leg law
+/// itself: for any body velocity, each leg's unclipped input −G ż_di (4.64), with ż_di the
+/// vertical velocity of its top point (4.23), pushed along its axis (4.97) sums to −D ẋ̄.
+#[test]
+fn decentralized_skyhook_generalized_damping_matches_the_leg_law() {
+    use models::control::{Skyhook, sensors::LegSignals};
+    let sky = Skyhook::default();
+    for name in ["pyramid", "trapezoid", "vee", "hexapod"] {
+        let sus = load(name);
+        let d = sky.generalized_damping(&sus);
+        let cg = sus.cg();
+        for v in [[0.1, -0.2, 0.05, 0.3, -0.1, 0.2], [-0.3, 0.1, 0.2, -0.05, 0.25, -0.15]] {
+            let v = nalgebra::Vector6::from(v);
+            let mut sum = nalgebra::Vector6::zeros();
+            for leg in &sus.dampers {
+                let top = Vector3::from(leg.body_point) - cg;
+                let omega = Vector3::new(v[3], v[4], v[5]);
+                let z_dot = v[2] + omega.cross(&top).z;
+                let signals = LegSignals { vel_z_mps: z_dot, ..Default::default() };
+                sum += leg.lambda(&cg).transpose() * sky.control_input(&signals);
+            }
+            assert!((sum + d * v).norm() < 1e-9 * sum.norm(), "{name}: {sum} vs {}", -d * v);
+        }
+    }
+}
+
+/// The centralized gains' rotational entries give each rotation alone the damping ratio the z
+/// gain gives the vertical DOF alone (§3.4.2's sizing by ζ); invalid sizing inputs are errors.
+#[test]
+fn centralized_rotational_gains_share_the_vertical_damping_ratio() {
+    use models::control::{CentralizedSkyhook, ControlError, Skyhook};
+    let g = Skyhook::default().gain_n_s_per_m;
+    for name in ["pyramid", "vertical", "trapezoid", "vee", "hexapod"] {
+        let sus = load(name);
+        let law = CentralizedSkyhook::for_suspension(&sus, g).unwrap();
+        let c = sus.diagonal_critical_damping();
+        let zeta_z = law.gains[2] / c[2];
+        assert!(zeta_z > 0.5 && zeta_z < 5.0, "{name}: ζ_z = {zeta_z}");
+        for (k, (gain, critical)) in law.gains.iter().zip(c).enumerate().skip(3) {
+            assert!((gain / critical - zeta_z).abs() < 1e-12, "{name}: DOF {k}");
+        }
+    }
+    let sus = load("trapezoid");
+    for bad in [f64::NAN, -1.0, f64::INFINITY] {
+        let err = CentralizedSkyhook::for_suspension(&sus, bad).unwrap_err();
+        assert!(matches!(err, ControlError::InvalidSizing(_)), "{bad}: {err}");
+    }
+}

@@ -14,6 +14,7 @@ use crate::master::run::{Legs, rest_forces, run_unrecorded};
 use crate::study::{Case, Control};
 use anyhow::{Context, Result, bail};
 use clap::Args;
+use models::control::Skyhook;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -154,6 +155,89 @@ fn seat(v: &mut Values) -> Result<()> {
 /// The further floor seeds on which the report repeats the control study (fig. 6.8).
 const CONTROL_SEEDS: std::ops::RangeInclusive<u64> = 2..=5;
 
+/// The decentralized and centralized cases of a control study's results.
+fn control_pair(
+    r: &[crate::study::CaseResult],
+) -> Result<(&crate::study::CaseResult, &crate::study::CaseResult)> {
+    let find = |label: &str| {
+        r.iter()
+            .find(|c| c.label == label)
+            .with_context(|| format!("the control study has no `{label}` case"))
+    };
+    Ok((find("decentralized Skyhook")?, find("centralized Skyhook")?))
+}
+
+/// Fig. 6.8 beyond seed 1: the centralized / decentralized ratios on further floor realizations
+/// (worst case over the seeds, so the document shows the conclusion is not one seed's), the
+/// sized gains, and the same comparison under the other sizing rules considered.
+fn control_study(v: &mut Values, args: &dyn Fn() -> StudyArgs) -> Result<()> {
+    let (settings, r) = study::results(&Study::Control(args()))?;
+    for (i, c) in r.iter().enumerate() {
+        v.metrics(&format!("study.control.{i}"), &c.metrics);
+    }
+    let (dec, cen) = control_pair(&r)?;
+    let sized = cen.central_gains.context("the centralized case reports no gains")?;
+    for (k, g) in sized.iter().enumerate() {
+        v.set(format!("central.gain.{k}"), *g);
+    }
+    let mut worst_rotation = f64::NEG_INFINITY;
+    let mut spread = [(f64::INFINITY, f64::NEG_INFINITY); 3];
+    for seed in CONTROL_SEEDS {
+        let (_, r) = study::results(&Study::Control(StudyArgs { seed, ..args() }))?;
+        let (d, c) = control_pair(&r)?;
+        let (d, c) = (d.metrics.display(), c.metrics.display());
+        for k in [0, 1, 2, 3, 5] {
+            worst_rotation = worst_rotation.max(c[k] / d[k]);
+        }
+        for (s, k) in spread.iter_mut().zip([4, 6, 9]) {
+            *s = (s.0.min(c[k] / d[k]), s.1.max(c[k] / d[k]));
+        }
+    }
+    v.set("control_seeds.worst_rotation", worst_rotation);
+    for (name, (lo, hi)) in ["m5", "m7", "m10"].iter().zip(spread) {
+        v.set(format!("control_seeds.{name}_min"), lo);
+        v.set(format!("control_seeds.{name}_max"), hi);
+    }
+    // The sizing rules compared on seed 1: the rule in use, its two predecessors' rotational
+    // sizing (the diagonal of the decentralized law's damping) and chapter 3's ζ = 1, and x, y
+    // sized like the rotations.
+    let sus = crate::study::suspension(&Case::new("", "trapezoid", Control::CentralSkyhook))?;
+    let g = Skyhook::default().gain_n_s_per_m;
+    let d = Skyhook::default().generalized_damping(&sus);
+    let c = sus.diagonal_critical_damping();
+    let zeta_z = sized[2] / c[2];
+    v.set("central.zeta_z", zeta_z);
+    v.set("central.rot_over_dec.3", sized[3] / d[(3, 3)]);
+    v.set("central.rot_over_dec.4", sized[4] / d[(4, 4)]);
+    v.set("central.xy_at_zeta", zeta_z * c[0]);
+    let gamma = models::control::gamma_matrix(&sus.leg_geometry())?;
+    let psi_along_axes = g * gamma.row(5).norm_squared();
+    let variants = [
+        ("equal_authority", [sized[0], sized[1], sized[2], d[(3, 3)], d[(4, 4)], psi_along_axes]),
+        ("zeta_one", [sized[0], sized[1], sized[2], c[3], c[4], c[5]]),
+        ("xy_at_zeta", [zeta_z * c[0], zeta_z * c[1], sized[2], sized[3], sized[4], sized[5]]),
+    ];
+    let floor = crate::study::floor(&settings);
+    let results: Vec<_> = variants
+        .par_iter()
+        .map(|(name, gains)| {
+            let mut case = Case::new(*name, "trapezoid", Control::CentralSkyhook);
+            case.central_gains = Some(*gains);
+            crate::study::run_case(&case, &settings, &floor).with_context(|| name.to_string())
+        })
+        .collect::<Result<_>>()?;
+    let base = dec.metrics.display();
+    for ((name, _), r) in variants.iter().zip(&results) {
+        for (k, m) in r.metrics.display().iter().enumerate().take(7) {
+            v.set(format!("control_sizing.{name}.m{}", k + 1), m / base[k]);
+        }
+    }
+    for (k, m) in cen.metrics.display().iter().enumerate().take(7) {
+        v.set(format!("control_sizing.sized.m{}", k + 1), m / base[k]);
+    }
+    Ok(())
+}
+
 fn studies(v: &mut Values) -> Result<()> {
     let args = || StudyArgs {
         disturbance: Kind::Colored,
@@ -165,7 +249,6 @@ fn studies(v: &mut Values) -> Result<()> {
     };
     for (name, s) in [
         ("configurations", Study::Configurations(args())),
-        ("control", Study::Control(args())),
         ("perturbations", Study::Perturbations(args())),
         ("baseline", Study::Baseline(args())),
     ] {
@@ -174,33 +257,7 @@ fn studies(v: &mut Values) -> Result<()> {
             v.metrics(&format!("study.{name}.{i}"), &r.metrics);
         }
     }
-    // Fig. 6.8 on further floor realizations: the centralized / decentralized ratio of each
-    // metric, worst case over the seeds, so the document shows the conclusion is not one seed's.
-    let mut worst_rotation = f64::NEG_INFINITY;
-    let mut spread = [(f64::INFINITY, f64::NEG_INFINITY); 3];
-    for seed in CONTROL_SEEDS {
-        let (_, r) = study::results(&Study::Control(StudyArgs { seed, ..args() }))?;
-        let (dec, cen) = (r[0].metrics.display(), r[1].metrics.display());
-        for k in [0, 1, 2, 3, 5] {
-            worst_rotation = worst_rotation.max(cen[k] / dec[k]);
-        }
-        for (s, k) in spread.iter_mut().zip([4, 6, 9]) {
-            *s = (s.0.min(cen[k] / dec[k]), s.1.max(cen[k] / dec[k]));
-        }
-    }
-    v.set("control_seeds.worst_rotation", worst_rotation);
-    let trapezoid = crate::study::suspension(&Case::new("", "trapezoid", Control::CentralSkyhook))?;
-    let law = models::control::CentralizedSkyhook::for_suspension(
-        &trapezoid,
-        models::control::Skyhook::default().gain_n_s_per_m,
-    )?;
-    for (k, g) in law.gains.iter().enumerate() {
-        v.set(format!("central.gain.{k}"), *g);
-    }
-    for (name, (lo, hi)) in ["m5", "m7", "m10"].iter().zip(spread) {
-        v.set(format!("control_seeds.{name}_min"), lo);
-        v.set(format!("control_seeds.{name}_max"), hi);
-    }
+    control_study(v, &args)?;
     // Perturbations: cases 0–4 Control Off (1200 lb, 600 lb, CG 1/2, 0 °C, 100 °C), 5–9 Skyhook.
     let rise = |v: &Values, cold: usize, hot: usize| -> Result<f64> {
         Ok(100.0

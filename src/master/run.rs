@@ -141,8 +141,8 @@ pub fn run(
     mut on_frame: impl FnMut(&viewer::Frame) -> Result<()>,
 ) -> Result<RunOutcome> {
     anyhow::ensure!(
-        case.force_scale == 1.0 && case.damper_override.is_none(),
-        "the co-simulation runs the legs' own dampers: force scaling and damper overrides are study options"
+        case.force_scale == 1.0 && case.damper_override.is_none() && case.central_gains.is_none(),
+        "the co-simulation runs the legs' own dampers and the sized centralized gains: force scaling, damper overrides and gain overrides are study options"
     );
     let sus = suspension(case)?;
     // Table 5.1's bands are centred on the modes of the plant's physics, which includes the

@@ -52,6 +52,10 @@ pub struct Case {
     pub spring_scale: f64,
     /// Damper force factor (4/6 for the Hexapod, 6.2.3).
     pub force_scale: f64,
+    /// Centralized Skyhook gains replacing the sized ones of
+    /// `CentralizedSkyhook::for_suspension` (to compare sizing rules; x, y, z [N s/m], φ, θ, ψ
+    /// [N m s/rad]).
+    pub central_gains: Option<[f64; 6]>,
 }
 
 impl Case {
@@ -67,6 +71,7 @@ impl Case {
             damper_override: None,
             spring_scale: 1.0,
             force_scale: 1.0,
+            central_gains: None,
         }
     }
 }
@@ -153,7 +158,10 @@ pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result
     }
     let mut central_gains = None;
     let controllers = if case.control == Control::CentralSkyhook {
-        let law = CentralizedSkyhook::for_suspension(&sus, Skyhook::default().gain_n_s_per_m)?;
+        let mut law = CentralizedSkyhook::for_suspension(&sus, Skyhook::default().gain_n_s_per_m)?;
+        if let Some(g) = case.central_gains {
+            law.gains = g;
+        }
         central_gains = Some(law.gains);
         Controllers::Centralized { law, legs }
     } else {

@@ -2,6 +2,7 @@
 //! generalized force to N semi-active dampers by exhaustive clipping-combination search
 //! (4.104–4.110), and centralized Skyhook (4.111).
 
+use super::Skyhook;
 use super::sensors::CentralSignals;
 use crate::suspension::Suspension;
 use nalgebra::{DMatrix, DVector, Vector3, Vector6};
@@ -32,6 +33,9 @@ pub enum ControlError {
         "centralized control: no clipping combination is dissipative (4.110); inputs contain non-finite values"
     )]
     NoDissipativeCombination,
+    /// The gains cannot be sized from the given suspension or gain.
+    #[error("centralized Skyhook gains: {0}")]
+    InvalidSizing(String),
     /// A damper has coincident attachment points.
     #[error("damper {0}: its body and floor attachment points coincide, so it has no axis")]
     DegenerateDamper(usize),
@@ -161,43 +165,65 @@ pub struct CentralizedSkyhook {
 
 impl CentralizedSkyhook {
     /// Centralized Skyhook for `sus`, with gains sized from the decentralized Skyhook gain `g`
-    /// of 5.4 (reconstructed: 4.3.2.1 and 6.3 give no values).
+    /// of 5.4. Reconstructed: 4.3.2.1 and 6.3 give no values; this is the third reconstruction
+    /// (docs/validation.md compares it with the earlier ones).
     ///
-    /// - z: the vertical generalized damping the decentralized law exerts, Σ g Λ_iᵀ e_zᵀ J_i
-    ///   (each damper pushing along its axis with −g times its top point's vertical velocity), so
-    ///   that in pure vertical motion both laws command the same forces (6.3's reading of m5).
-    /// - φ, θ, ψ: one fictitious skyhook damper per rotation (fig. 4.9), sized as chapter 3 sizes
-    ///   C_sky, by a damping ratio (3.4): the ratio ζ_z = C_z / (2 √(K_zz M_zz)) the z gain gives
-    ///   the vertical DOF, so C_k = 2 ζ_z √(K_kk M_kk) with K = K̄ + k̄_d,0 and M = M̄ + m̄_f,0
-    ///   (4.33) about the CG.
+    /// - z: the vertical damping the decentralized law exerts, the (z, z) entry of
+    ///   [`Skyhook::generalized_damping`], g Σ u_z,i. Where every damper has the same u_z and
+    ///   equal forces are within Γ's reach (all five built-in layouts), pure vertical motion
+    ///   then gives both laws the same damper forces — 6.3's reading of the equal m5.
+    /// - φ, θ, ψ: one fictitious skyhook damper per rotation (fig. 4.9), sized by a damping ratio
+    ///   as §3.4.2 sizes C_sky (there ζ = 1): the ratio ζ_z = C_z / c_z the z gain gives the
+    ///   vertical DOF, so C_k = ζ_z c_k with c_k the diagonal critical damping of
+    ///   [`Suspension::diagonal_critical_damping`]. The ratio holds for the diagonal entries; the
+    ///   coupled rocking modes (x–θ, y–φ) get other modal ratios.
     /// - x, y: g (Γ Γᵀ)_kk, what a skyhook along each damper's own axis would exert. Sizing them
-    ///   by ζ_z as well would work against the rocking modes: four dampers below the cabinet
-    ///   produce a horizontal force at the CG only together with a pitch or roll moment of the
-    ///   opposite sense (Γ's x and θ rows are proportional with a negative factor), so a strong
-    ///   horizontal demand cancels part of the rotational one in the delegation (4.104–4.110).
+    ///   by ζ_z as well works against the rocking modes of the diagonal layouts (Pyramid,
+    ///   Trapezoid): their dampers give a horizontal force at the CG only with a pitch or roll
+    ///   moment of the opposite sense (Γ's x and θ rows are proportional with a negative factor),
+    ///   so a strong horizontal demand cancels part of the rotational one in the delegation
+    ///   (4.104–4.110). The same rule is used for every layout.
     ///
-    /// Γ is taken at static equilibrium (4.3.2). A DOF with no stiffness or inertia gets no gain.
+    /// Γ is taken at static equilibrium (4.3.2), the stiffness without the gravity (preload)
+    /// term, as in the reference model of chapter 4. Without vertical stiffness or mass ζ_z is
+    /// undefined and the rotational gains are zero.
+    ///
+    /// ```
+    /// use models::control::{CentralizedSkyhook, Skyhook};
+    /// use models::damper::DamperDataSet;
+    /// use models::suspension::Suspension;
+    /// let text = std::fs::read_to_string("../urdf/trapezoid.urdf").unwrap();
+    /// let sus = Suspension::from_urdf("trapezoid.urdf", &text)
+    ///     .unwrap()
+    ///     .with_damper_parameters(25.0, DamperDataSet::builtin)
+    ///     .unwrap();
+    /// let law = CentralizedSkyhook::for_suspension(&sus, Skyhook::default().gain_n_s_per_m).unwrap();
+    /// let zeta = |k: usize| law.gains[k] / sus.diagonal_critical_damping()[k];
+    /// assert!((zeta(4) - zeta(2)).abs() < 1e-12); // pitch damped like the vertical DOF
+    /// ```
     pub fn for_suspension(sus: &Suspension, g: f64) -> Result<Self, ControlError> {
-        let gamma = gamma_matrix(&sus.leg_geometry())?;
-        let cg = sus.cg();
-        let mut vertical = 0.0;
-        for l in &sus.dampers {
-            // The decentralized command −g e_zᵀ J_i ẋ̄ (e_zᵀ J_i ẋ̄ = ż + φ̇ y_i − θ̇ x_i) pushed
-            // along Λ_iᵀ puts g u_z,i (Λ_i's z entry) on the diagonal's z element.
-            vertical += g * l.lambda(&cg)[2];
+        if !(g.is_finite() && g >= 0.0) {
+            return Err(ControlError::InvalidSizing(format!(
+                "the decentralized gain must be finite and non-negative, not {g}"
+            )));
         }
-        let k = sus.spring_stiffness() + sus.damper_stiffness();
-        let m = sus.mass_matrix() + sus.damper_inertia();
-        let critical = |i: usize| 2.0 * (k[(i, i)].max(0.0) * m[(i, i)].max(0.0)).sqrt();
-        let zeta_z = if critical(2) > 0.0 { vertical / critical(2) } else { 0.0 };
-        let ggt = &gamma * gamma.transpose();
+        let gamma = gamma_matrix(&sus.leg_geometry())?;
+        let vertical = Skyhook { gain_n_s_per_m: g }.generalized_damping(sus)[(2, 2)];
+        let critical = sus.diagonal_critical_damping();
+        if critical.iter().any(|c| c.is_nan()) {
+            return Err(ControlError::InvalidSizing(
+                "the suspension's mass or stiffness matrix has non-finite entries".into(),
+            ));
+        }
+        let zeta_z = if critical[2] > 0.0 { vertical / critical[2] } else { 0.0 };
+        let along_axes = |k: usize| g * gamma.row(k).norm_squared();
         let gains = [
-            g * ggt[(0, 0)],
-            g * ggt[(1, 1)],
+            along_axes(0),
+            along_axes(1),
             vertical,
-            zeta_z * critical(3),
-            zeta_z * critical(4),
-            zeta_z * critical(5),
+            zeta_z * critical[3],
+            zeta_z * critical[4],
+            zeta_z * critical[5],
         ];
         Ok(Self { gains, gamma })
     }

@@ -1,6 +1,8 @@
 //! Decentralized Skyhook, eqs. (4.64)–(4.65).
 
 use super::{clip, sensors::LegSignals};
+use crate::suspension::Suspension;
+use nalgebra::{Matrix6, RowVector6, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// Decentralized Skyhook: damp the absolute vertical velocity of the upper attachment point.
@@ -36,5 +38,23 @@ impl Skyhook {
     /// The clipped desired force on the body of (4.65) [N].
     pub fn desired_force(&self, s: &LegSignals) -> f64 {
         clip(self.control_input(s), s.stroke.q_dot, s.vel_z_mps)
+    }
+
+    /// The generalized damping matrix this law exerts on the body of `sus` when no damper is
+    /// clipped (4.64 without 4.65): damper i pushes along its axis, f̄ = Λ_iᵀ f (4.24, 4.97),
+    /// with −G times the vertical velocity of its top point, e_zᵀ [I −P_di] ẋ̄ (4.23), so
+    /// D = G Σ Λ_iᵀ e_zᵀ [I −P_di] and ν̄ = −D ẋ̄. D is not symmetric: it couples x with θ
+    /// and y with φ.
+    pub fn generalized_damping(&self, sus: &Suspension) -> Matrix6<f64> {
+        let cg = sus.cg();
+        sus.dampers
+            .iter()
+            .map(|d| {
+                let p = Vector3::from(d.body_point) - cg;
+                // e_zᵀ [I −P] ẋ̄ = ż + φ̇ p_y − θ̇ p_x.
+                let vertical = RowVector6::new(0.0, 0.0, 1.0, p.y, -p.x, 0.0);
+                d.lambda(&cg).transpose() * vertical * self.gain_n_s_per_m
+            })
+            .sum()
     }
 }

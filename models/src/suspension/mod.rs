@@ -187,6 +187,19 @@ impl Suspension {
         total
     }
 
+    /// The critical damping 2 √(K_kk μ_kk) of each generalized coordinate taken alone, with
+    /// K = K̄ + k̄_d,0 and μ = M̄ + m̄_f,0 (4.33, zero field, no gravity stiffness) [N s/m for
+    /// x, y, z; N m s/rad for φ, θ, ψ]. A non-positive stiffness or mass gives 0; a non-finite
+    /// entry gives NaN.
+    pub fn diagonal_critical_damping(&self) -> [f64; 6] {
+        let k = self.spring_stiffness() + self.damper_stiffness();
+        let m = self.mass_matrix() + self.damper_inertia();
+        std::array::from_fn(|i| {
+            let (k, m) = (k[(i, i)], m[(i, i)]);
+            if k.is_nan() || m.is_nan() { f64::NAN } else { 2.0 * (k.max(0.0) * m.max(0.0)).sqrt() }
+        })
+    }
+
     /// Σ Λ_iᵀ w_i Λ_i of (4.33) for per-damper weights `w` (k_d,0, c_po,0 or m_f,0).
     fn damper_sum(&self, w: impl Fn(&DamperLink) -> f64) -> Matrix6<f64> {
         let cg = self.cg();
