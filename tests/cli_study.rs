@@ -1,8 +1,8 @@
 //! End-to-end checks of `mrsim study`: the chapter 6 conclusions that must come out of the
 //! physics (reference model, Colored floor).
 
-use std::path::PathBuf;
-use std::process::Command;
+mod common;
+use common::{mrsim, scratch};
 
 /// `mrsim study <which>` over 20 s, long enough for the conclusions these tests check.
 fn study(which: &str) -> serde_json::Value {
@@ -11,22 +11,20 @@ fn study(which: &str) -> serde_json::Value {
 
 /// `mrsim study <which>` over `duration_s` seconds, read back from its JSON.
 fn study_for(which: &str, duration_s: &str) -> serde_json::Value {
-    let json = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("study_{which}.json"));
-    let radar = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("study_{which}.svg"));
-    let out = Command::new(env!("CARGO_BIN_EXE_mrsim"))
-        .args([
-            "study",
-            which,
-            "--duration",
-            duration_s,
-            "--json",
-            json.to_str().unwrap(),
-            "--radar",
-            radar.to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
+    let json = scratch("cli_study", &format!("{which}.json"));
+    let radar = scratch("cli_study", &format!("{which}.svg"));
+    let out = mrsim(&[
+        "study",
+        which,
+        "--duration",
+        duration_s,
+        "--json",
+        json.to_str().unwrap(),
+        "--radar",
+        radar.to_str().unwrap(),
+    ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(std::fs::read_to_string(&radar).unwrap().contains("<svg"), "no radar plot");
     serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap()
 }
 
