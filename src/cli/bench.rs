@@ -345,8 +345,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         rtf[0] * fmpy_s_per_s
     );
     if let Some(path) = &a.json {
-        std::fs::write(path, serde_json::to_string_pretty(&figures)? + "\n")
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        super::write_json(path, &figures)?;
     }
     Ok(())
 }

@@ -77,11 +77,7 @@ fn radar_path(base: &Path, control: Control) -> PathBuf {
 pub fn run(a: &CompareArgs) -> Result<()> {
     ensure!(!a.configs.is_empty() && !a.controls.is_empty(), "nothing to compare");
     if let Some(p) = &a.radar {
-        ensure!(
-            p.extension().is_some_and(|e| e == "svg"),
-            "plots are written as SVG: {} must end in .svg",
-            p.display()
-        );
+        super::ensure_svg(p)?;
     }
     let (floor, _, floor_name) = a.floor.load()?;
     let dt = a.floor.dt;
@@ -174,8 +170,7 @@ pub fn run(a: &CompareArgs) -> Result<()> {
                          "engine": a.engine, "in_process": a.in_process, "temperature_c": a.temperature},
             "cases": cases,
         });
-        std::fs::write(path, serde_json::to_string_pretty(&v)? + "\n")
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        super::write_json(path, &v)?;
     }
     Ok(())
 }

@@ -134,11 +134,7 @@ pub fn run(a: &DamperArgs) -> Result<()> {
     ensure!(a.cycles >= 1, "--cycles must be at least 1");
     ensure!(a.steps_per_cycle >= 16, "--steps-per-cycle must be at least 16");
     for p in [&a.plot_velocity, &a.plot_displacement].into_iter().flatten() {
-        ensure!(
-            p.extension().is_some_and(|e| e == "svg"),
-            "plots are written as SVG: {} must end in .svg",
-            p.display()
-        );
+        super::ensure_svg(p)?;
     }
     let set = load_dataset(&a.dataset)?;
     let q_star = a.q_star.unwrap_or(-0.5 * set.stroke_m);
@@ -241,8 +237,7 @@ pub fn run(a: &DamperArgs) -> Result<()> {
         write_csv(path, &samples)?;
     }
     if let Some(path) = &a.json {
-        std::fs::write(path, serde_json::to_string_pretty(&summary)? + "\n")
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        super::write_json(path, &summary)?;
     }
     let caption =
         format!("{} damper, {}, {} Hz, {} °C", set.name, summary.control, a.freq, a.temperature);

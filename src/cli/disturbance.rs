@@ -134,11 +134,7 @@ pub struct DisturbanceArgs {
 /// Runs `mrsim disturbance`.
 pub fn run(a: &DisturbanceArgs) -> Result<()> {
     if let Some(p) = &a.plot {
-        ensure!(
-            p.extension().is_some_and(|e| e == "svg"),
-            "plots are written as SVG: {} must end in .svg",
-            p.display()
-        );
+        super::ensure_svg(p)?;
     }
     ensure!(a.resolution > 0.0 && a.resolution.is_finite(), "--resolution must be positive");
     let (rec, spec, name) = a.floor.load()?;

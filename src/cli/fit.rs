@@ -283,15 +283,10 @@ pub fn run(a: &FitArgs) -> Result<()> {
     }
     if let Some(path) = &a.json {
         let v = serde_json::json!({"record": file, "cycles": reports, "groups": group_reports, "quadratic_in_current": quadratic});
-        std::fs::write(path, serde_json::to_string_pretty(&v)? + "\n")
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        super::write_json(path, &v)?;
     }
     if let Some(path) = &a.plot_loops {
-        ensure!(
-            path.extension().is_some_and(|e| e == "svg"),
-            "plots are written as SVG: {} must end in .svg",
-            path.display()
-        );
+        super::ensure_svg(path)?;
         let mut labels = Vec::new();
         let mut points = Vec::new();
         for (k, fit) in keys.iter().zip(&fits).take(4) {

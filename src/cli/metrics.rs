@@ -159,15 +159,10 @@ pub fn run(a: &MetricsArgs) -> Result<()> {
             "metrics_display": metrics_table::display(&m),
             "metrics_hat": metrics_table::hat(&m),
         });
-        std::fs::write(path, serde_json::to_string_pretty(&v)? + "\n")
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        super::write_json(path, &v)?;
     }
     if let Some(path) = &a.radar {
-        ensure!(
-            path.extension().is_some_and(|e| e == "svg"),
-            "plots are written as SVG: {} must end in .svg",
-            path.display()
-        );
+        super::ensure_svg(path)?;
         let labels: Vec<&str> = metrics_table::NAMES.iter().map(|(n, _)| *n).collect();
         plot::radar(
             path,

@@ -86,3 +86,20 @@ pub fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
         Command::Report(args) => report::run(&args),
     }
 }
+
+/// Writes `value` as pretty JSON with a final newline to `path`, naming the file on failure.
+fn write_json(path: &std::path::Path, value: &impl serde::Serialize) -> anyhow::Result<()> {
+    use anyhow::Context;
+    std::fs::write(path, serde_json::to_string_pretty(value)? + "\n")
+        .with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// Fails unless `path` names an SVG file: plots are written as SVG.
+fn ensure_svg(path: &std::path::Path) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        path.extension().is_some_and(|e| e == "svg"),
+        "plots are written as SVG: {} must end in .svg",
+        path.display()
+    );
+    Ok(())
+}

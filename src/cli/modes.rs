@@ -159,8 +159,7 @@ pub fn run(a: &ModesArgs) -> Result<()> {
     }
     say!("  mean effectiveness (6.5): {:.2}", report.effectiveness_mean);
     if let Some(path) = &a.json {
-        std::fs::write(path, serde_json::to_string_pretty(&report)? + "\n")
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        super::write_json(path, &report)?;
     }
     if let Some(path) = &a.rrd {
         let layout = viewer::ModesLayout {

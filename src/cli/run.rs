@@ -179,6 +179,15 @@ pub fn apply_scenario(a: &mut RunArgs, matches: &clap::ArgMatches) -> Result<()>
     Ok(())
 }
 
+/// One recorded cabinet pose of the JSON `trajectory` (fields in the key order serde_json
+/// writes maps in, so the file reads as before).
+#[derive(serde::Serialize)]
+struct Pose {
+    position_m: [f64; 3],
+    quaternion_xyzw: [f64; 4],
+    time_s: f64,
+}
+
 /// Runs `mrsim run`.
 pub fn run(a: &RunArgs) -> Result<()> {
     // Stale outputs of an earlier run must not survive a failed one looking complete: remove
@@ -241,11 +250,13 @@ pub fn run(a: &RunArgs) -> Result<()> {
             }
         },
         |f| {
-            trajectory.push(serde_json::json!({
-                "time_s": f.time_s,
-                "position_m": f.cabinet_translation_m,
-                "quaternion_xyzw": f.cabinet_quaternion_xyzw,
-            }));
+            if a.json.is_some() {
+                trajectory.push(Pose {
+                    position_m: f.cabinet_translation_m,
+                    quaternion_xyzw: f.cabinet_quaternion_xyzw,
+                    time_s: f.time_s,
+                });
+            }
             if let Some(r) = recorder.as_mut() {
                 r.log_frame(f)?;
             }
@@ -314,8 +325,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
             "timings": outcome.timings,
             "sim_time_s": duration,
             });
-            std::fs::write(&partial, serde_json::to_string_pretty(&v)? + "\n")
-                .with_context(|| format!("cannot write {}", partial.display()))?;
+            super::write_json(&partial, &v)?;
             Some((partial, path))
         }
         None => None,

@@ -229,11 +229,7 @@ fn label(c: &Case) -> String {
 /// Runs `mrsim seat`.
 pub fn run(a: &SeatArgs) -> Result<()> {
     for p in [&a.plot_transmissibility, &a.plot_zeta].into_iter().flatten() {
-        ensure!(
-            p.extension().is_some_and(|e| e == "svg"),
-            "plots are written as SVG: {} must end in .svg",
-            p.display()
-        );
+        super::ensure_svg(p)?;
     }
     let cases = cases(a)?;
     say!("1-DOF MR seat suspension (chapter 3), damper `{}`, |w'| = 0.5 m/s", a.dataset);
@@ -259,8 +255,7 @@ pub fn run(a: &SeatArgs) -> Result<()> {
     }
     if let Some(path) = &a.json {
         let v = serde_json::json!({ "dataset": a.dataset, "base_velocity_mps": models::seat::BASE_VELOCITY_MPS, "cases": cases });
-        std::fs::write(path, serde_json::to_string_pretty(&v)? + "\n")
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        super::write_json(path, &v)?;
     }
     let labels: Vec<String> = cases.iter().map(label).collect();
     let draw =

@@ -171,11 +171,7 @@ pub fn central_gains_json(g: &[f64; 6]) -> serde_json::Value {
 pub fn run(study: &Study) -> Result<()> {
     let a = args(study);
     if let Some(p) = &a.radar {
-        ensure!(
-            p.extension().is_some_and(|e| e == "svg"),
-            "plots are written as SVG: {} must end in .svg",
-            p.display()
-        );
+        super::ensure_svg(p)?;
     }
     let (settings, results) = results(study)?;
     let hats = matches!(study, Study::Perturbations(_));
@@ -268,8 +264,7 @@ pub fn run(study: &Study) -> Result<()> {
             })
             .collect();
         let v = serde_json::json!({"study": name(study), "engine": "reference", "settings": settings, "cases": cases});
-        std::fs::write(path, serde_json::to_string_pretty(&v)? + "\n")
-            .with_context(|| format!("cannot write {}", path.display()))?;
+        super::write_json(path, &v)?;
     }
     if let Some(path) = &a.radar {
         let labels: Vec<&str> = rows.iter().map(|(l, _)| l.as_str()).collect();

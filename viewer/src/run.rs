@@ -16,7 +16,6 @@ use re_sdk_types::archetypes::{
 };
 use re_sdk_types::components::FillMode;
 use re_sdk_types::datatypes::Quaternion;
-use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 
 /// What the recording needs to know of the suspension once.
@@ -147,7 +146,6 @@ pub struct RunRecorder {
     path: PathBuf,
     partial: PathBuf,
     layout: RunLayout,
-    trail: VecDeque<[f32; 3]>,
     corner_rest: Option<[f64; 3]>,
     times: Vec<f64>,
     cabinet: (Vec<[f32; 3]>, Vec<[f32; 4]>),
@@ -157,7 +155,8 @@ pub struct RunRecorder {
     force_origins: Vec<[f32; 3]>,
     force_colors: Vec<[u8; 4]>,
     springs: (Vec<[[f32; 3]; 2]>, Vec<[u8; 4]>),
-    trails: Vec<Vec<[f32; 3]>>,
+    /// The magnified top-corner position of every frame; each frame shows the last TRAIL_FRAMES.
+    trail: Vec<[f32; 3]>,
     accel: [Vec<f64>; 3],
     stroke: Vec<Vec<f64>>,
     force: Vec<Vec<f64>>,
@@ -238,7 +237,6 @@ impl RunRecorder {
             path,
             partial,
             layout: layout.clone(),
-            trail: VecDeque::new(),
             corner_rest: None,
             times: Vec::new(),
             cabinet: Default::default(),
@@ -248,7 +246,7 @@ impl RunRecorder {
             force_origins: Vec::new(),
             force_colors: Vec::new(),
             springs: Default::default(),
-            trails: Vec::new(),
+            trail: Vec::new(),
             accel: Default::default(),
             stroke: vec![Vec::new(); n],
             force: vec![Vec::new(); n],
@@ -294,11 +292,7 @@ impl RunRecorder {
         let rest = *self.corner_rest.get_or_insert(f.corner_m);
         let shown: [f32; 3] =
             std::array::from_fn(|k| (rest[k] + l.trail_scale * (f.corner_m[k] - rest[k])) as f32);
-        self.trail.push_back(shown);
-        if self.trail.len() > TRAIL_FRAMES {
-            self.trail.pop_front();
-        }
-        self.trails.push(self.trail.iter().copied().collect());
+        self.trail.push(shown);
         for k in 0..3 {
             self.accel[k].push(f.corner_accel_mps2[k]);
         }
@@ -315,15 +309,19 @@ impl RunRecorder {
         self.times.len()
     }
 
-    fn send<I>(&self, entity: &str, columns: SerializationResult<I>) -> Result<(), ViewerError>
+    fn send<I>(
+        &self,
+        time: &TimeColumn,
+        entity: &str,
+        columns: SerializationResult<I>,
+    ) -> Result<(), ViewerError>
     where
         I: IntoIterator<Item = re_sdk_types::SerializedComponentColumn>,
     {
         let shown = self.path.display().to_string();
         let columns = columns
             .map_err(|e| ViewerError::Rerun { path: shown.clone(), message: e.to_string() })?;
-        let time = TimeColumn::new_duration_secs(paths::SIM_TIME, self.times.iter().copied());
-        self.rec.send_columns(entity, [time], columns).map_err(rerun_err(&self.path))
+        self.rec.send_columns(entity, [time.clone()], columns).map_err(rerun_err(&self.path))
     }
 
     /// Gives up on the recording: closes it and deletes the partial file.
@@ -345,9 +343,11 @@ impl RunRecorder {
 
     fn finish_inner(self, metrics_markdown: &str) -> Result<PathBuf, ViewerError> {
         let frames = self.times.len();
+        let time = TimeColumn::new_duration_secs(paths::SIM_TIME, self.times.iter().copied());
         let per_frame = |n: usize| std::iter::repeat_n(n, frames);
         let (legs, springs) = (self.layout.legs.len(), self.layout.springs);
         self.send(
+            &time,
             paths::CABINET,
             Transform3D::update_fields()
                 .with_many_translation(self.cabinet.0.iter().copied())
@@ -355,18 +355,21 @@ impl RunRecorder {
                 .columns_of_unit_batches(),
         )?;
         self.send(
+            &time,
             paths::FLOOR,
             Transform3D::update_fields()
                 .with_many_translation(self.floor.iter().copied())
                 .columns_of_unit_batches(),
         )?;
         self.send(
+            &time,
             paths::LEGS,
             LineStrips3D::new(self.legs.0.iter().copied())
                 .with_colors(self.legs.1.iter().copied())
                 .columns(per_frame(legs)),
         )?;
         self.send(
+            &time,
             paths::FORCES,
             Arrows3D::from_vectors(self.force_arrows.iter().copied())
                 .with_origins(self.force_origins.iter().copied())
@@ -374,17 +377,24 @@ impl RunRecorder {
                 .columns(per_frame(legs)),
         )?;
         self.send(
+            &time,
             paths::SPRINGS,
             LineStrips3D::new(self.springs.0.iter().copied())
                 .with_colors(self.springs.1.iter().copied())
                 .columns(per_frame(springs)),
         )?;
         self.send(
+            &time,
             paths::TRAIL,
-            LineStrips3D::new(self.trails.iter().cloned()).columns(per_frame(1)),
+            // Each frame's trail is the last TRAIL_FRAMES magnified corner positions.
+            LineStrips3D::new(
+                (0..frames).map(|k| self.trail[k.saturating_sub(TRAIL_FRAMES - 1)..=k].to_vec()),
+            )
+            .columns(per_frame(1)),
         )?;
         for (k, axis) in ["x", "y", "z"].iter().enumerate() {
             self.send(
+                &time,
                 &format!("{}/{axis}", paths::ACCEL),
                 Scalars::new(self.accel[k].iter().copied()).columns_of_unit_batches(),
             )?;
@@ -396,6 +406,7 @@ impl RunRecorder {
                 (paths::CURRENT, &self.current[i]),
             ] {
                 self.send(
+                    &time,
                     &format!("{root}/{leg}"),
                     Scalars::new(values.iter().copied()).columns_of_unit_batches(),
                 )?;
