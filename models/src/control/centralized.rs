@@ -86,49 +86,100 @@ pub struct Delegation {
 /// (4.104–4.110): every combination H_j of dampers on and off gives f̃_j = (Γ H_j)⁺ ν̄ (4.107);
 /// in increasing error e_j the first with f̃_ij q̇_i ≤ 0 for all i (4.110) is chosen; among
 /// dissipative combinations whose error equals it to 1e-9 of ‖ν̄‖, the smallest force vector.
+/// A controller delegating every step keeps a [`Delegator`], which solves the pseudo-inverses
+/// once.
 pub fn delegate(
     gamma: &DMatrix<f64>,
     desired: &Vector6<f64>,
     q_dot: &[f64],
 ) -> Result<Delegation, ControlError> {
-    let n = gamma.ncols();
-    if q_dot.len() != n {
-        return Err(ControlError::SizeMismatch { columns: n, strokes: q_dot.len() });
+    if q_dot.len() != gamma.ncols() {
+        return Err(ControlError::SizeMismatch { columns: gamma.ncols(), strokes: q_dot.len() });
     }
-    if n > MAX_DAMPERS {
-        return Err(ControlError::TooManyDampers(n));
+    Delegator::new(gamma.clone())?.delegate(desired, q_dot)
+}
+
+/// The delegation of [`delegate`] for one constant Γ (4.3.2 takes it at static equilibrium),
+/// with the pseudo-inverse (Γ H_j)⁺ of every clipping combination solved once.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Delegator {
+    gamma: DMatrix<f64>,
+    /// Per combination mask: the active dampers and the pseudo-inverse of their columns
+    /// (`None` where it does not exist).
+    combinations: Vec<(Vec<usize>, Option<DMatrix<f64>>)>,
+}
+
+impl Delegator {
+    /// Prepares the 2^N combinations of `gamma`'s N dampers.
+    pub fn new(gamma: DMatrix<f64>) -> Result<Self, ControlError> {
+        let n = gamma.ncols();
+        if n > MAX_DAMPERS {
+            return Err(ControlError::TooManyDampers(n));
+        }
+        let eps = 1e-12 * gamma.amax().max(1.0);
+        let combinations = (0..1usize << n)
+            .map(|mask| {
+                // (Γ H_j)⁺ ν̄ has zero rows for the switched-off dampers; solving on the active
+                // columns alone gives exactly those zeros instead of round-off that could flip
+                // the sign test of (4.110).
+                let active: Vec<usize> = (0..n).filter(|i| mask & (1 << i) != 0).collect();
+                let pinv = if active.is_empty() {
+                    None
+                } else {
+                    gamma.select_columns(active.iter()).pseudo_inverse(eps).ok()
+                };
+                (active, pinv)
+            })
+            .collect();
+        Ok(Self { gamma, combinations })
     }
-    let nu = DVector::from_column_slice(desired.as_slice());
-    let eps = 1e-12 * gamma.amax().max(1.0);
-    let mut candidates: Vec<(f64, usize, DVector<f64>)> = (0..1usize << n)
-        .map(|mask| {
-            // (Γ H_j)⁺ ν̄ has zero rows for the switched-off dampers; solving on the active
-            // columns alone gives exactly those zeros instead of round-off that could flip the
-            // sign test of (4.110).
-            let active: Vec<usize> = (0..n).filter(|i| mask & (1 << i) != 0).collect();
-            let mut f = DVector::zeros(n);
-            if !active.is_empty() {
-                let ga = gamma.select_columns(active.iter());
-                match ga.pseudo_inverse(eps) {
-                    Ok(pinv) => {
-                        for (k, v) in (pinv * &nu).iter().enumerate() {
-                            f[active[k]] = *v;
+
+    /// Γ.
+    pub fn gamma(&self) -> &DMatrix<f64> {
+        &self.gamma
+    }
+
+    /// [`delegate`] with this Γ.
+    pub fn delegate(
+        &self,
+        desired: &Vector6<f64>,
+        q_dot: &[f64],
+    ) -> Result<Delegation, ControlError> {
+        let (gamma, n) = (&self.gamma, self.gamma.ncols());
+        if q_dot.len() != n {
+            return Err(ControlError::SizeMismatch { columns: n, strokes: q_dot.len() });
+        }
+        let nu = DVector::from_column_slice(desired.as_slice());
+        let mut candidates: Vec<(f64, usize, DVector<f64>)> = self
+            .combinations
+            .iter()
+            .enumerate()
+            .map(|(mask, (active, pinv))| {
+                let mut f = DVector::zeros(n);
+                if !active.is_empty() {
+                    match pinv {
+                        Some(pinv) => {
+                            for (k, v) in (pinv * &nu).iter().enumerate() {
+                                f[active[k]] = *v;
+                            }
                         }
+                        None => f.fill(f64::NAN),
                     }
-                    Err(_) => f.fill(f64::NAN),
                 }
-            }
-            let err = (&nu - gamma * &f).norm();
-            (err, mask, f)
-        })
-        .collect();
-    candidates.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-    let dissipative = |(err, _, f): &(f64, usize, DVector<f64>)| {
-        err.is_finite()
-            && f.iter().all(|v| v.is_finite())
-            && f.iter().zip(q_dot).all(|(fi, qd)| fi * qd <= 0.0)
-    };
-    if let Some(first) = candidates.iter().position(dissipative) {
+                let err = (&nu - gamma * &f).norm();
+                (err, mask, f)
+            })
+            .collect();
+        candidates.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let dissipative = |(err, _, f): &(f64, usize, DVector<f64>)| {
+            err.is_finite()
+                && f.iter().all(|v| v.is_finite())
+                && f.iter().zip(q_dot).all(|(fi, qd)| fi * qd <= 0.0)
+        };
+        let first = candidates
+            .iter()
+            .position(dissipative)
+            .ok_or(ControlError::NoDissipativeCombination)?;
         // (4.109)-(4.110) take the smallest error; combinations that reach the same error (a
         // symmetric layout reaches a vertical force with either diagonal pair or all four
         // dampers) would otherwise be ordered by round-off. Among those equal to within 1e-9 of
@@ -143,24 +194,23 @@ pub fn delegate(
             .filter(|(_, c)| dissipative(c))
             .min_by(|(_, a), (_, b)| a.2.norm().total_cmp(&b.2.norm()).then(a.1.cmp(&b.1)))
             .expect("the first dissipative combination qualifies");
-        return Ok(Delegation {
+        Ok(Delegation {
             forces: f.iter().copied().collect(),
             active: (0..n).map(|i| mask & (1 << i) != 0).collect(),
             error: *err,
             combinations_tried: tried + 1,
-        });
+        })
     }
-    Err(ControlError::NoDissipativeCombination)
 }
 
 /// Centralized Skyhook (4.111): ν̄ = −G ẋ̄ with G = diag(C_sky,x … C_sky,ψ), delegated to the
-/// dampers by [`delegate`].
+/// dampers by a [`Delegator`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct CentralizedSkyhook {
     /// Diagonal of G: [N s/m] for translations, [N m s/rad] for rotations.
     pub gains: [f64; 6],
-    /// Γ at static equilibrium (4.3.2 takes it constant).
-    pub gamma: DMatrix<f64>,
+    /// The delegation for Γ at static equilibrium (4.3.2 takes it constant).
+    pub delegator: Delegator,
 }
 
 impl CentralizedSkyhook {
@@ -225,7 +275,7 @@ impl CentralizedSkyhook {
             zeta_z * critical[4],
             zeta_z * critical[5],
         ];
-        Ok(Self { gains, gamma })
+        Ok(Self { gains, delegator: Delegator::new(gamma)? })
     }
 
     /// The desired generalized force ν̄ = −G ẋ̄ (4.111).
@@ -235,6 +285,6 @@ impl CentralizedSkyhook {
 
     /// Command forces for every damper this step (4.110–4.111).
     pub fn command_forces(&self, s: &CentralSignals) -> Result<Delegation, ControlError> {
-        delegate(&self.gamma, &self.desired_generalized_force(s), &s.q_dot)
+        self.delegator.delegate(&self.desired_generalized_force(s), &s.q_dot)
     }
 }

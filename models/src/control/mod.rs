@@ -16,7 +16,7 @@ mod skyhook;
 mod sliding_mode;
 
 pub use centralized::{
-    CentralizedSkyhook, ControlError, Delegation, LegGeometry, delegate, gamma_matrix,
+    CentralizedSkyhook, ControlError, Delegation, Delegator, LegGeometry, delegate, gamma_matrix,
 };
 pub use leg::{ControlMode, LegCommand, LegController};
 pub use skyhook::Skyhook;
