@@ -4,7 +4,6 @@
 //! The Python tools come from the project virtual environment that `scripts/test` installs; a
 //! missing tool fails these tests.
 
-use models::control::{ControlMode, Skyhook, SlidingMode};
 use models::damper::DamperDataSet;
 use models::leg::{DamperLeg, LegConfig, LegInputs, LegOutputs};
 use std::path::{Path, PathBuf};
@@ -46,13 +45,7 @@ fn run_python(args: &[&std::ffi::OsStr], what: &str) -> String {
 }
 
 fn config(mode: i32) -> LegConfig {
-    let mode = match mode {
-        1 => ControlMode::Off,
-        2 => ControlMode::PassiveOn,
-        3 => ControlMode::Skyhook(Skyhook::default()),
-        4 => ControlMode::SlidingMode(SlidingMode::default()),
-        _ => ControlMode::ForceCommand,
-    };
+    let mode = fmu::variables::default_control_mode(mode).expect("an enumeration value");
     LegConfig {
         dataset: DamperDataSet::builtin("gse").unwrap(),
         q_star_m: -0.0762,

@@ -1,7 +1,7 @@
 //! The FMU's variable table — the one list from which the code, `modelDescription.xml`, the GUID
 //! and the documentation are all derived.
 
-use models::control::{SlidingMode, SlidingModeBounds};
+use models::control::{ControlMode, Skyhook, SlidingMode, SlidingModeBounds};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
 use std::io;
@@ -65,6 +65,30 @@ pub const CONTROL_MODES: [(&str, i32, &str); 5] = [
     ("sliding_mode", 4, "decentralized Sliding Mode (4.79, 4.88)"),
     ("force_command", 5, "force commanded by the master (centralized control, 4.110)"),
 ];
+
+/// The leg control law of the `control_mode` enumeration value `value` (see [`CONTROL_MODES`])
+/// with the gains at their default values (5.4); `None` for a value outside the enumeration.
+pub fn default_control_mode(value: i32) -> Option<ControlMode> {
+    Some(match value {
+        1 => ControlMode::Off,
+        2 => ControlMode::PassiveOn,
+        3 => ControlMode::Skyhook(Skyhook::default()),
+        4 => ControlMode::SlidingMode(SlidingMode::default()),
+        5 => ControlMode::ForceCommand,
+        _ => return None,
+    })
+}
+
+/// The `control_mode` enumeration value of a leg control law (see [`CONTROL_MODES`]).
+pub fn control_mode_value(mode: &ControlMode) -> i32 {
+    match mode {
+        ControlMode::Off => 1,
+        ControlMode::PassiveOn => 2,
+        ControlMode::Skyhook(_) => 3,
+        ControlMode::SlidingMode(_) => 4,
+        ControlMode::ForceCommand => 5,
+    }
+}
 
 /// Unit definitions: name and SI base-unit exponents (kg, m, s, A, K, rad) plus offset.
 pub const UNITS: [(&str, [i32; 6], f64); 13] = [

@@ -130,18 +130,11 @@ pub fn package_with(out: &Path, binary: &Path, method: zip::CompressionMethod) -
 /// 2000 steps of 1 ms; returns the number of compared values. Any difference is an error.
 pub fn cross_check(path: &Path) -> Result<usize> {
     use crate::master::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
-    use models::control::{ControlMode, Skyhook, SlidingMode};
     use models::leg::{DamperLeg, LegConfig, LegInputs};
     let fmu = DamperFmu::load(path)?;
     let mut compared = 0;
     for (name, value, _) in variables::CONTROL_MODES {
-        let mode = match value {
-            1 => ControlMode::Off,
-            2 => ControlMode::PassiveOn,
-            3 => ControlMode::Skyhook(Skyhook::default()),
-            4 => ControlMode::SlidingMode(SlidingMode::default()),
-            _ => ControlMode::ForceCommand,
-        };
+        let mode = variables::default_control_mode(value).expect("an enumeration value");
         let config = LegConfig {
             dataset: models::damper::DamperDataSet::builtin("gse")?,
             q_star_m: -0.0762,

@@ -27,7 +27,7 @@ const CONFIGS: [&str; 5] = ["pyramid", "vertical", "trapezoid", "vee", "hexapod"
 #[command(
     after_help = "Example:\n  mrsim report                 (rewrites docs/validation.md)\n  \
 mrsim report --check         (fails if docs/validation.md is not what the code computes)\n\n\
-Runs everything the document reports — about twenty seconds on two cores — with the defaults of\n\
+Runs everything the document reports — about ten seconds on two cores — with the defaults of\n\
 each command (seed 1, 60 s, 1 ms). Deterministic: the same code gives the same file."
 )]
 pub struct ReportArgs {

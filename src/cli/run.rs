@@ -205,7 +205,8 @@ pub fn run(a: &RunArgs) -> Result<()> {
     let mut case = Case::new(format!("{} {:?}", a.config, a.control), &a.config, a.control);
     case.temperature_c = a.temperature;
     case.characterization_c = a.char_temperature;
-    case.payload = a.payload.variant(&config::suspension(&a.config, a.temperature)?)?;
+    let base = config::suspension(&a.config, a.temperature)?;
+    case.payload = a.payload.variant(&base)?;
     let (floor, _, floor_name) = a.floor.load()?;
     let dt = a.floor.dt;
     let duration = if a.floor.record.is_some() { floor.duration() } else { a.floor.duration };
@@ -230,7 +231,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
     } else {
         indicatif::ProgressBar::hidden()
     };
-    let sus = crate::study::suspension(&case)?;
+    let sus = crate::study::adapt(base, &case)?;
     let mut recorder =
         if a.no_rrd { None } else { Some(viewer::RunRecorder::create(&a.rrd, &layout(&sus)?)?) };
     let record_every = ((1.0 / a.record_hz) / dt).round().max(1.0) as usize;

@@ -7,9 +7,7 @@ use super::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
 use crate::config;
 use crate::study::{Case, Control, CornerRecord, suspension};
 use anyhow::{Context, Result};
-use models::control::{
-    CentralizedSkyhook, ControlMode, Skyhook, SlidingMode, sensors::CentralSignals,
-};
+use models::control::{CentralizedSkyhook, Skyhook, sensors::CentralSignals};
 use models::leg::{DamperLeg, LegConfig};
 use models::metrics::{Metrics, ModeFrequencies};
 use models::signals::FloorRecord;
@@ -150,13 +148,8 @@ pub fn run(
     let modes = sus.modes_with(true).context("the mass matrix is singular")?;
     let freqs = ModeFrequencies::from_modes(&modes)
         .context("the configuration lacks a mode of table 5.1")?;
-    let (mode_value, mode) = match case.control {
-        Control::Off => (1, ControlMode::Off),
-        Control::On => (2, ControlMode::PassiveOn),
-        Control::Skyhook => (3, ControlMode::Skyhook(Skyhook::default())),
-        Control::Smc => (4, ControlMode::SlidingMode(SlidingMode::default())),
-        Control::CentralSkyhook => (5, ControlMode::ForceCommand),
-    };
+    let mode = case.control.leg_mode();
+    let mode_value = fmu::variables::control_mode_value(&mode);
     let fmu = match legs {
         Legs::Fmu(path) => Some(DamperFmu::load(path)?),
         Legs::InProcess => None,

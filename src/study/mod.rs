@@ -30,6 +30,20 @@ pub enum Control {
     CentralSkyhook,
 }
 
+impl Control {
+    /// The law each leg runs: its own for the decentralized laws (gains of 5.4), a force
+    /// command for centralized Skyhook.
+    pub fn leg_mode(self) -> ControlMode {
+        match self {
+            Control::Off => ControlMode::Off,
+            Control::On => ControlMode::PassiveOn,
+            Control::Skyhook => ControlMode::Skyhook(Skyhook::default()),
+            Control::Smc => ControlMode::SlidingMode(SlidingMode::default()),
+            Control::CentralSkyhook => ControlMode::ForceCommand,
+        }
+    }
+}
+
 /// One case of a study.
 #[derive(Debug, Clone, Serialize)]
 pub struct Case {
@@ -107,7 +121,12 @@ pub struct CaseResult {
 
 /// Builds the case's suspension with its damper parameters.
 pub fn suspension(case: &Case) -> Result<Suspension> {
-    let mut sus = config::suspension(&case.config, case.temperature_c)?;
+    adapt(config::suspension(&case.config, case.temperature_c)?, case)
+}
+
+/// `base` (the case's configuration at its temperature) with the case's payload, spring scaling
+/// and damper override applied.
+pub fn adapt(mut sus: Suspension, case: &Case) -> Result<Suspension> {
     if let Some((m, f, i)) = case.payload {
         sus = sus.with_payload(m, f * sus.payload_size_m[2], i);
     }
@@ -116,12 +135,9 @@ pub fn suspension(case: &Case) -> Result<Suspension> {
         s.lateral_n_per_m *= case.spring_scale;
     }
     if let Some(set) = &case.damper_override {
-        let p = set.model_at(case.temperature_c)?.at(0.0);
-        for d in &mut sus.dampers {
-            (d.k_d0, d.c_po0, d.m_f0) = (p.k_d, p.c_po, p.m_f.max(0.0));
-            d.model = Some(set.model_at(case.temperature_c)?);
-            d.coil_lag_s = set.coil_lag_s;
-        }
+        sus = sus.with_damper_parameters(case.temperature_c, |_| {
+            Ok::<_, models::damper::DataSetError>(set.clone())
+        })?;
     }
     Ok(sus)
 }
@@ -142,13 +158,7 @@ pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result
     };
     let mut plants = Vec::new();
     let mut legs = Vec::new();
-    let mode = match case.control {
-        Control::Off => ControlMode::Off,
-        Control::On => ControlMode::PassiveOn,
-        Control::Skyhook => ControlMode::Skyhook(Skyhook::default()),
-        Control::Smc => ControlMode::SlidingMode(SlidingMode::default()),
-        Control::CentralSkyhook => ControlMode::ForceCommand,
-    };
+    let mode = case.control.leg_mode();
     for d in &sus.dampers {
         let set = set_for(&d.dataset)?;
         let plant = LumpedDamper::new(set.model_at(case.temperature_c)?, d.q_star_m);
