@@ -28,11 +28,15 @@
 //!
 //! [`Suspension`]: models::suspension::Suspension
 
+mod energy;
 mod error;
 mod linearize;
+mod sensors;
 pub mod statics;
 mod world;
 
+pub use energy::Energy;
 pub use error::SceneError;
 pub use linearize::Linearization;
-pub use world::{Energy, LegChain, LegReading, Scene, SceneOptions};
+pub use sensors::LegReading;
+pub use world::{LegChain, Scene, SceneOptions};

@@ -6,8 +6,8 @@
 //! springs as three-axis linear springs (4.12) applied as forces. Gravity acts on every body.
 
 use crate::SceneError;
+use crate::sensors::LegReading;
 use crate::statics::{G, LegMass, Spring};
-use models::leg::LegInputs;
 use models::suspension::Suspension;
 use models::suspension::limits::{LimitMonitor, LimitReading};
 use models::suspension::reference::FloorMotion;
@@ -65,50 +65,12 @@ pub(crate) struct LegBodies {
     pub(crate) mass: LegMass,
 }
 
-/// What one leg's sensors read (4.58): stroke, stroke rate and acceleration, and the upper
-/// attachment's absolute motion in the cabinet's body frame.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct LegReading {
-    /// Stroke q [m] from full extension (q* at rest).
-    pub stroke_m: f64,
-    /// q̇ [m/s].
-    pub stroke_velocity_mps: f64,
-    /// q̈ [m/s²] (over the last step).
-    pub stroke_acceleration_mps2: f64,
-    /// Upper attachment velocity in body axes [m/s].
-    pub upper_velocity_body_mps: [f64; 3],
-    /// Upper attachment acceleration in body axes [m/s²].
-    pub upper_acceleration_body_mps2: [f64; 3],
-    /// Upper attachment displacement from its equilibrium position, in body axes [m].
-    pub upper_displacement_body_m: [f64; 3],
-    /// Damper axis in world coordinates (unit, floor to cabinet).
-    pub axis: [f64; 3],
-}
-
-/// Mechanical energy relative to the static equilibrium [J].
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Energy {
-    /// Kinetic energy of the cabinet and the leg links.
-    pub kinetic_j: f64,
-    /// Strain energy of the coil springs.
-    pub spring_j: f64,
-    /// Gravitational potential energy of all bodies.
-    pub gravity_j: f64,
-}
-
-impl Energy {
-    /// The sum.
-    pub fn total_j(&self) -> f64 {
-        self.kinetic_j + self.spring_j + self.gravity_j
-    }
-}
-
 /// The Rapier scene of one suspension.
 pub struct Scene {
-    world: PhysicsWorld,
+    pub(crate) world: PhysicsWorld,
     options: SceneOptions,
-    floor: RigidBodyHandle,
-    cabinet: RigidBodyHandle,
+    pub(crate) floor: RigidBodyHandle,
+    pub(crate) cabinet: RigidBodyHandle,
     pub(crate) legs: Vec<LegBodies>,
     pub(crate) springs: Vec<Spring>,
     pub(crate) cg: Vector3<f64>,
@@ -117,15 +79,15 @@ pub struct Scene {
     pub(crate) rest_forces: Vec<f64>,
     pub(crate) damper_stiffness: Vec<f64>,
     pub(crate) damper_damping: Vec<f64>,
-    accelerometers: Vec<(String, Vector3<f64>)>,
+    pub(crate) accelerometers: Vec<(String, Vector3<f64>)>,
     preload_correction_m: f64,
     time: f64,
-    floor_offset: Vector3<f64>,
-    cabinet_accel: (Vector3<f64>, Vector3<f64>),
-    stroke_accel: Vec<f64>,
-    equilibrium_energy: (f64, f64),
+    pub(crate) floor_offset: Vector3<f64>,
+    pub(crate) cabinet_accel: (Vector3<f64>, Vector3<f64>),
+    pub(crate) stroke_accel: Vec<f64>,
+    pub(crate) equilibrium_energy: (f64, f64),
     external: (Vector3<f64>, Vector3<f64>),
-    readings: Vec<LegReading>,
+    pub(crate) readings: Vec<LegReading>,
     monitor: LimitMonitor,
 }
 
@@ -151,7 +113,7 @@ fn pose_from_iso(i: &Isometry3<f64>) -> Pose {
 }
 
 /// The cabinet and every leg link.
-fn dynamic_handles(
+pub(crate) fn dynamic_handles(
     cabinet: RigidBodyHandle,
     legs: &[LegBodies],
 ) -> impl Iterator<Item = RigidBodyHandle> + '_ {
@@ -360,7 +322,7 @@ impl Scene {
             readings: Vec::new(),
             monitor: LimitMonitor::new(sus),
         };
-        scene.equilibrium_energy = (scene.raw_spring_energy(), scene.raw_gravity_energy());
+        scene.equilibrium_energy = scene.raw_energies();
         scene.refresh_readings();
         Ok(scene)
     }
@@ -385,7 +347,7 @@ impl Scene {
         self.legs.len()
     }
 
-    fn body(&self, h: RigidBodyHandle) -> &RigidBody {
+    pub(crate) fn body(&self, h: RigidBodyHandle) -> &RigidBody {
         &self.world.bodies[h]
     }
 
@@ -451,130 +413,6 @@ impl Scene {
         self.springs.iter().map(|s| s.force(&f, &c)).collect()
     }
 
-    /// CG position in world coordinates [m].
-    pub fn cg_position(&self) -> Vector3<f64> {
-        from_glam(self.body(self.cabinet).center_of_mass())
-    }
-
-    /// CG velocity and angular velocity, world axes: the generalized velocity [v; ω] of 4.89.
-    pub fn velocity(&self) -> [f64; 6] {
-        let b = self.body(self.cabinet);
-        let (v, w) = (b.linvel(), b.angvel());
-        [v.x, v.y, v.z, w.x, w.y, w.z]
-    }
-
-    /// CG acceleration and angular acceleration over the last step, world axes.
-    pub fn acceleration(&self) -> [f64; 6] {
-        let (a, al) = self.cabinet_accel;
-        [a.x, a.y, a.z, al.x, al.y, al.z]
-    }
-
-    /// Absolute acceleration of cabinet point `p` (cabinet frame) [m/s²], world axes.
-    pub fn point_acceleration(&self, p: &Vector3<f64>) -> Vector3<f64> {
-        let pose = self.cabinet_pose();
-        let r = pose.rotation * (p - self.cg);
-        let w = from_glam(self.body(self.cabinet).angvel());
-        let (a, al) = self.cabinet_accel;
-        a + al.cross(&r) + w.cross(&w.cross(&r))
-    }
-
-    /// Absolute velocity of cabinet point `p` (cabinet frame) [m/s], world axes.
-    pub fn point_velocity(&self, p: &Vector3<f64>) -> Vector3<f64> {
-        let at = self.cabinet_pose().transform_point(&(*p).into()).coords;
-        from_glam(self.body(self.cabinet).velocity_at_point(to_glam(&at)))
-    }
-
-    /// Displacement of cabinet point `p` (cabinet frame) from its equilibrium position [m].
-    pub fn point_displacement(&self, p: &Vector3<f64>) -> Vector3<f64> {
-        self.cabinet_pose().transform_point(&(*p).into()).coords - p
-    }
-
-    /// A named accelerometer's location in the cabinet frame (`top_corner`, `cg`, …) — the
-    /// frame [`Scene::point_acceleration`] takes (unlike `Suspension::accelerometer`, which is
-    /// from the CG).
-    pub fn accelerometer_in_cabinet(&self, name: &str) -> Option<Vector3<f64>> {
-        self.accelerometers.iter().find(|(n, _)| n == name).map(|(_, p)| *p)
-    }
-
-    /// Current floor displacement w̄ [m].
-    pub fn floor_displacement(&self) -> Vector3<f64> {
-        self.floor_offset
-    }
-
-    /// What leg `i`'s sensors read now.
-    pub fn leg_reading(&self, i: usize) -> LegReading {
-        self.readings[i]
-    }
-
-    /// Re-reads every leg's sensors from the bodies (after any change of state).
-    fn refresh_readings(&mut self) {
-        self.readings = (0..self.legs.len()).map(|i| self.read_leg(i)).collect();
-    }
-
-    fn read_leg(&self, i: usize) -> LegReading {
-        let l = &self.legs[i];
-        let cyl = self.body(l.cylinder);
-        let rod = self.body(l.rod);
-        let (d, p) = (from_glam(cyl.position().translation), from_glam(rod.position().translation));
-        let span = p - d;
-        let u = span.normalize();
-        let rel = from_glam(rod.velocity_at_point(to_glam(&p)))
-            - from_glam(cyl.velocity_at_point(to_glam(&d)));
-        let pose = self.cabinet_pose();
-        let to_body = pose.rotation.inverse();
-        LegReading {
-            stroke_m: l.q_star + span.norm() - l.length_eq,
-            stroke_velocity_mps: rel.dot(&u),
-            stroke_acceleration_mps2: self.stroke_accel[i],
-            upper_velocity_body_mps: (to_body * self.point_velocity(&l.pin)).into(),
-            upper_acceleration_body_mps2: (to_body * self.point_acceleration(&l.pin)).into(),
-            upper_displacement_body_m: (to_body * self.point_displacement(&l.pin)).into(),
-            axis: u.into(),
-        }
-    }
-
-    /// Leg `i`'s inputs as the damper unit takes them, at `temperature_c`.
-    pub fn leg_inputs(&self, i: usize, temperature_c: f64) -> LegInputs {
-        let r = self.leg_reading(i);
-        LegInputs {
-            stroke_m: r.stroke_m,
-            stroke_velocity_mps: r.stroke_velocity_mps,
-            stroke_acceleration_mps2: r.stroke_acceleration_mps2,
-            upper_velocity_z_mps: r.upper_velocity_body_mps[2],
-            upper_displacement_z_m: r.upper_displacement_body_m[2],
-            force_command_n: 0.0,
-            temperature_c,
-        }
-    }
-
-    fn raw_spring_energy(&self) -> f64 {
-        let (f, c) = (self.floor_pose(), self.cabinet_pose());
-        self.springs.iter().map(|s| s.energy(&f, &c)).sum()
-    }
-
-    fn dynamic_bodies(&self) -> impl Iterator<Item = RigidBodyHandle> + '_ {
-        dynamic_handles(self.cabinet, &self.legs)
-    }
-
-    fn raw_gravity_energy(&self) -> f64 {
-        self.dynamic_bodies()
-            .map(|h| {
-                let b = self.body(h);
-                b.mass() * G * b.center_of_mass().z
-            })
-            .sum()
-    }
-
-    /// Mechanical energy relative to the static equilibrium (the damper forces' work is the
-    /// caller's: they come from outside the scene).
-    pub fn energy(&self) -> Energy {
-        Energy {
-            kinetic_j: self.dynamic_bodies().map(|h| self.body(h).kinetic_energy()).sum(),
-            spring_j: self.raw_spring_energy() - self.equilibrium_energy.0,
-            gravity_j: self.raw_gravity_energy() - self.equilibrium_energy.1,
-        }
-    }
-
     /// Starts at equilibrium relative to the floor where `floor` begins: every body shifted by
     /// w̄(0) and moving with ẇ̄(0) (a record need not start at rest or at zero). Call before the
     /// first step.
@@ -594,7 +432,7 @@ impl Scene {
             }
         }
         self.floor_offset = w;
-        self.equilibrium_energy = (self.raw_spring_energy(), self.raw_gravity_energy());
+        self.equilibrium_energy = self.raw_energies();
         self.refresh_readings();
     }
 
