@@ -99,17 +99,13 @@ pub fn run(a: &BenchArgs) -> Result<()> {
             std::env::var_os("MRSIM_VENV").map_or_else(|| PathBuf::from(".venv"), PathBuf::from);
         venv.join("bin/python")
     });
-    let dir = std::env::temp_dir().join(format!("mrsim-bench-{}", std::process::id()));
-    std::fs::create_dir_all(&dir)?;
-    let fmu_path = dir.join("MRDamperLeg.fmu");
-    crate::cli::fmu::package_with(
-        &fmu_path,
-        &crate::cli::fmu::default_binary()?,
-        zip::CompressionMethod::Stored,
-    )?;
+    // The archive `mrsim run` packages for itself; its folder (removed on drop, also when a
+    // figure fails) takes the benchmark's other scratch files.
+    let packaged = crate::cli::fmu::TemporaryFmu::package()?;
+    let (dir, fmu_path) = (packaged.dir(), &packaged.path);
 
     // 2: one FMU step from Rust, through the fmi crate as an importer; the same leg in process.
-    let fmu = DamperFmu::load(&fmu_path)?;
+    let fmu = DamperFmu::load(fmu_path)?;
     let mut fmu_leg =
         fmu.instantiate("bench", &LegParameters { control_mode: Some(3), ..Default::default() })?;
     let fmu_ns = time_leg(&mut fmu_leg, a.steps)?;
@@ -184,6 +180,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     // and the same 4-leg co-simulation driven by fmpy with a NumPy plant.
     let case =
         crate::study::Case::new("pyramid, Skyhook", "pyramid", crate::study::Control::Skyhook);
+    let sus = crate::study::suspension(&case)?;
     let cosim_settings = crate::study::Settings {
         duration_s: 60.0,
         dt: 1e-3,
@@ -193,7 +190,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let cosim_floor =
         models::signals::synthesize(&cosim_settings.disturbance.spectrum(), 60.0, 1e-3, 1);
     let mut rtf = [0.0; 2];
-    for (k, legs) in [crate::master::run::Legs::Fmu(&fmu_path), crate::master::run::Legs::InProcess]
+    for (k, legs) in [crate::master::run::Legs::Fmu(fmu_path), crate::master::run::Legs::InProcess]
         .into_iter()
         .enumerate()
     {
@@ -213,11 +210,10 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     // the loop's breakdown.
     let mut scene_rtf = [0.0; 2];
     let mut breakdown = None;
-    for (k, legs) in [crate::master::run::Legs::Fmu(&fmu_path), crate::master::run::Legs::InProcess]
+    for (k, legs) in [crate::master::run::Legs::Fmu(fmu_path), crate::master::run::Legs::InProcess]
         .into_iter()
         .enumerate()
     {
-        let sus = crate::study::suspension(&case)?;
         let rrd = dir.join(format!("bench{k}.rrd"));
         let start = Instant::now();
         let mut recorder = viewer::RunRecorder::create(&rrd, &crate::master::run::layout(&sus)?)?;
@@ -245,7 +241,6 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         }
     }
     let (tm, finish_s, scene_total_s) = breakdown.context("the FMU run")?;
-    let sus = crate::study::suspension(&case)?;
     let mut plant_json = crate::master::run::plant_for(&case, &sus)?.export();
     plant_json["dt"] = json!(1e-3);
     plant_json["floor"] =
@@ -269,7 +264,6 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let start = Instant::now();
     crate::study::run_case(&case, &cosim_settings, &floor)?;
     let reference_rtf = 60.0 / start.elapsed().as_secs_f64();
-    let _ = std::fs::remove_dir_all(&dir);
 
     let figures = json!({
         "fmu_step_cycle_ns": fmu_ns,

@@ -69,6 +69,12 @@ impl TemporaryFmu {
         package_with(&me.path, &default_binary()?, zip::CompressionMethod::Stored)?;
         Ok(me)
     }
+
+    /// The temporary folder holding the archive, removed with it: a place for other scratch
+    /// files of the same command.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
 }
 
 impl Drop for TemporaryFmu {
