@@ -49,8 +49,7 @@ fn reported_energy_equals_the_loop_integral_of_the_csv() {
     let last = &rows[rows.len() - 2001..];
     let energy: f64 =
         last.windows(2).map(|w| 0.5 * (w[0][3] + w[1][3]) * (w[1][1] - w[0][1])).sum();
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let summary: serde_json::Value = common::read_json(&json);
     let reported = summary["energy_per_cycle_j"].as_f64().unwrap();
     assert!((energy - reported).abs() < 1e-9 * reported, "{energy} vs {reported}");
     // (3.15): C_eq = E / (π ω X²).
@@ -69,8 +68,7 @@ fn energy_rises_with_current_and_runs_are_deterministic() {
         let json = scratch(name);
         let out = mrsim(&["damper", "--current", current, "--json", json.to_str().unwrap()]);
         assert!(out.status.success());
-        let v: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        let v = common::read_json(&json);
         v["energy_per_cycle_j"].as_f64().unwrap()
     };
     let e: Vec<f64> = ["0", "0.25", "1.0", "2.5"]

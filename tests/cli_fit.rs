@@ -58,8 +58,7 @@ fn fitted_data_set_loads_everywhere_and_matches() {
         scratch("loops.svg").to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let v: serde_json::Value = common::read_json(&json);
     let truth = DamperDataSet::builtin("efv").unwrap().model_at(100.0).unwrap();
     for g in v["groups"].as_array().unwrap() {
         let want = truth.at(g["current_a"].as_f64().unwrap()).to_array();

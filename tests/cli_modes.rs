@@ -17,8 +17,7 @@ fn json_contract_for_every_configuration() {
         let json = scratch(&format!("{config}.json"));
         let out = mrsim(&["modes", "--config", config, "--json", json.to_str().unwrap()]);
         assert!(out.status.success(), "{config}: {}", String::from_utf8_lossy(&out.stderr));
-        let v: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        let v = common::read_json(&json);
         assert!(v["config"].as_str().unwrap().contains(config));
         let modes = v["modes"].as_array().unwrap();
         assert_eq!(modes.len(), 6);
@@ -50,8 +49,7 @@ fn gravity_stiffness_lowers_the_rocking_modes() {
         let mut args = vec!["modes", "--config", "pyramid", "--json", json.to_str().unwrap()];
         args.extend_from_slice(extra);
         assert!(mrsim(&args).status.success());
-        let v: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        let v = common::read_json(&json);
         v["modes"]
             .as_array()
             .unwrap()

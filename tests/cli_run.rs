@@ -19,7 +19,7 @@ fn run(extra: &[&str], name: &str) -> serde_json::Value {
     }
     let out = mrsim(&args);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap()
+    common::read_json(&json)
 }
 
 /// The FMU path (one instance per leg, loaded through the fmi crate) and the in-process path give
@@ -236,8 +236,7 @@ fn compare_runs_every_case_on_one_floor() {
         radar.to_str().unwrap(),
     ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let v: serde_json::Value = common::read_json(&json);
     let cases = v["cases"].as_array().unwrap();
     assert_eq!(cases.len(), 4);
     let m5 = |config: &str, control: &str| {

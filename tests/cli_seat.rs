@@ -1,6 +1,6 @@
 //! End-to-end checks of `mrsim seat`: the JSON contract and thread-count independence.
 
-use std::process::Command;
+mod common;
 
 fn seat(extra: &[&str], json: &std::path::Path) -> serde_json::Value {
     let mut args = vec![
@@ -15,18 +15,17 @@ fn seat(extra: &[&str], json: &std::path::Path) -> serde_json::Value {
         json.to_str().unwrap(),
     ];
     args.extend_from_slice(extra);
-    let out = Command::new(env!("CARGO_BIN_EXE_mrsim")).args(&args).output().unwrap();
+    let out = common::mrsim(&args);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap()
+    common::read_json(json)
 }
 
 /// The JSON keeps its contract; the passive resonance moves up with temperature as the damper
 /// stiffens (3.5.1); results do not depend on the number of worker threads.
 #[test]
 fn json_contract_and_threads() {
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
-    let one = seat(&["--threads", "1"], &dir.join("seat1.json"));
-    let two = seat(&["--threads", "2"], &dir.join("seat2.json"));
+    let one = seat(&["--threads", "1"], &common::scratch("cli_seat", "seat1.json"));
+    let two = seat(&["--threads", "2"], &common::scratch("cli_seat", "seat2.json"));
     assert_eq!(one["cases"], two["cases"], "thread count changed the results");
     let cases = one["cases"].as_array().unwrap();
     assert_eq!(cases.len(), 4);
@@ -50,10 +49,7 @@ fn json_contract_and_threads() {
     let off =
         |t: f64| cases.iter().find(|c| c["control"] == "off" && c["temperature_c"] == t).unwrap();
     assert!(off(100.0)["resonance_hz"].as_f64() > off(0.0)["resonance_hz"].as_f64());
-    let bad = Command::new(env!("CARGO_BIN_EXE_mrsim"))
-        .args(["seat", "--temperatures", "150"])
-        .output()
-        .unwrap();
+    let bad = common::mrsim(&["seat", "--temperatures", "150"]);
     assert!(
         !bad.status.success()
             && String::from_utf8_lossy(&bad.stderr).contains("outside the characterized range")

@@ -132,8 +132,7 @@ fn metrics_of_a_rigid_path() {
         "--radar",
         scratch("r.svg").to_str().unwrap(),
     ]));
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let v: serde_json::Value = common::read_json(&json);
     for k in 1..=10 {
         assert!(
             v["metrics"][format!("m{k}")].is_number()

@@ -25,7 +25,7 @@ fn study_for(which: &str, duration_s: &str) -> serde_json::Value {
     ]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(std::fs::read_to_string(&radar).unwrap().contains("<svg"), "no radar plot");
-    serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap()
+    common::read_json(&json)
 }
 
 fn case<'a>(v: &'a serde_json::Value, label: &str) -> &'a serde_json::Value {

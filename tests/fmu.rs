@@ -157,8 +157,7 @@ fn libcosim_steps_the_fmu() {
         ],
         "libcosim",
     );
-    let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let v: serde_json::Value = common::read_json(&out);
     let u = LegInputs {
         stroke_m: -0.07,
         stroke_velocity_mps: 0.12,
