@@ -89,16 +89,8 @@ fn fmpy_simulation_equals_the_library_in_every_mode() {
     for k in 0..=n {
         let t = k as f64 * h;
         let u = inputs_at(t);
-        text.push_str(&format!(
-            "{t:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?}\n",
-            u.stroke_m,
-            u.stroke_velocity_mps,
-            u.stroke_acceleration_mps2,
-            u.upper_velocity_z_mps,
-            u.upper_displacement_z_m,
-            u.force_command_n,
-            u.temperature_c
-        ));
+        let values: Vec<String> = u.to_array().iter().map(|v| format!("{v:?}")).collect();
+        text.push_str(&format!("{t:?},{}\n", values.join(",")));
     }
     std::fs::write(&inputs_csv, text).unwrap();
     let stop = format!("{:?}", n as f64 * h);

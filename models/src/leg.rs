@@ -42,20 +42,33 @@ impl LegInputs {
         }
     }
 
+    /// The inputs' names (the FMU's input variables), in field order.
+    pub const NAMES: [&'static str; 7] = [
+        "stroke_m",
+        "stroke_velocity_mps",
+        "stroke_acceleration_mps2",
+        "upper_velocity_z_mps",
+        "upper_displacement_z_m",
+        "force_command_n",
+        "temperature_c",
+    ];
+
+    /// The inputs' values in the order of [`LegInputs::NAMES`].
+    pub fn to_array(&self) -> [f64; 7] {
+        [
+            self.stroke_m,
+            self.stroke_velocity_mps,
+            self.stroke_acceleration_mps2,
+            self.upper_velocity_z_mps,
+            self.upper_displacement_z_m,
+            self.force_command_n,
+            self.temperature_c,
+        ]
+    }
+
     /// The first input that is NaN or infinite, by name.
     pub fn first_non_finite(&self) -> Option<&'static str> {
-        [
-            ("stroke_m", self.stroke_m),
-            ("stroke_velocity_mps", self.stroke_velocity_mps),
-            ("stroke_acceleration_mps2", self.stroke_acceleration_mps2),
-            ("upper_velocity_z_mps", self.upper_velocity_z_mps),
-            ("upper_displacement_z_m", self.upper_displacement_z_m),
-            ("force_command_n", self.force_command_n),
-            ("temperature_c", self.temperature_c),
-        ]
-        .into_iter()
-        .find(|(_, v)| !v.is_finite())
-        .map(|(n, _)| n)
+        Self::NAMES.into_iter().zip(self.to_array()).find(|(_, v)| !v.is_finite()).map(|(n, _)| n)
     }
 }
 
@@ -72,6 +85,23 @@ pub struct LegOutputs {
     pub power_w: f64,
     /// Desired force of the control law over the last step [N] (0 for Off and Passive On).
     pub desired_force_n: f64,
+}
+
+impl LegOutputs {
+    /// The outputs' names (the FMU's output variables), in field order.
+    pub const NAMES: [&'static str; 5] =
+        ["damper_force_n", "current_cmd_a", "current_a", "power_w", "desired_force_n"];
+
+    /// Outputs from values in the order of [`LegOutputs::NAMES`].
+    pub fn from_array(v: [f64; 5]) -> Self {
+        Self {
+            force_n: v[0],
+            current_cmd_a: v[1],
+            current_a: v[2],
+            power_w: v[3],
+            desired_force_n: v[4],
+        }
+    }
 }
 
 /// Configuration of a leg; the FMU's parameters.

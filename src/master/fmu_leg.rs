@@ -12,19 +12,10 @@ use std::collections::HashMap;
 use std::path::Path;
 
 /// The inputs a damper-leg FMU must declare, in [`LegInputs`] order.
-pub const INPUTS: [&str; 7] = [
-    "stroke_m",
-    "stroke_velocity_mps",
-    "stroke_acceleration_mps2",
-    "upper_velocity_z_mps",
-    "upper_displacement_z_m",
-    "force_command_n",
-    "temperature_c",
-];
+pub const INPUTS: [&str; 7] = LegInputs::NAMES;
 
 /// The outputs it must declare, in [`LegOutputs`] order.
-pub const OUTPUTS: [&str; 5] =
-    ["damper_force_n", "current_cmd_a", "current_a", "power_w", "desired_force_n"];
+pub const OUTPUTS: [&str; 5] = LegOutputs::NAMES;
 
 /// A loaded damper-leg FMU, ready to instantiate one instance per leg.
 pub struct DamperFmu {
@@ -137,16 +128,7 @@ pub struct FmuLeg {
 
 impl LegUnit for FmuLeg {
     fn set_inputs(&mut self, u: &LegInputs) -> Result<()> {
-        let values = [
-            u.stroke_m,
-            u.stroke_velocity_mps,
-            u.stroke_acceleration_mps2,
-            u.upper_velocity_z_mps,
-            u.upper_displacement_z_m,
-            u.force_command_n,
-            u.temperature_c,
-        ];
-        Common::set_real(&mut self.inst, &self.inputs, &values)
+        Common::set_real(&mut self.inst, &self.inputs, &u.to_array())
             .map_err(|e| anyhow::anyhow!("{}: fmi2SetReal: {e:?}", self.name))?;
         Ok(())
     }
@@ -155,13 +137,7 @@ impl LegUnit for FmuLeg {
         let mut v = [0.0; 5];
         Common::get_real(&mut self.inst, &self.outputs, &mut v)
             .map_err(|e| anyhow::anyhow!("{}: fmi2GetReal: {e:?}", self.name))?;
-        Ok(LegOutputs {
-            force_n: v[0],
-            current_cmd_a: v[1],
-            current_a: v[2],
-            power_w: v[3],
-            desired_force_n: v[4],
-        })
+        Ok(LegOutputs::from_array(v))
     }
 
     fn step(&mut self, t: f64, h: f64) -> Result<()> {

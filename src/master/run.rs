@@ -238,6 +238,7 @@ pub fn run(
         on_frame(&frame(plant.as_ref(), &forces, &currents, &Vector3::zeros()))?;
     }
     timings.recording_s += started.elapsed().as_secs_f64();
+    let mut inputs = Vec::with_capacity(units.len());
     for k in 0..steps {
         let mut clock = Instant::now();
         let mut lap = |into: &mut f64| {
@@ -246,8 +247,8 @@ pub fn run(
             clock = now;
         };
         let t = plant.time();
-        let mut inputs: Vec<_> =
-            (0..units.len()).map(|i| plant.leg_inputs(i, floor, case.temperature_c)).collect();
+        inputs.clear();
+        inputs.extend((0..units.len()).map(|i| plant.leg_inputs(i, floor, case.temperature_c)));
         if let Some(law) = &central {
             let s = CentralSignals {
                 velocity: plant.velocity(),
