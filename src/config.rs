@@ -4,7 +4,7 @@
 use anyhow::{Context, Result, bail};
 use models::damper::DamperDataSet;
 use models::suspension::Suspension;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// The configurations of chapters 5–6, compiled in from `urdf/`.
 pub const BUILTIN: [(&str, &str); 5] = [
@@ -15,19 +15,19 @@ pub const BUILTIN: [(&str, &str); 5] = [
     ("hexapod", include_str!("../urdf/hexapod.urdf")),
 ];
 
-/// A damper data set: a built-in name, or a TOML path (relative paths resolved against `base`).
-pub fn dataset(spec: &str, base: Option<&Path>) -> Result<DamperDataSet> {
-    let looks_like_path = spec.ends_with(".toml") || spec.contains('/');
-    if !looks_like_path {
+/// Whether a data-set spec names a TOML file rather than a built-in data set.
+fn is_dataset_path(spec: &str) -> bool {
+    spec.ends_with(".toml") || spec.contains('/')
+}
+
+/// A damper data set: a built-in name, or the path of a TOML file.
+pub fn dataset(spec: &str) -> Result<DamperDataSet> {
+    if !is_dataset_path(spec) {
         return Ok(DamperDataSet::builtin(spec)?);
     }
-    let path: PathBuf = match base {
-        Some(b) if Path::new(spec).is_relative() => b.join(spec),
-        _ => PathBuf::from(spec),
-    };
-    let text = std::fs::read_to_string(&path)
-        .with_context(|| format!("cannot read damper data set {}", path.display()))?;
-    Ok(DamperDataSet::from_toml(&path.display().to_string(), &text)?)
+    let text = std::fs::read_to_string(spec)
+        .with_context(|| format!("cannot read damper data set {spec}"))?;
+    Ok(DamperDataSet::from_toml(spec, &text)?)
 }
 
 /// A suspension by built-in name or URDF path, with its dampers' zero-field parameters at
@@ -54,14 +54,12 @@ pub fn suspension(spec: &str, temperature_c: f64) -> Result<Suspension> {
     // every later lookup (plants, legs, the FMU's parameter) reads the same file.
     if let Some(b) = &base {
         for d in &mut sus.dampers {
-            if (d.dataset.ends_with(".toml") || d.dataset.contains('/'))
-                && Path::new(&d.dataset).is_relative()
-            {
+            if is_dataset_path(&d.dataset) && Path::new(&d.dataset).is_relative() {
                 d.dataset = b.join(&d.dataset).display().to_string();
             }
         }
     }
-    sus.with_damper_parameters(temperature_c, |d| dataset(d, None))
+    sus.with_damper_parameters(temperature_c, dataset)
         .with_context(|| format!("{origin}: damper data set"))
 }
 

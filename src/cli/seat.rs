@@ -121,7 +121,7 @@ pub fn cases(a: &SeatArgs) -> Result<Vec<Case>> {
     ensure!(a.freq_min > 0.0 && a.freq_max > a.freq_min, "need 0 < --freq-min < --freq-max");
     ensure!(a.points >= 2, "--points must be at least 2");
     ensure!(a.max_cycles >= 3, "--max-cycles must be at least 3");
-    let set = config::dataset(&a.dataset, None)?;
+    let set = config::dataset(&a.dataset)?;
     let freqs: Vec<f64> = (0..a.points)
         .map(|k| a.freq_min * (a.freq_max / a.freq_min).powf(k as f64 / (a.points - 1) as f64))
         .collect();

@@ -62,7 +62,7 @@ pub fn rest_forces(sus: &Suspension, temperature_c: f64) -> Result<Vec<f64>> {
     sus.dampers
         .iter()
         .map(|d| {
-            let set = config::dataset(&d.dataset, None)?;
+            let set = config::dataset(&d.dataset)?;
             Ok(models::damper::LumpedDamper::new(set.model_at(temperature_c)?, d.q_star_m)
                 .rest_force(0.0))
         })
@@ -88,7 +88,7 @@ pub fn make_plant(engine: Engine, case: &Case, sus: &Suspension) -> Result<Box<d
 pub fn layout(sus: &Suspension) -> Result<viewer::RunLayout> {
     let mut phi_max: f64 = 0.0;
     for d in &sus.dampers {
-        phi_max = phi_max.max(config::dataset(&d.dataset, None)?.phi_max_a);
+        phi_max = phi_max.max(config::dataset(&d.dataset)?.phi_max_a);
     }
     let floor_z = sus.dampers.iter().map(|d| d.floor_point[2]).fold(f64::INFINITY, f64::min);
     let weight = sus.payload.mass_kg * scene::statics::G;
@@ -156,7 +156,7 @@ pub fn run(
     };
     let mut units: Vec<Box<dyn LegUnit>> = Vec::new();
     for d in &sus.dampers {
-        let set = config::dataset(&d.dataset, None)?;
+        let set = config::dataset(&d.dataset)?;
         units.push(match &fmu {
             Some(f) => {
                 let params = LegParameters {

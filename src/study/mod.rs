@@ -153,7 +153,7 @@ pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result
     let set_for = |name: &str| -> Result<DamperDataSet> {
         match &case.damper_override {
             Some(s) => Ok(s.clone()),
-            None => config::dataset(name, None),
+            None => config::dataset(name),
         }
     };
     let mut plants = Vec::new();
