@@ -346,13 +346,6 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2GetReal for one variable.
-    pub fn get_real(&mut self, vr: u32) -> Result<f64, FmiError> {
-        let mut v = [0.0];
-        self.get_reals(&[vr], &mut v)?;
-        Ok(v[0])
-    }
-
     /// fmi2SetInteger (the control-mode enumeration).
     pub fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError> {
         if vr != vr::CONTROL_MODE {
