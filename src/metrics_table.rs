@@ -35,9 +35,19 @@ pub fn display(m: &Metrics) -> Value {
     )
 }
 
-/// `{"m1_hat": …, …}` (dimensionless), or null.
+/// `{"m1_hat": …, …}` in the band-RMS reading (dimensionless), or null.
 pub fn hat(m: &Metrics) -> Value {
-    match m.m_hat {
+    hat_object(m.m_hat)
+}
+
+/// `{"m1_hat": …, …}` as 6.4 defines them: areas under the amplitude pseudo-transmissibility
+/// [Hz], or null.
+pub fn hat_area(m: &Metrics) -> Value {
+    hat_object(m.m_hat_area)
+}
+
+fn hat_object(values: Option<[f64; 7]>) -> Value {
+    match values {
         None => Value::Null,
         Some(h) => Value::Object(
             h.iter()
@@ -56,10 +66,10 @@ pub fn print(m: &Metrics) {
         let (unit, si_unit) = if k == 9 { ("in", "m") } else { ("g", "m/s²") };
         say!("  {name:<5} {desc:<42} {:>9.4} {unit:<2} {:>10.4} {si_unit}", d[k], m.m[k]);
     }
-    if let Some(h) = m.m_hat {
+    if let Some(h) = m.m_hat_area {
         let text: Vec<String> =
             h.iter().enumerate().map(|(k, v)| format!("m̂{}={v:.3}", k + 1)).collect();
-        say!("  pseudo-transmissibility (6.4): {}", text.join("  "));
+        say!("  pseudo-transmissibility areas (6.4) [Hz]: {}", text.join("  "));
     }
 }
 

@@ -68,13 +68,14 @@ fn skyhook_beats_control_off_on_the_vertical_mode() {
 }
 
 /// The limits of 5.5.3 are reported as events instead of being clipped silently: none in the
-/// first two seconds, while the Colored floor over a minute drives the lightly damped Pyramid
-/// beyond the springs' 5.68 in deflection limit.
+/// first two seconds, while the Colored floor as specified (0.70 g per axis, far more power
+/// below 3 Hz than the shake table delivered) drives the Pyramid beyond the springs' 5.68 in
+/// deflection limit within a minute.
 #[test]
 fn limits_are_reported_as_events() {
-    let short = run(&["--duration", "2"], "short.json");
+    let short = run(&["--duration", "2", "--kind", "colored"], "short.json");
     assert_eq!(short["events"].as_array().unwrap().len(), 0);
-    let long = run(&["--duration", "60", "--in-process"], "long.json");
+    let long = run(&["--duration", "60", "--in-process", "--kind", "colored"], "long.json");
     let events = long["events"].as_array().unwrap();
     assert!(
         events.iter().any(|e| e["kind"].as_str().unwrap().contains("spring deflection")),

@@ -148,3 +148,96 @@ fn metrics_of_a_rigid_path() {
     }
     assert_eq!(v["metrics"]["m10"].as_f64().unwrap(), 0.0);
 }
+
+/// Writes the floor of `mrsim disturbance` as the response of a rigid path (the corner moves
+/// with the floor): the response CSV of `mrsim metrics`.
+fn rigid_response(floor: &std::path::Path, response: &std::path::Path) {
+    let text = std::fs::read_to_string(floor).unwrap();
+    let mut resp = String::from(
+        "time_s,acc_x_mps2,acc_y_mps2,acc_z_mps2,rel_disp_x_m,rel_disp_y_m,rel_disp_z_m\n",
+    );
+    for line in text.lines().skip(1) {
+        let v: Vec<&str> = line.split(',').collect();
+        resp.push_str(&format!("{},{},{},{},0,0,0\n", v[0], v[7], v[8], v[9]));
+    }
+    std::fs::write(response, resp).unwrap();
+}
+
+/// Table 5.4's Rigid experiment row [g]: (metric index from 1, value), and table 5.2's Rigid
+/// per-axis RMS [g].
+const RIGID_ROW: [(usize, f64); 7] =
+    [(1, 0.013), (3, 0.060), (4, 0.062), (5, 0.046), (6, 0.059), (7, 0.284), (8, 1.016)];
+const RIGID_AXIS_RMS: [f64; 3] = [0.786, 0.608, 0.394];
+
+/// The delivered Colored floor (issue: the floor as the shake table delivered it), taken as a
+/// rigid path and evaluated by `mrsim metrics` with the (6.1) band centres, reproduces table 5.4's
+/// Rigid experiment row and table 5.2's axis RMS within 5 % for several seeds; SciPy's Welch
+/// estimate of the same record agrees with ours (tests/python/delivered_floor.py).
+#[test]
+fn delivered_floor_reproduces_the_rigid_row() {
+    for seed in 1..=4 {
+        let floor = scratch(&format!("delivered_{seed}.csv"));
+        let response = scratch(&format!("delivered_resp_{seed}.csv"));
+        let json = scratch(&format!("delivered_{seed}.json"));
+        let s = seed.to_string();
+        ok(&mrsim(&[
+            "disturbance",
+            "--kind",
+            "colored-delivered",
+            "--duration",
+            "60",
+            "--seed",
+            &s,
+            "--csv",
+            floor.to_str().unwrap(),
+        ]));
+        rigid_response(&floor, &response);
+        ok(&mrsim(&[
+            "metrics",
+            "--response",
+            response.to_str().unwrap(),
+            "--floor",
+            floor.to_str().unwrap(),
+            "--mode-frequencies",
+            "0.58,0.45,2.79,2.78,1.93,1.88",
+            "--json",
+            json.to_str().unwrap(),
+        ]));
+        let v = common::read_json(&json);
+        for (k, want) in RIGID_ROW {
+            let got = v["metrics_display"][format!("m{k}")].as_f64().unwrap();
+            assert!((got / want - 1.0).abs() < 0.05, "seed {seed}: m{k} = {got} g, table {want}");
+        }
+        // A rigid path: every area m̂ is the band width per axis (0.4 Hz), combined by f (the
+        // floor is read back through its displacement, hence not to round-off).
+        for (k, want) in [(1, 0.4), (5, 0.4), (6, 0.4 * 2f64.sqrt()), (7, 0.4 * 3f64.sqrt())] {
+            let got = v["metrics_hat_area_hz"][format!("m{k}_hat")].as_f64().unwrap();
+            assert!((got / want - 1.0).abs() < 1e-3, "seed {seed}: m̂{k} area = {got}");
+        }
+        if seed == 1 {
+            let text = common::run_tool(
+                std::process::Command::new(common::python())
+                    .arg(common::root().join("tests/python/delivered_floor.py"))
+                    .arg(&floor)
+                    .arg(&json),
+                "delivered_floor.py",
+            );
+            assert!(text.contains("SciPy agrees"), "{text}");
+        }
+    }
+    // The axis RMS (table 5.2) from the record itself.
+    let text = std::fs::read_to_string(scratch("delivered_1.csv")).unwrap();
+    let mut sum = [0.0; 3];
+    let mut n = 0.0;
+    for line in text.lines().skip(1) {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        for a in 0..3 {
+            sum[a] += v[7 + a] * v[7 + a];
+        }
+        n += 1.0;
+    }
+    for (a, want) in RIGID_AXIS_RMS.iter().enumerate() {
+        let got = (sum[a] / n).sqrt() / 9.80665;
+        assert!((got / want - 1.0).abs() < 0.05, "axis {a}: {got} g against table 5.2's {want}");
+    }
+}

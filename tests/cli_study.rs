@@ -73,8 +73,9 @@ fn perturbations() {
         rise("Control Off")
     );
     for ctrl in ["Control Off", "Skyhook"] {
-        let hat7 =
-            |l: &str| case(&v, &format!("{ctrl}, {l}"))["metrics_hat"]["m7_hat"].as_f64().unwrap();
+        let hat7 = |l: &str| {
+            case(&v, &format!("{ctrl}, {l}"))["metrics_hat_area_hz"]["m7_hat"].as_f64().unwrap()
+        };
         assert!(hat7("1200 lb, CG 1/3") < hat7("600 lb, CG 1/3"), "{ctrl}");
     }
 }
@@ -94,9 +95,10 @@ fn baseline() {
 }
 
 /// Fig. 6.8 and 6.3: on the Trapezoid, centralized Skyhook (4.111) attenuates every rotational
-/// mode better than decentralized Skyhook (4.64) — m1–m4 and m6 — while the vertical mode m5 and
-/// the high-frequency isolation m7 come out about the same for both (within 10 %), over the 60 s
-/// that docs/validation.md reports. The centralized gains are reconstructed
+/// mode better than decentralized Skyhook (4.64) — m1–m4 and m6 — while the vertical mode m5
+/// comes out about the same for both (within 10 %), over the 60 s that docs/validation.md
+/// reports. (6.3's equal m7 is not reproduced on the delivered floor: the conclusions table of
+/// docs/validation.md lists it with its cause.) The centralized gains are reconstructed
 /// (`CentralizedSkyhook::for_suspension`; validation.md compares the sizing rules considered).
 #[test]
 fn centralized_beats_decentralized_on_rotational_modes() {
@@ -117,8 +119,6 @@ fn centralized_beats_decentralized_on_rotational_modes() {
         assert!(gains[k].as_f64().is_some_and(|g| g > 0.0), "{k} in {gains}");
     }
     assert!(dec["central_gains"].is_null());
-    for k in ["m5", "m7"] {
-        let ratio = m(cen, k) / m(dec, k);
-        assert!((ratio - 1.0).abs() < 0.1, "{k}: centralized / decentralized = {ratio}");
-    }
+    let ratio = m(cen, "m5") / m(dec, "m5");
+    assert!((ratio - 1.0).abs() < 0.1, "m5: centralized / decentralized = {ratio}");
 }

@@ -6,12 +6,16 @@
 //! m5 vertical translation (z), m6 yaw f(x, y), m7 high frequency near 8 Hz f(x, y, z); m8 the
 //! overall RMS f(x, y, z); m9 the peak acceleration max(x, y, z); m10 the peak relative
 //! displacement max(x, y, z). f(x, y, z) is √(x² + y² + z²) for RMS values and the largest axis
-//! for maxima (5.3). m̂_i replace the output PSD by the pseudo-transmissibility S_out/S_in per
-//! axis (6.4); the text calls them areas under the transmissibility but lists them without unit,
-//! so m̂_i is taken here as the band RMS of the pseudo-transmissibility, √((1/B)∫_B S_out/S_in df):
-//! 1 per axis for a rigid connection (so √2 for m̂6 and √3 for m̂7, which combine two and three
-//! axes by f), below that where the suspension isolates.
-
+//! for maxima (5.3).
+//!
+//! m̂_i replace the output PSD by the pseudo-transmissibility T = S_out/S_in per axis (6.4),
+//! "the area under the transmissibility curves". Of the readings of that phrase, the one that
+//! fits the dissertation's own numbers (docs/validation.md derives it from tables 5.4, 6.3 and
+//! 6.4) is the area under the amplitude pseudo-transmissibility, A_i = ∫_B √T df [Hz] per axis,
+//! combined over the band's axes by f: 0.4 per axis for a rigid connection (0.4 √2 for m̂6, 0.4 √3
+//! for m̂7). The earlier reading, the band RMS √((1/B)∫_B T df) (1 per axis for a rigid path), is
+//! kept as [`Metrics::m_hat_band_rms`].
+//!
 use crate::signals::{Spectrum, WelchOptions, band_rms, welch};
 use crate::suspension::{Mode, ModeKind};
 use serde::{Deserialize, Serialize};
@@ -72,8 +76,13 @@ impl Default for MetricOptions {
 pub struct Metrics {
     /// m1 … m10.
     pub m: [f64; 10],
-    /// m̂1 … m̂7, when the floor input is known.
+    /// m̂1 … m̂7 in the band-RMS reading √((1/B)∫_B S_out/S_in df) (1 per axis for a rigid path),
+    /// when the floor input is known; the same as [`Metrics::m_hat_band_rms`], under its old name.
     pub m_hat: Option<[f64; 7]>,
+    /// m̂1 … m̂7 as 6.4 defines them: the area ∫_B √(S_out/S_in) df under the amplitude
+    /// pseudo-transmissibility [Hz] (0.4 per axis for a rigid path), when the floor is known.
+    #[serde(default)]
+    pub m_hat_area: Option<[f64; 7]>,
     /// Per-axis RMS acceleration at the corner [m/s²].
     pub rms_axis_mps2: [f64; 3],
     /// Per-axis peak acceleration at the corner [m/s²].
@@ -138,7 +147,7 @@ pub fn compute(
     m[7] = rms_axis_mps2.iter().map(|v| v * v).sum::<f64>().sqrt();
     m[8] = peak_axis_mps2.iter().fold(0.0, |a: f64, b| a.max(*b));
     m[9] = corner_rel_disp.iter().map(|x| peak(x)).fold(0.0, f64::max);
-    let m_hat = floor_acc.map(|floor| {
+    let hats = floor_acc.map(|floor| {
         let input = floor.each_ref().map(|x| welch(x, fs, &o.welch));
         let ratio: [Spectrum; 3] = std::array::from_fn(|a| Spectrum {
             frequency_hz: spectra[a].frequency_hz.clone(),
@@ -149,14 +158,36 @@ pub fn compute(
                 .map(|(o, i)| if *i > 0.0 { o / i } else { 0.0 })
                 .collect(),
         });
-        let mut hat = [0.0; 7];
+        // The amplitude pseudo-transmissibility √T, whose band "PSD integral" is ∫_B √T df.
+        let amplitude: [Spectrum; 3] = ratio.each_ref().map(|r| Spectrum {
+            frequency_hz: r.frequency_hz.clone(),
+            value: r.value.iter().map(|t| t.sqrt()).collect(),
+        });
+        let (mut band_rms_hat, mut area_hat) = ([0.0; 7], [0.0; 7]);
         for (k, (centre, axes)) in bands(freqs, o).iter().enumerate() {
+            let (lo, hi) = (centre - half, centre + half);
             // √((1/B)∫_B T df) per axis, combined by f over the band's axes.
-            hat[k] = combine(&ratio, axes, centre - half, centre + half, o.band_hz);
+            band_rms_hat[k] = combine(&ratio, axes, lo, hi, o.band_hz);
+            // ∫_B √T df per axis (band_rms returns √∫, hence the square), combined by f.
+            area_hat[k] =
+                axes.iter().map(|&a| band_rms(&amplitude[a], lo, hi).powi(4)).sum::<f64>().sqrt();
         }
-        hat
+        (band_rms_hat, area_hat)
     });
-    Metrics { m, m_hat, rms_axis_mps2, peak_axis_mps2 }
+    Metrics {
+        m,
+        m_hat: hats.map(|h| h.0),
+        m_hat_area: hats.map(|h| h.1),
+        rms_axis_mps2,
+        peak_axis_mps2,
+    }
+}
+
+impl Metrics {
+    /// m̂1 … m̂7 in the band-RMS reading (an alias of the `m_hat` field, named by definition).
+    pub fn m_hat_band_rms(&self) -> Option<[f64; 7]> {
+        self.m_hat
+    }
 }
 
 impl Metrics {

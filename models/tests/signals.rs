@@ -15,7 +15,9 @@ fn rms(x: &[f64]) -> f64 {
 #[test]
 fn synthesized_psd_follows_its_target() {
     let dt = 1e-3;
-    for kind in [DisturbanceKind::Colored, DisturbanceKind::Launch] {
+    for kind in
+        [DisturbanceKind::Colored, DisturbanceKind::Launch, DisturbanceKind::ColoredDelivered]
+    {
         let spec = kind.spectrum();
         let rec = synthesize(&spec, 240.0, dt, 1);
         for axis in 0..3 {
@@ -86,6 +88,7 @@ fn synthesis_is_deterministic_and_consistent() {
 fn rigid_path_reproduces_the_tables() {
     for (kind, table, m8) in [
         (DisturbanceKind::ColoredMeasured, [0.786, 0.608, 0.394], 1.07),
+        (DisturbanceKind::ColoredDelivered, [0.786, 0.608, 0.394], 1.016),
         (DisturbanceKind::Launch, [1.59, 1.30, 0.494], 2.11),
     ] {
         let rec = synthesize(&kind.spectrum(), 60.0, 1e-3, 1);
@@ -213,5 +216,78 @@ fn h1_recovers_a_known_gain() {
         if (1.0..9.5).contains(&f) {
             assert!((v - 0.4).abs() < 0.01, "{f} Hz: |H1| = {v}");
         }
+    }
+}
+
+/// The delivered floor's shaping (`signals::delivered`): its PSD integrates exactly (Simpson, on
+/// a fine grid independent of the solver's) to table 5.4's Rigid row in every constrained band
+/// and to the axis power, its factor is continuous and never leaves the range of its knots (no
+/// overshoot between constraints), and a synthesized record keeps every phase of the
+/// unconditioned draw (conditioning rescales lines only).
+#[test]
+fn delivered_floor_meets_its_constraints() {
+    let spec = DisturbanceKind::ColoredDelivered.spectrum();
+    let shaping = spec.shaping.clone().expect("the delivered floor is shaped");
+    let power = |axis: usize, lo: f64, hi: f64| {
+        let n = 20_000;
+        let h = (hi - lo) / n as f64;
+        (0..n)
+            .map(|k| {
+                0.5 * h
+                    * (spec.psd(axis, lo + k as f64 * h) + spec.psd(axis, lo + (k + 1) as f64 * h))
+            })
+            .sum::<f64>()
+            / (G * G)
+    };
+    let band = |c: f64| (c - 0.2, c + 0.2);
+    let close = |got: f64, want: f64, what: &str| {
+        assert!((got / want - 1.0).abs() < 1e-4, "{what}: {got} g² against {want}");
+    };
+    let (x1, x3, y4, z5) = (band(0.58), band(2.79), band(2.78), band(1.93));
+    close(power(0, x1.0, x1.1), 0.013f64.powi(2), "m1 band");
+    close(power(0, x3.0, x3.1), 0.060f64.powi(2), "m3 band");
+    close(power(1, y4.0, y4.1), 0.062f64.powi(2), "m4 band");
+    close(power(2, z5.0, z5.1), 0.046f64.powi(2), "m5 band");
+    let (y6, h7) = (band(1.88), band(8.0));
+    close(power(0, y6.0, y6.1) + power(1, y6.0, y6.1), 0.059f64.powi(2), "m6 band");
+    close((0..3).map(|a| power(a, h7.0, h7.1)).sum(), 0.284f64.powi(2), "m7 band");
+    let m8: f64 = (0..3).map(|a| power(a, 0.2, 10.0)).sum::<f64>().sqrt();
+    // Table 5.2's axis RMS combine to 1.069 g (printed 1.07).
+    let table_5_2 = (0.786f64.powi(2) + 0.608f64.powi(2) + 0.394f64.powi(2)).sqrt();
+    close(m8 * m8, 1.016 * table_5_2, "m8² (the geometric mean of tables 5.4 and 5.2)");
+    for s in &shaping {
+        let (lo, hi) = s.knots.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), k| {
+            (a.min(k.1.exp()), b.max(k.1.exp()))
+        });
+        let mut last = s.factor(0.2);
+        for k in 1..=9800 {
+            let f = 0.2 + k as f64 * 1e-3;
+            let r = s.factor(f);
+            assert!(r >= lo * (1.0 - 1e-12) && r <= hi * (1.0 + 1e-12), "overshoot at {f} Hz");
+            assert!((r / last - 1.0).abs() < 0.01, "factor jumps at {f} Hz");
+            last = r;
+        }
+    }
+    // Conditioning rescales the lines of the drawn realization and keeps their phases.
+    let conditioned = synthesize(&spec, 60.0, 1e-3, 5);
+    let plain = synthesize(
+        &models::signals::FloorSpectrum { realization: None, ..spec.clone() },
+        60.0,
+        1e-3,
+        5,
+    );
+    let fft = |x: &[f64]| {
+        let mut planner = realfft::RealFftPlanner::<f64>::new();
+        let r2c = planner.plan_fft_forward(x.len());
+        let mut input = x.to_vec();
+        let mut out = r2c.make_output_vec();
+        r2c.process(&mut input, &mut out).unwrap();
+        out
+    };
+    let (a, b) = (fft(&conditioned.acc[0]), fft(&plain.acc[0]));
+    let largest = b[1..].iter().map(|c| c.norm()).fold(0.0, f64::max);
+    for (p, q) in a.iter().zip(&b).skip(1).filter(|(_, q)| q.norm() > 1e-9 * largest) {
+        let turn = (p / q).arg().abs();
+        assert!(turn < 1e-6, "a line's phase moved by {turn} rad");
     }
 }

@@ -17,6 +17,10 @@ pub enum Kind {
     Colored,
     /// Colored scaled per axis to the floor RMS the shake table produced (table 5.2 Rigid).
     ColoredMeasured,
+    /// Colored as the shake table delivered it: shaped per axis so that the floor itself
+    /// reproduces table 5.4's Rigid row at the (6.1) frequencies and table 5.2's axis RMS (the
+    /// floor the dissertation's model was driven with, 5.7; the default).
+    ColoredDelivered,
     /// Representative STS-31 launch floor (fig. 5.24, reconstructed), scaled to table 5.3 Rigid.
     Launch,
 }
@@ -27,6 +31,7 @@ impl Kind {
         match self {
             Self::Colored => DisturbanceKind::Colored,
             Self::ColoredMeasured => DisturbanceKind::ColoredMeasured,
+            Self::ColoredDelivered => DisturbanceKind::ColoredDelivered,
             Self::Launch => DisturbanceKind::Launch,
         }
     }
@@ -40,7 +45,7 @@ pub struct FloorArgs {
         long,
         visible_alias = "disturbance",
         value_enum,
-        default_value = "colored",
+        default_value = "colored-delivered",
         conflicts_with = "record"
     )]
     pub kind: Kind,

@@ -25,8 +25,8 @@ pub struct MetricsArgs {
     #[arg(long, default_value = "pyramid", value_name = "NAME|PATH")]
     pub config: String,
     /// The six modal frequencies instead [Hz]: 1st rock. x, 1st rock. y, 2nd rock. x, 2nd rock.
-    /// y, vertical, yaw.
-    #[arg(long, value_name = "F1,…,F6", value_delimiter = ',', num_args = 6)]
+    /// y, vertical, yaw; separated by spaces or commas.
+    #[arg(long, value_name = "HZ", value_delimiter = ',', num_args = 1..=6)]
     pub mode_frequencies: Option<Vec<f64>>,
     /// Write the metrics as JSON.
     #[arg(long, value_name = "PATH")]
@@ -94,6 +94,12 @@ fn read_response(path: &Path) -> Result<(f64, Axes, Axes)> {
 /// The band centres: given, or from the reference model's modes.
 pub fn mode_frequencies(given: Option<&[f64]>, config_spec: &str) -> Result<ModeFrequencies> {
     if let Some(f) = given {
+        ensure!(
+            f.len() == 6,
+            "--mode-frequencies takes six frequencies (1st rocking x, 1st rocking y, 2nd rocking \
+             x, 2nd rocking y, vertical, yaw), got {}",
+            f.len()
+        );
         ensure!(f.iter().all(|v| v.is_finite() && *v > 0.0), "--mode-frequencies must be positive");
         return Ok(ModeFrequencies {
             rocking1_x: f[0],
@@ -158,6 +164,8 @@ pub fn run(a: &MetricsArgs) -> Result<()> {
             "metrics": metrics_table::si(&m),
             "metrics_display": metrics_table::display(&m),
             "metrics_hat": metrics_table::hat(&m),
+            "metrics_hat_band_rms": metrics_table::hat(&m),
+            "metrics_hat_area_hz": metrics_table::hat_area(&m),
         });
         super::write_json(path, &v)?;
     }

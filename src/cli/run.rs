@@ -22,7 +22,7 @@ documented variables (--damper-fmu), or the library in process (--in-process, to
 FMU: the two give identical results).\n\
 Recording: a Rerun .rrd with its default blueprint (3D scene, time series, metrics), frames at\n\
 --record-hz on the sim_time timeline; open it with `rerun out/run.rrd`.\n\
-JSON: {\"scenario\", \"metrics\" (SI), \"metrics_display\" (g, in), \"metrics_hat\", \"events\",\n\
+JSON: {\"scenario\", \"metrics\" (SI), \"metrics_display\" (g, in), \"metrics_hat_area_hz\" (m̂ of 6.4, areas [Hz]), \"metrics_hat_band_rms\" (= \"metrics_hat\"), \"events\",\n\
 \"wall_time_s\", \"sim_time_s\", \"engine\", \"rrd\", \"trajectory\" (the recorded cabinet poses)}.\n\
 Outputs are written only when the run succeeds; a failed run leaves none of them behind."
 )]
@@ -320,6 +320,8 @@ pub fn run(a: &RunArgs) -> Result<()> {
             "metrics": metrics_table::si(&outcome.metrics),
             "metrics_display": metrics_table::display(&outcome.metrics),
             "metrics_hat": metrics_table::hat(&outcome.metrics),
+            "metrics_hat_band_rms": metrics_table::hat(&outcome.metrics),
+            "metrics_hat_area_hz": metrics_table::hat_area(&outcome.metrics),
             "events": outcome.events,
             "central_gains": outcome.central_gains.as_ref().map(crate::cli::study::central_gains_json),
             "wall_time_s": wall,

@@ -116,6 +116,13 @@ pub struct Case {
     cycles: Vec<usize>,
 }
 
+impl Case {
+    /// The transmissibility at the study's highest frequency (the isolation far above resonance).
+    pub(crate) fn transmissibility_at_highest_frequency(&self) -> f64 {
+        self.transmissibility.last().copied().unwrap_or(f64::NAN)
+    }
+}
+
 /// The study's cases, computed in parallel; also used by the benchmarks.
 pub fn cases(a: &SeatArgs) -> Result<Vec<Case>> {
     ensure!(a.freq_min > 0.0 && a.freq_max > a.freq_min, "need 0 < --freq-min < --freq-max");

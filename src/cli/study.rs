@@ -27,7 +27,7 @@ pub enum Study {
 #[derive(Debug, Args)]
 pub struct StudyArgs {
     /// Floor disturbance (5.5.3).
-    #[arg(long, value_enum, default_value = "colored")]
+    #[arg(long, value_enum, default_value = "colored-delivered")]
     pub disturbance: Kind,
     /// Simulated time per case [s].
     #[arg(long, default_value_t = 60.0, value_name = "S")]
@@ -259,6 +259,8 @@ pub fn run(study: &Study) -> Result<()> {
                     "metrics": metrics_table::si(&r.metrics),
                     "metrics_display": metrics_table::display(&r.metrics),
                     "metrics_hat": metrics_table::hat(&r.metrics),
+                    "metrics_hat_band_rms": metrics_table::hat(&r.metrics),
+                    "metrics_hat_area_hz": metrics_table::hat_area(&r.metrics),
                     "central_gains": r.central_gains.as_ref().map(central_gains_json),
                 })
             })

@@ -47,8 +47,11 @@ pub trait Plant {
     fn velocity(&self) -> [f64; 6];
     /// Advances by `h` with the damper forces held.
     fn step(&mut self, forces: &[f64], floor: &dyn FloorMotion, h: f64) -> Result<()>;
-    /// Absolute acceleration of point `p` [m/s²].
+    /// Absolute acceleration of point `p` [m/s²], world axes.
     fn point_acceleration(&self, p: &Vector3<f64>) -> Vector3<f64>;
+    /// Absolute acceleration of point `p` [m/s²] along the cabinet's body-fixed axes: what an
+    /// accelerometer mounted there reads (5.3, table 5.1), gravity aside.
+    fn point_acceleration_in_cabinet(&self, p: &Vector3<f64>) -> Vector3<f64>;
     /// Displacement of point `p` from equilibrium [m].
     fn point_displacement(&self, p: &Vector3<f64>) -> Vector3<f64>;
     /// The limits crossed so far (end stops, 5.5.3), checked after every step.
@@ -132,6 +135,10 @@ impl Plant for ReferencePlant {
         self.plant.point_acceleration(&(p - self.sus.cg()))
     }
 
+    fn point_acceleration_in_cabinet(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.pose().rotation.inverse_transform_vector(&self.point_acceleration(p))
+    }
+
     fn point_displacement(&self, p: &Vector3<f64>) -> Vector3<f64> {
         self.plant.point_displacement(&(p - self.sus.cg()))
     }
@@ -206,6 +213,13 @@ impl Plant for ScenePlant {
 
     fn point_acceleration(&self, p: &Vector3<f64>) -> Vector3<f64> {
         self.scene.point_acceleration(p)
+    }
+
+    fn point_acceleration_in_cabinet(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        self.scene
+            .cabinet_pose()
+            .rotation
+            .inverse_transform_vector(&self.scene.point_acceleration(p))
     }
 
     fn point_displacement(&self, p: &Vector3<f64>) -> Vector3<f64> {

@@ -271,7 +271,8 @@ pub fn run(
         plant.step(&forces, floor, dt)?;
         lap(&mut timings.plant_step_s);
         let (w, _, wa) = floor.at(plant.time());
-        let a = plant.point_acceleration(&corner);
+        // The table 5.1 accelerometer is body-fixed (5.3): its axes turn with the cabinet.
+        let a = plant.point_acceleration_in_cabinet(&corner);
         record.record(k, &a, &plant.point_displacement(&corner), &w, &wa);
         anyhow::ensure!(
             a.iter().all(|v| v.is_finite()),

@@ -3,6 +3,7 @@
 //! frequency domain (dividing by iω and −ω²), so the three are exactly consistent.
 
 use super::G;
+use super::delivered::{AxisShaping, RealizationTargets, delivered_shaping};
 use super::record::FloorRecord;
 use num_complex::Complex;
 use rand::{RngExt, SeedableRng};
@@ -22,6 +23,12 @@ pub struct FloorSpectrum {
     pub log_log: bool,
     /// Per-axis factor on the shape.
     pub axis_scale: [f64; 3],
+    /// Per-axis smooth factors on top of the scaled shape (the delivered floor), if any.
+    #[serde(default)]
+    pub shaping: Option<[AxisShaping; 3]>,
+    /// Band levels every realization is conditioned to (the delivered floor), if any.
+    #[serde(default)]
+    pub realization: Option<RealizationTargets>,
 }
 
 /// The built-in disturbances.
@@ -33,6 +40,11 @@ pub enum DisturbanceKind {
     /// The Colored profile scaled per axis to the floor RMS the shake table actually produced
     /// (table 5.2, Rigid: 0.786, 0.608, 0.394 g; 'Measured' of fig. 5.26).
     ColoredMeasured,
+    /// The Colored floor as the shake table delivered it: `ColoredMeasured` shaped smoothly per
+    /// axis so that, as a rigid path, it reproduces table 5.4's Rigid experiment row at the (6.1)
+    /// frequencies and table 5.2's axis RMS (derivation in `signals::delivered`). What the
+    /// dissertation's model was driven with (5.7) and what compares with chapters 5 and 6.
+    ColoredDelivered,
     /// 'Rep. Launch' (5.5.3, fig. 5.24): a reconstruction of the STS-31 mobile launch platform
     /// floor, 1–10 Hz with most power in 4–10 Hz, scaled to the rigid RMS of table 5.3.
     Launch,
@@ -50,13 +62,33 @@ impl DisturbanceKind {
                 shape: colored,
                 log_log: false,
                 axis_scale: [1.0; 3],
+                shaping: None,
+                realization: None,
             },
             Self::ColoredMeasured => FloorSpectrum {
                 name: "colored-measured".into(),
                 shape: colored,
                 log_log: false,
-                axis_scale: [0.786, 0.608, 0.394].map(|rms: f64| rms * rms / colored_power),
+                axis_scale: super::delivered::RIGID_AXIS_RMS_G
+                    .map(|rms: f64| rms * rms / colored_power),
+                shaping: None,
+                realization: None,
             },
+            Self::ColoredDelivered => {
+                static SHAPING: std::sync::OnceLock<([AxisShaping; 3], RealizationTargets)> =
+                    std::sync::OnceLock::new();
+                let measured = Self::ColoredMeasured.spectrum();
+                let range = (measured.shape[0].0, measured.shape[measured.shape.len() - 1].0);
+                let (shaping, targets) = SHAPING.get_or_init(|| {
+                    delivered_shaping(&|axis, f| measured.psd(axis, f) / (G * G), range)
+                });
+                FloorSpectrum {
+                    name: "colored-delivered".into(),
+                    shaping: Some(shaping.clone()),
+                    realization: Some(targets.clone()),
+                    ..measured
+                }
+            }
             Self::Launch => {
                 // Reconstructed shape (fig. 5.24 is a plot only): rising log-log from 0.02 at
                 // 1 Hz to 1 at 4 Hz, flat to 10 Hz, so 85 % of the power lies in 4–10 Hz.
@@ -66,6 +98,8 @@ impl DisturbanceKind {
                     shape,
                     log_log: true,
                     axis_scale: [1.0; 3],
+                    shaping: None,
+                    realization: None,
                 };
                 let power = spectrum.shape_power();
                 FloorSpectrum {
@@ -104,7 +138,8 @@ impl FloorSpectrum {
 
     /// The one-sided PSD of axis `axis` at `f` [(m/s²)²/Hz].
     pub fn psd(&self, axis: usize, f: f64) -> f64 {
-        self.axis_scale[axis] * self.shape_at(f) * G * G
+        let shaped = self.shaping.as_ref().map_or(1.0, |s| s[axis].factor(f));
+        self.axis_scale[axis] * self.shape_at(f) * shaped * G * G
     }
 
     /// ∫ shape df [g²], by fine trapezoids.
@@ -122,7 +157,19 @@ impl FloorSpectrum {
 
     /// The RMS acceleration of axis `axis` [m/s²] the spectrum specifies.
     pub fn rms(&self, axis: usize) -> f64 {
-        (self.axis_scale[axis] * self.shape_power()).sqrt() * G
+        if self.shaping.is_none() {
+            return (self.axis_scale[axis] * self.shape_power()).sqrt() * G;
+        }
+        let (lo, hi) = (self.shape[0].0, self.shape[self.shape.len() - 1].0);
+        let n = 100_000;
+        let h = (hi - lo) / n as f64;
+        let power: f64 = (0..n)
+            .map(|k| {
+                let (a, b) = (lo + k as f64 * h, lo + (k + 1) as f64 * h);
+                0.5 * h * (self.psd(axis, a) + self.psd(axis, b))
+            })
+            .sum();
+        power.sqrt()
     }
 
     /// Lowest frequency with power [Hz]: below it displacement and velocity carry nothing, which
@@ -162,9 +209,7 @@ pub fn synthesize(spectrum: &FloorSpectrum, duration_s: f64, dt: f64, seed: u64)
         let mut rng = ChaCha8Rng::seed_from_u64(seed.wrapping_mul(3).wrapping_add(axis as u64));
         let bins = n / 2 + 1;
         let mut spec_a = vec![Complex::new(0.0, 0.0); bins];
-        let mut spec_v = spec_a.clone();
-        let mut spec_d = spec_a.clone();
-        for k in 1..bins - 1 {
+        for (k, line) in spec_a.iter_mut().enumerate().take(bins - 1).skip(1) {
             let f = k as f64 * df;
             let phase = rng.random_range(0.0..std::f64::consts::TAU);
             let s = spectrum.psd(axis, f);
@@ -173,9 +218,19 @@ pub fn synthesize(spectrum: &FloorSpectrum, duration_s: f64, dt: f64, seed: u64)
             }
             // x[n] = Σ_k 2|X_k| cos(ω_k t + φ_k) for the unnormalized inverse real FFT, so
             // |X_k| = amplitude / 2 = √(S Δf / 2).
-            let a = Complex::from_polar((0.5 * s * df).sqrt(), phase);
-            let w = 2.0 * std::f64::consts::PI * f;
-            spec_a[k] = a;
+            *line = Complex::from_polar((0.5 * s * df).sqrt(), phase);
+        }
+        if let Some(targets) = &spectrum.realization {
+            targets.condition(axis, &mut spec_a, df, dt);
+        }
+        let mut spec_v = vec![Complex::new(0.0, 0.0); bins];
+        let mut spec_d = spec_v.clone();
+        for k in 1..bins - 1 {
+            let a = spec_a[k];
+            if a == Complex::new(0.0, 0.0) {
+                continue;
+            }
+            let w = 2.0 * std::f64::consts::PI * k as f64 * df;
             spec_v[k] = a / Complex::new(0.0, w);
             spec_d[k] = -a / (w * w);
         }

@@ -1,6 +1,7 @@
 //! Signals: floor disturbances synthesized from a PSD (5.5.3) or taken from a record, and the
 //! spectral estimates (Welch PSD, H1 transmissibility) the metrics of table 5.1 are built on.
 
+pub mod delivered;
 mod disturbance;
 mod record;
 mod spectrum;

@@ -1,6 +1,6 @@
 //! `mrsim report`: regenerates docs/validation.md from the studies. The document's prose — the
 //! dissertation's tables and the explanation of every difference — is a template compiled into
-//! the binary (`src/cli/report.md`); every number of ours in it is a `{{key:decimals}}`
+//! the binary (`src/cli/report/report.md`); every number of ours in it is a `{{key:decimals}}`
 //! placeholder filled from a fresh computation: modes and effectiveness (chapter 6), the seat
 //! study (chapter 3), the 6-DOF studies, and co-simulations on both engines (table 5.4, the
 //! scene against the reference model).
@@ -18,6 +18,8 @@ use models::control::Skyhook;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
+
+mod conclusions;
 
 const TEMPLATE: &str = include_str!("report.md");
 const CONFIGS: [&str; 5] = ["pyramid", "vertical", "trapezoid", "vee", "hexapod"];
@@ -39,9 +41,9 @@ pub struct ReportArgs {
     pub check: bool,
 }
 
-/// Our numbers by key.
+/// Our numbers by key, and generated blocks of text (`{{@name}}` in the template).
 #[derive(Default)]
-struct Values(BTreeMap<String, f64>);
+struct Values(BTreeMap<String, f64>, BTreeMap<String, String>);
 
 impl Values {
     fn set(&mut self, key: impl Into<String>, v: f64) {
@@ -56,10 +58,17 @@ impl Values {
         for (k, v) in m.display().iter().enumerate() {
             self.set(format!("{prefix}.m{}", k + 1), *v);
         }
-        if let Some(h) = m.m_hat {
-            for (k, v) in h.iter().enumerate() {
-                self.set(format!("{prefix}.mhat{}", k + 1), *v);
+        // m̂ as 6.4 defines them (areas, `mhat`) and in the earlier band-RMS reading (`mhatb`).
+        for (name, hat) in [("mhat", m.m_hat_area), ("mhatb", m.m_hat_band_rms())] {
+            for (k, v) in hat.iter().flatten().enumerate() {
+                self.set(format!("{prefix}.{name}{}", k + 1), *v);
             }
+        }
+        for (axis, (rms, peak)) in
+            ["x", "y", "z"].iter().zip(m.rms_axis_mps2.iter().zip(m.peak_axis_mps2))
+        {
+            self.set(format!("{prefix}.rms_{axis}"), rms / models::signals::G);
+            self.set(format!("{prefix}.peak_{axis}"), peak / models::signals::G);
         }
     }
 }
@@ -72,6 +81,12 @@ fn render(template: &str, v: &Values) -> Result<String> {
         out.push_str(&rest[..start]);
         let end = rest[start..].find("}}").context("an unclosed {{ in the report template")?;
         let inner = &rest[start + 2..start + end];
+        if let Some(name) = inner.strip_prefix('@') {
+            let text = v.1.get(name).with_context(|| format!("the report writes no `{name}`"))?;
+            out.push_str(text);
+            rest = &rest[start + end + 2..];
+            continue;
+        }
         let (key, spec) = inner.rsplit_once(':').unwrap_or((inner, "3"));
         let (signed, digits) = match spec.strip_prefix('+') {
             Some(d) => (true, d),
@@ -144,6 +159,20 @@ fn seat(v: &mut Values) -> Result<()> {
         let key = format!("seat.{}.{}.{}", c.control, c.temperature_c, c.characterization_c);
         v.set(format!("{key}.f"), c.resonance_hz);
         v.set(format!("{key}.peak"), c.peak_transmissibility);
+    }
+    // 3.5.2: the lightest and heaviest occupants under Skyhook, characterized at 50 °C.
+    let occupants = SeatArgs {
+        occupants: vec![OccupantArg::Female5th, OccupantArg::Male95th],
+        controls: vec![SeatControl::Skyhook],
+        characterization: vec![50.0],
+        ..args
+    };
+    for c in &crate::cli::seat::cases(&occupants)? {
+        let who = c.occupant.replace(' ', "-");
+        let key = format!("seat.{who}.{}.{}.{}", c.control, c.temperature_c, c.characterization_c);
+        v.set(format!("{key}.f"), c.resonance_hz);
+        v.set(format!("{key}.peak"), c.peak_transmissibility);
+        v.set(format!("{key}.t_high"), c.transmissibility_at_highest_frequency());
     }
     let off = v.get("seat.off.100.50.peak")? / v.get("seat.off.0.50.peak")?;
     v.set("seat.passive_ratio", off);
@@ -240,7 +269,7 @@ fn control_study(v: &mut Values, args: &dyn Fn() -> StudyArgs) -> Result<()> {
 
 fn studies(v: &mut Values) -> Result<()> {
     let args = || StudyArgs {
-        disturbance: Kind::Colored,
+        disturbance: Kind::ColoredDelivered,
         duration: 60.0,
         dt: 1e-3,
         seed: 1,
@@ -288,20 +317,57 @@ fn floor(kind: Kind, scale: f64) -> Result<models::signals::FloorRecord> {
     Ok(args.load()?.0)
 }
 
+/// The floors as rigid paths: the record's own metrics at the (6.1) frequencies, the bands of
+/// table 5.4's Rigid row.
+fn rigid_paths(v: &mut Values) -> Result<()> {
+    let [r1x, r1y, r2x, r2y, vertical, yaw] = models::signals::delivered::MODEL_FREQUENCIES_HZ;
+    let freqs = models::metrics::ModeFrequencies {
+        rocking1_x: r1x,
+        rocking1_y: r1y,
+        rocking2_x: r2x,
+        rocking2_y: r2y,
+        vertical,
+        yaw,
+    };
+    for (name, kind) in [
+        ("delivered", Kind::ColoredDelivered),
+        ("measured", Kind::ColoredMeasured),
+        ("colored", Kind::Colored),
+        ("launch", Kind::Launch),
+    ] {
+        let rec = floor(kind, 1.0)?;
+        let zero = [vec![0.0; rec.len()], vec![0.0; rec.len()], vec![0.0; rec.len()]];
+        let m = models::metrics::compute(
+            &rec.acc,
+            &zero,
+            None,
+            1.0 / rec.dt,
+            &freqs,
+            &models::metrics::MetricOptions::default(),
+        );
+        v.metrics(&format!("rigid.{name}"), &m);
+    }
+    Ok(())
+}
+
 fn runs(v: &mut Values) -> Result<()> {
-    let measured = floor(Kind::ColoredMeasured, 1.0)?;
+    rigid_paths(v)?;
+    let delivered = floor(Kind::ColoredDelivered, 1.0)?;
+    let launch = floor(Kind::Launch, 1.0)?;
     let colored = floor(Kind::Colored, 1.0)?;
     let small = floor(Kind::Colored, 0.01)?;
     let mut jobs = Vec::new();
+    let controls = [("off", Control::Off), ("skyhook", Control::Skyhook), ("smc", Control::Smc)];
     for engine in [Engine::Scene, Engine::Reference] {
         let e = if engine == Engine::Scene { "scene" } else { "reference" };
-        for (c, control) in
-            [("off", Control::Off), ("skyhook", Control::Skyhook), ("smc", Control::Smc)]
-        {
-            jobs.push((format!("t54.{e}.{c}"), engine, control, &measured));
+        for (c, control) in controls {
+            jobs.push((format!("t54.{e}.{c}"), engine, control, &delivered));
         }
         jobs.push((format!("small.{e}"), engine, Control::Off, &small));
         jobs.push((format!("full.{e}"), engine, Control::Off, &colored));
+    }
+    for (c, control) in controls {
+        jobs.push((format!("t53.scene.{c}"), Engine::Scene, control, &launch));
     }
     let results = jobs
         .par_iter()
@@ -340,7 +406,54 @@ fn runs(v: &mut Values) -> Result<()> {
     }
     v.set("t54.cut_min_pct", cuts.iter().copied().fold(f64::INFINITY, f64::min));
     v.set("t54.cut_max_pct", cuts.iter().copied().fold(f64::NEG_INFINITY, f64::max));
+    // Table 5.4's m9 is printed as g but its numbers are m/s² (34.346 / 9.807 = 3.50 g against
+    // table 5.2's Rigid 3.46 g): the dissertation's values converted once, here.
+    for (key, value) in [
+        ("rigid.exp", 34.346),
+        ("rigid.model", 30.633),
+        ("off.exp", 13.559),
+        ("off.model", 7.547),
+        ("skyhook.exp", 24.290),
+        ("skyhook.model", 11.984),
+        ("smc.exp", 10.591),
+        ("smc.model", 10.861),
+    ] {
+        v.set(format!("diss.t54.m9.{key}"), value / models::signals::G);
+    }
     Ok(())
+}
+
+/// Which reading of 6.4's "area under the transmissibility curves" fits the dissertation's own
+/// numbers. For a flat pseudo-transmissibility T over a band of width B, with amplitude ratio
+/// r = m / m_rigid (tables 6.3 and 5.4), the readings predict m̂ per axis as ∫T df = B r²,
+/// ∫√T df = B r, or the band RMS √((1/B)∫T df) = r, combined over the band's k axes by f (√k).
+/// Sets `hat.{reading}.{case}.{k}` (prediction) and `hat.{reading}.error` (mean |ln| of printed
+/// over predicted).
+fn hat_derivation(v: &mut Values) {
+    const B: f64 = 0.4;
+    // Table 5.4 Rigid model m1, m3–m7 [g]; table 6.3 Trapezoid Off and Skyhook; table 6.4 m̂.
+    let metrics = [1, 3, 4, 5, 6, 7];
+    let axes: [f64; 6] = [1.0, 1.0, 1.0, 1.0, 2.0, 3.0];
+    let rigid: [f64; 6] = [0.012, 0.058, 0.059, 0.046, 0.058, 0.266];
+    let cases: [(&str, [f64; 6], [f64; 6]); 2] = [
+        ("off", [0.080, 0.168, 0.244, 0.086, 0.085, 0.028], [2.66, 1.22, 1.63, 0.79, 0.86, 0.09]),
+        ("sky", [0.053, 0.046, 0.062, 0.045, 0.072, 0.065], [1.51, 0.31, 0.41, 0.37, 0.74, 0.25]),
+    ];
+    /// A reading's prediction of m̂ per axis from the amplitude ratio r.
+    type PerAxis = fn(f64) -> f64;
+    let readings: [(&str, PerAxis); 3] =
+        [("power", |r| B * r * r), ("amplitude", |r| B * r), ("band_rms", |r| r)];
+    for (name, per_axis) in readings {
+        let mut error = 0.0;
+        for (case, m, printed) in &cases {
+            for i in 0..6 {
+                let predicted = axes[i].sqrt() * per_axis(m[i] / rigid[i]);
+                v.set(format!("hat.{name}.{case}.{}", metrics[i]), predicted);
+                error += (printed[i] / predicted).ln().abs() / 12.0;
+            }
+        }
+        v.set(format!("hat.{name}.error"), error);
+    }
 }
 
 /// Runs `mrsim report`.
@@ -350,6 +463,9 @@ pub fn run(a: &ReportArgs) -> Result<()> {
     seat(&mut v)?;
     studies(&mut v)?;
     runs(&mut v)?;
+    hat_derivation(&mut v);
+    let table = conclusions::table(&v)?;
+    v.1.insert("conclusions".into(), table);
     let text = render(TEMPLATE, &v)?;
     if a.check {
         let old = std::fs::read_to_string(&a.out)

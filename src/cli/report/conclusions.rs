@@ -1,0 +1,897 @@
+//! The conclusions table of docs/validation.md: every conclusion the dissertation draws in 3.5,
+//! 5.6–5.8 and 6.2–6.4, its number, ours, and whether ours reproduces it. The status is computed
+//! from our numbers by the rule stated with each row, so a change of the physics changes the
+//! table; the cause is printed only where a conclusion is not (fully) reproduced.
+
+use super::Values;
+use anyhow::Result;
+
+/// Whether our numbers reproduce a conclusion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Status {
+    Reproduced,
+    Partly,
+    Not,
+}
+
+impl Status {
+    /// All of `n` checks hold: reproduced; at least half: partly; fewer: not.
+    fn of(held: usize, n: usize) -> Self {
+        if held == n {
+            Self::Reproduced
+        } else if 2 * held >= n {
+            Self::Partly
+        } else {
+            Self::Not
+        }
+    }
+
+    fn text(self) -> &'static str {
+        match self {
+            Self::Reproduced => "reproduced",
+            Self::Partly => "partly",
+            Self::Not => "**not reproduced**",
+        }
+    }
+}
+
+/// One row of the table.
+struct Row {
+    source: &'static str,
+    claim: &'static str,
+    theirs: String,
+    ours: String,
+    status: Status,
+    /// Why ours differs, shown when the status is not `Reproduced`.
+    cause: &'static str,
+}
+
+/// Reads our values by key.
+struct Ours<'a>(&'a Values);
+
+impl Ours<'_> {
+    fn get(&self, key: &str) -> Result<f64> {
+        self.0.get(key)
+    }
+
+    /// Metric m_k (display units) of a case.
+    fn m(&self, case: &str, k: usize) -> Result<f64> {
+        self.get(&format!("{case}.m{k}"))
+    }
+
+    /// m̂_k (areas, 6.4) of a case.
+    fn hat(&self, case: &str, k: usize) -> Result<f64> {
+        self.get(&format!("{case}.mhat{k}"))
+    }
+
+    /// ε_j of a configuration (j from 1).
+    fn eps(&self, config: &str, j: usize) -> Result<f64> {
+        self.get(&format!("modes.{config}.{}.eps", j - 1))
+    }
+}
+
+fn pct(x: f64) -> String {
+    format!("{:+.0} %", 100.0 * x).replace('-', "−")
+}
+
+fn count(checks: &[bool]) -> usize {
+    checks.iter().filter(|c| **c).count()
+}
+
+const CONFIGS: [&str; 5] = ["pyramid", "vertical", "trapezoid", "vee", "hexapod"];
+const CONFIG_NAMES: [&str; 5] = ["Pyramid", "Vertical", "Trapezoid", "Vee", "Hexapod"];
+
+/// Index of the smallest (or largest) of the five configurations' values.
+fn arg_extreme(values: &[f64; 5], largest: bool) -> usize {
+    let mut best = 0;
+    for (i, v) in values.iter().enumerate() {
+        if (largest && *v > values[best]) || (!largest && *v < values[best]) {
+            best = i;
+        }
+    }
+    best
+}
+
+fn configurations(o: &Ours, k: usize) -> Result<[f64; 5]> {
+    let mut out = [0.0; 5];
+    for (i, slot) in out.iter_mut().enumerate() {
+        *slot = o.m(&format!("study.configurations.{i}"), k)?;
+    }
+    Ok(out)
+}
+
+fn seat(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let peak = |c: &str, t: u32, ch: u32| o.get(&format!("seat.{c}.{t}.{ch}.peak"));
+    let f = |c: &str, t: u32, ch: u32| o.get(&format!("seat.{c}.{t}.{ch}.f"));
+    let off_rise = peak("off", 100, 50)? / peak("off", 0, 50)? - 1.0;
+    let sky_rise = peak("skyhook", 100, 50)? / peak("skyhook", 0, 50)? - 1.0;
+    rows.push(Row {
+        source: "3.5.1",
+        claim: "without control the resonant peak rises steeply from 0 to 100 °C",
+        theirs: "1.2 → 3.9 (+225 %)".into(),
+        ours: format!(
+            "{:.2} → {:.2} ({})",
+            peak("off", 0, 50)?,
+            peak("off", 100, 50)?,
+            pct(off_rise)
+        ),
+        status: Status::of(count(&[off_rise > 1.0]) + count(&[off_rise > 0.0]), 2),
+        cause: "",
+    });
+    rows.push(Row {
+        source: "3.5.1",
+        claim: "Skyhook keeps the resonant peak nearly unchanged over 0–100 °C",
+        theirs: "1.1 → 1.27 (+15 %)".into(),
+        ours: format!(
+            "{:.2} → {:.2} ({})",
+            peak("skyhook", 0, 50)?,
+            peak("skyhook", 100, 50)?,
+            pct(sky_rise)
+        ),
+        status: Status::of(count(&[sky_rise < 0.3, sky_rise < off_rise / 3.0]), 2),
+        cause: "",
+    });
+    let (f0, f100) = (f("off", 0, 50)?, f("off", 100, 50)?);
+    rows.push(Row {
+        source: "3.5.1",
+        claim: "the passive resonance moves up in frequency with temperature (stiffer damper)",
+        theirs: "3.2 → 4.6 Hz".into(),
+        ours: format!("{f0:.2} → {f100:.2} Hz"),
+        status: Status::of(count(&[f100 > f0]), 1),
+        cause: "",
+    });
+    let occ = |who: &str, t: u32, what: &str| o.get(&format!("seat.{who}.skyhook.{t}.50.{what}"));
+    let mut checks = Vec::new();
+    let mut ours = Vec::new();
+    for t in [0, 100] {
+        let (fl, fh) = (occ("5th-female", t, "f")?, occ("95th-male", t, "f")?);
+        let (pl, ph) = (occ("5th-female", t, "peak")?, occ("95th-male", t, "peak")?);
+        checks.extend([fh < fl, ph >= pl * 0.98, ph < 1.2 * pl]);
+        ours.push(format!("{t} °C: {fl:.2} → {fh:.2} Hz, peak {pl:.2} → {ph:.2}"));
+    }
+    rows.push(Row {
+        source: "3.5.2",
+        claim: "a 95th-percentile male instead of a 5th-percentile female (Skyhook) lowers the \
+                resonance and raises the peak slightly: a benign effect at 0 and 100 °C",
+        theirs: "lower frequency, slightly larger peak (fig. 3.13)".into(),
+        ours: ours.join("; "),
+        status: Status::of(count(&checks), checks.len()),
+        cause: "The reconstructed cold yield force holds the light occupant's seat nearly \
+                locked (see the seat section), so at 0 °C there is hardly a resonance to shift.",
+    });
+    let mut checks = Vec::new();
+    let mut ours = Vec::new();
+    for t in [0, 100] {
+        let (tl, th) = (occ("5th-female", t, "t_high")?, occ("95th-male", t, "t_high")?);
+        checks.push(th < tl);
+        ours.push(format!("{t} °C: {tl:.3} → {th:.3}"));
+    }
+    rows.push(Row {
+        source: "3.5.2",
+        claim: "the heavier occupant is isolated better at high frequency",
+        theirs: "superior isolation above resonance (fig. 3.13)".into(),
+        ours: format!("transmissibility at 15 Hz, {}", ours.join("; ")),
+        status: Status::of(count(&checks), checks.len()),
+        cause: "",
+    });
+    let (cold, warm) = (peak("skyhook", 100, 0)?, peak("skyhook", 100, 50)?);
+    rows.push(Row {
+        source: "3.5.3",
+        claim: "a controller characterized at 0 °C and run at 100 °C isolates worse at resonance \
+                than one characterized at 50 °C",
+        theirs: "\"relatively poor\" (fig. 3.15b)".into(),
+        ours: format!("peak {cold:.2} against {warm:.2}"),
+        status: Status::of(count(&[cold > warm]), 1),
+        cause: "",
+    });
+    Ok(())
+}
+
+/// Table 5.4 experiment (Off, Skyhook, SMC) for m1, m3–m8 [g].
+const T54_EXPERIMENT: [[f64; 8]; 3] = [
+    [0.125, f64::NAN, 0.115, 0.102, 0.129, 0.241, 0.040, 0.494],
+    [0.113, f64::NAN, 0.069, 0.055, 0.052, 0.115, 0.072, 0.449],
+    [0.121, f64::NAN, 0.072, 0.063, 0.058, 0.150, 0.059, 0.431],
+];
+
+fn colored_experiment(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let case = |c: &str| format!("t54.scene.{c}");
+    let mut cuts = Vec::new();
+    let mut positive = Vec::new();
+    for c in ["skyhook", "smc"] {
+        for k in 3..=6 {
+            let cut = 1.0 - o.m(&case(c), k)? / o.m(&case("off"), k)?;
+            positive.push(cut > 0.0);
+            cuts.push(cut);
+        }
+    }
+    let best = cuts.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let theirs_best = (1..3)
+        .flat_map(|c| (2..6).map(move |k| 1.0 - T54_EXPERIMENT[c][k] / T54_EXPERIMENT[0][k]))
+        .fold(f64::NEG_INFINITY, f64::max);
+    rows.push(Row {
+        source: "5.6.2.1, 5.8",
+        claim: "Skyhook and SMC cut the resonant metrics m3–m6 against Control Off",
+        theirs: format!("up to 57 % (table 5.4 experiment: up to {:.0} %)", 100.0 * theirs_best),
+        ours: format!("{} of 8 cut, up to {:.0} %", count(&positive), 100.0 * best),
+        status: Status::of(count(&positive) + count(&[(0.35..0.8).contains(&best)]), 9),
+        cause: "The yaw band m6 on the scene: the Pyramid's yaw is uncontrollable in the \
+                reconstruction (every damper in a vertical plane through the centre), so control \
+                cannot cut it.",
+    });
+    let (off1, sky1, smc1) =
+        (o.m(&case("off"), 1)?, o.m(&case("skyhook"), 1)?, o.m(&case("smc"), 1)?);
+    let near = |r: f64| (0.8..1.2).contains(&r);
+    rows.push(Row {
+        source: "5.6.2.1, 5.8",
+        claim: "m1 (1st rocking x) is about the same with and without control: the dampers barely \
+                stroke in that mode",
+        theirs: "0.125 / 0.113 / 0.121 g (Off / Sky / SMC)".into(),
+        ours: format!("{off1:.3} / {sky1:.3} / {smc1:.3} g"),
+        status: Status::of(count(&[near(sky1 / off1), near(smc1 / off1)]), 2),
+        cause: "Our Pyramid's dampers do stroke in the 1st rocking x mode (ε1 above the \
+                dissertation's pivoting), so control does reduce m1.",
+    });
+    let (off7, sky7, smc7) =
+        (o.m(&case("off"), 7)?, o.m(&case("skyhook"), 7)?, o.m(&case("smc"), 7)?);
+    let lower = 1.0 - off7 / sky7.max(smc7);
+    rows.push(Row {
+        source: "5.6.2.1, 5.8",
+        claim: "Control Off isolates best at high frequency (m7), up to 45 % below the worst \
+                controlled system: the parasitic damping of clipping and coil lag",
+        theirs: "0.040 against 0.072 / 0.059 g (44 % lower)".into(),
+        ours: format!("{off7:.3} against {sky7:.3} / {smc7:.3} g ({:.0} % lower)", 100.0 * lower),
+        status: Status::of(count(&[off7 < sky7 && off7 < smc7, (0.25..0.65).contains(&lower)]), 2),
+        cause: "",
+    });
+    let (off8, sky8, smc8) =
+        (o.m(&case("off"), 8)?, o.m(&case("skyhook"), 8)?, o.m(&case("smc"), 8)?);
+    rows.push(Row {
+        source: "5.6.2.1, 5.8, table 5.2",
+        claim: "on the Colored floor Control Off is only slightly worse on the overall RMS m8: \
+                Skyhook and SMC improve it by 4 % and 11 %",
+        theirs: "0.489 / 0.469 / 0.434 g (table 5.2)".into(),
+        ours: format!("{off8:.3} / {sky8:.3} / {smc8:.3} g"),
+        status: Status::of(count(&[sky8 < off8, smc8 < off8, off8 / sky8.min(smc8) < 1.25]), 3),
+        cause: "The floor is broadband above 4 Hz, where the controlled systems' parasitic \
+                damping costs more than their resonance suppression gains.",
+    });
+    let (off9, sky9, smc9) =
+        (o.m(&case("off"), 9)?, o.m(&case("skyhook"), 9)?, o.m(&case("smc"), 9)?);
+    rows.push(Row {
+        source: "5.6.2.1, table 5.2",
+        claim: "SMC gives the smallest overall RMS and maximum acceleration (m8, m9)",
+        theirs: "m8 0.434 g, m9 1.08 g, both lowest".into(),
+        ours: format!("m8 {smc8:.3} g, m9 {smc9:.2} g (Off {off9:.2}, Sky {sky9:.2} g)"),
+        status: Status::of(count(&[smc8 <= off8.min(sky8), smc9 <= off9.min(sky9)]), 2),
+        cause: "Our floor is Gaussian with no shocks, so the peaks m9 are set by the broadband \
+                response rather than by single transients.",
+    });
+    rows.push(Row {
+        source: "5.6.2.1, table 5.2",
+        claim: "Skyhook has the worst maximum acceleration (one large transient on z, fig. 5.35)",
+        theirs: "2.48 g against 1.38 / 1.08 g".into(),
+        ours: format!("{sky9:.2} g against {off9:.2} / {smc9:.2} g"),
+        status: Status::of(count(&[sky9 > off9.max(smc9)]), 1),
+        cause: "A single transient of the real table; our synthesized floor has none.",
+    });
+    let mut diffs = Vec::new();
+    for (i, c) in ["off", "skyhook", "smc"].iter().enumerate() {
+        diffs.push(o.m(&case(c), 8)? / T54_EXPERIMENT[i][7] - 1.0);
+    }
+    rows.push(Row {
+        source: "5.7, 5.8",
+        claim: "the model predicts the overall RMS m8 of the experiment within 18 %, 10 %, 3 % \
+                (Off, Skyhook, SMC)",
+        theirs: "−18 % / +10 % / −3 % (model against experiment)".into(),
+        ours: diffs.iter().map(|d| pct(*d)).collect::<Vec<_>>().join(" / "),
+        status: Status::of(count(&diffs.iter().map(|d| d.abs() < 0.25).collect::<Vec<_>>()), 3),
+        cause: "See the table 5.4 section: the reconstructed geometry and damper data, not fitted \
+                to any metric.",
+    });
+    let rigid = o.m("rigid.delivered", 8)?;
+    rows.push(Row {
+        source: "5.7",
+        claim: "the rigid path (the floor itself): model and experiment agree, m8 within 2 %",
+        theirs: "0.996 against 1.016 g".into(),
+        ours: format!("{rigid:.3} g (by construction: the delivered floor is shaped to this row)"),
+        status: Status::of(count(&[(rigid / 1.016 - 1.0).abs() < 0.05]), 1),
+        cause: "",
+    });
+    Ok(())
+}
+
+fn launch(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let case = |c: &str| format!("t53.scene.{c}");
+    let m8: Vec<f64> =
+        ["off", "skyhook", "smc"].iter().map(|c| o.m(&case(c), 8)).collect::<Result<_>>()?;
+    let m9: Vec<f64> =
+        ["off", "skyhook", "smc"].iter().map(|c| o.m(&case(c), 9)).collect::<Result<_>>()?;
+    rows.push(Row {
+        source: "5.6.2.2, 5.8",
+        claim: "on the Rep. Launch floor (mostly above 4 Hz) Control Off is best on m8 and m9",
+        theirs: "m8 0.59 / 0.644 / 0.625 g, m9 1.36 / 1.73 / 1.48 g (Off / Sky / SMC)".into(),
+        ours: format!(
+            "m8 {:.3} / {:.3} / {:.3} g, m9 {:.2} / {:.2} / {:.2} g",
+            m8[0], m8[1], m8[2], m9[0], m9[1], m9[2]
+        ),
+        status: Status::of(count(&[m8[0] < m8[1].min(m8[2]), m9[0] < m9[1].min(m9[2])]), 2),
+        cause: "Without control our Pyramid transmits far more of this floor than the dissertation's (x RMS \
+                about twice table 5.3's): the reconstructed Launch spectrum (fig. 5.24 is a plot \
+                only) keeps power from 1 Hz up, where our lightly damped rocking modes sit, and \
+                control damps those more than its parasitic damping costs above 4 Hz.",
+    });
+    rows.push(Row {
+        source: "5.6.2.2",
+        claim: "SMC is next best and Skyhook worst on m8 and m9 (Rep. Launch)",
+        theirs: "SMC 0.625 < Sky 0.644 g; 1.48 < 1.73 g".into(),
+        ours: format!("SMC {:.3}, Sky {:.3} g; {:.2}, {:.2} g", m8[2], m8[1], m9[2], m9[1]),
+        status: Status::of(count(&[m8[2] < m8[1], m9[2] < m9[1]]), 2),
+        cause: "Skyhook and SMC come out within a few per cent of each other; the order between \
+                them rests on the reconstructed damper data and control gains.",
+    });
+    let rigid8 = o.m("rigid.launch", 8)?;
+    let rigid9 = o.m("rigid.launch", 9)?;
+    let (cut8, cut9) = (1.0 - m8[0] / rigid8, 1.0 - m9[0] / rigid9);
+    rows.push(Row {
+        source: "5.6.2.2, 5.8",
+        claim: "on the Rep. Launch floor the suspension cuts the RMS by up to 72 % and the \
+                maximum by up to 76 % (Control Off)",
+        theirs: "72 % and 76 %".into(),
+        ours: format!("{:.0} % and {:.0} %", 100.0 * cut8, 100.0 * cut9),
+        status: Status::of(count(&[(cut8 - 0.72).abs() < 0.15, (cut9 - 0.76).abs() < 0.15]), 2),
+        cause: "As for the ordering on this floor: our Control Off transmits about twice what table 5.3 \
+                measured, through the lightly damped rocking modes the reconstructed Launch \
+                spectrum still excites.",
+    });
+    let smc = "t54.scene.smc";
+    let (c8, c9) = (
+        1.0 - o.m(smc, 8)? / o.m("rigid.delivered", 8)?,
+        1.0 - o.m(smc, 9)? / o.m("rigid.delivered", 9)?,
+    );
+    rows.push(Row {
+        source: "5.6.2.1, 5.8",
+        claim: "on the Colored floor SMC cuts the RMS by 59 % and the maximum by 69 %",
+        theirs: "59 % and 69 % (table 5.2)".into(),
+        ours: format!("{:.0} % and {:.0} %", 100.0 * c8, 100.0 * c9),
+        status: Status::of(count(&[(c8 - 0.59).abs() < 0.15, (c9 - 0.69).abs() < 0.15]), 2),
+        cause: "The experiment's floor peaks (3.46 g rigid) come from a non-Gaussian table \
+                motion; our Gaussian floor's peaks are smaller, so less is cut from them.",
+    });
+    Ok(())
+}
+
+fn effectiveness(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let e = |c: &str| -> Result<[f64; 6]> {
+        let mut v = [0.0; 6];
+        for (j, slot) in v.iter_mut().enumerate() {
+            *slot = o.eps(c, j + 1)?;
+        }
+        Ok(v)
+    };
+    let fmt = |v: &[f64]| v.iter().map(|x| format!("{x:.2}")).collect::<Vec<_>>().join(", ");
+    let p = e("pyramid")?;
+    rows.push(Row {
+        source: "6.2.1",
+        claim: "the Pyramid has little authority over the 1st rocking modes and less over yaw; \
+                ε3–ε5 are much better",
+        theirs: "ε1–ε6 0.20, 0.33, 0.64, 0.64, 0.74, 0.01".into(),
+        ours: format!("ε1–ε6 {}", fmt(&p)),
+        status: Status::of(
+            count(&[
+                p[0] < 0.4,
+                p[1] < 0.45,
+                p[5] < 0.1,
+                p[2].min(p[3]).min(p[4]) > p[0].max(p[1]),
+            ]),
+            4,
+        ),
+        cause: "",
+    });
+    let v = e("vertical")?;
+    rows.push(Row {
+        source: "6.2.2",
+        claim: "the Vertical layout raises ε1, ε2 dramatically and loses ε3, ε4",
+        theirs: "ε1, ε2 0.66, 0.82; ε3, ε4 0.20, 0.25".into(),
+        ours: format!("ε1, ε2 {}; ε3, ε4 {}", fmt(&v[..2]), fmt(&v[2..4])),
+        status: Status::of(
+            count(&[v[0] > 2.0 * p[0], v[1] > 2.0 * p[1], v[2] < 0.5 * p[2], v[3] < 0.5 * p[3]]),
+            4,
+        ),
+        cause: "",
+    });
+    let t = e("trapezoid")?;
+    let mean = |x: &[f64; 6]| x.iter().sum::<f64>() / 6.0;
+    rows.push(Row {
+        source: "6.2.2",
+        claim: "the Trapezoid's ε1, ε2, ε5 nearly match the Vertical's while ε3, ε4 are higher; \
+                mean 0.51 above the Vertical's 0.49",
+        theirs: "ε1, ε2, ε5 0.61, 0.76, 0.99; ε3, ε4 0.36, 0.30; mean 0.51".into(),
+        ours: format!(
+            "ε1, ε2, ε5 {}, {:.2}; ε3, ε4 {}; mean {:.2} (Vertical {:.2})",
+            fmt(&t[..2]),
+            t[4],
+            fmt(&t[2..4]),
+            mean(&t),
+            mean(&v)
+        ),
+        status: Status::of(
+            count(&[
+                t[0] > 0.8 * v[0],
+                t[1] > 0.8 * v[1],
+                t[4] > 0.9 * v[4],
+                t[2] > v[2] && t[3] > v[3],
+                mean(&t) > mean(&v),
+            ]),
+            5,
+        ),
+        cause: "The Trapezoid's floor points are reconstructed from this very statement (their \
+                radius fraction was chosen after looking at table 6.1; see the effectiveness \
+                section), and they cannot also make its 2nd rocking factors high enough to lift \
+                the mean above the Vertical's.",
+    });
+    let vee = e("vee")?;
+    rows.push(Row {
+        source: "6.2.2",
+        claim: "the Vee enhances yaw (ε6) and keeps ε2, ε3, ε5 high; ε1 and ε4 are poor",
+        theirs: "ε6 0.39; ε2, ε3, ε5 0.70, 0.72, 0.84; ε1, ε4 0.23, 0.21".into(),
+        ours: format!(
+            "ε6 {:.2}; ε2, ε3, ε5 {:.2}, {:.2}, {:.2}; ε1, ε4 {:.2}, {:.2}",
+            vee[5], vee[1], vee[2], vee[4], vee[0], vee[3]
+        ),
+        status: Status::of(
+            count(&[
+                vee[5] > 3.0 * p[5].max(0.05),
+                vee[1].min(vee[2]).min(vee[4]) > 0.5,
+                vee[0].max(vee[3]) < 0.35,
+            ]),
+            3,
+        ),
+        cause: "",
+    });
+    let all: Vec<[f64; 6]> = CONFIGS.iter().map(|c| e(c)).collect::<Result<_>>()?;
+    let spread = |x: &[f64; 6]| {
+        x.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+            - x.iter().copied().fold(f64::INFINITY, f64::min)
+    };
+    let means: [f64; 5] = std::array::from_fn(|i| mean(&all[i]));
+    let spreads: [f64; 5] = std::array::from_fn(|i| spread(&all[i]));
+    let yaws: [f64; 5] = std::array::from_fn(|i| all[i][5]);
+    rows.push(Row {
+        source: "6.2.2",
+        claim: "the cubic Hexapod is the most uniform, has the best ε6 and the best mean (0.54)",
+        theirs: "mean 0.54, ε6 0.71".into(),
+        ours: format!(
+            "mean {:.2} (highest: {}), ε6 {:.2}, spread {:.2} (smallest: {})",
+            means[4],
+            CONFIG_NAMES[arg_extreme(&means, true)],
+            yaws[4],
+            spreads[4],
+            CONFIG_NAMES[arg_extreme(&spreads, false)]
+        ),
+        status: Status::of(
+            count(&[
+                arg_extreme(&means, true) == 4,
+                arg_extreme(&yaws, true) == 4,
+                arg_extreme(&spreads, false) == 4,
+            ]),
+            3,
+        ),
+        cause: "",
+    });
+    let (rank, states) = (o.get("modes.pyramid.5.rank")?, o.get("modes.pyramid.states")?);
+    rows.push(Row {
+        source: "6.2.1",
+        claim: "the Pyramid is controllable (Q_c of full rank) on all six modes",
+        theirs: "full rank".into(),
+        ours: format!("rank {rank:.0} of {states:.0} on the yaw mode"),
+        status: Status::of(count(&[rank == states]), 1),
+        cause: "With f0 = 0 and every damper in a vertical plane through the centre, the yaw mode \
+                strokes no damper (q̇ = 0), so every β_i of (4.35) vanishes and the current \
+                states drive nothing; the yaw pair and the coupled states are then uncontrollable. \
+                The dissertation's small ε6 = 0.01 says its installation was slightly asymmetric.",
+    });
+    Ok(())
+}
+
+fn configurations_rows(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let worst = |k| -> Result<usize> { Ok(arg_extreme(&configurations(o, k)?, true)) };
+    let best = |k| -> Result<usize> { Ok(arg_extreme(&configurations(o, k)?, false)) };
+    let name = |i: usize| CONFIG_NAMES[i];
+    let w = [worst(1)?, worst(2)?, worst(6)?];
+    rows.push(Row {
+        source: "6.2.3",
+        claim: "the Pyramid attenuates the 1st rocking modes (m1, m2) and yaw (m6) worst",
+        theirs: "highest m1, m2, m6: Pyramid".into(),
+        ours: format!("highest m1 {}, m2 {}, m6 {}", name(w[0]), name(w[1]), name(w[2])),
+        status: Status::of(count(&w.map(|i| i == 0)), 3),
+        cause: "The yaw band m6 collects neighbouring modes' motion in every layout; see table 6.2.",
+    });
+    let (w3, w4) = (worst(3)?, worst(4)?);
+    rows.push(Row {
+        source: "6.2.3",
+        claim: "the Vertical layout attenuates the 2nd rocking x mode (m3) worst, the Vee the \
+                2nd rocking y mode (m4)",
+        theirs: "highest m3 Vertical, highest m4 Vee".into(),
+        ours: format!("highest m3 {}, m4 {}", name(w3), name(w4)),
+        status: Status::of(count(&[w3 == 1, w4 == 3]), 2),
+        cause: "",
+    });
+    let mut hex_best = 0;
+    for k in 1..=6 {
+        hex_best += usize::from(best(k)? == 4);
+    }
+    rows.push(Row {
+        source: "6.2.3",
+        claim: "the Hexapod generally attenuates m1–m6 best",
+        theirs: "lowest in most of m1–m6".into(),
+        ours: format!("lowest in {hex_best} of m1–m6"),
+        status: if hex_best >= 4 {
+            Status::Reproduced
+        } else if hex_best >= 2 {
+            Status::Partly
+        } else {
+            Status::Not
+        },
+        cause: "Our Hexapod's dampers are scaled by 4/6 as in 6.2.3 and its reconstructed cube \
+                geometry leaves it behind the Trapezoid in the rocking bands.",
+    });
+    let (b8, b10) = (best(8)?, best(10)?);
+    let m7 = configurations(o, 7)?;
+    let mut order: Vec<usize> = (0..5).collect();
+    order.sort_by(|a, b| m7[*a].total_cmp(&m7[*b]));
+    rows.push(Row {
+        source: "6.2.3",
+        claim: "the Trapezoid has the lowest overall RMS m8 and relative displacement m10, and \
+                excellent high-frequency isolation m7",
+        theirs: "lowest m8 (0.390 g) and m10 (5.0 in); m7 0.065 g, second lowest".into(),
+        ours: format!(
+            "lowest m8 {}, m10 {}; Trapezoid m7 ranks {} of 5",
+            name(b8),
+            name(b10),
+            order.iter().position(|i| *i == 2).unwrap_or(4) + 1
+        ),
+        status: Status::of(
+            count(&[b8 == 2, b10 == 2, order.iter().position(|i| *i == 2).unwrap_or(4) < 2]),
+            3,
+        ),
+        cause: "The Trapezoid's reconstructed floor points (chosen after looking at table 6.1) \
+                decide its rank; see table 6.2.",
+    });
+    Ok(())
+}
+
+fn baseline(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let b = |i: usize, k: usize| o.m(&format!("study.baseline.{i}"), k);
+    let mut better = Vec::new();
+    let mut exceptions = Vec::new();
+    for k in 1..=10 {
+        let ok = b(1, k)? < b(0, k)?;
+        if [3, 4].contains(&k) {
+            exceptions.push(!ok);
+        } else {
+            better.push(ok);
+        }
+    }
+    rows.push(Row {
+        source: "6.2.4",
+        claim: "even passive, the Trapezoid beats the Klembczyk–Mosher suspension on every metric \
+                but the 2nd rocking m3, m4",
+        theirs: "8 of 8 better, m3 and m4 worse".into(),
+        ours: format!("{} of 8 better; m3, m4 worse: {}", count(&better), count(&exceptions)),
+        status: Status::of(count(&better) + count(&exceptions), 10),
+        cause: "The baseline is a reconstruction ([47] is not reproduced): the Trapezoid geometry \
+                with linear dampers tuned to 3.5 Hz and ζ = 0.22 vertically.",
+    });
+    let mut semi = 0;
+    for i in [2, 3] {
+        for k in 1..=10 {
+            semi += usize::from(b(i, k)? < b(0, k)?);
+        }
+    }
+    rows.push(Row {
+        source: "6.2.4",
+        claim: "semi-active control (Skyhook or SMC) beats Klembczyk–Mosher on all ten metrics",
+        theirs: "20 of 20".into(),
+        ours: format!("{semi} of 20"),
+        status: Status::of(semi, 20),
+        cause: "The reconstructed baseline's stiff springs give it a low m10 and strong 2nd \
+                rocking damping; see table 6.3.",
+    });
+    let drop = 1.0 - b(2, 8)? / b(0, 8)?;
+    rows.push(Row {
+        source: "6.2.4",
+        claim: "Skyhook improves the top-corner RMS m8 by 62 % over Klembczyk–Mosher",
+        theirs: "62 %".into(),
+        ours: format!("{:.0} %", 100.0 * drop),
+        status: Status::of(count(&[(drop - 0.62).abs() < 0.1]) + count(&[drop > 0.3]), 2),
+        cause: "The Klembczyk–Mosher baseline is a reconstruction ([47] is not reproduced: linear dampers \
+                and springs tuned to 3.5 Hz and ζ = 0.22 vertically on the Trapezoid geometry), \
+                and ours transmits more than the dissertation's (m8 in table 6.3).",
+    });
+    let m7: Vec<f64> = (0..4).map(|i| b(i, 7)).collect::<Result<_>>()?;
+    let lowest = m7.iter().enumerate().min_by(|a, b| a.1.total_cmp(b.1)).map_or(0, |x| x.0);
+    rows.push(Row {
+        source: "6.2.4",
+        claim: "only m7 is best for the passive Trapezoid (semi-active clipping delay)",
+        theirs: "m7 0.028 g, lowest of the four".into(),
+        ours: format!("Trapezoid Off m7 {:.3} g, lowest: {}", m7[1], lowest == 1),
+        status: Status::of(count(&[lowest == 1]), 1),
+        cause: "",
+    });
+    Ok(())
+}
+
+fn control(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let r =
+        |k: usize| -> Result<f64> { Ok(o.m("study.control.1", k)? / o.m("study.control.0", k)?) };
+    let rot: Vec<f64> = [1, 2, 3, 4, 6].iter().map(|k| r(*k)).collect::<Result<_>>()?;
+    rows.push(Row {
+        source: "6.3",
+        claim: "centralized Skyhook attenuates every rotational mode (m1–m4, m6) better",
+        theirs: "all five lower (fig. 6.8)".into(),
+        ours: format!(
+            "ratios {} (centralized / decentralized)",
+            rot.iter().map(|x| format!("{x:.2}")).collect::<Vec<_>>().join(", ")
+        ),
+        status: Status::of(count(&rot.iter().map(|x| *x < 1.0).collect::<Vec<_>>()), 5),
+        cause: "Depends on the reconstructed centralized gains (6.3 gives none); see fig. 6.8.",
+    });
+    let (r5, r7) = (r(5)?, r(7)?);
+    rows.push(Row {
+        source: "6.3",
+        claim: "the vertical mode m5 and high frequency m7 are the same for both laws",
+        theirs: "same".into(),
+        ours: format!("ratios {r5:.2}, {r7:.2}"),
+        status: Status::of(count(&[(r5 - 1.0).abs() < 0.05, (r7 - 1.0).abs() < 0.05]), 2),
+        cause: "The reconstructed centralized gains (rotations at about three times the decentralized \
+                law's rocking damping) make the centralized law command force more of the time; \
+                the clipped, lagging dampers then transmit more at high frequency (m7).",
+    });
+    let (r8, r9, r10) = (r(8)?, r(9)?, r(10)?);
+    rows.push(Row {
+        source: "6.3",
+        claim: "m8 and m9 are about the same; m10 is better for the centralized law",
+        theirs: "m8, m9 about equal; m10 lower".into(),
+        ours: format!("ratios m8 {r8:.2}, m9 {r9:.2}, m10 {r10:.2}"),
+        status: Status::of(
+            count(&[(r8 - 1.0).abs() < 0.1, (r9 - 1.0).abs() < 0.15, r10 < 0.99]),
+            3,
+        ),
+        cause: "",
+    });
+    Ok(())
+}
+
+/// Perturbation cases: 0–4 Control Off (1200 lb, 600 lb, CG 1/2, 0 °C, 100 °C), 5–9 Skyhook.
+fn perturbations(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let p = |i: usize| format!("study.perturbations.{i}");
+    let mut worse = Vec::new();
+    for k in 1..=6 {
+        worse.push(o.hat(&p(0), k)? > o.hat(&p(1), k)?);
+    }
+    rows.push(Row {
+        source: "6.4.1",
+        claim: "without control, doubling the payload (600 → 1200 lb) worsens every resonant \
+                metric m̂1–m̂6",
+        theirs: "6 of 6 (table 6.4)".into(),
+        ours: format!("{} of 6", count(&worse)),
+        status: Status::of(count(&worse), 6),
+        cause: "The m̂ are ratios to the floor's own spectrum; where the heavier payload's modes \
+                move to frequencies where the floor is stronger, a ratio can fall.",
+    });
+    let off5 = o.hat(&p(0), 5)? / o.hat(&p(1), 5)? - 1.0;
+    let sky5 = o.hat(&p(5), 5)? / o.hat(&p(6), 5)? - 1.0;
+    rows.push(Row {
+        source: "6.4.1",
+        claim: "doubling the payload degrades Skyhook's m̂5 by only 5 % against 13 % without control",
+        theirs: "+5 % and +13 %".into(),
+        ours: format!("{} and {}", pct(sky5), pct(off5)),
+        status: Status::of(count(&[sky5 < off5, sky5.abs() < 0.15]), 2),
+        cause: "Both changes are larger than the dissertation's; without control our vertical mode is \
+                lightly damped (zero-field c_po = 500 N s/m of 5.2.1.2 at 45 degrees, ζ about \
+                0.07), so its transmissibility is more sensitive to the mass than the \
+                dissertation's. Skyhook is the more robust of the two, as 6.4.1 concludes.",
+    });
+    let hat7 = [o.hat(&p(0), 7)? < o.hat(&p(1), 7)?, o.hat(&p(5), 7)? < o.hat(&p(6), 7)?];
+    let (s8h, s8l) = (o.m(&p(5), 8)?, o.m(&p(6), 8)?);
+    rows.push(Row {
+        source: "6.4.1",
+        claim: "the heavier payload isolates better at high frequency (m̂7), and with Skyhook its \
+                overall RMS m8 is lower",
+        theirs: "m̂7 0.09 < 0.14, 0.25 < 0.34; Sky m8 0.39 < 0.45 g".into(),
+        ours: format!(
+            "m̂7 {:.3} vs {:.3}, {:.3} vs {:.3}; Sky m8 {s8h:.3} vs {s8l:.3} g",
+            o.hat(&p(0), 7)?,
+            o.hat(&p(1), 7)?,
+            o.hat(&p(5), 7)?,
+            o.hat(&p(6), 7)?
+        ),
+        status: Status::of(count(&hat7) + count(&[s8h < s8l]), 3),
+        cause: "",
+    });
+    let m10 = [o.m(&p(0), 10)? > o.m(&p(1), 10)?, o.m(&p(5), 10)? > o.m(&p(6), 10)?];
+    rows.push(Row {
+        source: "6.4.1",
+        claim: "the heavier payload has the larger relative displacement m10, Skyhook still \
+                below Control Off",
+        theirs: "9.84 > 6.06 in (Off), 5.04 > 3.88 in (Sky)".into(),
+        ours: format!(
+            "{:.2} vs {:.2} in (Off), {:.2} vs {:.2} in (Sky)",
+            o.m(&p(0), 10)?,
+            o.m(&p(1), 10)?,
+            o.m(&p(5), 10)?,
+            o.m(&p(6), 10)?
+        ),
+        status: Status::of(count(&m10) + count(&[o.m(&p(5), 10)? < o.m(&p(0), 10)?]), 3),
+        cause: "",
+    });
+    let mut sky_better_12 = Vec::new();
+    for k in 1..=2 {
+        sky_better_12.push(o.hat(&p(5), k)? < o.hat(&p(0), k)?);
+        sky_better_12.push(o.hat(&p(5), k)? > o.hat(&p(6), k)?);
+    }
+    rows.push(Row {
+        source: "6.4.1",
+        claim: "with Skyhook, m̂1 and m̂2 worsen with payload mass but stay far better than \
+                without control",
+        theirs: "1.51 > 1.08, 1.09 > 0.85; Off 2.66, 1.87".into(),
+        ours: format!(
+            "{:.2} vs {:.2}, {:.2} vs {:.2}; Off {:.2}, {:.2}",
+            o.hat(&p(5), 1)?,
+            o.hat(&p(6), 1)?,
+            o.hat(&p(5), 2)?,
+            o.hat(&p(6), 2)?,
+            o.hat(&p(0), 1)?,
+            o.hat(&p(0), 2)?
+        ),
+        status: Status::of(count(&sky_better_12), 4),
+        cause: "",
+    });
+    cg_and_temperature(o, rows)
+}
+
+fn cg_and_temperature(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let p = |i: usize| format!("study.perturbations.{i}");
+    // Table 6.5's ten: m̂1–m̂7, m8–m10; CG 1/2 (case 2, 7) against CG 1/3 (0, 5).
+    let value = |i: usize, k: usize| if k <= 7 { o.hat(&p(i), k) } else { o.m(&p(i), k) };
+    let mut improved = 0;
+    for (high, low) in [(2, 0), (7, 5)] {
+        for k in 1..=10 {
+            improved += usize::from(value(high, k)? < value(low, k)?);
+        }
+    }
+    rows.push(Row {
+        source: "6.4.2",
+        claim: "raising the CG to 1/2 (larger I_xx, I_yy) improves nearly every metric, with and \
+                without control",
+        theirs: "19 of 20 lower (table 6.5)".into(),
+        ours: format!("{improved} of 20 lower"),
+        status: if improved >= 17 {
+            Status::Reproduced
+        } else if improved >= 10 {
+            Status::Partly
+        } else {
+            Status::Not
+        },
+        cause: "",
+    });
+    let (off5, sky5) = (value(2, 5)? / value(0, 5)? - 1.0, value(7, 5)? / value(5, 5)? - 1.0);
+    rows.push(Row {
+        source: "6.4.2",
+        claim: "m̂5, the purely translational mode, is roughly the same at either CG height",
+        theirs: "0.79 vs 0.76, 0.37 vs 0.36".into(),
+        ours: format!("{} (Off), {} (Sky)", pct(off5), pct(sky5)),
+        status: Status::of(count(&[off5.abs() < 0.1, sky5.abs() < 0.1]), 2),
+        cause: "With Skyhook our m̂5 band also carries motion of the neighbouring yaw and 2nd rocking modes, \
+                which the CG height changes; without control the change is within the stated \
+                tolerance.",
+    });
+    let mut sky_better = Vec::new();
+    for (sky, off) in [(5, 0), (7, 2)] {
+        for k in 1..=6 {
+            let expect_better = !(sky == 7 && k == 6);
+            sky_better.push((value(sky, k)? < value(off, k)?) == expect_better);
+        }
+    }
+    rows.push(Row {
+        source: "6.4.2",
+        claim: "Skyhook attenuates every resonant mode better than Control Off at both CG \
+                heights, except yaw at CG 1/2",
+        theirs: "11 of 12 better, m̂6 at CG 1/2 the exception".into(),
+        ours: format!("{} of 12 as stated", count(&sky_better)),
+        status: Status::of(count(&sky_better), 12),
+        cause: "The yaw exception rests on small differences (0.48 against 0.57 in table 6.5).",
+    });
+    let rise =
+        |cold: usize, hot: usize| -> Result<f64> { Ok(o.m(&p(hot), 5)? / o.m(&p(cold), 5)? - 1.0) };
+    let (off, sky) = (rise(3, 4)?, rise(8, 9)?);
+    rows.push(Row {
+        source: "6.4.3",
+        claim: "from 0 to 100 °C m5 rises only 50 % with Skyhook against 130 % without control",
+        theirs: "+50 % and +130 %".into(),
+        ours: format!("{} and {}", pct(sky), pct(off)),
+        status: Status::of(count(&[sky < off, sky < 1.0, off > 0.6]), 3),
+        cause: "",
+    });
+    let m7 = [o.m(&p(4), 7)? < o.m(&p(3), 7)?, o.m(&p(9), 7)? < o.m(&p(8), 7)?];
+    rows.push(Row {
+        source: "6.4.3",
+        claim: "high-frequency isolation m7 benefits from the higher temperature",
+        theirs: "0.044 → 0.022 (Off), 0.071 → 0.035 g (Sky)".into(),
+        ours: format!(
+            "{:.3} → {:.3} (Off), {:.3} → {:.3} g (Sky)",
+            o.m(&p(3), 7)?,
+            o.m(&p(4), 7)?,
+            o.m(&p(8), 7)?,
+            o.m(&p(9), 7)?
+        ),
+        status: Status::of(count(&m7), 2),
+        cause: "",
+    });
+    let mut robust = Vec::new();
+    let mut text = Vec::new();
+    for k in [8, 9, 10] {
+        let off = o.m(&p(4), k)? / o.m(&p(3), k)? - 1.0;
+        let sky = o.m(&p(9), k)? / o.m(&p(8), k)? - 1.0;
+        robust.push(sky.abs() < off.abs());
+        text.push(format!("m{k} {} vs {}", pct(sky), pct(off)));
+    }
+    rows.push(Row {
+        source: "6.4.3",
+        claim: "Skyhook is more robust to temperature than Control Off in m8–m10",
+        theirs: "m8 +17 % vs +80 %, m9 +21 % vs +71 %, m10 +72 % vs +97 %".into(),
+        ours: format!("{} (Sky vs Off)", text.join(", ")),
+        status: Status::of(count(&robust), 3),
+        cause: "",
+    });
+    Ok(())
+}
+
+/// The conclusions table as markdown.
+pub(super) fn table(v: &Values) -> Result<String> {
+    let o = Ours(v);
+    let mut rows = Vec::new();
+    seat(&o, &mut rows)?;
+    colored_experiment(&o, &mut rows)?;
+    launch(&o, &mut rows)?;
+    effectiveness(&o, &mut rows)?;
+    configurations_rows(&o, &mut rows)?;
+    baseline(&o, &mut rows)?;
+    control(&o, &mut rows)?;
+    perturbations(&o, &mut rows)?;
+    let mut s = String::from(
+        "| § | conclusion | dissertation | mrsim | status | cause where not reproduced |\n\
+         |---|---|---|---|---|---|\n",
+    );
+    for r in &rows {
+        anyhow::ensure!(
+            r.status == Status::Reproduced
+                || !r.cause.is_empty()
+                || std::env::var_os("DRAFT").is_some(),
+            "the conclusion `{}` ({}) is {} and conclusions.rs gives no cause",
+            r.claim,
+            r.source,
+            r.status.text()
+        );
+        let cause = if r.status == Status::Reproduced { "" } else { r.cause };
+        s += &format!(
+            "| {} | {} | {} | {} | {} | {} |\n",
+            r.source,
+            r.claim,
+            r.theirs,
+            r.ours,
+            r.status.text(),
+            cause
+        );
+    }
+    let n = |st: Status| rows.iter().filter(|r| r.status == st).count();
+    s += &format!(
+        "\n{} conclusions: {} reproduced, {} partly, {} not reproduced.\n",
+        rows.len(),
+        n(Status::Reproduced),
+        n(Status::Partly),
+        n(Status::Not)
+    );
+    Ok(s)
+}
