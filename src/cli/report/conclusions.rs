@@ -488,7 +488,8 @@ fn effectiveness(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         status: Status::of(count(&[rank == states]), 1),
         cause: "With f0 = 0 and every damper in a vertical plane through the centre, the yaw mode \
                 strokes no damper (q̇ = 0), so every β_i of (4.35) vanishes and the current \
-                states drive nothing; the yaw pair and the coupled states are then uncontrollable. \
+                commands reach only the coil-lag states: all twelve mechanical states are then \
+                uncontrollable on that mode's linearization. \
                 The dissertation's small ε6 = 0.01 says its installation was slightly asymmetric.",
     });
     Ok(())
