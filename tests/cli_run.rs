@@ -67,14 +67,16 @@ fn skyhook_beats_control_off_on_the_vertical_mode() {
     );
 }
 
-/// The limits of 5.5.3 are reported as events instead of being clipped silently: none in the
-/// first two seconds, while the Colored floor as specified (0.70 g per axis, far more power
-/// below 3 Hz than the shake table delivered) drives the Pyramid beyond the springs' 5.68 in
-/// deflection limit within a minute.
+/// The default experiment (`scripts/run`: the Pyramid on the delivered Colored floor, Skyhook,
+/// 60 s, seed 1, the scene with the leg FMUs) stays inside the suspension's working range: no
+/// end-stop, spring-deflection or CG-perimeter event of 5.5.3. The limits are reported as events
+/// instead of being clipped silently: the Colored floor as specified (0.70 g per axis, far more
+/// power below 3 Hz than the shake table delivered) drives the same Pyramid beyond the springs'
+/// 5.68 in deflection limit within a minute.
 #[test]
 fn limits_are_reported_as_events() {
-    let short = run(&["--duration", "2", "--kind", "colored"], "short.json");
-    assert_eq!(short["events"].as_array().unwrap().len(), 0);
+    let default = run(&["--duration", "60"], "default.json");
+    assert_eq!(default["events"].as_array().unwrap().len(), 0, "{}", default["events"]);
     let long = run(&["--duration", "60", "--in-process", "--kind", "colored"], "long.json");
     let events = long["events"].as_array().unwrap();
     assert!(
@@ -82,7 +84,8 @@ fn limits_are_reported_as_events() {
         "{events:?}"
     );
     for e in events {
-        assert!(e["time_s"].as_f64().unwrap() > 2.0 && e["element"].is_string());
+        let t = e["time_s"].as_f64().unwrap();
+        assert!(t > 0.0 && t <= 60.0 && e["element"].is_string(), "{e}");
     }
 }
 

@@ -43,3 +43,17 @@ fn urdf_files_are_up_to_date_with_their_generator() {
         "urdf/generate.py --check",
     );
 }
+
+/// The identification (urdf/identify.py: SciPy least_squares on the reference model, through this
+/// build's `mrsim modes`) reproduces urdf/identified.json, the parameters the URDF files are
+/// generated from: the committed geometry is the fit's output, not a hand edit.
+#[test]
+fn identified_parameters_are_the_fit_output() {
+    run(
+        Command::new(venv_python())
+            .arg(root().join("urdf/identify.py"))
+            .arg("--check")
+            .env("MRSIM", env!("CARGO_BIN_EXE_mrsim")),
+        "urdf/identify.py --check",
+    );
+}

@@ -12,6 +12,7 @@ the cabinet hangs on a floating joint whose origin is the centre of the cabinet 
 equilibrium. Every file is written in its static equilibrium: springs preloaded and dampers at
 mid-stroke (5.8-5.10).
 """
+import json
 import math
 import sys
 from pathlib import Path
@@ -35,35 +36,86 @@ L_MID = L_D + Q_STAR
 K_D = 10e3  # N/m, fig. 5.7(a): gse damper stiffness, used for the static balance (5.8)
 F_DAMPER = -K_D * Q_STAR  # N: axial gas-spring force of one damper at mid-stroke (4.22, f0 = 0)
 
-# Coil spring (5.2.2): measured k_a = 19.6 kN/m, k_l = 8.9 kN/m (5.2.2.1); free length
-# l_o = 10.9 in; outer diameter 5.68 in (5.5.3: d_w + D = 0.5 + 5.18 in).
-K_A, K_L = 19.6e3, 8.9e3
+# Coil spring (5.2.2): free length l_o = 10.9 in; outer diameter 5.68 in (5.5.3: d_w + D = 0.5 +
+# 5.18 in). Its stiffnesses and position are parameters (below).
 L_O = 10.9 * IN
 SPRING_OD = 5.68 * IN
-# Reconstructed: springs at the footprint corners, inset by half the coil's outer diameter.
-SPRING_XY = (LX / 2 - SPRING_OD / 2, LY / 2 - SPRING_OD / 2)
-
-# Gap between floor and cabinet bottom: the height of a 45-degree damper at mid-stroke (5.9).
-GAP = L_MID * math.sin(math.radians(45))
-# Reconstructed: damper top attachments on the cabinet diagonals, inset like the springs.
-BODY_R = 0.419  # m, plan radius of the upper attachments (inside the 0.70 m side)
-BODY_DIAG = BODY_R / math.sqrt(2)
-
-# Reconstructed (6.2.2, quantified by table 6.1): the Trapezoid's floor points on the diagonals at
-# this fraction of the top radius, where its 1st rocking effectiveness factors come to about the
-# Trapezoid/Vertical ratios of table 6.1 (0.92, 0.93), the text's "nearly match". Revised from
-# 0.5, which gave 0.48 and 0.62 of our Vertical layout's, against the text.
-TRAPEZOID_FLOOR_FRACTION = 0.9
-
-
-def trapezoid_lean_deg():
-    """Angle of the Trapezoid's dampers from vertical at mid-stroke."""
-    horizontal = BODY_R * (1.0 - TRAPEZOID_FLOOR_FRACTION)
-    return math.degrees(math.asin(horizontal / L_MID))
 
 # Leg hardware (reconstructed, only the physics engine uses them): steel cylinder of the 51.5 mm
 # bore damper (5.2.1.1), piston rod, universal-joint cross.
 M_CYLINDER, M_ROD, M_CROSS = 2.5, 0.8, 0.05
+
+
+# The parameters the text leaves open, each with its documented value (the reconstruction before
+# any fit), the bounds the text allows and the source of both. `urdf/identify.py` fits them to
+# the dissertation's model outputs ((6.1) and table 6.1) and writes urdf/identified.json, whose
+# values this script then uses; without that file the documented values stand.
+PARAMETERS = [
+    # name, configuration ("all": shared hardware), documented value, lower, upper, unit, source
+    ("k_a", "all", 19.6e3, 16.7e3, 19.6e3, "N/m",
+     "5.2.2: axial stiffness between the theoretical 16.7 and the measured 19.6 kN/m"),
+    ("k_l", "all", 8.9e3, 8.0e3, 9.8e3, "N/m",
+     "5.2.2.1: lateral stiffness measured near 8.9 kN/m (bounds +-10 %)"),
+    ("spring_inset", "all", SPRING_OD / 2, SPRING_OD / 2, 0.20, "m",
+     "reconstructed: springs under the footprint corners, inset at least half the coil diameter"),
+    ("spring_seat_height", "all", 0.0, -0.15, 0.0, "m",
+     "reconstructed: the spring seats on the cabinet bottom or on brackets up to 0.15 m below it "
+     "(fig. 5.18)"),
+    ("top_height", "all", 0.0, -0.10, 0.10, "m",
+     "reconstructed: damper tops on brackets within 0.1 m of the cabinet bottom (figs. 5.18, 6.1)"),
+    ("pyramid_elevation", "pyramid", 45.0, 40.0, 50.0, "deg",
+     "5.5.1: 45 degrees to the horizon (bounds +-5 degrees: the stated angle, as built)"),
+    ("pyramid_floor_radius", "pyramid", None, 0.0, 0.15, "m",
+     "5.5.1, 6.2: the floor points 'nearly share' one point: within 0.15 m of the centre"),
+    ("pyramid_plan_offset", "pyramid", 0.0, -10.0, 10.0, "deg",
+     "reconstructed: the floor points' plan angle off the diagonals (a small asymmetry: table "
+     "6.1's nonzero yaw factor)"),
+    ("vertical_top_radius", "vertical", None, 0.30, 0.60, "m",
+     "6.2.2, fig. 6.2: tops under the cabinet, within its 0.61 m half-diagonal"),
+    ("trapezoid_top_radius", "trapezoid", None, 0.30, 0.60, "m",
+     "6.2.2, fig. 6.3: tops under the cabinet, within its 0.61 m half-diagonal"),
+    ("trapezoid_floor_fraction", "trapezoid", 0.9, 0.3, 1.0, "-",
+     "6.2.2: floor points toward the centre but apart, a fraction of the top radius"),
+    ("vee_elevation", "vee", 45.0, 40.0, 50.0, "deg",
+     "6.2.2: the Pyramid's inclination kept (bounds +-5 degrees)"),
+    ("vee_plane_offset", "vee", None, 0.20, 0.35, "m",
+     "6.2.2, fig. 6.4: the damper planes along the two long sides, within the 0.35 m half width"),
+]
+
+# The documented top radius: on the diagonals at 0.419 m (inside the 0.70 m side); the Pyramid's
+# floor points then sit 2 in from the centre, the Vee's planes at the same inset as the tops.
+_BODY_R = 0.419
+_DOCUMENTED = {
+    "pyramid_floor_radius": _BODY_R - L_MID * math.cos(math.radians(45)),
+    "vertical_top_radius": _BODY_R,
+    "trapezoid_top_radius": _BODY_R,
+    "vee_plane_offset": _BODY_R / math.sqrt(2),
+}
+
+
+def documented_values():
+    """The reconstruction's values before any fit."""
+    return {name: (_DOCUMENTED[name] if value is None else value)
+            for name, _, value, *_ in PARAMETERS}
+
+
+def parameter_values(path=Path(__file__).resolve().parent / "identified.json"):
+    """The identified values where urdf/identified.json holds them, else the documented ones."""
+    values = documented_values()
+    if path.exists():
+        fitted = json.loads(path.read_text())["parameters"]
+        values.update({name: entry["value"] for name, entry in fitted.items()})
+    return values
+
+
+def gap(p):
+    """Height of the cabinet bottom above the floor: the Pyramid's damper at mid-stroke stands on
+    the floor surface (5.9)."""
+    return L_MID * math.sin(math.radians(p["pyramid_elevation"])) - p["top_height"]
+
+
+def spring_xy(p):
+    return (LX / 2 - p["spring_inset"], LY / 2 - p["spring_inset"])
 
 
 def unit(v):
@@ -71,90 +123,116 @@ def unit(v):
     return tuple(c / n for c in v)
 
 
-def leg_from_body(body_xy, plan_dir, elevation_deg, length=L_MID):
-    """A damper whose top sits at body_xy on the cabinet bottom (height GAP) and which descends
-    at `elevation_deg` to the horizon along -plan_dir; the floor point may lie below the floor
-    surface (a recessed mount) where the geometry requires it."""
-    el = math.radians(elevation_deg)
-    dx, dy = unit(plan_dir + (0.0,))[:2]
-    top = (body_xy[0], body_xy[1], GAP)
-    floor = (top[0] - length * math.cos(el) * dx, top[1] - length * math.cos(el) * dy,
-             GAP - length * math.sin(el))
-    return floor, top
+CORNERS = [(1, 1), (-1, 1), (-1, -1), (1, -1)]
 
 
-def diagonal_legs(elevation_deg, floor_radius=None):
+def pyramid_legs(p):
+    """Tops on the diagonals, floor points at radius r_f turned by the plan offset, the dampers
+    rising at the elevation: the top radius follows from the mid-stroke length."""
+    el, off = math.radians(p["pyramid_elevation"]), math.radians(p["pyramid_plan_offset"])
+    r_f, horizontal = p["pyramid_floor_radius"], L_MID * math.cos(el)
+    r_t = r_f * math.cos(off) + math.sqrt(horizontal ** 2 - (r_f * math.sin(off)) ** 2)
+    top_z = gap(p) + p["top_height"]
     legs = []
-    for sx, sy in [(1, 1), (-1, 1), (-1, -1), (1, -1)]:
-        body = (sx * BODY_DIAG, sy * BODY_DIAG)
-        if floor_radius is None:
-            legs.append(leg_from_body(body, (sx, sy), elevation_deg))
-        else:
-            fr = floor_radius / math.sqrt(2)
-            floor_xy = (sx * fr, sy * fr)
-            horizontal = math.dist(body, floor_xy)
-            vertical = math.sqrt(L_MID ** 2 - horizontal ** 2)
-            legs.append(((floor_xy[0], floor_xy[1], GAP - vertical), (body[0], body[1], GAP)))
+    for sx, sy in CORNERS:
+        a = math.atan2(sy, sx)
+        top = (r_t * math.cos(a), r_t * math.sin(a), top_z)
+        floor = (r_f * math.cos(a + off), r_f * math.sin(a + off), top_z - L_MID * math.sin(el))
+        legs.append((floor, top))
     return legs
 
 
-def hexapod_legs():
+def diagonal_legs(p, top_radius, floor_radius):
+    """Tops on the diagonals at `top_radius`, floor points on them at `floor_radius`, recessed
+    below (or raised above) the floor surface as the mid-stroke length requires."""
+    top_z = gap(p) + p["top_height"]
+    legs = []
+    for sx, sy in CORNERS:
+        a = math.atan2(sy, sx)
+        top = (top_radius * math.cos(a), top_radius * math.sin(a), top_z)
+        floor_xy = (floor_radius * math.cos(a), floor_radius * math.sin(a))
+        horizontal = math.dist(top[:2], floor_xy)
+        legs.append(((*floor_xy, top_z - math.sqrt(L_MID ** 2 - horizontal ** 2)), top))
+    return legs
+
+
+def vee_legs(p):
+    """Dampers in the planes y = +-offset, each pair sharing a floor point below the middle of its
+    side, rising at the elevation."""
+    el = math.radians(p["vee_elevation"])
+    top_z = gap(p) + p["top_height"]
+    legs = []
+    for sy in (1, -1):
+        for sx in (1, -1):
+            y = sy * p["vee_plane_offset"]
+            top = (sx * L_MID * math.cos(el), y, top_z)
+            legs.append(((0.0, y, top_z - L_MID * math.sin(el)), top))
+    return legs
+
+
+def hexapod_legs(p):
     """Cubic Gough-Stewart arrangement: the six legs are the zig-zag edges of a cube of edge
     L_MID standing on a vertex (adjacent legs orthogonal, 5.5.1 and [36]); upper vertices at
     0, 120, 240 degrees, lower ones rotated by 60 degrees."""
     r = L_MID * math.sqrt(2.0 / 3.0)
     drop = L_MID / math.sqrt(3.0)
+    top_z = gap(p) + p["top_height"]
     legs = []
     for k in range(3):
         a = math.radians(120 * k)
-        top = (r * math.cos(a), r * math.sin(a), GAP)
+        top = (r * math.cos(a), r * math.sin(a), top_z)
         for s in (-1, 1):
             b = a + s * math.radians(60)
-            legs.append(((r * math.cos(b), r * math.sin(b), GAP - drop), top))
+            legs.append(((r * math.cos(b), r * math.sin(b), top_z - drop), top))
     return legs
 
 
-CONFIGS = {
-    "pyramid": (
-        "Pyramid (5.5.1, figs. 5.18, 6.1): four dampers at 45 degrees to the horizontal, at right "
-        "angles to one another in plan, from nearly one floor point toward the cabinet corners. "
-        "Reconstructed: tops on the diagonals at 0.419 m from the centre; the floor points, which "
-        "'nearly share' a point, sit 2 in apart from the centre.",
-        diagonal_legs(45.0),
-    ),
-    "vertical": (
-        "Vertical (6.2.2, fig. 6.2): the four dampers vertical under the same top attachments. "
-        "Reconstructed: the 20.5 in mid-stroke length exceeds the 14.5 in gap, so the floor "
-        "points are recessed below the floor surface.",
-        [leg_from_body((sx * BODY_DIAG, sy * BODY_DIAG), (sx, sy), 90.0)
-         for sx, sy in [(1, 1), (-1, 1), (-1, -1), (1, -1)]],
-    ),
-    "trapezoid": (
-        "Trapezoid (6.2.2, fig. 6.3): a truncated pyramid whose floor points are moved toward "
-        "the centre like the Pyramid's but kept apart. Reconstructed, and revised once: 6.2.2 "
-        "says its 1st rocking and vertical effectiveness factors 'nearly match' the Vertical "
-        "layout's while its 2nd rocking ones are higher; the floor points sit on the diagonals "
-        f"at {TRAPEZOID_FLOOR_FRACTION} of the top radius, where the 1st rocking factors come to "
-        "about the Trapezoid/Vertical ratios of table 6.1 (docs/validation.md computes them). "
-        f"The dampers lean {trapezoid_lean_deg():.1f} degrees from vertical and the floor points "
-        "are recessed.",
-        diagonal_legs(None, floor_radius=TRAPEZOID_FLOOR_FRACTION * BODY_R),
-    ),
-    "vee": (
-        "Vee (6.2.2, fig. 6.4): dampers at 45 degrees in the planes of the two long sides, each "
-        "pair sharing a floor point below the middle of its side (reconstructed: planes at "
-        "y = +-0.296 m, like the other layouts' inset).",
-        [leg_from_body((sx * L_MID * math.cos(math.radians(45)), sy * BODY_DIAG), (sx, 0.0), 45.0)
-         for sy in (1, -1) for sx in (1, -1)],
-    ),
-    "hexapod": (
-        "Hexapod (6.2.2, fig. 6.5): six dampers in a cubic Gough-Stewart arrangement. "
-        "Reconstructed: the cube edge is the damper's mid-stroke length, so the legs rise at "
-        "35.3 degrees and the floor points stand on 68 mm pedestals; two top attachments sit "
-        "18 mm outside the 0.70 m side, on brackets.",
-        hexapod_legs(),
-    ),
-}
+def lean_deg(legs):
+    """Mean angle of the dampers from vertical at mid-stroke."""
+    return sum(math.degrees(math.acos((t[2] - b[2]) / L_MID)) for b, t in legs) / len(legs)
+
+
+def configs(p):
+    """The five configurations for parameter values `p`: (description, legs)."""
+    pyr = pyramid_legs(p)
+    trap = diagonal_legs(p, p["trapezoid_top_radius"],
+                         p["trapezoid_floor_fraction"] * p["trapezoid_top_radius"])
+    return {
+        "pyramid": (
+            "Pyramid (5.5.1, figs. 5.18, 6.1): four dampers inclined at "
+            f"{p['pyramid_elevation']:.1f} degrees to the horizontal, at right angles to one "
+            "another in plan, from nearly one floor point toward the cabinet corners; floor points "
+            f"{p['pyramid_floor_radius'] * 1000:.0f} mm from the centre, turned "
+            f"{p['pyramid_plan_offset']:.1f} degrees off the diagonals.",
+            pyr,
+        ),
+        "vertical": (
+            "Vertical (6.2.2, fig. 6.2): the four dampers vertical under tops on the diagonals at "
+            f"{p['vertical_top_radius']:.3f} m; the 20.5 in mid-stroke length exceeds the gap, so "
+            "the floor points are recessed below the floor surface.",
+            diagonal_legs(p, p["vertical_top_radius"], p["vertical_top_radius"]),
+        ),
+        "trapezoid": (
+            "Trapezoid (6.2.2, fig. 6.3): a truncated pyramid whose floor points are moved toward "
+            "the centre like the Pyramid's but kept apart: tops on the diagonals at "
+            f"{p['trapezoid_top_radius']:.3f} m, floor points at "
+            f"{p['trapezoid_floor_fraction']:.2f} of that radius; the dampers lean "
+            f"{lean_deg(trap):.1f} degrees from vertical.",
+            trap,
+        ),
+        "vee": (
+            "Vee (6.2.2, fig. 6.4): dampers inclined at "
+            f"{p['vee_elevation']:.1f} degrees in the planes y = +-{p['vee_plane_offset']:.3f} m "
+            "along the two long sides, each pair sharing a floor point below the middle of its side.",
+            vee_legs(p),
+        ),
+        "hexapod": (
+            "Hexapod (6.2.2, fig. 6.5): six dampers in a cubic Gough-Stewart arrangement whose "
+            "cube edge is the damper's mid-stroke length, so the legs rise at 35.3 degrees; two "
+            "top attachments sit 18 mm outside the 0.70 m side, on brackets.",
+            hexapod_legs(p),
+        ),
+    }
 
 
 def rpy_for_axis(u):
@@ -172,18 +250,19 @@ def box_inertia(m, a, b, c):
     return (m * (b * b + c * c) / 12, m * (a * a + c * c) / 12, m * (a * a + b * b) / 12)
 
 
-def write(name, text, legs):
+def write(name, text, legs, p):
     h_cg = CG_FRACTION * LZ
     vertical_damper_force = sum(F_DAMPER * (t[2] - fl[2]) / L_MID for fl, t in legs)
     # (5.8) for the whole cabinet: springs carry what the dampers' gas force does not.
     spring_force = (MASS * G - vertical_damper_force) / 4
-    delta_s = spring_force / K_A
-    free_top = GAP + delta_s  # (5.9)-(5.10): mounting height l_b + l_o of the spring's free end
+    k_a, k_l, spring_x_y, seat = p["k_a"], p["k_l"], spring_xy(p), p["spring_seat_height"]
+    delta_s = spring_force / k_a
+    free_top = gap(p) + delta_s  # (5.9)-(5.10): mounting height l_b + l_o of the spring's free end
     out = [f"""<?xml version="1.0"?>
 <!-- GSE cabinet suspension, {name} configuration: generated by urdf/generate.py; edit that script.
      {text}
      Cabinet 84.05 x 27.55 x 39.37 in, 544 kg, CG at 1/3 height, inertia diag(200, 214, 68) kg m^2
-     (5.5.2); four vertical corner springs k_a = 19.6 kN/m, k_l = 8.9 kN/m (5.2.2.1); gse dampers
+     (5.5.2); four vertical corner springs k_a = {k_a / 1e3:.2f} kN/m, k_l = {k_l / 1e3:.2f} kN/m (5.2.2); gse dampers
      l_d = 23.5 in resting at mid-stroke q* = -3 in (5.2.1.1, 5.2.2). Static equilibrium (5.8):
      each spring compressed {delta_s * 1000:.1f} mm, its free end at {free_top:.4f} m ((5.9)-(5.10)).
      Payload variants (mass, CG height) are set by scenario overrides, not by copies of this file. -->
@@ -203,25 +282,25 @@ def write(name, text, legs):
   </link>
   <joint name="cabinet_float" type="floating">
     <parent link="floor"/><child link="cabinet"/>
-    <origin xyz="0 0 {GAP:.10g}"/>
+    <origin xyz="0 0 {gap(p):.10g}"/>
   </joint>
   <!-- 5.3, 5.5.2: the top left rear corner carries the accelerometer of table 5.1. -->
   <mrsim:accelerometer name="top_corner" link="cabinet" xyz="{f(-LX / 2, LY / 2, LZ)}"/>
   <mrsim:accelerometer name="cg" link="cabinet" xyz="0 0 {h_cg:.10g}"/>
 """]
     for i, (sx, sy) in enumerate([(1, 1), (-1, 1), (-1, -1), (1, -1)], start=1):
-        x, y = sx * SPRING_XY[0], sy * SPRING_XY[1]
+        x, y = sx * spring_x_y[0], sy * spring_x_y[1]
         out.append(f"""
   <!-- Coil spring {i}: vertical, clamped ends; a three-axis linear spring (4.12) between its free
        end on the floor mount (frame A) and its seat under the cabinet (frame C). -->
-  <frame name="spring{i}_free_end" link="floor" xyz="{f(x, y, free_top)}" rpy="0 0 0"/>
-  <frame name="spring{i}_seat" link="cabinet" xyz="{f(x, y, 0.0)}" rpy="0 0 0"/>
+  <frame name="spring{i}_free_end" link="floor" xyz="{f(x, y, free_top + seat)}" rpy="0 0 0"/>
+  <frame name="spring{i}_seat" link="cabinet" xyz="{f(x, y, seat)}" rpy="0 0 0"/>
   <drake:linear_bushing_rpy>
     <drake:bushing_frameA name="spring{i}_free_end"/>
     <drake:bushing_frameC name="spring{i}_seat"/>
     <drake:bushing_torque_stiffness value="0 0 0"/>
     <drake:bushing_torque_damping value="0 0 0"/>
-    <drake:bushing_force_stiffness value="{f(K_L, K_L, K_A)}"/>
+    <drake:bushing_force_stiffness value="{f(k_l, k_l, k_a)}"/>
     <drake:bushing_force_damping value="0 0 0"/>
   </drake:linear_bushing_rpy>
 """)
@@ -230,7 +309,7 @@ def write(name, text, legs):
         rpy = rpy_for_axis(u)
         cyl = box_inertia(M_CYLINDER, 0.06, 0.06, 0.35)
         rod = box_inertia(M_ROD, 0.02, 0.02, 0.25)
-        body_point = (top[0], top[1], 0.0)
+        body_point = (top[0], top[1], top[2] - gap(p))
         out.append(f"""
   <!-- Damper leg {i}: universal joint at the floor (two revolutes), cylinder, prismatic stroke
        (zero at mid-stroke), rod; the loop closes at the cabinet with a ball constraint. -->
@@ -272,13 +351,17 @@ def write(name, text, legs):
     return "".join(out)
 
 
+def urdf_texts(p):
+    """Every configuration's URDF for parameter values `p` (a dict like documented_values())."""
+    return {name: write(name, text, legs, p) for name, (text, legs) in configs(p).items()}
+
+
 def main():
     check = "--check" in sys.argv[1:]
     here = Path(__file__).resolve().parent
     stale = []
-    for name, (text, legs) in CONFIGS.items():
+    for name, content in urdf_texts(parameter_values()).items():
         path = here / f"{name}.urdf"
-        content = write(name, text, legs)
         if check:
             if not path.exists() or path.read_text() != content:
                 stale.append(path.name)

@@ -242,7 +242,11 @@ fn malformed_urdf_names_file_and_element() {
             "<link name=\"cabinet\">: payload mass must be positive",
         ),
         (
-            good.replacen("value=\"8900 8900 19600\"", "value=\"8900 8900 -19600\"", 1),
+            good.replacen(
+                "<drake:bushing_force_stiffness value=\"",
+                "<drake:bushing_force_stiffness value=\"-",
+                1,
+            ),
             "drake:linear_bushing_rpy",
         ),
         (good.replacen("</robot>", "", 1), "not"),

@@ -215,9 +215,11 @@ fn colored_experiment(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: format!("up to 57 % (table 5.4 experiment: up to {:.0} %)", 100.0 * theirs_best),
         ours: format!("{} of 8 cut, up to {:.0} %", count(&positive), 100.0 * best),
         status: Status::of(count(&positive) + count(&[(0.35..0.8).contains(&best)]), 9),
-        cause: "The yaw band m6 on the scene: the Pyramid's yaw is uncontrollable in the \
-                reconstruction (every damper in a vertical plane through the centre), so control \
-                cannot cut it.",
+        cause: "The two misses are the yaw band m6: the identified Pyramid has no yaw authority \
+                (its dampers lie in vertical planes through the centre; the plan offset that \
+                would give some is not determined by the targets and stays 0), so control cannot \
+                cut yaw, and its parasitic damping of the neighbouring modes adds a little in \
+                that band.",
     });
     let (off1, sky1, smc1) =
         (o.m(&case("off"), 1)?, o.m(&case("skyhook"), 1)?, o.m(&case("smc"), 1)?);
@@ -229,8 +231,10 @@ fn colored_experiment(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "0.125 / 0.113 / 0.121 g (Off / Sky / SMC)".into(),
         ours: format!("{off1:.3} / {sky1:.3} / {smc1:.3} g"),
         status: Status::of(count(&[near(sky1 / off1), near(smc1 / off1)]), 2),
-        cause: "Our Pyramid's dampers do stroke in the 1st rocking x mode (ε1 above the \
-                dissertation's pivoting), so control does reduce m1.",
+        cause: "With the identified ε1 = 0.19 (table 6.1: 0.20) our dampers stroke enough in the \
+                1st rocking x mode for control to halve m1. The dissertation's own model also \
+                dropped m1 under Skyhook (0.124 to 0.089 g, table 5.4); that the experiment's \
+                hardly moved is not explained by ε1 alone.",
     });
     let (off7, sky7, smc7) =
         (o.m(&case("off"), 7)?, o.m(&case("skyhook"), 7)?, o.m(&case("smc"), 7)?);
@@ -253,8 +257,10 @@ fn colored_experiment(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "0.489 / 0.469 / 0.434 g (table 5.2)".into(),
         ours: format!("{off8:.3} / {sky8:.3} / {smc8:.3} g"),
         status: Status::of(count(&[sky8 < off8, smc8 < off8, off8 / sky8.min(smc8) < 1.25]), 3),
-        cause: "The floor is broadband above 4 Hz, where the controlled systems' parasitic \
-                damping costs more than their resonance suppression gains.",
+        cause: "Our Skyhook comes out slightly above Control Off: its m7 (about twice Off's) \
+                costs more than its resonance cuts gain on a floor whose power rises with \
+                frequency. The dissertation's own model shows the same (table 5.4: Skyhook 0.492 \
+                against Off 0.406 g); only its experiment had Skyhook below Off.",
     });
     let (off9, sky9, smc9) =
         (o.m(&case("off"), 9)?, o.m(&case("skyhook"), 9)?, o.m(&case("smc"), 9)?);
@@ -316,10 +322,12 @@ fn launch(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
             m8[0], m8[1], m8[2], m9[0], m9[1], m9[2]
         ),
         status: Status::of(count(&[m8[0] < m8[1].min(m8[2]), m9[0] < m9[1].min(m9[2])]), 2),
-        cause: "Without control our Pyramid transmits far more of this floor than the dissertation's (x RMS \
-                about twice table 5.3's): the reconstructed Launch spectrum (fig. 5.24 is a plot \
-                only) keeps power from 1 Hz up, where our lightly damped rocking modes sit, and \
-                control damps those more than its parasitic damping costs above 4 Hz.",
+        cause: "Without control our Pyramid transmits about twice table 5.3's RMS. The Launch \
+                floor is a reconstruction (fig. 5.24 is a plot only, and the text gives no band \
+                levels of the delivered floor to shape it as colored-delivered is shaped): it \
+                keeps power down to 1 Hz, where the 1st rocking modes have almost no zero-field \
+                damping (damping ratios below 0.01), and control damps exactly those. Not \
+                investigated further.",
     });
     rows.push(Row {
         source: "5.6.2.2",
@@ -340,9 +348,9 @@ fn launch(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "72 % and 76 %".into(),
         ours: format!("{:.0} % and {:.0} %", 100.0 * cut8, 100.0 * cut9),
         status: Status::of(count(&[(cut8 - 0.72).abs() < 0.15, (cut9 - 0.76).abs() < 0.15]), 2),
-        cause: "As for the ordering on this floor: our Control Off transmits about twice what table 5.3 \
-                measured, through the lightly damped rocking modes the reconstructed Launch \
-                spectrum still excites.",
+        cause: "Follows from the row above: our Control Off transmits about twice what table 5.3 \
+                measured, through the lightly damped 1st rocking modes that the reconstructed \
+                Launch spectrum excites.",
     });
     let smc = "t54.scene.smc";
     let (c8, c9) = (
@@ -425,10 +433,8 @@ fn effectiveness(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
             ]),
             5,
         ),
-        cause: "The Trapezoid's floor points are reconstructed from this very statement (their \
-                radius fraction was chosen after looking at table 6.1; see the effectiveness \
-                section), and they cannot also make its 2nd rocking factors high enough to lift \
-                the mean above the Vertical's.",
+        cause: "The Trapezoid's radii are identified from table 6.1 \
+                with the other layouts'; see the identification's residuals.",
     });
     let vee = e("vee")?;
     rows.push(Row {
@@ -506,7 +512,10 @@ fn configurations_rows(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "highest m1, m2, m6: Pyramid".into(),
         ours: format!("highest m1 {}, m2 {}, m6 {}", name(w[0]), name(w[1]), name(w[2])),
         status: Status::of(count(&w.map(|i| i == 0)), 3),
-        cause: "The yaw band m6 collects neighbouring modes' motion in every layout; see table 6.2.",
+        cause: "The identified Vee has ε1 = 0.13 against table 6.1's 0.23 (its elevation bound \
+                binds in the identification), which leaves its 1st rocking x mode the least \
+                damped of the five and its m1 the highest; the yaw band m6 is highest for the \
+                Vertical layout, whose dampers have no yaw authority either.",
     });
     let (w3, w4) = (worst(3)?, worst(4)?);
     rows.push(Row {
@@ -534,8 +543,10 @@ fn configurations_rows(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         } else {
             Status::Not
         },
-        cause: "Our Hexapod's dampers are scaled by 4/6 as in 6.2.3 and its reconstructed cube \
-                geometry leaves it behind the Trapezoid in the rocking bands.",
+        cause: "Not established. With its forces scaled by 4/6 (6.2.3; here the whole damper \
+                force, zero-field part included, since the text does not say which) the Hexapod \
+                comes out behind the Vertical and Trapezoid layouts in every band; its cube \
+                geometry has no free parameter in the identification.",
     });
     let (b8, b10) = (best(8)?, best(10)?);
     let m7 = configurations(o, 7)?;
@@ -556,8 +567,8 @@ fn configurations_rows(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
             count(&[b8 == 2, b10 == 2, order.iter().position(|i| *i == 2).unwrap_or(4) < 2]),
             3,
         ),
-        cause: "The Trapezoid's reconstructed floor points (chosen after looking at table 6.1) \
-                decide its rank; see table 6.2.",
+        cause: "The Trapezoid's rank rests on its identified radii; see \
+                table 6.2.",
     });
     Ok(())
 }
@@ -645,9 +656,11 @@ fn control(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "same".into(),
         ours: format!("ratios {r5:.2}, {r7:.2}"),
         status: Status::of(count(&[(r5 - 1.0).abs() < 0.05, (r7 - 1.0).abs() < 0.05]), 2),
-        cause: "The reconstructed centralized gains (rotations at about three times the decentralized \
-                law's rocking damping) make the centralized law command force more of the time; \
-                the clipped, lagging dampers then transmit more at high frequency (m7).",
+        cause: "Both ratios depend on the reconstructed centralized gains (6.3 gives none): \
+                rotations at about three times the decentralized law's rocking damping make the \
+                centralized law command force more of the time, so the clipped, lagging dampers \
+                transmit more at high frequency (m7), and the extra damping of the rocking \
+                motion that leaks into the vertical band lowers m5.",
     });
     let (r8, r9, r10) = (r(8)?, r(9)?, r(10)?);
     rows.push(Row {
@@ -689,10 +702,10 @@ fn perturbations(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "+5 % and +13 %".into(),
         ours: format!("{} and {}", pct(sky5), pct(off5)),
         status: Status::of(count(&[sky5 < off5, sky5.abs() < 0.15]), 2),
-        cause: "Both changes are larger than the dissertation's; without control our vertical mode is \
-                lightly damped (zero-field c_po = 500 N s/m of 5.2.1.2 at 45 degrees, ζ about \
-                0.07), so its transmissibility is more sensitive to the mass than the \
-                dissertation's. Skyhook is the more robust of the two, as 6.4.1 concludes.",
+        cause: "Not established. Without control ours degrades by about the dissertation's 13 %; \
+                with Skyhook ours degrades more. A candidate: the Skyhook gain is fixed (G = \
+                7000 N s/m, 5.4), so the 600 lb payload is damped at nearly twice the ratio of \
+                the 1200 lb one, which lowers its m̂5 and enlarges the relative change.",
     });
     let hat7 = [o.hat(&p(0), 7)? < o.hat(&p(1), 7)?, o.hat(&p(5), 7)? < o.hat(&p(6), 7)?];
     let (s8h, s8l) = (o.m(&p(5), 8)?, o.m(&p(6), 8)?);
@@ -784,9 +797,9 @@ fn cg_and_temperature(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "0.79 vs 0.76, 0.37 vs 0.36".into(),
         ours: format!("{} (Off), {} (Sky)", pct(off5), pct(sky5)),
         status: Status::of(count(&[off5.abs() < 0.1, sky5.abs() < 0.1]), 2),
-        cause: "With Skyhook our m̂5 band also carries motion of the neighbouring yaw and 2nd rocking modes, \
-                which the CG height changes; without control the change is within the stated \
-                tolerance.",
+        cause: "Without control our m̂5 falls 16 % with the higher CG. Not established; the \
+                vertical band (1.93 Hz) neighbours the yaw band in our Trapezoid, whose motion \
+                the larger rocking inertia changes.",
     });
     let mut sky_better = Vec::new();
     for (sky, off) in [(5, 0), (7, 2)] {

@@ -29,7 +29,7 @@ const CONFIGS: [&str; 5] = ["pyramid", "vertical", "trapezoid", "vee", "hexapod"
 #[command(
     after_help = "Example:\n  mrsim report                 (rewrites docs/validation.md)\n  \
 mrsim report --check         (fails if docs/validation.md is not what the code computes)\n\n\
-Runs everything the document reports — about ten seconds on two cores — with the defaults of\n\
+Runs everything the document reports — about twenty seconds on two cores — with the defaults of\n\
 each command (seed 1, 60 s, 1 ms). Deterministic: the same code gives the same file."
 )]
 pub struct ReportArgs {
@@ -116,6 +116,10 @@ fn modes(v: &mut Values) -> Result<()> {
             v.set(format!("modes.{c}.{k}.zeta"), m.damping_ratio);
             for (j, s) in m.shape.iter().enumerate() {
                 v.set(format!("modes.{c}.{k}.shape{j}"), *s);
+            }
+            // The ratios (6.1) prints: θ/x, φ/y, x/θ, y/φ for the four rocking modes.
+            if let Some((num, den)) = [(4, 0), (3, 1), (0, 4), (1, 3)].get(k) {
+                v.set(format!("modes.{c}.{k}.ratio"), m.shape[*num] / m.shape[*den]);
             }
             v.set(format!("modes.{c}.{k}.rank"), m.controllability_rank as f64);
         }
@@ -304,17 +308,40 @@ fn studies(v: &mut Values) -> Result<()> {
 }
 
 fn floor(kind: Kind, scale: f64) -> Result<models::signals::FloorRecord> {
+    floor_seeded(kind, scale, 1)
+}
+
+fn floor_seeded(kind: Kind, scale: f64, seed: u64) -> Result<models::signals::FloorRecord> {
     let args = FloorArgs {
         kind,
         record: None,
         record_units: None,
         record_highpass: 0.1,
         duration: 60.0,
-        seed: 1,
+        seed,
         dt: 1e-3,
         scale,
     };
     Ok(args.load()?.0)
+}
+
+/// The default experiment of `scripts/run` (Pyramid, Skyhook, delivered floor, 60 s, the scene)
+/// on seeds 1–5: the limit events of 5.5.3 it reports, summed, and its largest m10.
+fn default_runs(v: &mut Values) -> Result<()> {
+    let results = (1..=5u64)
+        .into_par_iter()
+        .map(|seed| {
+            let floor = floor_seeded(Kind::ColoredDelivered, 1.0, seed)?;
+            let case = Case::new(format!("default seed {seed}"), "pyramid", Control::Skyhook);
+            run_unrecorded(&case, &floor, 1e-3, 60_000, Legs::InProcess, Engine::Scene)
+                .with_context(|| format!("the default run, seed {seed}"))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let events: usize = results.iter().map(|r| r.events.len()).sum();
+    let m10 = results.iter().map(|r| r.metrics.display()[9]).fold(0.0, f64::max);
+    v.set("default.events", events as f64);
+    v.set("default.m10_max", m10);
+    Ok(())
 }
 
 /// The floors as rigid paths: the record's own metrics at the (6.1) frequencies, the bands of
@@ -352,6 +379,7 @@ fn rigid_paths(v: &mut Values) -> Result<()> {
 
 fn runs(v: &mut Values) -> Result<()> {
     rigid_paths(v)?;
+    default_runs(v)?;
     let delivered = floor(Kind::ColoredDelivered, 1.0)?;
     let launch = floor(Kind::Launch, 1.0)?;
     let colored = floor(Kind::Colored, 1.0)?;
@@ -406,6 +434,36 @@ fn runs(v: &mut Values) -> Result<()> {
     }
     v.set("t54.cut_min_pct", cuts.iter().copied().fold(f64::INFINITY, f64::min));
     v.set("t54.cut_max_pct", cuts.iter().copied().fold(f64::NEG_INFINITY, f64::max));
+    // Table 5.4's model column (m1, m3–m8 for Off, Skyhook, SMC) and experiment m8: the largest
+    // factor between ours and the model, and the largest m8 difference from the experiment.
+    let model = [
+        ("off", [0.124, 0.077, 0.079, 0.125, 0.124, 0.040, 0.406], 0.494),
+        ("skyhook", [0.089, 0.045, 0.040, 0.041, 0.091, 0.105, 0.492], 0.449),
+        ("smc", [0.094, 0.052, 0.043, 0.056, 0.131, 0.074, 0.417], 0.431),
+    ];
+    for (engine, key) in
+        [("scene", "t54.model_factor_max"), ("reference", "t54.model_factor_max_ref")]
+    {
+        let mut worst: f64 = 1.0;
+        let mut beyond = Vec::new();
+        for (c, column, _) in &model {
+            for (k, theirs) in [1, 3, 4, 5, 6, 7, 8].iter().zip(column) {
+                let r = v.get(&format!("t54.{engine}.{c}.m{k}"))? / theirs;
+                worst = worst.max(r.max(1.0 / r));
+                if r.max(1.0 / r) > 1.5 {
+                    beyond.push(format!("{c} m{k} ({r:.2}×)"));
+                }
+            }
+        }
+        v.set(key, worst);
+        let text = if beyond.is_empty() { "none".to_string() } else { beyond.join(", ") };
+        v.1.insert(format!("t54_beyond_1_5_{engine}"), text);
+    }
+    let mut m8: f64 = 0.0;
+    for (c, _, exp) in &model {
+        m8 = m8.max((v.get(&format!("t54.scene.{c}.m8"))? / exp - 1.0).abs());
+    }
+    v.set("t54.m8_exp_max_pct", 100.0 * m8);
     // Table 5.4's m9 is printed as g but its numbers are m/s² (34.346 / 9.807 = 3.50 g against
     // table 5.2's Rigid 3.46 g): the dissertation's values converted once, here.
     for (key, value) in [
@@ -459,6 +517,7 @@ fn hat_derivation(v: &mut Values) {
 /// Runs `mrsim report`.
 pub fn run(a: &ReportArgs) -> Result<()> {
     let mut v = Values::default();
+    identification(&mut v)?;
     modes(&mut v)?;
     seat(&mut v)?;
     studies(&mut v)?;
@@ -490,5 +549,86 @@ pub fn run(a: &ReportArgs) -> Result<()> {
     }
     std::fs::write(&a.out, text).with_context(|| format!("cannot write {}", a.out.display()))?;
     say!("wrote {} ({} numbers computed)", a.out.display(), v.0.len());
+    Ok(())
+}
+
+/// The identification of urdf/identify.py (urdf/identified.json, compiled in with the URDFs it
+/// wrote) as markdown: parameters, targets, identifiability.
+fn identification(v: &mut Values) -> Result<()> {
+    let json: serde_json::Value =
+        serde_json::from_str(include_str!("../../../urdf/identified.json"))
+            .context("urdf/identified.json is not JSON")?;
+    let num = |x: &serde_json::Value| x.as_f64().unwrap_or(f64::NAN);
+    let mut s = String::from(
+        "| parameter | layouts | documented | bounds | identified | status | source of value and bounds |\n\
+         |---|---|---:|---|---:|---|---|\n",
+    );
+    let params = json["parameters"].as_object().context("identified.json: no parameters")?;
+    for (name, p) in params {
+        let unit = p["unit"].as_str().unwrap_or("");
+        let (scale, shown) = if unit == "N/m" { (1e-3, "kN/m") } else { (1.0, unit) };
+        s += &format!(
+            "| `{name}` | {} | {:.4} | [{:.4}, {:.4}] {shown} | **{:.4}** {shown} | {} | {} |\n",
+            p["configuration"].as_str().unwrap_or(""),
+            num(&p["documented"]) * scale,
+            num(&p["lower"]) * scale,
+            num(&p["upper"]) * scale,
+            num(&p["value"]) * scale,
+            p["status"].as_str().unwrap_or(""),
+            p["source"].as_str().unwrap_or("")
+        );
+        v.set(format!("ident.{name}"), num(&p["value"]));
+    }
+    v.1.insert("identification_parameters".into(), s);
+    let mut t = String::from(
+        "| layout | target | dissertation | identified model | within tolerance |\n|---|---|---:|---:|---|\n",
+    );
+    let mut missed = 0;
+    let targets = json["targets"].as_array().context("identified.json: no targets")?;
+    for r in targets {
+        let residual = num(&r["weighted_residual"]);
+        let ok = residual.abs() <= 1.0 + 1e-9;
+        missed += usize::from(!ok);
+        t += &format!(
+            "| {} | {} | {:.3} | {:.3} | {} |\n",
+            r["configuration"].as_str().unwrap_or(""),
+            r["quantity"].as_str().unwrap_or(""),
+            num(&r["target"]),
+            num(&r["model"]),
+            if ok { "yes".to_string() } else { format!("**no** ({residual:+.1} tolerances)") }
+        );
+    }
+    v.1.insert("identification_targets".into(), t);
+    v.set("ident.targets", targets.len() as f64);
+    v.set("ident.missed", missed as f64);
+    v.set("ident.cost", num(&json["cost"]));
+    let ident = &json["identifiability"];
+    let list = |key: &str| -> String {
+        ident[key]
+            .as_array()
+            .map(|a| {
+                a.iter()
+                    .filter_map(|x| x.as_str())
+                    .map(|x| format!("`{x}`"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            })
+            .unwrap_or_default()
+    };
+    let sv = ident["interior_singular_values"]
+        .as_array()
+        .map(|a| a.iter().map(|x| format!("{:.2}", num(x))).collect::<Vec<_>>().join(", "))
+        .unwrap_or_default();
+    v.1.insert(
+        "identification_identifiability".into(),
+        format!(
+            "On a bound (the constraint binds): {}. Held at the documented value (the targets do \
+             not determine it): {}. The interior parameters' Jacobian (residuals in tolerances, \
+             parameters in bound widths) has singular values {sv} and condition number {:.1}.",
+            list("on_bound"),
+            list("held"),
+            num(&ident["interior_condition_number"])
+        ),
+    );
     Ok(())
 }
