@@ -1,81 +1,10 @@
-//! Suspension configurations: the built-in URDF files of `urdf/` or a user's file, and damper
-//! data sets by name or path.
+//! Payload-variant options of the commands that take a configuration; the configurations and
+//! data sets themselves are `cosim::configurations`.
 
-use anyhow::{Context, Result, bail};
-use models::damper::DamperDataSet;
+pub use cosim::configurations::*;
+
+use anyhow::{Result, bail};
 use models::suspension::Suspension;
-use std::path::Path;
-
-/// The configurations of chapters 5–6, compiled in from `urdf/`.
-pub const BUILTIN: [(&str, &str); 5] = [
-    ("pyramid", include_str!("../urdf/pyramid.urdf")),
-    ("vertical", include_str!("../urdf/vertical.urdf")),
-    ("trapezoid", include_str!("../urdf/trapezoid.urdf")),
-    ("vee", include_str!("../urdf/vee.urdf")),
-    ("hexapod", include_str!("../urdf/hexapod.urdf")),
-];
-
-/// Whether a data-set spec names a TOML file rather than a built-in data set.
-fn is_dataset_path(spec: &str) -> bool {
-    spec.ends_with(".toml") || spec.contains('/')
-}
-
-/// A damper data set: a built-in name, or the path of a TOML file.
-pub fn dataset(spec: &str) -> Result<DamperDataSet> {
-    if !is_dataset_path(spec) {
-        return Ok(DamperDataSet::builtin(spec)?);
-    }
-    let text = std::fs::read_to_string(spec)
-        .with_context(|| format!("cannot read damper data set {spec}"))?;
-    Ok(DamperDataSet::from_toml(spec, &text)?)
-}
-
-/// A suspension by built-in name or URDF path, with its dampers' zero-field parameters at
-/// `temperature_c`.
-pub fn suspension(spec: &str, temperature_c: f64) -> Result<Suspension> {
-    let (origin, text, base) = match BUILTIN.iter().find(|(n, _)| *n == spec) {
-        Some((name, text)) => (format!("urdf/{name}.urdf"), text.to_string(), None),
-        None => {
-            let path = Path::new(spec);
-            if !path.exists() {
-                let names: Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
-                bail!(
-                    "unknown configuration `{spec}`: give one of {} or the path of a URDF file",
-                    names.join(", ")
-                );
-            }
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("cannot read {}", path.display()))?;
-            (path.display().to_string(), text, path.parent().map(Path::to_path_buf))
-        }
-    };
-    let mut sus = Suspension::from_urdf(&origin, &text)?;
-    // A data-set path in the URDF is relative to the URDF's folder: resolve it once here, so
-    // every later lookup (plants, legs, the FMU's parameter) reads the same file.
-    if let Some(b) = &base {
-        for d in &mut sus.dampers {
-            if is_dataset_path(&d.dataset) && Path::new(&d.dataset).is_relative() {
-                d.dataset = b.join(&d.dataset).display().to_string();
-            }
-        }
-    }
-    sus.with_damper_parameters(temperature_c, dataset)
-        .with_context(|| format!("{origin}: damper data set"))
-}
-
-/// Inertia about the CG of the GSE cabinet for the payload variants of 5.5.2 and 6.4:
-/// (mass [kg], CG height as a fraction of the cabinet height) → diag(Ixx, Iyy, Izz) [kg m²].
-pub fn dissertation_inertia(mass_kg: f64, cg_fraction: f64) -> Option<[f64; 3]> {
-    let close = |a: f64, b: f64| (a - b).abs() < 1e-6 * b.abs().max(1.0);
-    [
-        (544.0, 1.0 / 3.0, [200.0, 214.0, 68.0]), // 5.5.2
-        (544.0, 0.5, [311.0, 325.0, 68.0]),       // 6.4.2
-        (272.0, 1.0 / 3.0, [162.0, 176.0, 51.0]), // 6.4.1
-    ]
-    .into_iter()
-    .find(|(m, f, _)| close(*m, mass_kg) && (f - cg_fraction).abs() < 1e-3)
-    .map(|(_, _, i)| i)
-}
 
 /// The payload-variant options shared by the commands that take a configuration: mass, CG height
 /// and inertia, as overrides of the URDF's payload (6.4), never copies of the file.

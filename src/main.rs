@@ -14,10 +14,8 @@ macro_rules! say {
 mod cli;
 mod config;
 mod floor;
-mod master;
 mod metrics_table;
 mod plot;
-mod study;
 
 use clap::{CommandFactory, FromArgMatches};
 use std::process::ExitCode;

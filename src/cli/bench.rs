@@ -5,9 +5,9 @@
 //! so ratios measured in the same run are what to compare.
 
 use crate::cli::seat::{self, FrictionArg, OccupantArg, SeatArgs, SeatControl};
-use crate::master::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
 use anyhow::{Context, Result, ensure};
 use clap::Args;
+use cosim::legs::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
 use models::control::{ControlMode, Skyhook};
 use models::damper::DamperDataSet;
 use models::leg::{DamperLeg, LegConfig, LegInputs};
@@ -179,9 +179,9 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     // 1 and 3: the default 60 s experiment as a co-simulation through the FMUs and in process,
     // and the same 4-leg co-simulation driven by fmpy with a NumPy plant.
     let case =
-        crate::study::Case::new("pyramid, Skyhook", "pyramid", crate::study::Control::Skyhook);
-    let sus = crate::study::suspension(&case)?;
-    let cosim_settings = crate::study::Settings {
+        cosim::study::Case::new("pyramid, Skyhook", "pyramid", cosim::study::Control::Skyhook);
+    let sus = cosim::study::suspension(&case)?;
+    let cosim_settings = cosim::study::Settings {
         duration_s: 60.0,
         dt: 1e-3,
         seed: 1,
@@ -190,18 +190,17 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let cosim_floor =
         models::signals::synthesize(&cosim_settings.disturbance.spectrum(), 60.0, 1e-3, 1);
     let mut rtf = [0.0; 2];
-    for (k, legs) in [crate::master::run::Legs::Fmu(fmu_path), crate::master::run::Legs::InProcess]
-        .into_iter()
-        .enumerate()
+    for (k, legs) in
+        [cosim::run::Legs::Fmu(fmu_path), cosim::run::Legs::InProcess].into_iter().enumerate()
     {
         let start = Instant::now();
-        crate::master::run::run_unrecorded(
+        cosim::run::run_unrecorded(
             &case,
             &cosim_floor,
             1e-3,
             60_000,
             legs,
-            crate::master::plant::Engine::Reference,
+            cosim::plant::Engine::Reference,
         )?;
         rtf[k] = 60.0 / start.elapsed().as_secs_f64();
     }
@@ -210,18 +209,15 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     // the loop's breakdown.
     let mut scene_rtf = [0.0; 2];
     let mut breakdown = None;
-    for (k, legs) in [crate::master::run::Legs::Fmu(fmu_path), crate::master::run::Legs::InProcess]
-        .into_iter()
-        .enumerate()
+    for (k, legs) in
+        [cosim::run::Legs::Fmu(fmu_path), cosim::run::Legs::InProcess].into_iter().enumerate()
     {
         let rrd = dir.join(format!("bench{k}.rrd"));
         let start = Instant::now();
-        let mut recorder = viewer::RunRecorder::create(&rrd, &crate::master::run::layout(&sus)?)?;
-        let options = crate::master::run::RunOptions {
-            engine: crate::master::plant::Engine::Scene,
-            record_every: 10,
-        };
-        let outcome = crate::master::run::run(
+        let mut recorder = viewer::RunRecorder::create(&rrd, &cosim::run::layout(&sus)?)?;
+        let options =
+            cosim::run::RunOptions { engine: cosim::plant::Engine::Scene, record_every: 10 };
+        let outcome = cosim::run::run(
             &case,
             &cosim_floor,
             1e-3,
@@ -241,7 +237,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         }
     }
     let (tm, finish_s, scene_total_s) = breakdown.context("the FMU run")?;
-    let mut plant_json = crate::master::run::plant_for(&case, &sus)?.export();
+    let mut plant_json = cosim::run::plant_for(&case, &sus)?.export();
     plant_json["dt"] = json!(1e-3);
     plant_json["floor"] =
         json!({"disp": cosim_floor.disp, "vel": cosim_floor.vel, "acc": cosim_floor.acc});
@@ -260,9 +256,9 @@ pub fn run(a: &BenchArgs) -> Result<()> {
 
     // 1 (reference model only): the default 60 s experiment's real-time factor, on the floor
     // `mrsim study` synthesizes for the same settings.
-    let floor = crate::study::floor(&cosim_settings);
+    let floor = cosim::study::floor(&cosim_settings);
     let start = Instant::now();
-    crate::study::run_case(&case, &cosim_settings, &floor)?;
+    cosim::study::run_case(&case, &cosim_settings, &floor)?;
     let reference_rtf = 60.0 / start.elapsed().as_secs_f64();
 
     let figures = json!({

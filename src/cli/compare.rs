@@ -3,12 +3,12 @@
 //! shape of table 6.2, with radar plots; the cases run in parallel over the cores.
 
 use crate::cli::disturbance::FloorArgs;
-use crate::master::plant::Engine;
-use crate::master::run::{Legs, run_unrecorded};
-use crate::study::{Case, Control};
 use crate::{metrics_table, plot};
 use anyhow::{Context, Result, ensure};
 use clap::Args;
+use cosim::plant::Engine;
+use cosim::run::{Legs, run_unrecorded};
+use cosim::study::{Case, Control};
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -57,7 +57,7 @@ pub struct CompareArgs {
 struct Row {
     config: String,
     control: Control,
-    outcome: crate::master::run::RunOutcome,
+    outcome: cosim::run::RunOutcome,
     wall_s: f64,
 }
 

@@ -135,7 +135,7 @@ pub fn package_with(out: &Path, binary: &Path, method: zip::CompressionMethod) -
 /// Drives every control mode of the FMU at `path` and of the library with the same inputs for
 /// 2000 steps of 1 ms; returns the number of compared values. Any difference is an error.
 pub fn cross_check(path: &Path) -> Result<usize> {
-    use crate::master::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
+    use cosim::legs::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
     use models::leg::{DamperLeg, LegConfig, LegInputs};
     let fmu = DamperFmu::load(path)?;
     let mut compared = 0;
@@ -189,7 +189,7 @@ pub fn cross_check(path: &Path) -> Result<usize> {
 /// Runs `mrsim fmu`.
 pub fn run(a: &FmuArgs) -> Result<()> {
     if let Some(path) = &a.check {
-        crate::master::DamperFmu::load(path)?;
+        cosim::legs::DamperFmu::load(path)?;
         say!("{}: declares every documented input and output", path.display());
         // Ours (same GUID, so the same variable table) can also be held against the library.
         let description = std::fs::File::open(path)

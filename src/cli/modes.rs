@@ -91,7 +91,7 @@ pub fn run(a: &ModesArgs) -> Result<()> {
                 !a.gravity_stiffness,
                 "--gravity-stiffness applies to the reference model; the scene always has gravity"
             );
-            let rest = crate::master::run::rest_forces(&sus, a.temperature)?;
+            let rest = cosim::run::rest_forces(&sus, a.temperature)?;
             let scene = scene::Scene::new(&sus, &rest, scene::SceneOptions::default())
                 .with_context(|| format!("the Rapier scene of {}", a.config))?;
             let a =

@@ -2,12 +2,13 @@
 //! the `fmi` crate) coupled to the plant — with the metrics of table 5.1 as table and JSON.
 
 use crate::cli::disturbance::FloorArgs;
-use crate::master::plant::Engine;
-use crate::master::run::{Legs, RunOptions, layout, run as co_simulate};
-use crate::study::{Case, Control};
 use crate::{config, metrics_table};
 use anyhow::{Context, Result, ensure};
 use clap::Args;
+use cosim::plant::Engine;
+use cosim::run::{Legs, layout};
+use cosim::study::Control;
+use cosim::{CoSim, Observer};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -188,6 +189,41 @@ struct Pose {
     time_s: f64,
 }
 
+/// What `mrsim run` watches a co-simulation with: the progress bar, the recording and the JSON
+/// trajectory.
+struct RunObserver<'a> {
+    bar: &'a indicatif::ProgressBar,
+    recorder: Option<&'a mut viewer::RunRecorder>,
+    trajectory: Option<&'a mut Vec<Pose>>,
+    every: usize,
+}
+
+impl Observer for RunObserver<'_> {
+    fn frame_every(&self) -> usize {
+        self.every
+    }
+
+    fn progress(&mut self, step: usize, _steps: usize) {
+        if step.is_multiple_of(1000) {
+            self.bar.set_position(step as u64);
+        }
+    }
+
+    fn frame(&mut self, f: &viewer::Frame) -> Result<()> {
+        if let Some(t) = self.trajectory.as_mut() {
+            t.push(Pose {
+                position_m: f.cabinet_translation_m,
+                quaternion_xyzw: f.cabinet_quaternion_xyzw,
+                time_s: f.time_s,
+            });
+        }
+        if let Some(r) = self.recorder.as_mut() {
+            r.log_frame(f)?;
+        }
+        Ok(())
+    }
+}
+
 /// Runs `mrsim run`.
 pub fn run(a: &RunArgs) -> Result<()> {
     // Stale outputs of an earlier run must not survive a failed one looking complete: remove
@@ -202,11 +238,11 @@ pub fn run(a: &RunArgs) -> Result<()> {
         "--record-hz must be a positive number of frames per second, got {}",
         a.record_hz
     );
-    let mut case = Case::new(format!("{} {:?}", a.config, a.control), &a.config, a.control);
-    case.temperature_c = a.temperature;
-    case.characterization_c = a.char_temperature;
     let base = config::suspension(&a.config, a.temperature)?;
-    case.payload = a.payload.variant(&base)?;
+    let mut scenario = cosim::Scenario::new(&a.config, a.control).with_temperature(a.temperature);
+    scenario.characterization_c = a.char_temperature;
+    scenario.payload = a.payload.variant(&base)?;
+    let case = scenario.case(format!("{} {:?}", a.config, a.control));
     let (floor, _, floor_name) = a.floor.load()?;
     let dt = a.floor.dt;
     let duration = if a.floor.record.is_some() { floor.duration() } else { a.floor.duration };
@@ -231,40 +267,26 @@ pub fn run(a: &RunArgs) -> Result<()> {
     } else {
         indicatif::ProgressBar::hidden()
     };
-    let sus = crate::study::adapt(base, &case)?;
+    let sus = cosim::study::adapt(base, &case)?;
     let mut recorder =
         if a.no_rrd { None } else { Some(viewer::RunRecorder::create(&a.rrd, &layout(&sus)?)?) };
     let record_every = ((1.0 / a.record_hz) / dt).round().max(1.0) as usize;
     let mut trajectory = Vec::new();
-    let options = RunOptions { engine: a.engine, record_every };
     let start = Instant::now();
-    let outcome = co_simulate(
-        &case,
-        &floor,
-        dt,
-        steps,
-        legs,
-        options,
-        |k| {
-            if k % 1000 == 0 {
-                bar.set_position(k as u64);
-            }
-        },
-        |f| {
-            if a.json.is_some() {
-                trajectory.push(Pose {
-                    position_m: f.cabinet_translation_m,
-                    quaternion_xyzw: f.cabinet_quaternion_xyzw,
-                    time_s: f.time_s,
-                });
-            }
-            if let Some(r) = recorder.as_mut() {
-                r.log_frame(f)?;
-            }
-            Ok(())
-        },
-    )
-    .with_context(|| format!("co-simulation of {}", case.label));
+    let sim = CoSim::builder(&scenario)
+        .legs(legs)
+        .plant(a.engine)
+        .floor(&floor)
+        .duration(steps as f64 * dt)
+        .build()?;
+    let mut observer = RunObserver {
+        bar: &bar,
+        recorder: recorder.as_mut(),
+        trajectory: a.json.is_some().then_some(&mut trajectory),
+        every: record_every,
+    };
+    let outcome =
+        sim.run(&mut observer).with_context(|| format!("co-simulation of {}", case.label));
     let outcome = match outcome {
         Ok(o) => o,
         Err(e) => {

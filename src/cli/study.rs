@@ -3,10 +3,10 @@
 //! temperature perturbations (tables 6.4–6.6) and the passive baseline (table 6.3).
 
 use crate::cli::disturbance::Kind;
-use crate::study::{self, Case, CaseResult, Control, Settings};
 use crate::{config, metrics_table, plot};
 use anyhow::{Context, Result, ensure};
 use clap::{Args, Subcommand};
+use cosim::study::{self, Case, CaseResult, Control, Settings};
 use rayon::prelude::*;
 use std::path::PathBuf;
 

@@ -9,11 +9,11 @@ use crate::cli::disturbance::{FloorArgs, Kind};
 use crate::cli::seat::{FrictionArg, OccupantArg, SeatArgs, SeatControl};
 use crate::cli::study::{self, Study, StudyArgs};
 use crate::config;
-use crate::master::plant::Engine;
-use crate::master::run::{Legs, rest_forces, run_unrecorded};
-use crate::study::{Case, Control};
 use anyhow::{Context, Result, bail};
 use clap::Args;
+use cosim::plant::Engine;
+use cosim::run::{Legs, rest_forces, run_unrecorded};
+use cosim::study::{Case, Control};
 use models::control::Skyhook;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
@@ -190,8 +190,8 @@ const CONTROL_SEEDS: std::ops::RangeInclusive<u64> = 2..=5;
 
 /// The decentralized and centralized cases of a control study's results.
 fn control_pair(
-    r: &[crate::study::CaseResult],
-) -> Result<(&crate::study::CaseResult, &crate::study::CaseResult)> {
+    r: &[cosim::study::CaseResult],
+) -> Result<(&cosim::study::CaseResult, &cosim::study::CaseResult)> {
     let find = |label: &str| {
         r.iter()
             .find(|c| c.label == label)
@@ -234,7 +234,7 @@ fn control_study(v: &mut Values, args: &dyn Fn() -> StudyArgs) -> Result<()> {
     // The sizing rules compared on seed 1: the rule in use, its two predecessors' rotational
     // sizing (the diagonal of the decentralized law's damping) and chapter 3's ζ = 1, and x, y
     // sized like the rotations.
-    let sus = crate::study::suspension(&Case::new("", "trapezoid", Control::CentralSkyhook))?;
+    let sus = cosim::study::suspension(&Case::new("", "trapezoid", Control::CentralSkyhook))?;
     let g = Skyhook::default().gain_n_s_per_m;
     let d = Skyhook::default().generalized_damping(&sus);
     let c = sus.diagonal_critical_damping();
@@ -250,13 +250,13 @@ fn control_study(v: &mut Values, args: &dyn Fn() -> StudyArgs) -> Result<()> {
         ("zeta_one", [sized[0], sized[1], sized[2], c[3], c[4], c[5]]),
         ("xy_at_zeta", [zeta_z * c[0], zeta_z * c[1], sized[2], sized[3], sized[4], sized[5]]),
     ];
-    let floor = crate::study::floor(&settings);
+    let floor = cosim::study::floor(&settings);
     let results: Vec<_> = variants
         .par_iter()
         .map(|(name, gains)| {
             let mut case = Case::new(*name, "trapezoid", Control::CentralSkyhook);
             case.central_gains = Some(*gains);
-            crate::study::run_case(&case, &settings, &floor).with_context(|| name.to_string())
+            cosim::study::run_case(&case, &settings, &floor).with_context(|| name.to_string())
         })
         .collect::<Result<_>>()?;
     let base = dec.metrics.display();

@@ -2,9 +2,9 @@
 //! each leg's inputs, reads its force (direct feedthrough), steps the legs, applies the forces to
 //! the plant and steps it. Centralized Skyhook runs here and drives the legs in force-command mode.
 
-use super::plant::{Engine, Plant, ReferencePlant, ScenePlant};
-use super::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
-use crate::config;
+use crate::configurations as config;
+use crate::legs::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
+use crate::plant::{Engine, Plant, ReferencePlant, ScenePlant};
 use crate::study::{Case, Control, CornerRecord, suspension};
 use anyhow::{Context, Result};
 use models::control::{CentralizedSkyhook, Skyhook, sensors::CentralSignals};
@@ -19,6 +19,7 @@ use std::path::Path;
 use std::time::Instant;
 
 /// How the legs are run.
+#[derive(Debug, Clone, Copy)]
 pub enum Legs<'a> {
     /// One instance per leg of this FMU.
     Fmu(&'a Path),

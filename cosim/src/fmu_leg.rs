@@ -1,7 +1,7 @@
 //! A damper-leg FMU loaded through the `fmi` crate: ours or any third-party FMU with the
 //! documented inputs and outputs.
 
-use super::LegUnit;
+use crate::legs::LegUnit;
 use anyhow::{Context, Result, bail};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};

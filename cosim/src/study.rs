@@ -3,7 +3,7 @@
 //! configuration, payload, damper temperature, control law and floor disturbance; its result is
 //! the metric set of table 5.1 at the cabinet top corner.
 
-use crate::config;
+use crate::configurations as config;
 use anyhow::{Context, Result, bail};
 use models::control::{CentralizedSkyhook, ControlMode, LegController, Skyhook, SlidingMode};
 use models::damper::{DamperDataSet, LumpedDamper};
@@ -15,7 +15,8 @@ use nalgebra::Vector3;
 use serde::Serialize;
 
 /// Control of a case.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Control {
     /// Control Off (0 A).

@@ -2,9 +2,7 @@
 //! FMU loaded with the `fmi` crate exactly as any FMI importer would ([`FmuLeg`]), or — only to
 //! cross-check the FMU — by calling the library in process ([`InProcessLeg`]).
 
-mod fmu_leg;
-
-pub use fmu_leg::{DamperFmu, LegParameters};
+pub use crate::fmu_leg::{DamperFmu, LegParameters};
 
 use anyhow::Result;
 use models::leg::{DamperLeg, LegInputs, LegOutputs};
@@ -48,6 +46,3 @@ impl LegUnit for InProcessLeg {
         Ok(self.leg.step(&self.inputs, h)?)
     }
 }
-
-pub mod plant;
-pub mod run;

@@ -1,0 +1,210 @@
+//! The co-simulation as a value, built in Rapier's builder style: a [`Scenario`] says what is
+//! simulated (configuration, payload, temperatures, control law), the builder says how (plant,
+//! legs, floor, step), and [`CoSim::run`] steps it, handing progress and recorded frames to an
+//! [`Observer`].
+//!
+//! A [`Scenario`] has no study-only options (force scaling, damper or gain overrides), so a
+//! co-simulation cannot be asked for them: they belong to [`crate::study::Case`].
+
+use crate::plant::Engine;
+use crate::run::{Legs, RunOptions, RunOutcome, run};
+use crate::study::{Case, Control};
+use anyhow::{Result, ensure};
+use models::signals::FloorRecord;
+
+/// What a co-simulation simulates.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scenario {
+    /// Configuration: a built-in name (`pyramid`, …) or a URDF path.
+    pub config: String,
+    /// The control law.
+    pub control: Control,
+    /// Payload mass [kg], CG height fraction and inertia diagonal [kg m²], if overridden (6.4).
+    pub payload: Option<(f64, f64, [f64; 3])>,
+    /// Damper operating temperature [°C].
+    pub temperature_c: f64,
+    /// Temperature the controller's inverse model was characterized at [°C] (3.5.3).
+    pub characterization_c: f64,
+}
+
+impl Scenario {
+    /// `config` under `control` with the dissertation's defaults: 544 kg, CG at 1/3, dampers at
+    /// 25 °C characterized at 50 °C (5.5.2, 3.5.3).
+    pub fn new(config: impl Into<String>, control: Control) -> Self {
+        let case = Case::new("", "", control);
+        Self {
+            config: config.into(),
+            control,
+            payload: None,
+            temperature_c: case.temperature_c,
+            characterization_c: case.characterization_c,
+        }
+    }
+
+    /// The same scenario at another damper temperature [°C].
+    pub fn with_temperature(mut self, temperature_c: f64) -> Self {
+        self.temperature_c = temperature_c;
+        self
+    }
+
+    /// The same scenario with another payload: mass [kg], CG height fraction, inertia diagonal.
+    pub fn with_payload(mut self, mass_kg: f64, cg_fraction: f64, inertia: [f64; 3]) -> Self {
+        self.payload = Some((mass_kg, cg_fraction, inertia));
+        self
+    }
+
+    /// The study case this scenario is (no study-only options).
+    pub fn case(&self, label: impl Into<String>) -> Case {
+        let mut case = Case::new(label, &self.config, self.control);
+        case.payload = self.payload;
+        case.temperature_c = self.temperature_c;
+        case.characterization_c = self.characterization_c;
+        case
+    }
+}
+
+/// What a running co-simulation reports to: progress, recorded frames. Every method has a
+/// default that ignores the report, so an observer implements only what it needs.
+pub trait Observer {
+    /// Every this many steps the run builds a [`viewer::Frame`] and calls [`Observer::frame`]
+    /// (0: never, the default: no frame is built).
+    fn frame_every(&self) -> usize {
+        0
+    }
+
+    /// Called after step `step` (from 0) of `steps`.
+    fn progress(&mut self, _step: usize, _steps: usize) {}
+
+    /// A recorded state; an error ends the run with it.
+    fn frame(&mut self, _frame: &viewer::Frame) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// The observer that ignores everything.
+impl Observer for () {}
+
+/// Builds a [`CoSim`].
+#[derive(Clone, Copy)]
+pub struct CoSimBuilder<'a> {
+    scenario: &'a Scenario,
+    legs: Legs<'a>,
+    engine: Engine,
+    floor: Option<&'a FloorRecord>,
+    duration_s: Option<f64>,
+}
+
+/// A validated co-simulation: a scenario on a plant with its legs, under a floor record stepped
+/// at the record's sample period.
+#[derive(Clone, Copy)]
+pub struct CoSim<'a> {
+    scenario: &'a Scenario,
+    legs: Legs<'a>,
+    engine: Engine,
+    floor: &'a FloorRecord,
+    steps: usize,
+}
+
+impl<'a> CoSim<'a> {
+    /// A builder for `scenario`: the Rapier scene with the legs in process until told otherwise;
+    /// a floor is required.
+    ///
+    /// ```no_run
+    /// use cosim::{CoSim, Scenario};
+    /// use cosim::study::Control;
+    /// use models::signals::{DisturbanceKind, synthesize};
+    ///
+    /// let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), 10.0, 1e-3, 1);
+    /// let scenario = Scenario::new("pyramid", Control::Skyhook);
+    /// let outcome = CoSim::builder(&scenario).floor(&floor).build()?.run(&mut ())?;
+    /// println!("m8 = {:.3} g", outcome.metrics.display()[7]);
+    /// # Ok::<(), anyhow::Error>(())
+    /// ```
+    pub fn builder(scenario: &'a Scenario) -> CoSimBuilder<'a> {
+        CoSimBuilder {
+            scenario,
+            legs: Legs::InProcess,
+            engine: Engine::Scene,
+            floor: None,
+            duration_s: None,
+        }
+    }
+
+    /// The number of communication steps.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// Runs the co-simulation, reporting to `observer`.
+    pub fn run(&self, observer: &mut dyn Observer) -> Result<RunOutcome> {
+        let case = self.scenario.case(&self.scenario.config);
+        let options = RunOptions { engine: self.engine, record_every: observer.frame_every() };
+        let steps = self.steps;
+        // The loop takes two callbacks; both reach the one observer, one at a time.
+        let observer = std::cell::RefCell::new(observer);
+        run(
+            &case,
+            self.floor,
+            self.floor.dt,
+            steps,
+            self.legs,
+            options,
+            |k| observer.borrow_mut().progress(k, steps),
+            |f| observer.borrow_mut().frame(f),
+        )
+    }
+}
+
+impl<'a> CoSimBuilder<'a> {
+    /// The damper legs: FMU instances or the library in process.
+    pub fn legs(mut self, legs: Legs<'a>) -> Self {
+        self.legs = legs;
+        self
+    }
+
+    /// The plant: the Rapier scene or the reference plant of chapter 4.
+    pub fn plant(mut self, engine: Engine) -> Self {
+        self.engine = engine;
+        self
+    }
+
+    /// The floor motion; the co-simulation steps at its sample period.
+    pub fn floor(mut self, floor: &'a FloorRecord) -> Self {
+        self.floor = Some(floor);
+        self
+    }
+
+    /// Simulated time [s] (default: the whole floor record).
+    pub fn duration(mut self, duration_s: f64) -> Self {
+        self.duration_s = Some(duration_s);
+        self
+    }
+
+    /// Checks the options and fixes the number of steps.
+    pub fn build(self) -> Result<CoSim<'a>> {
+        let Some(floor) = self.floor else {
+            anyhow::bail!("a co-simulation needs a floor motion (CoSimBuilder::floor)")
+        };
+        ensure!(
+            floor.dt.is_finite() && floor.dt > 0.0 && floor.len() >= 2,
+            "the floor record needs a positive sample period and at least two samples"
+        );
+        // The record is periodic over its length (models::signals::synthesize), so the run may
+        // take every one of its samples.
+        let available = floor.len();
+        let steps = match self.duration_s {
+            None => available,
+            Some(d) => {
+                ensure!(d.is_finite() && d > 0.0, "the duration must be positive, got {d} s");
+                let steps = (d / floor.dt).round() as usize;
+                ensure!(
+                    steps <= available,
+                    "the floor record lasts {} s, shorter than the {d} s asked for",
+                    available as f64 * floor.dt
+                );
+                steps.max(1)
+            }
+        };
+        Ok(CoSim { scenario: self.scenario, legs: self.legs, engine: self.engine, floor, steps })
+    }
+}

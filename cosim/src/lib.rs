@@ -1,0 +1,39 @@
+//! The mrsim co-simulation engine: a suspension plant (the Rapier scene or the small-angle
+//! reference plant of chapter 4) stepped together with one damper leg per MR damper — each leg an
+//! FMU loaded through the `fmi` crate, as any importer would, or the library in process — plus the
+//! chapter 6 studies on the reference model. Every `mrsim` command that simulates calls this
+//! crate; the binary only parses arguments and prints.
+//!
+//! ```no_run
+//! use cosim::plant::Engine;
+//! use cosim::run::Legs;
+//! use cosim::study::Control;
+//! use cosim::{CoSim, Scenario};
+//! use models::signals::{DisturbanceKind, synthesize};
+//!
+//! let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), 10.0, 1e-3, 1);
+//! let scenario = Scenario::new("pyramid", Control::Skyhook);
+//! let sim = CoSim::builder(&scenario)
+//!     .legs(Legs::InProcess)
+//!     .plant(Engine::Scene)
+//!     .floor(&floor)
+//!     .build()?;
+//! let outcome = sim.run(&mut ())?;
+//! println!("m8 = {:.3} g", outcome.metrics.display()[7]);
+//! # Ok::<(), anyhow::Error>(())
+//! ```
+//!
+//! Modules: [`builder`] (the [`CoSim`] builder, [`Scenario`], [`Observer`]), [`run`] (the step
+//! loop), [`plant`] (the Rapier scene and the reference plant behind one trait), [`legs`] (a leg
+//! as an FMU through the `fmi` crate or in process), [`study`] (the chapter 6 studies on the
+//! reference model) and [`configurations`] (the built-in URDFs and damper data sets).
+
+pub mod builder;
+pub mod configurations;
+mod fmu_leg;
+pub mod legs;
+pub mod plant;
+pub mod run;
+pub mod study;
+
+pub use builder::{CoSim, CoSimBuilder, Observer, Scenario};
