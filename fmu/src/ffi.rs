@@ -27,6 +27,19 @@ struct Component {
     categories: Vec<String>,
     strings: Vec<CString>,
     name: CString,
+    /// The FMU states this instance issued and has not freed: only these are accepted back
+    /// (FMI 2.0; a foreign pointer would otherwise be read as a snapshot).
+    states: Vec<*mut Snapshot>,
+}
+
+impl Drop for Component {
+    fn drop(&mut self) {
+        for state in self.states.drain(..) {
+            // SAFETY: every pointer in `states` came from Box::into_raw in this file and is
+            // removed from the list when freed, so each is a live, uniquely owned box.
+            drop(unsafe { Box::from_raw(state) });
+        }
+    }
 }
 
 fn log_raw(
@@ -44,10 +57,41 @@ fn log_raw(
     };
     let fmt = c"%s";
     // The message goes through "%s" so that a '%' in it is never read as a format directive.
+    // SAFETY: `log` is the importer's logger; each string passed is NUL-terminated and lives
+    // until the call returns.
     unsafe { log(env, name.as_ptr(), status, cat.as_ptr(), fmt.as_ptr(), msg.as_ptr()) };
 }
 
 impl Component {
+    /// `state` as one of this instance's snapshots, or an error if it did not issue it.
+    fn issued(&self, state: fmi2FMUstate) -> Result<*mut Snapshot, FmiError> {
+        let ptr = state as *mut Snapshot;
+        if state.is_null() {
+            return Err(FmiError::error("FMUstate is a null pointer"));
+        }
+        if !self.states.contains(&ptr) {
+            return Err(FmiError::error(
+                "FMUstate was not issued by this instance (or was already freed)",
+            ));
+        }
+        Ok(ptr)
+    }
+
+    /// Registers a new snapshot and returns it as an FMU state.
+    fn issue(&mut self, snap: Snapshot) -> fmi2FMUstate {
+        let ptr = Box::into_raw(Box::new(snap));
+        self.states.push(ptr);
+        ptr as fmi2FMUstate
+    }
+
+    /// Frees one of this instance's snapshots.
+    fn free_state(&mut self, ptr: *mut Snapshot) {
+        self.states.retain(|p| *p != ptr);
+        // SAFETY: `ptr` passed `issued` (it is a live box from `issue`) and has just been
+        // removed from the registry, so it is dropped exactly once.
+        drop(unsafe { Box::from_raw(ptr) });
+    }
+
     fn enabled(&self, category: &str) -> bool {
         category == "logStatusError"
             || (self.logging_on
@@ -78,6 +122,8 @@ unsafe fn with(
     if c.is_null() {
         return ERROR;
     }
+    // SAFETY: `c` is non-null and, by the FMI 2.0 contract, a live component from fmi2Instantiate
+    // that the importer uses from one thread at a time.
     let comp = unsafe { &mut *(c as *mut Component) };
     match catch_unwind(AssertUnwindSafe(|| f(comp))) {
         Ok(Ok(status)) => {
@@ -112,6 +158,8 @@ unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], F
     if ptr.is_null() {
         return Err(FmiError::error(format!("{what} is a null pointer")));
     }
+    // SAFETY: `ptr` is non-null and, by the FMI 2.0 contract, points to at least `n` elements
+    // that outlive the call.
     Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
 }
 
@@ -122,6 +170,8 @@ unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut 
     if ptr.is_null() {
         return Err(FmiError::error(format!("{what} is a null pointer")));
     }
+    // SAFETY: `ptr` is non-null and, by the FMI 2.0 contract, points to at least `n` elements
+    // that outlive the call.
     Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
 }
 
@@ -129,6 +179,8 @@ unsafe fn c_str<'a>(p: fmi2String, what: &str) -> Result<&'a str, FmiError> {
     if p.is_null() {
         return Err(FmiError::error(format!("{what} is a null pointer")));
     }
+    // SAFETY: `p` is non-null and, by the FMI 2.0 contract, a NUL-terminated string that outlives
+    // the call.
     unsafe { CStr::from_ptr(p) }
         .to_str()
         .map_err(|_| FmiError::error(format!("{what} is not UTF-8")))
@@ -158,12 +210,20 @@ pub unsafe extern "C" fn fmi2Instantiate(
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        let (logger, env) = if functions.is_null() {
-            (None, std::ptr::null_mut())
-        } else {
-            let f = unsafe { &*functions };
-            (f.logger, f.componentEnvironment)
-        };
+        // FMI 2.0 requires the callback functions and their logger; without them no failure
+        // could ever be reported, so the instance is refused (as the Reference FMUs do).
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: `functions` is non-null and, by the FMI 2.0 contract, points to a
+        // fmi2CallbackFunctions that outlives the instance.
+        let f = unsafe { &*functions };
+        let (logger, env) = (f.logger, f.componentEnvironment);
+        if logger.is_none() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: a pointer the importer passes as an FMI 2.0 string argument; `c_str` rejects
+        // null.
         let name = unsafe { c_str(instance_name, "instanceName") }.unwrap_or("?").to_string();
         let cname = CString::new(name.clone()).unwrap_or_default();
         let fail = |msg: String| {
@@ -183,6 +243,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if fmu_type != fmi2Type_fmi2CoSimulation {
             return fail("this FMU supports Co-Simulation only, not Model Exchange".into());
         }
+        // SAFETY: a pointer the importer passes as an FMI 2.0 string argument; `c_str` rejects
+        // null.
         match unsafe { c_str(fmu_guid, "fmuGUID") } {
             Ok(g) if g == guid() => {}
             Ok(g) => {
@@ -193,6 +255,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
             }
             Err(e) => return fail(e.message),
         }
+        // SAFETY: a pointer the importer passes as an FMI 2.0 string argument; `c_str` rejects
+        // null.
         let resources = match unsafe { c_str(resource_location, "fmuResourceLocation") } {
             Ok(uri) if !uri.is_empty() => match resource_path(uri) {
                 Ok(p) => Some(p),
@@ -208,6 +272,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             categories: Vec::new(),
             strings: Vec::new(),
             name: cname,
+            states: Vec::new(),
         });
         Box::into_raw(comp) as fmi2Component
     }));
@@ -218,6 +283,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     if !c.is_null() {
+        // SAFETY: `c` is non-null and the component fmi2Instantiate made with Box::into_raw; FMI
+        // 2.0 forbids any use after fmi2FreeInstance, so it is dropped once.
         let _ = catch_unwind(|| drop(unsafe { Box::from_raw(c as *mut Component) }));
     }
 }
@@ -230,6 +297,9 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2SetDebugLogging", |comp| {
             let mut names = Vec::new();
@@ -257,12 +327,18 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     _stop_defined: fmi2Boolean,
     _stop: fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe { with(c, "fmi2SetupExperiment", |comp| comp.inst.setup_experiment(start).map(|_| OK)) }
 }
 
 /// fmi2EnterInitializationMode.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2EnterInitializationMode", |comp| comp.inst.enter_initialization().map(|_| OK))
     }
@@ -271,6 +347,9 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 /// fmi2ExitInitializationMode.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2ExitInitializationMode", |comp| comp.inst.exit_initialization().map(|_| OK))
     }
@@ -279,12 +358,18 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 /// fmi2Terminate.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe { with(c, "fmi2Terminate", |comp| comp.inst.terminate().map(|_| OK)) }
 }
 
 /// fmi2Reset.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2Reset", |comp| {
             comp.inst.reset();
@@ -301,6 +386,9 @@ pub unsafe extern "C" fn fmi2GetReal(
     n: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2GetReal", |comp| {
             let (vr, value) = (slice(vr, n, "vr")?, slice_mut(value, n, "value")?);
@@ -318,6 +406,9 @@ pub unsafe extern "C" fn fmi2SetReal(
     n: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2SetReal", |comp| {
             for (r, v) in slice(vr, n, "vr")?.iter().zip(slice(value, n, "value")?) {
@@ -336,6 +427,9 @@ pub unsafe extern "C" fn fmi2GetInteger(
     n: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2GetInteger", |comp| {
             let (vr, value) = (slice(vr, n, "vr")?, slice_mut(value, n, "value")?);
@@ -355,6 +449,9 @@ pub unsafe extern "C" fn fmi2SetInteger(
     n: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2SetInteger", |comp| {
             for (r, v) in slice(vr, n, "vr")?.iter().zip(slice(value, n, "value")?) {
@@ -373,6 +470,9 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     n: usize,
     _value: *mut fmi2Boolean,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2GetBoolean", |_| {
             if n == 0 { Ok(OK) } else { Err(FmiError::error("this FMU has no Boolean variables")) }
@@ -388,6 +488,9 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     n: usize,
     _value: *const fmi2Boolean,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2SetBoolean", |_| {
             if n == 0 { Ok(OK) } else { Err(FmiError::error("this FMU has no Boolean variables")) }
@@ -403,6 +506,9 @@ pub unsafe extern "C" fn fmi2GetString(
     n: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2GetString", |comp| {
             let (vr, value) = (slice(vr, n, "vr")?, slice_mut(value, n, "value")?);
@@ -428,6 +534,9 @@ pub unsafe extern "C" fn fmi2SetString(
     n: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2SetString", |comp| {
             for (r, v) in slice(vr, n, "vr")?.iter().zip(slice(value, n, "value")?) {
@@ -441,6 +550,9 @@ pub unsafe extern "C" fn fmi2SetString(
 /// fmi2GetFMUstate: a snapshot, new or overwriting `*state`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2GetFMUstate", |comp| {
             if state.is_null() {
@@ -448,9 +560,9 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUst
             }
             let snap = comp.inst.snapshot();
             if (*state).is_null() {
-                *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+                *state = comp.issue(snap);
             } else {
-                *(*state as *mut Snapshot) = snap;
+                *comp.issued(*state)? = snap;
             }
             Ok(OK)
         })
@@ -460,12 +572,13 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUst
 /// fmi2SetFMUstate.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2SetFMUstate", |comp| {
-            if state.is_null() {
-                return Err(FmiError::error("FMUstate is a null pointer"));
-            }
-            comp.inst.restore(&*(state as *const Snapshot)).map(|_| OK)
+            let snap = comp.issued(state)?;
+            comp.inst.restore(&*snap).map(|_| OK)
         })
     }
 }
@@ -476,10 +589,14 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
-        with(c, "fmi2FreeFMUstate", |_| {
+        with(c, "fmi2FreeFMUstate", |comp| {
             if !state.is_null() && !(*state).is_null() {
-                drop(Box::from_raw(*state as *mut Snapshot));
+                let snap = comp.issued(*state)?;
+                comp.free_state(snap);
                 *state = std::ptr::null_mut();
             }
             Ok(OK)
@@ -494,12 +611,15 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
-        with(c, "fmi2SerializedFMUstateSize", |_| {
-            if state.is_null() || size.is_null() {
-                return Err(FmiError::error("FMUstate or size is a null pointer"));
+        with(c, "fmi2SerializedFMUstateSize", |comp| {
+            if size.is_null() {
+                return Err(FmiError::error("size is a null pointer"));
             }
-            *size = (*(state as *const Snapshot)).to_bytes().len();
+            *size = (*comp.issued(state)?).to_bytes().len();
             Ok(OK)
         })
     }
@@ -513,12 +633,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     out: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
-        with(c, "fmi2SerializeFMUstate", |_| {
-            if state.is_null() {
-                return Err(FmiError::error("FMUstate is a null pointer"));
-            }
-            let bytes = (*(state as *const Snapshot)).to_bytes();
+        with(c, "fmi2SerializeFMUstate", |comp| {
+            let bytes = (*comp.issued(state)?).to_bytes();
             if size < bytes.len() {
                 return Err(FmiError::error(format!(
                     "buffer of {size} bytes is smaller than the state's {}",
@@ -540,16 +660,20 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
-        with(c, "fmi2DeSerializeFMUstate", |_| {
+        with(c, "fmi2DeSerializeFMUstate", |comp| {
             if state.is_null() {
                 return Err(FmiError::error("FMUstate is a null pointer"));
             }
             let snap = Snapshot::from_bytes(slice(data as *const u8, size, "serializedState")?)?;
             if !(*state).is_null() {
-                drop(Box::from_raw(*state as *mut Snapshot));
+                let old = comp.issued(*state)?;
+                comp.free_state(old);
             }
-            *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+            *state = comp.issue(snap);
             Ok(OK)
         })
     }
@@ -563,12 +687,18 @@ pub unsafe extern "C" fn fmi2DoStep(
     h: fmi2Real,
     _no_prior: fmi2Boolean,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe { with(c, "fmi2DoStep", |comp| comp.inst.do_step(t, h).map(|_| OK)) }
 }
 
 /// fmi2CancelStep: steps complete synchronously, so there is nothing to cancel.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2CancelStep", |_| {
             Err(FmiError::error("not supported: fmi2DoStep never returns fmi2Pending"))
@@ -583,6 +713,9 @@ pub unsafe extern "C" fn fmi2GetStatus(
     _kind: fmi2StatusKind,
     _value: *mut fmi2Status,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2GetStatus", |_| {
             Err(FmiError {
@@ -600,6 +733,9 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2GetRealStatus", |comp| {
             if kind != fmi2StatusKind_fmi2LastSuccessfulTime || value.is_null() {
@@ -621,6 +757,9 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     _kind: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2GetIntegerStatus", |_| {
             Err(FmiError {
@@ -638,6 +777,9 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2GetBooleanStatus", |_| {
             if kind != fmi2StatusKind_fmi2Terminated || value.is_null() {
@@ -659,6 +801,9 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     _kind: fmi2StatusKind,
     _value: *mut fmi2String,
 ) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
     unsafe {
         with(c, "fmi2GetStringStatus", |_| {
             Err(FmiError {
@@ -675,6 +820,9 @@ macro_rules! unsupported {
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $name(c: fmi2Component $(, $arg: $ty)*) -> fmi2Status {
             $( let _ = $arg; )*
+            // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and
+            // the importer has not freed (FMI 2.0); `with` rejects null, and the pointer
+            // arguments are checked before use inside.
             unsafe { with(c, stringify!($name), |_| Err(FmiError::error(concat!("not supported: ", $why)))) }
         }
     };
@@ -701,8 +849,11 @@ mod tests {
     /// A call on a null component is an error, never a crash.
     #[test]
     fn null_component_is_an_error() {
+        // SAFETY: a null component is what the test passes; every entry point rejects it.
         assert_eq!(unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 0) }, ERROR);
+        // SAFETY: as above.
         assert_eq!(unsafe { fmi2EnterInitializationMode(std::ptr::null_mut()) }, ERROR);
+        // SAFETY: as above; freeing null is a no-op.
         unsafe { fmi2FreeInstance(std::ptr::null_mut()) };
     }
 }

@@ -415,9 +415,17 @@ impl Instance {
     /// fmi2DoStep.
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
         self.require("fmi2DoStep", &[Phase::StepComplete])?;
-        if !(t.is_finite() && h.is_finite() && h >= 0.0) {
+        if !(t.is_finite() && h.is_finite() && h > 0.0) {
             return Err(FmiError::error(format!(
-                "fmi2DoStep: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite, the step not negative"
+                "fmi2DoStep: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite and the step positive"
+            )));
+        }
+        // FMI 2.0: a step starts where the last one ended (importers accumulate their clock in
+        // their own arithmetic, hence the round-off allowance).
+        let now = self.values.time;
+        if (t - now).abs() > 1e-9 * (1.0 + now.abs()) {
+            return Err(FmiError::error(format!(
+                "fmi2DoStep: currentCommunicationPoint = {t} s is not the instance's time {now} s (a step must start where the last one ended)"
             )));
         }
         let inputs = self.values.inputs;
@@ -475,5 +483,41 @@ impl Snapshot {
         serde_json::from_slice(bytes).map_err(|e| {
             FmiError::error(format!("fmi2DeSerializeFMUstate: not a state of this FMU: {e}"))
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An initialized instance reading the built-in data sets from `models/data`.
+    fn ready() -> Instance {
+        let data = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../models/data");
+        let mut inst = Instance::new("leg".into(), Some(data));
+        inst.setup_experiment(0.0).unwrap();
+        inst.enter_initialization().unwrap();
+        inst.exit_initialization().unwrap();
+        inst
+    }
+
+    /// FMI 2.0 (fmi2DoStep): a step starts at the instance's current communication point and
+    /// has a positive size; anything else is an fmi2Error naming the problem, and the
+    /// instance's time does not move.
+    #[test]
+    fn do_step_starts_where_the_last_step_ended() {
+        let mut inst = ready();
+        inst.do_step(0.0, 1e-3).unwrap();
+        let wrong = inst.do_step(0.5, 1e-3).unwrap_err();
+        assert_eq!(wrong.severity, Severity::Error);
+        assert!(wrong.message.contains("is not the instance's time"), "{}", wrong.message);
+        for h in [0.0, -1e-3, f64::NAN] {
+            let e = inst.do_step(1e-3, h).unwrap_err();
+            assert!(e.message.contains("step positive"), "{}", e.message);
+        }
+        assert_eq!(inst.time(), 1e-3);
+        // An importer's own clock (k · h) differs from the accumulated one by round-off only.
+        for k in 1..1000 {
+            inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
     }
 }

@@ -12,7 +12,7 @@ import sys
 import tempfile
 
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave, fmi2Error, fmi2OK
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Error, fmi2OK
 from fmpy.fmi1 import FMICallException
 
 fmu_path = sys.argv[1]
@@ -99,7 +99,29 @@ st = lib.fmi2DoStep(None, ctypes.c_double(0.0), ctypes.c_double(1e-3), 0)
 check("null component returns fmi2Error", st == fmi2Error)
 st = lib.fmi2GetFMUstate(s.component, None)
 check("null FMUstate pointer returns fmi2Error", st == fmi2Error)
+# FMI 2.0 rules an importer relies on: a state the instance never issued is refused.
+foreign = ctypes.create_string_buffer(256)
+st = lib.fmi2SetFMUstate(s.component, ctypes.cast(foreign, ctypes.c_void_p))
+check("a foreign FMUstate pointer returns fmi2Error", st == fmi2Error)
 s.freeInstance()
+
+# doStep only at the instance's communication point and with a positive step.
+s = ready(slave("clock"))
+s.doStep(0.0, 1e-3)
+expect_error("doStep away from the instance's time", lambda: s.doStep(0.5, 1e-3))
+expect_error("zero step size", lambda: s.doStep(1e-3, 0.0))
+s.doStep(1e-3, 1e-3)
+check("the instance steps on from where it was after refusing", True)
+s.freeInstance()
+
+# fmi2Instantiate without callback functions, or without their logger, is refused (NULL).
+resource_uri = ("file://" + unzipdir + "/resources").encode()
+null_functions = lib.fmi2Instantiate(b"nocb", 1, md.guid.encode(), resource_uri, None, 0, 0)
+check("fmi2Instantiate with NULL callback functions returns NULL", not null_functions)
+no_logger = fmi2CallbackFunctions()
+no_logger.logger = fmi2CallbackLoggerTYPE(0)
+null_logger = lib.fmi2Instantiate(b"nolog", 1, md.guid.encode(), resource_uri, ctypes.byref(no_logger), 0, 0)
+check("fmi2Instantiate without a logger returns NULL", not null_logger)
 
 # Missing or broken resources location: the data set cannot be read.
 broken = tempfile.mkdtemp()
