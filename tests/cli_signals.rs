@@ -104,35 +104,21 @@ fn metrics_of_a_rigid_path() {
         "--csv",
         floor.to_str().unwrap(),
     ]));
+    // The time-domain RMS of the response, computed here independently of `mrsim metrics`.
     let text = std::fs::read_to_string(&floor).unwrap();
-    let mut resp = String::from(
-        "time_s,acc_x_mps2,acc_y_mps2,acc_z_mps2,rel_disp_x_m,rel_disp_y_m,rel_disp_z_m\n",
-    );
     let mut sum = 0.0;
     let mut n = 0;
     for line in text.lines().skip(1) {
         let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
-        resp.push_str(&format!("{:?},{:?},{:?},{:?},0,0,0\n", v[0], v[7], v[8], v[9]));
         sum += v[7] * v[7] + v[8] * v[8] + v[9] * v[9];
         n += 1;
     }
-    let response = scratch("resp.csv");
-    std::fs::write(&response, resp).unwrap();
-    let json = scratch("m.json");
-    ok(&mrsim(&[
-        "metrics",
-        "--response",
-        response.to_str().unwrap(),
-        "--floor",
-        floor.to_str().unwrap(),
-        "--config",
-        "pyramid",
-        "--json",
-        json.to_str().unwrap(),
-        "--radar",
-        scratch("r.svg").to_str().unwrap(),
-    ]));
-    let v: serde_json::Value = common::read_json(&json);
+    let radar = scratch("r.svg");
+    let v = rigid_path_metrics(
+        &floor,
+        "m",
+        &["--config", "pyramid", "--radar", radar.to_str().unwrap()],
+    );
     for k in 1..=10 {
         assert!(
             v["metrics"][format!("m{k}")].is_number()
@@ -163,6 +149,19 @@ fn rigid_response(floor: &std::path::Path, response: &std::path::Path) {
     std::fs::write(response, resp).unwrap();
 }
 
+/// `mrsim metrics` on the floor record `floor` taken as a rigid path, with the floor for m̂ and
+/// the band options `bands`: the JSON it writes (scratch files named after `name`).
+fn rigid_path_metrics(floor: &std::path::Path, name: &str, bands: &[&str]) -> serde_json::Value {
+    let response = scratch(&format!("{name}_resp.csv"));
+    let json = scratch(&format!("{name}.json"));
+    rigid_response(floor, &response);
+    let (r, f, j) = (response.to_str().unwrap(), floor.to_str().unwrap(), json.to_str().unwrap());
+    let mut args = vec!["metrics", "--response", r, "--floor", f, "--json", j];
+    args.extend_from_slice(bands);
+    ok(&mrsim(&args));
+    common::read_json(&json)
+}
+
 /// Table 5.4's Rigid experiment row [g]: (metric index from 1, value), and table 5.2's Rigid
 /// per-axis RMS [g].
 const RIGID_ROW: [(usize, f64); 7] =
@@ -177,8 +176,6 @@ const RIGID_AXIS_RMS: [f64; 3] = [0.786, 0.608, 0.394];
 fn delivered_floor_reproduces_the_rigid_row() {
     for seed in 1..=4 {
         let floor = scratch(&format!("delivered_{seed}.csv"));
-        let response = scratch(&format!("delivered_resp_{seed}.csv"));
-        let json = scratch(&format!("delivered_{seed}.json"));
         let s = seed.to_string();
         ok(&mrsim(&[
             "disturbance",
@@ -191,19 +188,12 @@ fn delivered_floor_reproduces_the_rigid_row() {
             "--csv",
             floor.to_str().unwrap(),
         ]));
-        rigid_response(&floor, &response);
-        ok(&mrsim(&[
-            "metrics",
-            "--response",
-            response.to_str().unwrap(),
-            "--floor",
-            floor.to_str().unwrap(),
-            "--mode-frequencies",
-            "0.58,0.45,2.79,2.78,1.93,1.88",
-            "--json",
-            json.to_str().unwrap(),
-        ]));
-        let v = common::read_json(&json);
+        let name = format!("delivered_{seed}");
+        let v = rigid_path_metrics(
+            &floor,
+            &name,
+            &["--mode-frequencies", "0.58,0.45,2.79,2.78,1.93,1.88"],
+        );
         for (k, want) in RIGID_ROW {
             let got = v["metrics_display"][format!("m{k}")].as_f64().unwrap();
             assert!((got / want - 1.0).abs() < 0.05, "seed {seed}: m{k} = {got} g, table {want}");
@@ -219,7 +209,7 @@ fn delivered_floor_reproduces_the_rigid_row() {
                 std::process::Command::new(common::python())
                     .arg(common::root().join("tests/python/delivered_floor.py"))
                     .arg(&floor)
-                    .arg(&json),
+                    .arg(scratch(&format!("{name}.json"))),
                 "delivered_floor.py",
             );
             assert!(text.contains("SciPy agrees"), "{text}");
