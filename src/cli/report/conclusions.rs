@@ -156,8 +156,10 @@ fn seat(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "lower frequency, slightly larger peak (fig. 3.13)".into(),
         ours: ours.join("; "),
         status: Status::of(count(&checks), checks.len()),
-        cause: "The reconstructed cold yield force holds the light occupant's seat nearly \
-                locked (see the seat section), so at 0 °C there is hardly a resonance to shift.",
+        cause: "The reconstructed yield force holds the 5th-percentile female's seat nearly \
+                locked at both temperatures (her 'resonance' is the lowest frequency swept, 0.5 Hz, \
+                at a peak of 1.00; see the seat section), so there is no resonance to move; the \
+                95th-percentile male's appears at 100 °C",
     });
     let mut checks = Vec::new();
     let mut ours = Vec::new();
