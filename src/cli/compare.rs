@@ -7,8 +7,9 @@ use crate::{metrics_table, plot};
 use anyhow::{Context, Result, ensure};
 use clap::Args;
 use cosim::plant::Engine;
-use cosim::run::{Legs, run_unrecorded};
-use cosim::study::{Case, Control};
+use cosim::run::Legs;
+use cosim::study::Control;
+use cosim::{CoSim, Scenario};
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -97,14 +98,19 @@ pub fn run(a: &CompareArgs) -> Result<()> {
     let rows = cases
         .par_iter()
         .map(|(config, control)| {
-            let mut case = Case::new(format!("{config} {control:?}"), config, *control);
-            case.temperature_c = a.temperature;
+            let scenario = Scenario::new(config, *control).with_temperature(a.temperature);
             let legs = match &packaged {
                 Some(t) => Legs::Fmu(&t.path),
                 None => Legs::InProcess,
             };
             let start = std::time::Instant::now();
-            let outcome = run_unrecorded(&case, &floor, dt, steps, legs, a.engine)
+            let outcome = CoSim::builder(&scenario)
+                .legs(legs)
+                .plant(a.engine)
+                .floor(&floor)
+                .duration(steps as f64 * dt)
+                .build()
+                .and_then(|sim| sim.run(&mut ()))
                 .with_context(|| format!("{config} with {control:?}"))?;
             Ok(Row {
                 config: config.clone(),

@@ -12,8 +12,9 @@ use crate::config;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use cosim::plant::Engine;
-use cosim::run::{Legs, rest_forces, run_unrecorded};
+use cosim::run::{Legs, rest_forces};
 use cosim::study::{Case, Control};
+use cosim::{CoSim, Scenario};
 use models::control::Skyhook;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
@@ -325,6 +326,16 @@ fn floor_seeded(kind: Kind, scale: f64, seed: u64) -> Result<models::signals::Fl
     Ok(args.load()?.0)
 }
 
+/// A co-simulation of `scenario` over the whole of `floor` on `engine`, legs in process (which
+/// the tests prove identical to the FMU path).
+fn run_in_process(
+    scenario: &Scenario,
+    floor: &models::signals::FloorRecord,
+    engine: Engine,
+) -> Result<cosim::run::RunOutcome> {
+    CoSim::builder(scenario).legs(Legs::InProcess).plant(engine).floor(floor).build()?.run(&mut ())
+}
+
 /// The default experiment of `scripts/run` (Pyramid, Skyhook, delivered floor, 60 s, the scene)
 /// on seeds 1–5: the limit events of 5.5.3 it reports, summed, and its largest m10.
 fn default_runs(v: &mut Values) -> Result<()> {
@@ -332,8 +343,7 @@ fn default_runs(v: &mut Values) -> Result<()> {
         .into_par_iter()
         .map(|seed| {
             let floor = floor_seeded(Kind::ColoredDelivered, 1.0, seed)?;
-            let case = Case::new(format!("default seed {seed}"), "pyramid", Control::Skyhook);
-            run_unrecorded(&case, &floor, 1e-3, 60_000, Legs::InProcess, Engine::Scene)
+            run_in_process(&Scenario::new("pyramid", Control::Skyhook), &floor, Engine::Scene)
                 .with_context(|| format!("the default run, seed {seed}"))
         })
         .collect::<Result<Vec<_>>>()?;
@@ -400,8 +410,7 @@ fn runs(v: &mut Values) -> Result<()> {
     let results = jobs
         .par_iter()
         .map(|(key, engine, control, floor)| {
-            let case = Case::new(key.clone(), "pyramid", *control);
-            let out = run_unrecorded(&case, floor, 1e-3, 60_000, Legs::InProcess, *engine)
+            let out = run_in_process(&Scenario::new("pyramid", *control), floor, *engine)
                 .with_context(|| key.clone())?;
             Ok((key.clone(), out))
         })
