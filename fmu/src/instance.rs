@@ -1,7 +1,7 @@
 //! One FMU instance as safe Rust: the FMI 2.0 Co-Simulation state machine around a
 //! [`models::leg::DamperLeg`]. Every misuse is an [`FmiError`] naming the problem.
 
-use crate::variables::{self, CONTROL_MODES, SMC_BOUNDS, vr};
+use crate::variables::{self, ControlModeValue, SMC_BOUNDS, vr};
 use models::control::{ControlMode, Skyhook, SlidingMode, SlidingModeBounds};
 use models::damper::DamperDataSet;
 use models::leg::{DamperLeg, LegConfig, LegInputs, LegOutputs, LegState};
@@ -231,20 +231,22 @@ impl Instance {
         for (k, (_, _, field)) in SMC_BOUNDS.iter().enumerate() {
             *field(&mut bounds) = r(vr::SMC_BOUNDS + k as u32);
         }
-        let mode = match self.values.control_mode {
-            1 => ControlMode::Off,
-            2 => ControlMode::PassiveOn,
-            3 => ControlMode::Skyhook(Skyhook { gain_n_s_per_m: r(vr::SKYHOOK_GAIN) }),
-            4 => ControlMode::SlidingMode(SlidingMode { gain_per_s: r(vr::SMC_GAIN), bounds }),
-            5 => ControlMode::ForceCommand,
-            other => {
-                let names: Vec<String> =
-                    CONTROL_MODES.iter().map(|(n, v, _)| format!("{v}={n}")).collect();
-                return Err(FmiError::error(format!(
-                    "control_mode = {other} is not a valid mode ({})",
-                    names.join(", ")
-                )));
+        let value = ControlModeValue::try_from(self.values.control_mode).map_err(|other| {
+            FmiError::error(format!(
+                "control_mode = {other} is not a valid mode ({})",
+                ControlModeValue::list()
+            ))
+        })?;
+        let mode = match value {
+            ControlModeValue::Off => ControlMode::Off,
+            ControlModeValue::PassiveOn => ControlMode::PassiveOn,
+            ControlModeValue::Skyhook => {
+                ControlMode::Skyhook(Skyhook { gain_n_s_per_m: r(vr::SKYHOOK_GAIN) })
             }
+            ControlModeValue::SlidingMode => {
+                ControlMode::SlidingMode(SlidingMode { gain_per_s: r(vr::SMC_GAIN), bounds })
+            }
+            ControlModeValue::ForceCommand => ControlMode::ForceCommand,
         };
         let config = LegConfig {
             dataset: self.load_dataset()?,
@@ -357,12 +359,10 @@ impl Instance {
             "setting parameter `control_mode`",
             &[Phase::Instantiated, Phase::Initialization],
         )?;
-        if !CONTROL_MODES.iter().any(|(_, v, _)| *v == value) {
-            let names: Vec<String> =
-                CONTROL_MODES.iter().map(|(n, v, _)| format!("{v}={n}")).collect();
+        if ControlModeValue::try_from(value).is_err() {
             return Err(FmiError::error(format!(
                 "control_mode = {value} is not a valid mode ({})",
-                names.join(", ")
+                ControlModeValue::list()
             )));
         }
         self.values.control_mode = value;
