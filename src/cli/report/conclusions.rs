@@ -217,11 +217,10 @@ fn colored_experiment(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: format!("up to 57 % (table 5.4 experiment: up to {:.0} %)", 100.0 * theirs_best),
         ours: format!("{} of 8 cut, up to {:.0} %", count(&positive), 100.0 * best),
         status: Status::of(count(&positive) + count(&[(0.35..0.8).contains(&best)]), 9),
-        cause: "The two misses are the yaw band m6: the identified Pyramid has no yaw authority \
-                (its dampers lie in vertical planes through the centre; the plan offset that \
-                would give some is not determined by the targets and stays 0), so control cannot \
-                cut yaw, and its parasitic damping of the neighbouring modes adds a little in \
-                that band.",
+        cause: "The two misses are the yaw band m6 on the scene, where it holds rocking fed into \
+                yaw by the finite rotations; control does not cut that (on the reference plant \
+                it cuts m6 by about a quarter). The identified Pyramid has no yaw authority of \
+                its own (ε6 = 0).",
     });
     let (off1, sky1, smc1) =
         (o.m(&case("off"), 1)?, o.m(&case("skyhook"), 1)?, o.m(&case("smc"), 1)?);
@@ -293,18 +292,26 @@ fn colored_experiment(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
                 (Off, Skyhook, SMC)",
         theirs: "−18 % / +10 % / −3 % (model against experiment)".into(),
         ours: diffs.iter().map(|d| pct(*d)).collect::<Vec<_>>().join(" / "),
-        status: Status::of(count(&diffs.iter().map(|d| d.abs() < 0.25).collect::<Vec<_>>()), 3),
-        cause: "See the table 5.4 section: the reconstructed geometry and damper data, not fitted \
-                to any metric.",
+        status: Status::of(
+            count(&diffs.iter().map(|d| d.abs() < 0.1).collect::<Vec<_>>())
+                + count(&diffs.iter().map(|d| d.abs() < 0.25).collect::<Vec<_>>()),
+            6,
+        ),
+        cause: "Within 25 % of the experiment, not within the dissertation's own 10 % and 3 % \
+                under control: our controlled m7 is higher (the parasitic damping of the \
+                reconstructed coil lag and clipping); see the table 5.4 section.",
     });
     let rigid = o.m("rigid.delivered", 8)?;
+    let diff = rigid / 1.016 - 1.0;
     rows.push(Row {
         source: "5.7",
         claim: "the rigid path (the floor itself): model and experiment agree, m8 within 2 %",
         theirs: "0.996 against 1.016 g".into(),
-        ours: format!("{rigid:.3} g (by construction: the delivered floor is shaped to this row)"),
-        status: Status::of(count(&[(rigid / 1.016 - 1.0).abs() < 0.05]), 1),
-        cause: "",
+        ours: format!("{rigid:.3} g ({} against the experiment)", pct(diff)),
+        status: Status::of(count(&[diff.abs() < 0.02]) + count(&[diff.abs() < 0.05]), 2),
+        cause: "The delivered floor's m8 is set to the geometric mean of table 5.4's 1.016 g \
+                and table 5.2's 1.07 g, which the dissertation reports for the same floor: 2.7 % \
+                from each.",
     });
     Ok(())
 }
@@ -324,12 +331,11 @@ fn launch(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
             m8[0], m8[1], m8[2], m9[0], m9[1], m9[2]
         ),
         status: Status::of(count(&[m8[0] < m8[1].min(m8[2]), m9[0] < m9[1].min(m9[2])]), 2),
-        cause: "Without control our Pyramid transmits about twice table 5.3's RMS. The Launch \
-                floor is a reconstruction (fig. 5.24 is a plot only, and the text gives no band \
-                levels of the delivered floor to shape it as colored-delivered is shaped): it \
-                keeps power down to 1 Hz, where the 1st rocking modes have almost no zero-field \
-                damping (damping ratios below 0.01), and control damps exactly those. Not \
-                investigated further.",
+        cause: "Not established. Without control our Pyramid transmits about 2.5 times table \
+                5.3's RMS. The first suspect is the Launch floor, a reconstruction (fig. 5.24 is \
+                a plot only, and the text gives no delivered band levels to shape it as \
+                colored-delivered is shaped): it puts power at 1–3 Hz, through the 2nd rocking \
+                and vertical modes, which control damps.",
     });
     rows.push(Row {
         source: "5.6.2.2",
@@ -337,8 +343,8 @@ fn launch(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "SMC 0.625 < Sky 0.644 g; 1.48 < 1.73 g".into(),
         ours: format!("SMC {:.3}, Sky {:.3} g; {:.2}, {:.2} g", m8[2], m8[1], m9[2], m9[1]),
         status: Status::of(count(&[m8[2] < m8[1], m9[2] < m9[1]]), 2),
-        cause: "Skyhook and SMC come out within a few per cent of each other; the order between \
-                them rests on the reconstructed damper data and control gains.",
+        cause: "Skyhook and SMC come out within 1 % of each other on m8 and in the other order \
+                on m9; the order rests on the reconstructed damper data and control gains.",
     });
     let rigid8 = o.m("rigid.launch", 8)?;
     let rigid9 = o.m("rigid.launch", 9)?;
@@ -350,9 +356,8 @@ fn launch(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "72 % and 76 %".into(),
         ours: format!("{:.0} % and {:.0} %", 100.0 * cut8, 100.0 * cut9),
         status: Status::of(count(&[(cut8 - 0.72).abs() < 0.15, (cut9 - 0.76).abs() < 0.15]), 2),
-        cause: "Follows from the row above: our Control Off transmits about twice what table 5.3 \
-                measured, through the lightly damped 1st rocking modes that the reconstructed \
-                Launch spectrum excites.",
+        cause: "Follows from the first Rep. Launch row: our Control Off transmits about 2.5 \
+                times what table 5.3 measured.",
     });
     let smc = "t54.scene.smc";
     let (c8, c9) = (
@@ -516,8 +521,9 @@ fn configurations_rows(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         status: Status::of(count(&w.map(|i| i == 0)), 3),
         cause: "The identified Vee has ε1 = 0.13 against table 6.1's 0.23 (its elevation bound \
                 binds in the identification), which leaves its 1st rocking x mode the least \
-                damped of the five and its m1 the highest; the yaw band m6 is highest for the \
-                Vertical layout, whose dampers have no yaw authority either.",
+                damped of the five and its m1 the highest. Which layout has the highest yaw band \
+                m6 is not established: the Pyramid, Vertical and Trapezoid all have ε6 = 0 in \
+                the identified geometry.",
     });
     let (w3, w4) = (worst(3)?, worst(4)?);
     rows.push(Row {
@@ -547,8 +553,8 @@ fn configurations_rows(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         },
         cause: "Not established. With its forces scaled by 4/6 (6.2.3; here the whole damper \
                 force, zero-field part included, since the text does not say which) the Hexapod \
-                comes out behind the Vertical and Trapezoid layouts in every band; its cube \
-                geometry has no free parameter in the identification.",
+                is lowest in none of m1–m6: the Vertical layout leads m1 and m2 and the Pyramid \
+                m3–m6. Its cube geometry has no free parameter in the identification.",
     });
     let (b8, b10) = (best(8)?, best(10)?);
     let m7 = configurations(o, 7)?;
@@ -594,8 +600,10 @@ fn baseline(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "8 of 8 better, m3 and m4 worse".into(),
         ours: format!("{} of 8 better; m3, m4 worse: {}", count(&better), count(&exceptions)),
         status: Status::of(count(&better) + count(&exceptions), 10),
-        cause: "The baseline is a reconstruction ([47] is not reproduced): the Trapezoid geometry \
-                with linear dampers tuned to 3.5 Hz and ζ = 0.22 vertically.",
+        cause: "Our passive Trapezoid is also better on m3 and m4, the dissertation's two \
+                exceptions: the reconstructed Klembczyk–Mosher baseline ([47] is not reproduced; \
+                the Trapezoid geometry with linear dampers at 3.5 Hz and ζ = 0.22 vertically) \
+                damps the 2nd rocking modes less than the dissertation's did.",
     });
     let mut semi = 0;
     for i in [2, 3] {
@@ -704,10 +712,9 @@ fn perturbations(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "+5 % and +13 %".into(),
         ours: format!("{} and {}", pct(sky5), pct(off5)),
         status: Status::of(count(&[sky5 < off5, sky5.abs() < 0.15]), 2),
-        cause: "Not established. Without control ours degrades by about the dissertation's 13 %; \
-                with Skyhook ours degrades more. A candidate: the Skyhook gain is fixed (G = \
-                7000 N s/m, 5.4), so the 600 lb payload is damped at nearly twice the ratio of \
-                the 1200 lb one, which lowers its m̂5 and enlarges the relative change.",
+        cause: "Not established. Our 600 lb Skyhook m̂5 is at the dissertation's level (table \
+                6.4); the excess is in the 1200 lb case, and with it the degradation. Without \
+                control ours degrades by about the dissertation's 13 %.",
     });
     let hat7 = [o.hat(&p(0), 7)? < o.hat(&p(1), 7)?, o.hat(&p(5), 7)? < o.hat(&p(6), 7)?];
     let (s8h, s8l) = (o.m(&p(5), 8)?, o.m(&p(6), 8)?);
