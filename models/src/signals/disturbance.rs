@@ -144,32 +144,23 @@ impl FloorSpectrum {
 
     /// ∫ shape df [g²], by fine trapezoids.
     fn shape_power(&self) -> f64 {
+        self.integral(|f| self.shape_at(f))
+    }
+
+    /// ∫ g df over the spectrum's range, by 100 000 trapezoids.
+    fn integral(&self, g: impl Fn(f64) -> f64) -> f64 {
         let (lo, hi) = (self.shape[0].0, self.shape[self.shape.len() - 1].0);
         let n = 100_000;
         let h = (hi - lo) / n as f64;
-        (0..n)
-            .map(|k| {
-                0.5 * h
-                    * (self.shape_at(lo + k as f64 * h) + self.shape_at(lo + (k + 1) as f64 * h))
-            })
-            .sum()
+        (0..n).map(|k| 0.5 * h * (g(lo + k as f64 * h) + g(lo + (k + 1) as f64 * h))).sum()
     }
 
     /// The RMS acceleration of axis `axis` [m/s²] the spectrum specifies.
     pub fn rms(&self, axis: usize) -> f64 {
-        if self.shaping.is_none() {
-            return (self.axis_scale[axis] * self.shape_power()).sqrt() * G;
+        match self.shaping {
+            None => (self.axis_scale[axis] * self.shape_power()).sqrt() * G,
+            Some(_) => self.integral(|f| self.psd(axis, f)).sqrt(),
         }
-        let (lo, hi) = (self.shape[0].0, self.shape[self.shape.len() - 1].0);
-        let n = 100_000;
-        let h = (hi - lo) / n as f64;
-        let power: f64 = (0..n)
-            .map(|k| {
-                let (a, b) = (lo + k as f64 * h, lo + (k + 1) as f64 * h);
-                0.5 * h * (self.psd(axis, a) + self.psd(axis, b))
-            })
-            .sum();
-        power.sqrt()
     }
 
     /// Lowest frequency with power [Hz]: below it displacement and velocity carry nothing, which

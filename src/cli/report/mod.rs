@@ -30,7 +30,7 @@ const CONFIGS: [&str; 5] = ["pyramid", "vertical", "trapezoid", "vee", "hexapod"
 #[command(
     after_help = "Example:\n  mrsim report                 (rewrites docs/validation.md)\n  \
 mrsim report --check         (fails if docs/validation.md is not what the code computes)\n\n\
-Runs everything the document reports — about twenty seconds on two cores — with the defaults of\n\
+Runs everything the document reports — about fifteen seconds on two cores — with the defaults of\n\
 each command (seed 1, 60 s, 1 ms). Deterministic: the same code gives the same file."
 )]
 pub struct ReportArgs {
@@ -337,9 +337,10 @@ fn run_in_process(
 }
 
 /// The default experiment of `scripts/run` (Pyramid, Skyhook, delivered floor, 60 s, the scene)
-/// on seeds 1–5: the limit events of 5.5.3 it reports, summed, and its largest m10.
+/// on seeds 1–5: the limit events of 5.5.3 it reports, summed, and its largest m10. Seed 1 is
+/// table 5.4's Skyhook scene run, already computed under `t54.scene.skyhook`.
 fn default_runs(v: &mut Values) -> Result<()> {
-    let results = (1..=5u64)
+    let results = (2..=5u64)
         .into_par_iter()
         .map(|seed| {
             let floor = floor_seeded(Kind::ColoredDelivered, 1.0, seed)?;
@@ -347,16 +348,20 @@ fn default_runs(v: &mut Values) -> Result<()> {
                 .with_context(|| format!("the default run, seed {seed}"))
         })
         .collect::<Result<Vec<_>>>()?;
-    let events: usize = results.iter().map(|r| r.events.len()).sum();
-    let m10 = results.iter().map(|r| r.metrics.display()[9]).fold(0.0, f64::max);
-    v.set("default.events", events as f64);
+    let events = v.get("t54.scene.skyhook.events")?
+        + results.iter().map(|r| r.events.len() as f64).sum::<f64>();
+    let m10 = results
+        .iter()
+        .map(|r| r.metrics.display()[9])
+        .fold(v.get("t54.scene.skyhook.m10")?, f64::max);
+    v.set("default.events", events);
     v.set("default.m10_max", m10);
     Ok(())
 }
 
 /// The floors as rigid paths: the record's own metrics at the (6.1) frequencies, the bands of
 /// table 5.4's Rigid row.
-fn rigid_paths(v: &mut Values) -> Result<()> {
+fn rigid_paths(v: &mut Values, floors: &[(&str, &models::signals::FloorRecord)]) -> Result<()> {
     let [r1x, r1y, r2x, r2y, vertical, yaw] = models::signals::delivered::MODEL_FREQUENCIES_HZ;
     let freqs = models::metrics::ModeFrequencies {
         rocking1_x: r1x,
@@ -366,13 +371,7 @@ fn rigid_paths(v: &mut Values) -> Result<()> {
         vertical,
         yaw,
     };
-    for (name, kind) in [
-        ("delivered", Kind::ColoredDelivered),
-        ("measured", Kind::ColoredMeasured),
-        ("colored", Kind::Colored),
-        ("launch", Kind::Launch),
-    ] {
-        let rec = floor(kind, 1.0)?;
+    for (name, rec) in floors {
         let zero = [vec![0.0; rec.len()], vec![0.0; rec.len()], vec![0.0; rec.len()]];
         let m = models::metrics::compute(
             &rec.acc,
@@ -388,12 +387,18 @@ fn rigid_paths(v: &mut Values) -> Result<()> {
 }
 
 fn runs(v: &mut Values) -> Result<()> {
-    rigid_paths(v)?;
-    default_runs(v)?;
     let delivered = floor(Kind::ColoredDelivered, 1.0)?;
     let launch = floor(Kind::Launch, 1.0)?;
     let colored = floor(Kind::Colored, 1.0)?;
     let small = floor(Kind::Colored, 0.01)?;
+    let measured = floor(Kind::ColoredMeasured, 1.0)?;
+    let rigid = [
+        ("delivered", &delivered),
+        ("measured", &measured),
+        ("colored", &colored),
+        ("launch", &launch),
+    ];
+    rigid_paths(v, &rigid)?;
     let mut jobs = Vec::new();
     let controls = [("off", Control::Off), ("skyhook", Control::Skyhook), ("smc", Control::Smc)];
     for engine in [Engine::Scene, Engine::Reference] {
@@ -422,6 +427,7 @@ fn runs(v: &mut Values) -> Result<()> {
             v.set(format!("{key}.first_event_s"), first);
         }
     }
+    default_runs(v)?;
     for k in 1..=10 {
         for set in ["small", "full"] {
             let d = v.get(&format!("{set}.scene.m{k}"))?
