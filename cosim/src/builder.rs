@@ -10,6 +10,7 @@ use crate::plant::Engine;
 use crate::run::{Legs, RunOptions, RunOutcome, run};
 use crate::study::{Case, Control};
 use anyhow::{Result, ensure};
+use models::leg::defaults;
 use models::signals::FloorRecord;
 
 /// What a co-simulation simulates.
@@ -31,13 +32,12 @@ impl Scenario {
     /// `config` under `control` with the dissertation's defaults: 544 kg, CG at 1/3, dampers at
     /// 25 °C characterized at 50 °C (5.5.2, 3.5.3).
     pub fn new(config: impl Into<String>, control: Control) -> Self {
-        let case = Case::new("", "", control);
         Self {
             config: config.into(),
             control,
             payload: None,
-            temperature_c: case.temperature_c,
-            characterization_c: case.characterization_c,
+            temperature_c: defaults::TEMPERATURE_C,
+            characterization_c: defaults::CHARACTERIZATION_TEMPERATURE_C,
         }
     }
 

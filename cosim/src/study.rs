@@ -7,6 +7,7 @@ use crate::configurations as config;
 use anyhow::{Context, Result, bail};
 use models::control::{CentralizedSkyhook, ControlMode, LegController, Skyhook, SlidingMode};
 use models::damper::{DamperDataSet, LumpedDamper};
+use models::leg::defaults;
 use models::metrics::{MetricOptions, Metrics, ModeFrequencies, compute};
 use models::signals::{FloorRecord, synthesize};
 use models::suspension::Suspension;
@@ -80,8 +81,8 @@ impl Case {
             label: label.into(),
             config: config.into(),
             payload: None,
-            temperature_c: 25.0,
-            characterization_c: 50.0,
+            temperature_c: defaults::TEMPERATURE_C,
+            characterization_c: defaults::CHARACTERIZATION_TEMPERATURE_C,
             control,
             damper_override: None,
             spring_scale: 1.0,

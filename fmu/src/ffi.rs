@@ -135,6 +135,9 @@ unsafe fn with(
         }
         Ok(Err(e)) => {
             let status = status_of(&e);
+            if status == ERROR {
+                comp.inst.fail();
+            }
             comp.log(status, "logStatusError", &format!("{call}: {}", e.message));
             status
         }
@@ -146,6 +149,7 @@ unsafe fn with(
                     "{call}: internal error (a panic was caught); the instance should be freed"
                 ),
             );
+            comp.inst.fail();
             ERROR
         }
     }
@@ -558,7 +562,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUst
             if state.is_null() {
                 return Err(FmiError::error("FMUstate is a null pointer"));
             }
-            let snap = comp.inst.snapshot();
+            let snap = comp.inst.snapshot()?;
             if (*state).is_null() {
                 *state = comp.issue(snap);
             } else {

@@ -1,7 +1,7 @@
 //! One FMU instance as safe Rust: the FMI 2.0 Co-Simulation state machine around a
 //! [`models::leg::DamperLeg`]. Every misuse is an [`FmiError`] naming the problem.
 
-use crate::variables::{self, ControlModeValue, SMC_BOUNDS, vr};
+use crate::variables::{self, Causality, ControlModeValue, Kind, SMC_BOUNDS, Variable, vr};
 use models::control::{ControlMode, Skyhook, SlidingMode, SlidingModeBounds};
 use models::damper::DamperDataSet;
 use models::leg::{DamperLeg, LegConfig, LegInputs, LegOutputs, LegState};
@@ -31,54 +31,6 @@ impl FmiError {
     /// An fmi2Error.
     pub fn error(message: impl Into<String>) -> Self {
         Self { severity: Severity::Error, message: message.into() }
-    }
-}
-
-/// The FMI 2.0 Co-Simulation states (2.2.7, figure 7) this FMU distinguishes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Phase {
-    /// After fmi2Instantiate or fmi2Reset.
-    Instantiated,
-    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
-    Initialization,
-    /// Ready for fmi2DoStep.
-    StepComplete,
-    /// After fmi2Terminate.
-    Terminated,
-}
-
-/// The variable values and phase of an instance: what a snapshot restores besides the leg.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-struct Values {
-    phase: Phase,
-    time: f64,
-    reals: BTreeMap<u32, f64>,
-    control_mode: i32,
-    dataset: String,
-    inputs: LegInputs,
-}
-
-/// Everything a snapshot (get/set/serialize FMU state) must restore.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Snapshot {
-    values: Values,
-    leg: Option<LegState>,
-}
-
-/// One instance.
-#[derive(Debug)]
-pub struct Instance {
-    /// Instance name given to fmi2Instantiate.
-    pub name: String,
-    resources: Option<PathBuf>,
-    values: Values,
-    leg: Option<DamperLeg>,
-}
-
-fn real_start(v: &variables::Variable) -> Option<f64> {
-    match v.kind {
-        variables::Kind::Real { start, .. } => start,
-        _ => None,
     }
 }
 
@@ -120,170 +72,361 @@ pub fn resource_path(uri: &str) -> Result<PathBuf, FmiError> {
     Ok(PathBuf::from(path))
 }
 
+/// The FMI 2.0 Co-Simulation states (2.2.7, figure 7) this FMU distinguishes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Phase {
+    /// After fmi2Instantiate or fmi2Reset.
+    Instantiated,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    Initialization,
+    /// Ready for fmi2DoStep.
+    StepComplete,
+    /// After fmi2Terminate.
+    Terminated,
+    /// After a call returned fmi2Error (FMI 2.0, 2.1.3): only the get functions, fmi2SetFMUstate,
+    /// fmi2Reset and fmi2FreeInstance remain.
+    Error,
+}
+
+/// The FMI calls whose phase the instance checks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Call {
+    /// fmi2SetupExperiment.
+    SetupExperiment,
+    /// fmi2EnterInitializationMode.
+    EnterInitializationMode,
+    /// fmi2ExitInitializationMode.
+    ExitInitializationMode,
+    /// fmi2Set… of a parameter.
+    SetParameter,
+    /// fmi2SetReal of an input.
+    SetInput,
+    /// fmi2GetReal, fmi2GetInteger, fmi2GetString.
+    Get,
+    /// fmi2DoStep.
+    DoStep,
+    /// fmi2Terminate.
+    Terminate,
+    /// fmi2GetFMUstate.
+    GetFmuState,
+    /// fmi2SetFMUstate.
+    SetFmuState,
+}
+
+impl Call {
+    /// The phases each call is allowed in: the one table of the state machine (FMI 2.0, 4.2.4;
+    /// Reference-FMUs' masks). fmi2Reset, fmi2FreeInstance and the state (de)serialization
+    /// calls are allowed in every phase.
+    pub const fn allowed(self) -> &'static [Phase] {
+        use Phase::*;
+        match self {
+            Call::SetupExperiment | Call::EnterInitializationMode => &[Instantiated],
+            Call::ExitInitializationMode => &[Initialization],
+            Call::SetParameter => &[Instantiated, Initialization],
+            Call::SetInput => &[Instantiated, Initialization, StepComplete],
+            Call::Get => &[Initialization, StepComplete, Terminated, Error],
+            Call::DoStep | Call::Terminate => &[StepComplete],
+            Call::GetFmuState => &[Instantiated, Initialization, StepComplete, Terminated],
+            Call::SetFmuState => &[Instantiated, Initialization, StepComplete, Terminated, Error],
+        }
+    }
+}
+
+/// What each phase owns: the leg exists from the end of initialization on, and during
+/// initialization only as a cache for outputs read there.
+#[derive(Debug)]
+enum State {
+    Instantiated,
+    /// The leg built from the parameters so far, dropped whenever one of them changes.
+    Initialization {
+        leg: Option<DamperLeg>,
+    },
+    StepComplete {
+        leg: DamperLeg,
+    },
+    Terminated {
+        leg: DamperLeg,
+    },
+    /// The leg of the phase the error ended, kept for diagnostic reads.
+    Error {
+        leg: Option<DamperLeg>,
+    },
+}
+
+impl State {
+    fn phase(&self) -> Phase {
+        match self {
+            State::Instantiated => Phase::Instantiated,
+            State::Initialization { .. } => Phase::Initialization,
+            State::StepComplete { .. } => Phase::StepComplete,
+            State::Terminated { .. } => Phase::Terminated,
+            State::Error { .. } => Phase::Error,
+        }
+    }
+
+    fn leg(&self) -> Option<&DamperLeg> {
+        match self {
+            State::Instantiated => None,
+            State::Initialization { leg } | State::Error { leg } => leg.as_ref(),
+            State::StepComplete { leg } | State::Terminated { leg } => Some(leg),
+        }
+    }
+
+    fn take_leg(self) -> Option<DamperLeg> {
+        match self {
+            State::Instantiated => None,
+            State::Initialization { leg } | State::Error { leg } => leg,
+            State::StepComplete { leg } | State::Terminated { leg } => Some(leg),
+        }
+    }
+}
+
+/// The parameters of an instance (the Real ones by value reference).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Parameters {
+    reals: BTreeMap<u32, f64>,
+    control_mode: i32,
+    dataset: String,
+}
+
+impl Parameters {
+    /// The start values of the model description.
+    fn start() -> Self {
+        let mut p = Self { reals: BTreeMap::new(), control_mode: 0, dataset: String::new() };
+        for v in variables::table().iter().filter(|v| v.causality == Causality::Parameter) {
+            match v.kind {
+                Kind::Real { start: Some(s), .. } => {
+                    p.reals.insert(v.vr, s);
+                }
+                Kind::ControlMode { start } => p.control_mode = start,
+                Kind::String { start } => p.dataset = start.into(),
+                Kind::Real { start: None, .. } => {}
+            }
+        }
+        p
+    }
+
+    fn real(&self, vr: u32) -> f64 {
+        self.reals[&vr]
+    }
+
+    /// The leg control law the parameters select.
+    fn control_mode(&self) -> Result<ControlMode, FmiError> {
+        let value = ControlModeValue::try_from(self.control_mode).map_err(invalid_mode)?;
+        let mut bounds = SlidingModeBounds::default();
+        for (k, (_, _, field)) in SMC_BOUNDS.iter().enumerate() {
+            *field(&mut bounds) = self.real(vr::SMC_BOUNDS + k as u32);
+        }
+        Ok(match value {
+            ControlModeValue::Off => ControlMode::Off,
+            ControlModeValue::PassiveOn => ControlMode::PassiveOn,
+            ControlModeValue::Skyhook => {
+                ControlMode::Skyhook(Skyhook { gain_n_s_per_m: self.real(vr::SKYHOOK_GAIN) })
+            }
+            ControlModeValue::SlidingMode => ControlMode::SlidingMode(SlidingMode {
+                gain_per_s: self.real(vr::SMC_GAIN),
+                bounds,
+            }),
+            ControlModeValue::ForceCommand => ControlMode::ForceCommand,
+        })
+    }
+}
+
+fn invalid_mode(value: i32) -> FmiError {
+    FmiError::error(format!(
+        "control_mode = {value} is not a valid mode ({})",
+        ControlModeValue::list()
+    ))
+}
+
+/// Everything a snapshot (get/set/serialize FMU state) must restore.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Snapshot {
+    phase: Phase,
+    time: f64,
+    parameters: Parameters,
+    inputs: LegInputs,
+    leg: Option<LegState>,
+}
+
+/// One instance.
+#[derive(Debug)]
+pub struct Instance {
+    /// Instance name given to fmi2Instantiate.
+    pub name: String,
+    resources: Option<PathBuf>,
+    parameters: Parameters,
+    inputs: LegInputs,
+    time: f64,
+    state: State,
+    /// The data set last read, by its `dataset` parameter: read once per instance, not on
+    /// every fmi2SetFMUstate.
+    dataset: Option<(String, DamperDataSet)>,
+}
+
+/// The input field of value reference `vr`.
+fn input_field(u: &mut LegInputs, vr: u32) -> Option<&mut f64> {
+    Some(match vr {
+        vr::STROKE => &mut u.stroke_m,
+        vr::STROKE_VELOCITY => &mut u.stroke_velocity_mps,
+        vr::STROKE_ACCELERATION => &mut u.stroke_acceleration_mps2,
+        vr::UPPER_VELOCITY_Z => &mut u.upper_velocity_z_mps,
+        vr::UPPER_DISPLACEMENT_Z => &mut u.upper_displacement_z_m,
+        vr::FORCE_COMMAND => &mut u.force_command_n,
+        vr::TEMPERATURE => &mut u.temperature_c,
+        _ => return None,
+    })
+}
+
+/// The start values of the inputs.
+fn start_inputs() -> LegInputs {
+    let mut u = LegInputs::default();
+    for v in variables::table().iter().filter(|v| v.causality == Causality::Input) {
+        if let (Kind::Real { start: Some(s), .. }, Some(field)) =
+            (&v.kind, input_field(&mut u, v.vr))
+        {
+            *field = *s;
+        }
+    }
+    u
+}
+
+/// The Real variable of value reference `vr`, or an error naming `call`.
+fn real_variable(call: &str, vr: u32) -> Result<&'static Variable, FmiError> {
+    variables::by_vr(vr).filter(|v| matches!(v.kind, Kind::Real { .. })).ok_or_else(|| {
+        FmiError::error(format!("{call}: no Real variable has value reference {vr}"))
+    })
+}
+
+/// Reads data set `spec`: an absolute path, or a file name under `resources`.
+fn read_dataset(spec: &str, resources: Option<&PathBuf>) -> Result<DamperDataSet, FmiError> {
+    let path = if std::path::Path::new(spec).is_absolute() {
+        PathBuf::from(spec)
+    } else {
+        let dir = resources.ok_or_else(|| {
+            FmiError::error(format!("no fmuResourceLocation was given, so data set `{spec}` cannot be read from resources/"))
+        })?;
+        let file = if spec.ends_with(".toml") { spec.to_string() } else { format!("{spec}.toml") };
+        dir.join(file)
+    };
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        FmiError::error(format!("cannot read damper data set {}: {e}", path.display()))
+    })?;
+    DamperDataSet::from_toml(&path.display().to_string(), &text)
+        .map_err(|e| FmiError::error(e.to_string()))
+}
+
 impl Instance {
     /// A new instance; `resources` is the decoded resources folder, if the importer gave one.
     pub fn new(name: String, resources: Option<PathBuf>) -> Self {
-        let reals = variables::table()
-            .iter()
-            .filter(|v| matches!(v.kind, variables::Kind::Real { .. }))
-            .filter_map(|v| real_start(v).map(|s| (v.vr, s)))
-            .collect();
-        let values = Values {
-            phase: Phase::Instantiated,
+        Self {
+            name,
+            resources,
+            parameters: Parameters::start(),
+            inputs: start_inputs(),
             time: 0.0,
-            reals,
-            control_mode: 3,
-            dataset: "gse".into(),
-            inputs: LegInputs::default(),
-        };
-        let mut inst = Self { name, resources, values, leg: None };
-        inst.values.inputs = inst.inputs_from_reals();
-        inst
-    }
-
-    fn inputs_from_reals(&self) -> LegInputs {
-        let r = |vr: u32| self.values.reals[&vr];
-        LegInputs {
-            stroke_m: r(vr::STROKE),
-            stroke_velocity_mps: r(vr::STROKE_VELOCITY),
-            stroke_acceleration_mps2: r(vr::STROKE_ACCELERATION),
-            upper_velocity_z_mps: r(vr::UPPER_VELOCITY_Z),
-            upper_displacement_z_m: r(vr::UPPER_DISPLACEMENT_Z),
-            force_command_n: r(vr::FORCE_COMMAND),
-            temperature_c: r(vr::TEMPERATURE),
+            state: State::Instantiated,
+            dataset: None,
         }
     }
 
     /// The current phase.
     pub fn phase(&self) -> Phase {
-        self.values.phase
+        self.state.phase()
     }
 
-    fn phase_error(&self, what: &str) -> FmiError {
-        let allowed = match what.starts_with("setting parameter") {
-            true => "Instantiated, Initialization",
-            false => "Instantiated, Initialization, StepComplete",
-        };
-        FmiError::error(format!(
-            "{what} is not allowed in state {:?} (allowed: [{allowed}])",
-            self.values.phase
-        ))
-    }
-
-    fn require(&self, call: &str, allowed: &[Phase]) -> Result<(), FmiError> {
-        if allowed.contains(&self.values.phase) {
+    /// Checks that `call` is allowed in the current phase; `what` names it in the error.
+    fn require(&self, call: Call, what: impl FnOnce() -> String) -> Result<(), FmiError> {
+        let allowed = call.allowed();
+        if allowed.contains(&self.phase()) {
             Ok(())
         } else {
             Err(FmiError::error(format!(
-                "{call} is not allowed in state {:?} (allowed: {allowed:?})",
-                self.values.phase
+                "{} is not allowed in state {:?} (allowed: {allowed:?})",
+                what(),
+                self.phase()
             )))
         }
     }
 
+    /// Moves the instance to its error phase: a call returned fmi2Error (FMI 2.0, 2.1.3).
+    pub fn fail(&mut self) {
+        let leg = std::mem::replace(&mut self.state, State::Instantiated).take_leg();
+        self.state = State::Error { leg };
+    }
+
     /// fmi2SetupExperiment.
     pub fn setup_experiment(&mut self, start_time: f64) -> Result<(), FmiError> {
-        self.require("fmi2SetupExperiment", &[Phase::Instantiated])?;
+        self.require(Call::SetupExperiment, || "fmi2SetupExperiment".into())?;
         if !start_time.is_finite() {
             return Err(FmiError::error("fmi2SetupExperiment: startTime is not finite"));
         }
-        self.values.time = start_time;
+        self.time = start_time;
         Ok(())
     }
 
     /// fmi2EnterInitializationMode.
     pub fn enter_initialization(&mut self) -> Result<(), FmiError> {
-        self.require("fmi2EnterInitializationMode", &[Phase::Instantiated])?;
-        self.values.phase = Phase::Initialization;
+        self.require(Call::EnterInitializationMode, || "fmi2EnterInitializationMode".into())?;
+        self.state = State::Initialization { leg: None };
         Ok(())
     }
 
     /// fmi2ExitInitializationMode: checks every parameter and builds the leg.
     pub fn exit_initialization(&mut self) -> Result<(), FmiError> {
-        self.require("fmi2ExitInitializationMode", &[Phase::Initialization])?;
-        self.leg = Some(self.build_leg()?);
-        self.values.phase = Phase::StepComplete;
+        self.require(Call::ExitInitializationMode, || "fmi2ExitInitializationMode".into())?;
+        let leg = match std::mem::replace(&mut self.state, State::Initialization { leg: None }) {
+            State::Initialization { leg: Some(leg) } => leg,
+            _ => self.build_leg()?,
+        };
+        self.state = State::StepComplete { leg };
         Ok(())
     }
 
-    fn load_dataset(&self) -> Result<DamperDataSet, FmiError> {
-        let spec = self.values.dataset.as_str();
-        let path = if std::path::Path::new(spec).is_absolute() {
-            PathBuf::from(spec)
-        } else {
-            let dir = self.resources.as_ref().ok_or_else(|| {
-                FmiError::error(format!("no fmuResourceLocation was given, so data set `{spec}` cannot be read from resources/"))
-            })?;
-            let file =
-                if spec.ends_with(".toml") { spec.to_string() } else { format!("{spec}.toml") };
-            dir.join(file)
-        };
-        let text = std::fs::read_to_string(&path).map_err(|e| {
-            FmiError::error(format!("cannot read damper data set {}: {e}", path.display()))
-        })?;
-        DamperDataSet::from_toml(&path.display().to_string(), &text)
-            .map_err(|e| FmiError::error(e.to_string()))
-    }
-
-    fn build_leg(&self) -> Result<DamperLeg, FmiError> {
-        let r = |vr: u32| self.values.reals[&vr];
-        let mut bounds = SlidingModeBounds::default();
-        for (k, (_, _, field)) in SMC_BOUNDS.iter().enumerate() {
-            *field(&mut bounds) = r(vr::SMC_BOUNDS + k as u32);
+    /// The leg the parameters describe, with the data set read once per `dataset` value.
+    fn build_leg(&mut self) -> Result<DamperLeg, FmiError> {
+        let spec = &self.parameters.dataset;
+        if self.dataset.as_ref().is_none_or(|(cached, _)| cached != spec) {
+            let set = read_dataset(spec, self.resources.as_ref())?;
+            self.dataset = Some((spec.clone(), set));
         }
-        let value = ControlModeValue::try_from(self.values.control_mode).map_err(|other| {
-            FmiError::error(format!(
-                "control_mode = {other} is not a valid mode ({})",
-                ControlModeValue::list()
-            ))
-        })?;
-        let mode = match value {
-            ControlModeValue::Off => ControlMode::Off,
-            ControlModeValue::PassiveOn => ControlMode::PassiveOn,
-            ControlModeValue::Skyhook => {
-                ControlMode::Skyhook(Skyhook { gain_n_s_per_m: r(vr::SKYHOOK_GAIN) })
-            }
-            ControlModeValue::SlidingMode => {
-                ControlMode::SlidingMode(SlidingMode { gain_per_s: r(vr::SMC_GAIN), bounds })
-            }
-            ControlModeValue::ForceCommand => ControlMode::ForceCommand,
-        };
+        let Some((_, dataset)) = &self.dataset else { unreachable!("read above") };
+        let p = &self.parameters;
         let config = LegConfig {
-            dataset: self.load_dataset()?,
-            q_star_m: r(vr::Q_STAR),
-            mode,
-            phi_max_a: r(vr::PHI_MAX),
-            coil_lag_s: r(vr::COIL_LAG),
-            characterization_temperature_c: r(vr::CHARACTERIZATION_TEMPERATURE),
+            dataset: dataset.clone(),
+            q_star_m: p.real(vr::Q_STAR),
+            mode: p.control_mode()?,
+            phi_max_a: p.real(vr::PHI_MAX),
+            coil_lag_s: p.real(vr::COIL_LAG),
+            characterization_temperature_c: p.real(vr::CHARACTERIZATION_TEMPERATURE),
         };
         DamperLeg::new(config).map_err(|e| FmiError::error(e.to_string()))
     }
 
-    fn variable(vr: u32) -> Option<&'static variables::Variable> {
-        variables::by_vr(vr)
+    /// A parameter changed: a leg cached during initialization no longer describes them.
+    fn parameters_changed(&mut self) {
+        if let State::Initialization { leg } = &mut self.state {
+            *leg = None;
+        }
     }
 
     /// fmi2SetReal for one variable.
     pub fn set_real(&mut self, vr: u32, value: f64) -> Result<(), FmiError> {
-        let v = Self::variable(vr)
-            .filter(|v| matches!(v.kind, variables::Kind::Real { .. }))
-            .ok_or_else(|| {
-                FmiError::error(format!("fmi2SetReal: no Real variable has value reference {vr}"))
-            })?;
+        let v = real_variable("fmi2SetReal", vr)?;
         match v.causality {
-            variables::Causality::Output => {
+            Causality::Output => {
                 return Err(FmiError::error(format!(
                     "fmi2SetReal: `{}` is an output and cannot be set",
                     v.name
                 )));
             }
             // The message is formatted only on failure: inputs are set on every step.
-            variables::Causality::Parameter => self
-                .require("", &[Phase::Instantiated, Phase::Initialization])
-                .map_err(|_| self.phase_error(&format!("setting parameter `{}`", v.name)))?,
-            variables::Causality::Input => self
-                .require("", &[Phase::Instantiated, Phase::Initialization, Phase::StepComplete])
-                .map_err(|_| self.phase_error(&format!("setting input `{}`", v.name)))?,
+            Causality::Parameter => {
+                self.require(Call::SetParameter, || format!("setting parameter `{}`", v.name))?
+            }
+            Causality::Input => {
+                self.require(Call::SetInput, || format!("setting input `{}`", v.name))?
+            }
         }
         if !value.is_finite() {
             return Err(FmiError::error(format!(
@@ -291,58 +434,52 @@ impl Instance {
                 v.name
             )));
         }
-        self.values.reals.insert(vr, value);
-        let u = &mut self.values.inputs;
-        match vr {
-            vr::STROKE => u.stroke_m = value,
-            vr::STROKE_VELOCITY => u.stroke_velocity_mps = value,
-            vr::STROKE_ACCELERATION => u.stroke_acceleration_mps2 = value,
-            vr::UPPER_VELOCITY_Z => u.upper_velocity_z_mps = value,
-            vr::UPPER_DISPLACEMENT_Z => u.upper_displacement_z_m = value,
-            vr::FORCE_COMMAND => u.force_command_n = value,
-            vr::TEMPERATURE => u.temperature_c = value,
-            _ => {}
+        match input_field(&mut self.inputs, vr) {
+            Some(field) => *field = value,
+            None => {
+                self.parameters.reals.insert(vr, value);
+                self.parameters_changed();
+            }
         }
         Ok(())
     }
 
+    /// The outputs for the inputs last set; in initialization mode they follow from the
+    /// parameters set so far.
     fn outputs(&mut self) -> Result<LegOutputs, FmiError> {
-        if self.leg.is_none() {
-            // In initialization mode the outputs follow from the parameters set so far.
-            self.leg = Some(self.build_leg()?);
+        if let State::Initialization { leg: None } = self.state {
+            let built = self.build_leg()?;
+            self.state = State::Initialization { leg: Some(built) };
         }
-        let leg = self.leg.as_ref().expect("built above");
-        leg.outputs(&self.values.inputs).map_err(|e| FmiError::error(e.to_string()))
+        let leg = self.state.leg().ok_or_else(|| {
+            FmiError::error("the outputs are not available: initialization did not complete")
+        })?;
+        leg.outputs(&self.inputs).map_err(|e| FmiError::error(e.to_string()))
     }
 
     /// fmi2GetReal for several variables; the outputs are evaluated once for the whole call.
     pub fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
-        self.require(
-            "fmi2GetReal",
-            &[Phase::Initialization, Phase::StepComplete, Phase::Terminated],
-        )?;
+        self.require(Call::Get, || "fmi2GetReal".into())?;
         let mut outputs = None;
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let v = Self::variable(vr)
-                .filter(|v| matches!(v.kind, variables::Kind::Real { .. }))
-                .ok_or_else(|| {
-                FmiError::error(format!("fmi2GetReal: no Real variable has value reference {vr}"))
-            })?;
-            if v.causality != variables::Causality::Output {
-                *value = self.values.reals[&vr];
-                continue;
-            }
-            if outputs.is_none() {
-                outputs = Some(self.outputs()?);
-            }
-            let o = outputs.as_ref().expect("set above");
-            *value = match vr {
-                vr::FORCE => o.force_n,
-                vr::CURRENT_CMD => o.current_cmd_a,
-                vr::CURRENT => o.current_a,
-                vr::POWER => o.power_w,
-                vr::DESIRED_FORCE => o.desired_force_n,
-                _ => unreachable!("every output is listed"),
+            let v = real_variable("fmi2GetReal", vr)?;
+            *value = match v.causality {
+                Causality::Parameter => self.parameters.real(vr),
+                Causality::Input => *input_field(&mut self.inputs, vr).expect("an input"),
+                Causality::Output => {
+                    let o = match outputs {
+                        Some(o) => o,
+                        None => *outputs.insert(self.outputs()?),
+                    };
+                    match vr {
+                        vr::FORCE => o.force_n,
+                        vr::CURRENT_CMD => o.current_cmd_a,
+                        vr::CURRENT => o.current_a,
+                        vr::POWER => o.power_w,
+                        vr::DESIRED_FORCE => o.desired_force_n,
+                        _ => unreachable!("every output is listed"),
+                    }
+                }
             };
         }
         Ok(())
@@ -355,29 +492,18 @@ impl Instance {
                 "fmi2SetInteger: no Integer or Enumeration variable has value reference {vr}"
             )));
         }
-        self.require(
-            "setting parameter `control_mode`",
-            &[Phase::Instantiated, Phase::Initialization],
-        )?;
-        if ControlModeValue::try_from(value).is_err() {
-            return Err(FmiError::error(format!(
-                "control_mode = {value} is not a valid mode ({})",
-                ControlModeValue::list()
-            )));
-        }
-        self.values.control_mode = value;
-        self.leg = None;
+        self.require(Call::SetParameter, || "setting parameter `control_mode`".into())?;
+        ControlModeValue::try_from(value).map_err(invalid_mode)?;
+        self.parameters.control_mode = value;
+        self.parameters_changed();
         Ok(())
     }
 
     /// fmi2GetInteger.
     pub fn get_integer(&self, vr: u32) -> Result<i32, FmiError> {
-        self.require(
-            "fmi2GetInteger",
-            &[Phase::Instantiated, Phase::Initialization, Phase::StepComplete, Phase::Terminated],
-        )?;
+        self.require(Call::Get, || "fmi2GetInteger".into())?;
         if vr == vr::CONTROL_MODE {
-            Ok(self.values.control_mode)
+            Ok(self.parameters.control_mode)
         } else {
             Err(FmiError::error(format!(
                 "fmi2GetInteger: no Integer or Enumeration variable has value reference {vr}"
@@ -392,19 +518,20 @@ impl Instance {
                 "fmi2SetString: no String variable has value reference {vr}"
             )));
         }
-        self.require("setting parameter `dataset`", &[Phase::Instantiated, Phase::Initialization])?;
+        self.require(Call::SetParameter, || "setting parameter `dataset`".into())?;
         if value.is_empty() {
             return Err(FmiError::error("dataset must not be empty"));
         }
-        self.values.dataset = value.to_string();
-        self.leg = None;
+        self.parameters.dataset = value.to_string();
+        self.parameters_changed();
         Ok(())
     }
 
     /// fmi2GetString.
     pub fn get_string(&self, vr: u32) -> Result<&str, FmiError> {
+        self.require(Call::Get, || "fmi2GetString".into())?;
         if vr == vr::DATASET {
-            Ok(&self.values.dataset)
+            Ok(&self.parameters.dataset)
         } else {
             Err(FmiError::error(format!(
                 "fmi2GetString: no String variable has value reference {vr}"
@@ -414,7 +541,7 @@ impl Instance {
 
     /// fmi2DoStep.
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
-        self.require("fmi2DoStep", &[Phase::StepComplete])?;
+        self.require(Call::DoStep, || "fmi2DoStep".into())?;
         if !(t.is_finite() && h.is_finite() && h > 0.0) {
             return Err(FmiError::error(format!(
                 "fmi2DoStep: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite and the step positive"
@@ -422,51 +549,77 @@ impl Instance {
         }
         // FMI 2.0: a step starts where the last one ended (importers accumulate their clock in
         // their own arithmetic, hence the round-off allowance).
-        let now = self.values.time;
+        let now = self.time;
         if (t - now).abs() > 1e-9 * (1.0 + now.abs()) {
             return Err(FmiError::error(format!(
                 "fmi2DoStep: currentCommunicationPoint = {t} s is not the instance's time {now} s (a step must start where the last one ended)"
             )));
         }
-        let inputs = self.values.inputs;
-        let leg = self.leg.as_mut().expect("built when initialization ended");
-        leg.step(&inputs, h).map_err(|e| FmiError::error(format!("fmi2DoStep at t = {t}: {e}")))?;
-        self.values.time = t + h;
+        let State::StepComplete { leg } = &mut self.state else {
+            unreachable!("fmi2DoStep is allowed in StepComplete only")
+        };
+        leg.step(&self.inputs, h)
+            .map_err(|e| FmiError::error(format!("fmi2DoStep at t = {t}: {e}")))?;
+        self.time = t + h;
         Ok(())
     }
 
     /// fmi2Terminate.
     pub fn terminate(&mut self) -> Result<(), FmiError> {
-        self.require("fmi2Terminate", &[Phase::StepComplete, Phase::Initialization])?;
-        self.values.phase = Phase::Terminated;
+        self.require(Call::Terminate, || "fmi2Terminate".into())?;
+        let State::StepComplete { leg } = std::mem::replace(&mut self.state, State::Instantiated)
+        else {
+            unreachable!("fmi2Terminate is allowed in StepComplete only")
+        };
+        self.state = State::Terminated { leg };
         Ok(())
     }
 
-    /// fmi2Reset: back to the freshly instantiated state.
+    /// fmi2Reset: back to the freshly instantiated state (the data set stays cached).
     pub fn reset(&mut self) {
+        let dataset = self.dataset.take();
         *self = Self::new(std::mem::take(&mut self.name), self.resources.take());
+        self.dataset = dataset;
     }
 
     /// Time reached by the last step.
     pub fn time(&self) -> f64 {
-        self.values.time
+        self.time
     }
 
     /// fmi2GetFMUstate.
-    pub fn snapshot(&self) -> Snapshot {
-        Snapshot { values: self.values.clone(), leg: self.leg.as_ref().map(DamperLeg::state) }
+    pub fn snapshot(&self) -> Result<Snapshot, FmiError> {
+        self.require(Call::GetFmuState, || "fmi2GetFMUstate".into())?;
+        Ok(Snapshot {
+            phase: self.phase(),
+            time: self.time,
+            parameters: self.parameters.clone(),
+            inputs: self.inputs,
+            leg: self.state.leg().map(DamperLeg::state),
+        })
     }
 
     /// fmi2SetFMUstate.
     pub fn restore(&mut self, s: &Snapshot) -> Result<(), FmiError> {
-        self.values = s.values.clone();
-        self.leg = match s.leg {
+        self.require(Call::SetFmuState, || "fmi2SetFMUstate".into())?;
+        self.parameters = s.parameters.clone();
+        self.inputs = s.inputs;
+        self.time = s.time;
+        let leg = match s.leg {
             None => None,
             Some(state) => {
                 let mut leg = self.build_leg()?;
                 leg.set_state(state);
                 Some(leg)
             }
+        };
+        let missing = || FmiError::error("fmi2SetFMUstate: the state has no leg for its phase");
+        self.state = match s.phase {
+            Phase::Instantiated => State::Instantiated,
+            Phase::Initialization => State::Initialization { leg },
+            Phase::StepComplete => State::StepComplete { leg: leg.ok_or_else(missing)? },
+            Phase::Terminated => State::Terminated { leg: leg.ok_or_else(missing)? },
+            Phase::Error => State::Error { leg },
         };
         Ok(())
     }
@@ -490,14 +643,23 @@ impl Snapshot {
 mod tests {
     use super::*;
 
+    fn data_dir() -> PathBuf {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../models/data")
+    }
+
     /// An initialized instance reading the built-in data sets from `models/data`.
     fn ready() -> Instance {
-        let data = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../models/data");
-        let mut inst = Instance::new("leg".into(), Some(data));
+        let mut inst = Instance::new("leg".into(), Some(data_dir()));
         inst.setup_experiment(0.0).unwrap();
         inst.enter_initialization().unwrap();
         inst.exit_initialization().unwrap();
         inst
+    }
+
+    fn force(inst: &mut Instance) -> f64 {
+        let mut v = [0.0];
+        inst.get_reals(&[vr::FORCE], &mut v).unwrap();
+        v[0]
     }
 
     /// FMI 2.0 (fmi2DoStep): a step starts at the instance's current communication point and
@@ -519,5 +681,117 @@ mod tests {
         for k in 1..1000 {
             inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
         }
+    }
+
+    /// The allowed-state table: in each phase, every call outside the phase's row is refused
+    /// with a message naming the allowed phases, and the refusal does not move the phase by
+    /// itself (the FFI layer moves it to Error).
+    #[test]
+    fn every_call_outside_its_phases_is_refused() {
+        let calls: [(Call, fn(&mut Instance) -> Result<(), FmiError>); 8] = [
+            (Call::SetupExperiment, |i| i.setup_experiment(0.0)),
+            (Call::EnterInitializationMode, |i| i.enter_initialization()),
+            (Call::ExitInitializationMode, |i| i.exit_initialization()),
+            (Call::SetParameter, |i| i.set_real(vr::SKYHOOK_GAIN, 5000.0)),
+            (Call::SetInput, |i| i.set_real(vr::STROKE, -0.07)),
+            (Call::Get, |i| i.get_integer(vr::CONTROL_MODE).map(|_| ())),
+            (Call::DoStep, |i| i.do_step(i.time(), 1e-3)),
+            (Call::Terminate, |i| i.terminate()),
+        ];
+        let instances: [(Phase, fn() -> Instance); 4] = [
+            (Phase::Instantiated, || Instance::new("leg".into(), Some(data_dir()))),
+            (Phase::Initialization, || {
+                let mut i = Instance::new("leg".into(), Some(data_dir()));
+                i.enter_initialization().unwrap();
+                i
+            }),
+            (Phase::StepComplete, ready),
+            (Phase::Terminated, || {
+                let mut i = ready();
+                i.terminate().unwrap();
+                i
+            }),
+        ];
+        for (phase, make) in instances {
+            for (call, f) in calls {
+                let mut inst = make();
+                assert_eq!(inst.phase(), phase);
+                let result = f(&mut inst);
+                if call.allowed().contains(&phase) {
+                    assert!(result.is_ok(), "{call:?} in {phase:?}: {result:?}");
+                } else {
+                    let e = result.expect_err(&format!("{call:?} must be refused in {phase:?}"));
+                    assert!(e.message.contains("is not allowed in state"), "{}", e.message);
+                    assert_eq!(inst.phase(), phase);
+                }
+            }
+        }
+    }
+
+    /// After an error only the get functions, fmi2SetFMUstate and fmi2Reset remain (FMI 2.0,
+    /// 2.1.3); a state saved before the error restores the instance, which then steps exactly
+    /// as an instance that never failed.
+    #[test]
+    fn an_error_ends_the_instance_until_restored_or_reset() {
+        let mut inst = ready();
+        let saved = inst.snapshot().unwrap();
+        inst.fail();
+        assert_eq!(inst.phase(), Phase::Error);
+        assert!(inst.do_step(0.0, 1e-3).is_err());
+        assert!(inst.snapshot().is_err());
+        assert!(inst.get_integer(vr::CONTROL_MODE).is_ok());
+        inst.restore(&saved).unwrap();
+        assert_eq!(inst.phase(), Phase::StepComplete);
+        let mut fresh = ready();
+        for inst in [&mut inst, &mut fresh] {
+            inst.set_real(vr::STROKE_VELOCITY, 0.05).unwrap();
+            inst.set_real(vr::UPPER_VELOCITY_Z, 0.05).unwrap();
+            inst.do_step(0.0, 1e-3).unwrap();
+        }
+        assert_eq!(force(&mut inst).to_bits(), force(&mut fresh).to_bits());
+        inst.fail();
+        inst.reset();
+        assert_eq!(inst.phase(), Phase::Instantiated);
+    }
+
+    /// Outputs read during initialization follow the parameters set so far: a parameter set
+    /// after a read changes the next read (no stale leg), and the leg that initialization ends
+    /// with is the one the last parameters describe; a step is refused until then.
+    #[test]
+    fn parameters_set_after_an_initialization_read_take_effect() {
+        let mut inst = Instance::new("leg".into(), Some(data_dir()));
+        inst.enter_initialization().unwrap();
+        inst.set_real(vr::STROKE_VELOCITY, 0.1).unwrap();
+        inst.set_integer(vr::CONTROL_MODE, ControlModeValue::PassiveOn as i32).unwrap();
+        inst.set_real(vr::PHI_MAX, 2.5).unwrap();
+        inst.do_step(0.0, 1e-3).unwrap_err();
+        let first = force(&mut inst);
+        inst.set_string(vr::DATASET, "efv").unwrap();
+        let second = force(&mut inst);
+        assert_ne!(first, second, "the EFV damper's force differs from the GSE damper's (4.22)");
+        // A Real parameter too: an invalid φ_max set after a read fails the next read.
+        inst.set_real(vr::PHI_MAX, -1.0).unwrap();
+        assert!(inst.get_reals(&[vr::FORCE], &mut [0.0]).is_err());
+        inst.set_real(vr::PHI_MAX, 2.5).unwrap();
+        inst.exit_initialization().unwrap();
+        assert_eq!(force(&mut inst).to_bits(), second.to_bits());
+    }
+
+    /// The data set is read once per instance: a restore after the file is gone still works.
+    #[test]
+    fn a_restore_does_not_read_the_data_set_again() {
+        let dir = std::env::temp_dir().join(format!("mrsim-fmu-cache-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("copy.toml");
+        std::fs::copy(data_dir().join("gse.toml"), &file).unwrap();
+        let mut inst = Instance::new("leg".into(), None);
+        inst.set_string(vr::DATASET, file.to_str().unwrap()).unwrap();
+        inst.enter_initialization().unwrap();
+        inst.exit_initialization().unwrap();
+        let saved = inst.snapshot().unwrap();
+        std::fs::remove_file(&file).unwrap();
+        inst.restore(&saved).unwrap();
+        inst.do_step(0.0, 1e-3).unwrap();
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -259,14 +259,14 @@ fn build() -> Vec<Variable> {
     use Causality::*;
     let sky = models::control::Skyhook::default();
     let smc = SlidingMode::default();
-    let gse_mid_stroke = -0.0762;
+    use models::leg::defaults;
     let mut v = vec![
         real(
             "stroke_m",
             vr::STROKE,
             Input,
             "m",
-            Some(gse_mid_stroke),
+            Some(defaults::Q_STAR_M),
             "damper stroke q from full extension, negative in compression (4.23)",
         ),
         real(
@@ -314,7 +314,7 @@ fn build() -> Vec<Variable> {
             vr::TEMPERATURE,
             Input,
             "degC",
-            Some(25.0),
+            Some(defaults::TEMPERATURE_C),
             "operating temperature of the damper",
         ),
         real(
@@ -333,13 +333,20 @@ fn build() -> Vec<Variable> {
             Some(smc.gain_per_s),
             "Sliding Mode surface slope G (4.75), 7.5 1/s from 5.4",
         ),
-        real("phi_max_a", vr::PHI_MAX, Parameter, "A", Some(2.5), "largest coil current (4.56)"),
+        real(
+            "phi_max_a",
+            vr::PHI_MAX,
+            Parameter,
+            "A",
+            Some(defaults::PHI_MAX_A),
+            "largest coil current (4.56)",
+        ),
         real(
             "coil_lag_s",
             vr::COIL_LAG,
             Parameter,
             "s",
-            Some(0.025),
+            Some(defaults::COIL_LAG_S),
             "coil and power-supply time constant tau (4.42), 25 ms from 5.4",
         ),
         real(
@@ -347,7 +354,7 @@ fn build() -> Vec<Variable> {
             vr::Q_STAR,
             Parameter,
             "m",
-            Some(gse_mid_stroke),
+            Some(defaults::Q_STAR_M),
             "static stroke q* (4.22), mid-stroke of the 6 in gse damper",
         ),
         real(
@@ -355,7 +362,7 @@ fn build() -> Vec<Variable> {
             vr::CHARACTERIZATION_TEMPERATURE,
             Parameter,
             "degC",
-            Some(50.0),
+            Some(defaults::CHARACTERIZATION_TEMPERATURE_C),
             "temperature of the controller's damper model (3.5.3)",
         ),
     ];
@@ -377,8 +384,8 @@ fn build() -> Vec<Variable> {
         real("current_a", vr::CURRENT, Output, "A", None, "actual coil current after the lag (4.42)"),
         real("power_w", vr::POWER, Output, "W", None, "mechanical power dissipated, -f_d dq/dt"),
         real("desired_force_n", vr::DESIRED_FORCE, Output, "N", None, "desired force of the control law over the last step"),
-        Variable { name: "control_mode", vr: vr::CONTROL_MODE, causality: Parameter, kind: Kind::ControlMode { start: 3 }, description: "control law" },
-        Variable { name: "dataset", vr: vr::DATASET, causality: Parameter, kind: Kind::String { start: "gse" }, description: "damper data set: a file name under resources/ (gse, efv or NAME.toml) or an absolute path" },
+        Variable { name: "control_mode", vr: vr::CONTROL_MODE, causality: Parameter, kind: Kind::ControlMode { start: ControlModeValue::Skyhook as i32 }, description: "control law" },
+        Variable { name: "dataset", vr: vr::DATASET, causality: Parameter, kind: Kind::String { start: defaults::DATASET }, description: "damper data set: a file name under resources/ (gse, efv or NAME.toml) or an absolute path" },
     ]);
     v
 }

@@ -104,6 +104,24 @@ impl LegOutputs {
     }
 }
 
+/// The leg's defaults: the FMU's start values, the library's defaults and the command line's. One
+/// source, so that the model description, the instance and the master cannot disagree.
+pub mod defaults {
+    /// The damper data set: the GSE damper of 5.2, as shipped in the FMU's resources.
+    pub const DATASET: &str = "gse";
+    /// Static stroke q* [m] (4.22): mid-stroke of the GSE damper's 6 in (0.1524 m) stroke
+    /// (5.2.1.1), where (5.10)'s spring mounting puts it.
+    pub const Q_STAR_M: f64 = -0.0762;
+    /// Largest coil current φ_max [A] (5.4: the power supply's limit, the GSE data set's).
+    pub const PHI_MAX_A: f64 = 2.5;
+    /// Coil and power-supply lag τ [s] (4.42; 25 ms from 5.4, fig. 5.15).
+    pub const COIL_LAG_S: f64 = 0.025;
+    /// Damper operating temperature [°C] (5.5.2: the tests ran at room temperature).
+    pub const TEMPERATURE_C: f64 = 25.0;
+    /// Temperature the controller's damper model is characterized at [°C] (3.5.3).
+    pub const CHARACTERIZATION_TEMPERATURE_C: f64 = 50.0;
+}
+
 /// Configuration of a leg; the FMU's parameters.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LegConfig {
@@ -119,6 +137,20 @@ pub struct LegConfig {
     pub coil_lag_s: f64,
     /// Temperature at which the controller's damper model was characterized [°C] (3.5.3).
     pub characterization_temperature_c: f64,
+}
+
+impl LegConfig {
+    /// The leg of [`defaults`] (the FMU's start values) under `mode`.
+    pub fn with_defaults(mode: ControlMode) -> Result<Self, DataSetError> {
+        Ok(Self {
+            dataset: DamperDataSet::builtin(defaults::DATASET)?,
+            q_star_m: defaults::Q_STAR_M,
+            mode,
+            phi_max_a: defaults::PHI_MAX_A,
+            coil_lag_s: defaults::COIL_LAG_S,
+            characterization_temperature_c: defaults::CHARACTERIZATION_TEMPERATURE_C,
+        })
+    }
 }
 
 /// The dynamic state of a leg, for FMU state snapshots (get/set/serialize FMU state).
@@ -139,15 +171,7 @@ pub struct LegState {
 /// ```
 /// use models::leg::{DamperLeg, LegConfig, LegInputs};
 /// use models::control::{ControlMode, Skyhook};
-/// use models::damper::DamperDataSet;
-/// let cfg = LegConfig {
-///     dataset: DamperDataSet::builtin("gse").unwrap(),
-///     q_star_m: -0.0762,
-///     mode: ControlMode::Skyhook(Skyhook::default()),
-///     phi_max_a: 2.5,
-///     coil_lag_s: 0.025,
-///     characterization_temperature_c: 50.0,
-/// };
+/// let cfg = LegConfig::with_defaults(ControlMode::Skyhook(Skyhook::default())).unwrap();
 /// let mut leg = DamperLeg::new(cfg).unwrap();
 /// let u = LegInputs { stroke_m: -0.0762, stroke_velocity_mps: 0.05, upper_velocity_z_mps: 0.05, temperature_c: 25.0, ..Default::default() };
 /// leg.step(&u, 1e-3).unwrap();

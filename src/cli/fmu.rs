@@ -141,14 +141,7 @@ pub fn cross_check(path: &Path) -> Result<usize> {
     let mut compared = 0;
     for (name, value, _) in variables::CONTROL_MODES {
         let mode = variables::default_control_mode(value).expect("an enumeration value");
-        let config = LegConfig {
-            dataset: models::damper::DamperDataSet::builtin("gse")?,
-            q_star_m: -0.0762,
-            mode,
-            phi_max_a: 2.5,
-            coil_lag_s: 0.025,
-            characterization_temperature_c: 50.0,
-        };
+        let config = LegConfig::with_defaults(mode)?;
         let params = LegParameters { control_mode: Some(value), ..Default::default() };
         let mut legs: [Box<dyn LegUnit>; 2] = [
             Box::new(fmu.instantiate(name, &params)?),
@@ -159,7 +152,7 @@ pub fn cross_check(path: &Path) -> Result<usize> {
             let t = k as f64 * h;
             let w = 2.0 * std::f64::consts::PI * 2.0;
             let u = LegInputs {
-                stroke_m: -0.0762 + 0.006 * (w * t).sin(),
+                stroke_m: models::leg::defaults::Q_STAR_M + 0.006 * (w * t).sin(),
                 stroke_velocity_mps: 0.006 * w * (w * t).cos(),
                 stroke_acceleration_mps2: -0.006 * w * w * (w * t).sin(),
                 upper_velocity_z_mps: 0.06 * (1.7 * w * t).cos(),

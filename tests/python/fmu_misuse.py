@@ -69,29 +69,43 @@ def drive(s, k):
     return s.getReal(outputs)
 
 
-# Wrong GUID, wrong state, bad values, bad parameters.
+# Wrong GUID, wrong state, bad values, bad parameters. An fmi2Error ends the instance (FMI 2.0,
+# 2.1.3), so each misuse gets an instance of its own.
 expect_error("instantiate with a wrong GUID fails", lambda: slave(guid="{00000000-0000-0000-0000-000000000000}"))
-s = slave()
-expect_error("doStep before initialization", lambda: s.doStep(0.0, 1e-3))
-expect_error("getReal before initialization", lambda: s.getReal(outputs))
-expect_error("unknown control mode", lambda: s.setInteger([VR["control_mode"]], [9]))
-expect_error("NaN input", lambda: s.setReal([VR["stroke_m"]], [float("nan")]))
-expect_error("infinite input", lambda: s.setReal([VR["temperature_c"]], [float("inf")]))
-expect_error("unknown value reference", lambda: s.setReal([999], [1.0]))
-expect_error("setting an output", lambda: s.setReal([VR["damper_force_n"]], [1.0]))
-s.setReal([VR["coil_lag_s"]], [-0.01])
-s.setupExperiment(startTime=0.0)
-s.enterInitializationMode()
-expect_error("negative coil lag rejected when initialization ends", lambda: s.exitInitializationMode())
-s.terminate() if False else None
-s.freeInstance()
 
-s = ready(slave())
-expect_error("parameter set after initialization", lambda: s.setReal([VR["skyhook_gain_n_s_per_m"]], [1.0]))
-expect_error("mode set after initialization", lambda: s.setInteger([VR["control_mode"]], [1]))
-expect_error("temperature outside the data set's range", lambda: (s.setReal([VR["temperature_c"]], [150.0]), s.doStep(0.0, 1e-3)))
-expect_error("negative step size", lambda: s.doStep(0.0, -1e-3))
+
+def misuse(name, fn, prepare=lambda s: s):
+    s = prepare(slave())
+    expect_error(name, lambda: fn(s))
+    s.freeInstance()
+
+
+misuse("doStep before initialization", lambda s: s.doStep(0.0, 1e-3))
+misuse("getReal before initialization", lambda s: s.getReal(outputs))
+misuse("unknown control mode", lambda s: s.setInteger([VR["control_mode"]], [9]))
+misuse("NaN input", lambda s: s.setReal([VR["stroke_m"]], [float("nan")]))
+misuse("infinite input", lambda s: s.setReal([VR["temperature_c"]], [float("inf")]))
+misuse("unknown value reference", lambda s: s.setReal([999], [1.0]))
+misuse("setting an output", lambda s: s.setReal([VR["damper_force_n"]], [1.0]))
+
+
+def negative_coil_lag(s):
+    s.setReal([VR["coil_lag_s"]], [-0.01])
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    return s
+
+
+misuse("negative coil lag rejected when initialization ends", lambda s: s.exitInitializationMode(), negative_coil_lag)
+misuse("parameter set after initialization", lambda s: s.setReal([VR["skyhook_gain_n_s_per_m"]], [1.0]), ready)
+misuse("mode set after initialization", lambda s: s.setInteger([VR["control_mode"]], [1]), ready)
+misuse("temperature outside the data set's range",
+       lambda s: (s.setReal([VR["temperature_c"]], [150.0]), s.doStep(0.0, 1e-3)), ready)
+misuse("negative step size", lambda s: s.doStep(0.0, -1e-3), ready)
+misuse("terminate before initialization ends", lambda s: s.terminate(), lambda s: (s.enterInitializationMode(), s)[1])
+
 # Null pointers through ctypes, straight into the C API.
+s = ready(slave())
 lib = s.dll
 st = lib.fmi2SetReal(s.component, None, ctypes.c_size_t(2), None)
 check("null value-reference array returns fmi2Error", st == fmi2Error)
@@ -105,13 +119,22 @@ st = lib.fmi2SetFMUstate(s.component, ctypes.cast(foreign, ctypes.c_void_p))
 check("a foreign FMUstate pointer returns fmi2Error", st == fmi2Error)
 s.freeInstance()
 
-# doStep only at the instance's communication point and with a positive step.
+# doStep only at the instance's communication point and with a positive step. After the error the
+# instance refuses to step until it is restored to a state saved before, or reset (FMI 2.0, 2.1.3).
 s = ready(slave("clock"))
 s.doStep(0.0, 1e-3)
+saved = s.getFMUstate()
 expect_error("doStep away from the instance's time", lambda: s.doStep(0.5, 1e-3))
-expect_error("zero step size", lambda: s.doStep(1e-3, 0.0))
+expect_error("after an error, a correct doStep is refused too", lambda: s.doStep(1e-3, 1e-3))
+s.setFMUstate(saved)
 s.doStep(1e-3, 1e-3)
-check("the instance steps on from where it was after refusing", True)
+check("a state saved before the error restores the instance, which steps on", True)
+s.freeFMUstate(saved)
+expect_error("zero step size", lambda: s.doStep(2e-3, 0.0))
+s.reset()
+ready(s)
+s.doStep(0.0, 1e-3)
+check("fmi2Reset after an error gives a working instance", True)
 s.freeInstance()
 
 # fmi2Instantiate without callback functions, or without their logger, is refused (NULL).
