@@ -688,7 +688,8 @@ mod tests {
     /// itself (the FFI layer moves it to Error).
     #[test]
     fn every_call_outside_its_phases_is_refused() {
-        let calls: [(Call, fn(&mut Instance) -> Result<(), FmiError>); 8] = [
+        type Attempt = fn(&mut Instance) -> Result<(), FmiError>;
+        let calls: [(Call, Attempt); 8] = [
             (Call::SetupExperiment, |i| i.setup_experiment(0.0)),
             (Call::EnterInitializationMode, |i| i.enter_initialization()),
             (Call::ExitInitializationMode, |i| i.exit_initialization()),

@@ -114,82 +114,31 @@ impl SeatModel {
     /// step, exact lag) until the cycle RMS acceleration repeats to [`STEADY_TOLERANCE`] twice in a
     /// row, then measures the last cycle. Gives up after `max_cycles`.
     pub fn harmonic_response(&self, frequency_hz: f64, max_cycles: usize) -> HarmonicResponse {
-        let (plant_q, ctrl_q) = if self.friction {
-            (self.plant, self.controller_model)
-        } else {
-            (without_friction(self.plant), without_friction(self.controller_model))
-        };
+        let (plant_q, ctrl_q) = self.damper_models();
         let q_star = self.static_stroke();
         let plant = LumpedDamper::new(plant_q, q_star);
-        let m = self.mass_kg;
         let rest = plant.rest_force(0.0);
         let mode = match self.skyhook_gain {
             None => ControlMode::Off,
             Some(g) => ControlMode::Skyhook(Skyhook { gain_n_s_per_m: g }),
         };
-        let mut controller =
+        let controller =
             LegController::new(mode, LumpedDamper::new(ctrl_q, q_star), self.phi_max_a);
-        let mut lag = CoilLag::new(self.coil_lag_s, 0.0);
+        let lag = CoilLag::new(self.coil_lag_s, 0.0);
         let w = 2.0 * PI * frequency_hz;
         let amp = BASE_VELOCITY_MPS / w;
-        let floor =
-            |t: f64| (amp * (w * t).sin(), amp * w * (w * t).cos(), -amp * w * w * (w * t).sin());
-        // The pre-yield branch of the damper is stiff: near zero stroke velocity the force
-        // changes at the rate c_po + f_y λ2 per m/s, so an explicit step must stay well inside
-        // RK4's stability bound of about 2.8 (m + m_f)/(c_po + f_y λ2). The dissertation used a
-        // stiff solver (ODE15s, 3.4.2); here the step is cut to a third of that bound.
-        let stiffest = [0.0, self.phi_max_a]
-            .iter()
-            .map(|&phi| {
-                let p = plant_q.at(phi);
-                (p.c_po + p.f_y * p.lambda2) / m
-            })
-            .fold(0.0, f64::max);
-        let steps = (400.0f64).max((2.0 * stiffest / (2.8 * frequency_hz)).ceil()) as usize;
+        let dynamics =
+            SeatDynamics { plant, q_star, rest, k_a: self.k_a, mass_kg: self.mass_kg, w, amp };
+        let steps = self.steps_per_cycle(&plant_q, frequency_hz);
         let h = 1.0 / (frequency_hz * steps as f64);
-        // Acceleration of the deviation from equilibrium, the m_f q̈ term solved implicitly.
-        let accel = |x: f64, v: f64, phi: f64, t: f64| -> (f64, StrokeState) {
-            let (wd, wv, wa) = floor(t);
-            let p = plant.model.at(phi);
-            let s = StrokeState { q: q_star + x - wd, q_dot: v - wv, q_ddot: 0.0 };
-            let f = plant.force_on_body(&s, phi) - rest;
-            let a = (-self.k_a * (x - wd) + f + p.m_f * wa) / (m + p.m_f);
-            (a, StrokeState { q_ddot: a - wa, ..s })
-        };
-        let (mut x, mut v, mut t) = (0.0, 0.0, 0.0);
+        let mut state = SeatState { x: 0.0, v: 0.0, t: 0.0, lag, controller };
         let (mut last_rms, mut agreements) = (f64::NAN, 0);
         let mut cycle = Vec::with_capacity(steps + 1);
         for c in 1..=max_cycles {
-            cycle.clear();
-            for _ in 0..steps {
-                let (a0, s0) = accel(x, v, lag.current(), t);
-                let cmd = controller
-                    .command(&LegSignals { stroke: s0, vel_z_mps: v, disp_z_m: x }, 0.0)
-                    .current_cmd_a;
-                cycle.push((a0, s0, plant.force_on_body(&s0, lag.current()), lag.current()));
-                let held = |frac: f64| {
-                    let mut l = lag;
-                    l.step(cmd, frac * h)
-                };
-                let (ph, p1) = (held(0.5), held(1.0));
-                let k1 = (v, a0);
-                let k2 = (
-                    v + 0.5 * h * k1.1,
-                    accel(x + 0.5 * h * k1.0, v + 0.5 * h * k1.1, ph, t + 0.5 * h).0,
-                );
-                let k3 = (
-                    v + 0.5 * h * k2.1,
-                    accel(x + 0.5 * h * k2.0, v + 0.5 * h * k2.1, ph, t + 0.5 * h).0,
-                );
-                let k4 = (v + h * k3.1, accel(x + h * k3.0, v + h * k3.1, p1, t + h).0);
-                x += h / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
-                v += h / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
-                lag.step(cmd, h);
-                t += h;
-            }
+            dynamics.integrate_cycle(&mut state, steps, h, &mut cycle);
             // The cycle's RMS acceleration settles smoothly even where the clipped controller's
             // switching makes the peak jitter by a step.
-            let rms = (cycle.iter().map(|c| c.0 * c.0).sum::<f64>() / cycle.len() as f64).sqrt();
+            let rms = rms_acceleration(&cycle);
             if (rms - last_rms).abs() <= STEADY_TOLERANCE * rms {
                 agreements += 1;
                 if agreements >= 2 {
@@ -201,6 +150,34 @@ impl SeatModel {
             last_rms = rms;
         }
         self.measure(&cycle, frequency_hz, max_cycles)
+    }
+
+    /// The plant's and the controller's damper models, with the seal friction removed unless
+    /// `friction` keeps it.
+    fn damper_models(&self) -> (CurrentQuadratic, CurrentQuadratic) {
+        if self.friction {
+            (self.plant, self.controller_model)
+        } else {
+            (without_friction(self.plant), without_friction(self.controller_model))
+        }
+    }
+
+    /// Integration steps per cycle at `frequency_hz`: at least 400, and enough to keep RK4
+    /// stable on the plant damper's pre-yield branch.
+    fn steps_per_cycle(&self, plant_q: &CurrentQuadratic, frequency_hz: f64) -> usize {
+        let m = self.mass_kg;
+        // The pre-yield branch of the damper is stiff: near zero stroke velocity the force
+        // changes at the rate c_po + f_y λ2 per m/s, so an explicit step must stay well inside
+        // RK4's stability bound of about 2.8 (m + m_f)/(c_po + f_y λ2). The dissertation used a
+        // stiff solver (ODE15s, 3.4.2); here the step is cut to a third of that bound.
+        let stiffest = [0.0, self.phi_max_a]
+            .iter()
+            .map(|&phi| {
+                let p = plant_q.at(phi);
+                (p.c_po + p.f_y * p.lambda2) / m
+            })
+            .fold(0.0, f64::max);
+        (400.0f64).max((2.0 * stiffest / (2.8 * frequency_hz)).ceil()) as usize
     }
 
     fn measure(
@@ -227,5 +204,110 @@ impl SeatModel {
         let rms_current_a =
             (cycle.iter().map(|c| c.3 * c.3).sum::<f64>() / cycle.len() as f64).sqrt();
         HarmonicResponse { frequency_hz, transmissibility, zeta_eq, rms_current_a, cycles }
+    }
+}
+
+/// One sample of a simulated cycle: body acceleration [m/s²], damper stroke, damper force on
+/// the body [N] and actual current [A].
+type CycleSample = (f64, StrokeState, f64, f64);
+
+/// RMS body acceleration over a cycle [m/s²].
+fn rms_acceleration(cycle: &[CycleSample]) -> f64 {
+    (cycle.iter().map(|c| c.0 * c.0).sum::<f64>() / cycle.len() as f64).sqrt()
+}
+
+/// The seat's equation of motion (3.1) about static equilibrium under the harmonic floor motion.
+struct SeatDynamics {
+    /// The installed plant damper.
+    plant: LumpedDamper,
+    /// Static stroke q* [m].
+    q_star: f64,
+    /// The damper's zero-field force at rest at q* [N], balanced at equilibrium.
+    rest: f64,
+    /// Coil-spring axial stiffness k_a [N/m].
+    k_a: f64,
+    /// Sprung mass m [kg].
+    mass_kg: f64,
+    /// Excitation angular frequency ω [rad/s].
+    w: f64,
+    /// Floor displacement amplitude |ẇ|/ω [m].
+    amp: f64,
+}
+
+/// The integration state carried from step to step.
+struct SeatState {
+    /// Body displacement from equilibrium [m].
+    x: f64,
+    /// Body velocity [m/s].
+    v: f64,
+    /// Time [s].
+    t: f64,
+    /// The damper coil's current lag.
+    lag: CoilLag,
+    /// The damper controller.
+    controller: LegController,
+}
+
+impl SeatDynamics {
+    /// Floor displacement, velocity and acceleration at time `t` [s].
+    fn floor(&self, t: f64) -> (f64, f64, f64) {
+        let (amp, w) = (self.amp, self.w);
+        (amp * (w * t).sin(), amp * w * (w * t).cos(), -amp * w * w * (w * t).sin())
+    }
+
+    /// Acceleration of the deviation from equilibrium, the m_f q̈ term solved implicitly.
+    fn accel(&self, x: f64, v: f64, phi: f64, t: f64) -> (f64, StrokeState) {
+        let (wd, wv, wa) = self.floor(t);
+        let p = self.plant.model.at(phi);
+        let s = StrokeState { q: self.q_star + x - wd, q_dot: v - wv, q_ddot: 0.0 };
+        let f = self.plant.force_on_body(&s, phi) - self.rest;
+        let a = (-self.k_a * (x - wd) + f + p.m_f * wa) / (self.mass_kg + p.m_f);
+        (a, StrokeState { q_ddot: a - wa, ..s })
+    }
+
+    /// Integrates one cycle of `steps` steps of `h` [s], replacing `cycle` with its samples.
+    fn integrate_cycle(
+        &self,
+        state: &mut SeatState,
+        steps: usize,
+        h: f64,
+        cycle: &mut Vec<CycleSample>,
+    ) {
+        cycle.clear();
+        for _ in 0..steps {
+            cycle.push(self.step(state, h));
+        }
+    }
+
+    /// One RK4 step of `h` [s] with the controller's command held and the lag exact; returns
+    /// the sample at the start of the step.
+    fn step(&self, state: &mut SeatState, h: f64) -> CycleSample {
+        let (x, v, t, lag) = (state.x, state.v, state.t, state.lag);
+        let (a0, s0) = self.accel(x, v, lag.current(), t);
+        let cmd = state
+            .controller
+            .command(&LegSignals { stroke: s0, vel_z_mps: v, disp_z_m: x }, 0.0)
+            .current_cmd_a;
+        let sample = (a0, s0, self.plant.force_on_body(&s0, lag.current()), lag.current());
+        let held = |frac: f64| {
+            let mut l = lag;
+            l.step(cmd, frac * h)
+        };
+        let (ph, p1) = (held(0.5), held(1.0));
+        let k1 = (v, a0);
+        let k2 = (
+            v + 0.5 * h * k1.1,
+            self.accel(x + 0.5 * h * k1.0, v + 0.5 * h * k1.1, ph, t + 0.5 * h).0,
+        );
+        let k3 = (
+            v + 0.5 * h * k2.1,
+            self.accel(x + 0.5 * h * k2.0, v + 0.5 * h * k2.1, ph, t + 0.5 * h).0,
+        );
+        let k4 = (v + h * k3.1, self.accel(x + h * k3.0, v + h * k3.1, p1, t + h).0);
+        state.x += h / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0);
+        state.v += h / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
+        state.lag.step(cmd, h);
+        state.t += h;
+        sample
     }
 }

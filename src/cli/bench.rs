@@ -94,21 +94,62 @@ fn seat_args(threads: usize) -> SeatArgs {
 /// Runs `mrsim bench`.
 pub fn run(a: &BenchArgs) -> Result<()> {
     ensure!(a.steps >= 1000, "--steps must be at least 1000");
-    let python = a.python.clone().unwrap_or_else(|| {
-        let venv =
-            std::env::var_os("MRSIM_VENV").map_or_else(|| PathBuf::from(".venv"), PathBuf::from);
-        venv.join("bin/python")
-    });
+    let python = python_path(a);
     // The archive `mrsim run` packages for itself; its folder (removed on drop, also when a
     // figure fails) takes the benchmark's other scratch files.
     let packaged = crate::cli::fmu::TemporaryFmu::package()?;
     let (dir, fmu_path) = (packaged.dir(), &packaged.path);
-
-    // 2: one FMU step from Rust, through the fmi crate as an importer; the same leg in process.
+    // The importer stays loaded while the later benchmarks run.
     let fmu = DamperFmu::load(fmu_path)?;
+    let step = time_step_cycles(&python, &fmu, fmu_path, a.steps)?;
+    let seat_sweep = time_seat_sweep()?;
+    let seat_scipy = time_seat_against_scipy(&python, dir)?;
+    let experiment = Experiment::default_60_s()?;
+    let cosim_rtf = time_reference_cosim(&experiment, fmu_path)?;
+    let scene = time_scene_cosim(&experiment, fmu_path, dir)?;
+    let fmpy_s_per_s = time_fmpy_cosim(&python, &experiment, fmu_path, dir)?;
+    let reference_rtf = time_reference_model(&experiment)?;
+    let figures =
+        Figures { step, seat_sweep, seat_scipy, reference_rtf, cosim_rtf, fmpy_s_per_s, scene };
+    let json = figures.json();
+    figures.print();
+    if let Some(path) = &a.json {
+        super::write_json(path, &json)?;
+    }
+    Ok(())
+}
+
+/// The Python with fmpy and SciPy: `--python`, else the one of the project virtual environment
+/// (`MRSIM_VENV`, default `.venv`).
+fn python_path(a: &BenchArgs) -> PathBuf {
+    a.python.clone().unwrap_or_else(|| {
+        let venv =
+            std::env::var_os("MRSIM_VENV").map_or_else(|| PathBuf::from(".venv"), PathBuf::from);
+        venv.join("bin/python")
+    })
+}
+
+/// Nanoseconds per leg step cycle: the FMU from Rust, the same leg in process, and the FMU from
+/// fmpy.
+#[derive(Debug, Clone, Copy)]
+struct StepFigures {
+    fmu_ns: f64,
+    in_process_ns: f64,
+    fmpy_ns: f64,
+}
+
+/// Times one leg step cycle through `fmu` (loaded from `fmu_path`) from Rust, in process and
+/// through fmpy.
+fn time_step_cycles(
+    python: &Path,
+    fmu: &DamperFmu,
+    fmu_path: &Path,
+    steps: usize,
+) -> Result<StepFigures> {
+    // 2: one FMU step from Rust, through the fmi crate as an importer; the same leg in process.
     let mut fmu_leg =
         fmu.instantiate("bench", &LegParameters { control_mode: Some(3), ..Default::default() })?;
-    let fmu_ns = time_leg(&mut fmu_leg, a.steps)?;
+    let fmu_ns = time_leg(&mut fmu_leg, steps)?;
     let config = LegConfig {
         dataset: DamperDataSet::builtin("gse")?,
         q_star_m: -0.0762,
@@ -118,14 +159,26 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         characterization_temperature_c: 50.0,
     };
     let mut in_process = InProcessLeg::new(DamperLeg::new(config)?);
-    let in_process_ns = time_leg(&mut in_process, a.steps)?;
+    let in_process_ns = time_leg(&mut in_process, steps)?;
     let fmpy_steps = 20_000.to_string();
     let fmpy_ns = python_figure(
-        &python,
+        python,
         &["benches/fmpy_dostep.py".as_ref(), fmu_path.as_os_str(), fmpy_steps.as_ref()],
         "fmpy step benchmark",
     )?;
+    Ok(StepFigures { fmu_ns, in_process_ns, fmpy_ns })
+}
 
+/// The seat sweep's speed: case-frequencies per second on 1 and 2 threads, and seconds per
+/// case-frequency on 1.
+#[derive(Debug, Clone, Copy)]
+struct SeatSweepFigures {
+    rate: [f64; 2],
+    per_case_frequency_s: f64,
+}
+
+/// Times the seat sweep on 1 and 2 threads.
+fn time_seat_sweep() -> Result<SeatSweepFigures> {
     // 4: the seat sweep, 1 and 2 threads, against SciPy on the same model.
     let mut seat_rate = [0.0; 2];
     let mut per_case_frequency_s = 0.0;
@@ -140,6 +193,18 @@ pub fn run(a: &BenchArgs) -> Result<()> {
             per_case_frequency_s = secs / n;
         }
     }
+    Ok(SeatSweepFigures { rate: seat_rate, per_case_frequency_s })
+}
+
+/// Seconds per Skyhook seat frequency, from Rust and from SciPy's `solve_ivp`.
+#[derive(Debug, Clone, Copy)]
+struct SeatScipyFigures {
+    rust_sky: f64,
+    scipy_s: f64,
+}
+
+/// Times the Skyhook seat at 2 and 5 Hz in SciPy (on the model written to `dir`) and in Rust.
+fn time_seat_against_scipy(python: &Path, dir: &Path) -> Result<SeatScipyFigures> {
     let efv = DamperDataSet::builtin("efv")?;
     let m = models::seat::Occupant::Male50th.sprung_mass_kg();
     let plant = efv.model_at(100.0)?;
@@ -164,7 +229,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     std::fs::write(&coeff_path, coeffs.to_string())?;
     let freqs = "2.0,5.0";
     let scipy_s = python_figure(
-        &python,
+        python,
         &["benches/seat_scipy.py".as_ref(), coeff_path.as_os_str(), freqs.as_ref()],
         "SciPy seat benchmark",
     )?;
@@ -175,28 +240,48 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         }
         start.elapsed().as_secs_f64() / 2.0
     };
+    Ok(SeatScipyFigures { rust_sky, scipy_s })
+}
 
+/// The default 60 s experiment (Pyramid, Skyhook, colored floor) the co-simulation benchmarks
+/// run.
+struct Experiment {
+    case: cosim::study::Case,
+    sus: models::suspension::Suspension,
+    settings: cosim::study::Settings,
+    floor: models::signals::FloorRecord,
+}
+
+impl Experiment {
+    /// The case, its suspension, the settings and the co-simulation's synthesized floor.
+    fn default_60_s() -> Result<Self> {
+        let case =
+            cosim::study::Case::new("pyramid, Skyhook", "pyramid", cosim::study::Control::Skyhook);
+        let sus = cosim::study::suspension(&case)?;
+        let settings = cosim::study::Settings {
+            duration_s: 60.0,
+            dt: 1e-3,
+            seed: 1,
+            disturbance: models::signals::DisturbanceKind::Colored,
+        };
+        let floor = models::signals::synthesize(&settings.disturbance.spectrum(), 60.0, 1e-3, 1);
+        Ok(Self { case, sus, settings, floor })
+    }
+}
+
+/// Real-time factors of the experiment's co-simulation on the reference plant, through the FMUs
+/// and in process.
+fn time_reference_cosim(e: &Experiment, fmu_path: &Path) -> Result<[f64; 2]> {
     // 1 and 3: the default 60 s experiment as a co-simulation through the FMUs and in process,
     // and the same 4-leg co-simulation driven by fmpy with a NumPy plant.
-    let case =
-        cosim::study::Case::new("pyramid, Skyhook", "pyramid", cosim::study::Control::Skyhook);
-    let sus = cosim::study::suspension(&case)?;
-    let cosim_settings = cosim::study::Settings {
-        duration_s: 60.0,
-        dt: 1e-3,
-        seed: 1,
-        disturbance: models::signals::DisturbanceKind::Colored,
-    };
-    let cosim_floor =
-        models::signals::synthesize(&cosim_settings.disturbance.spectrum(), 60.0, 1e-3, 1);
     let mut rtf = [0.0; 2];
     for (k, legs) in
         [cosim::run::Legs::Fmu(fmu_path), cosim::run::Legs::InProcess].into_iter().enumerate()
     {
         let start = Instant::now();
         cosim::run::run_unrecorded(
-            &case,
-            &cosim_floor,
+            &e.case,
+            &e.floor,
             1e-3,
             60_000,
             legs,
@@ -204,6 +289,21 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         )?;
         rtf[k] = 60.0 / start.elapsed().as_secs_f64();
     }
+    Ok(rtf)
+}
+
+/// The recorded scene co-simulation: real-time factors through the FMUs and in process, and the
+/// FMU run's breakdown [s].
+#[derive(Debug, Clone, Copy)]
+struct SceneFigures {
+    rtf: [f64; 2],
+    timings: cosim::run::Timings,
+    finish_s: f64,
+    total_s: f64,
+}
+
+/// Times the experiment as `mrsim run` makes it, writing the recordings into `dir`.
+fn time_scene_cosim(e: &Experiment, fmu_path: &Path, dir: &Path) -> Result<SceneFigures> {
     // 1: the default experiment as `mrsim run` makes it — the Rapier scene, recording on (the
     // .rrd written and closed inside the timed span) — through the FMUs and in process, with
     // the loop's breakdown.
@@ -214,12 +314,12 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     {
         let rrd = dir.join(format!("bench{k}.rrd"));
         let start = Instant::now();
-        let mut recorder = viewer::RunRecorder::create(&rrd, &cosim::run::layout(&sus)?)?;
+        let mut recorder = viewer::RunRecorder::create(&rrd, &cosim::run::layout(&e.sus)?)?;
         let options =
             cosim::run::RunOptions { engine: cosim::plant::Engine::Scene, record_every: 10 };
         let outcome = cosim::run::run(
-            &case,
-            &cosim_floor,
+            &e.case,
+            &e.floor,
             1e-3,
             60_000,
             legs,
@@ -236,15 +336,20 @@ pub fn run(a: &BenchArgs) -> Result<()> {
             breakdown = Some((outcome.timings, finish_s, total));
         }
     }
-    let (tm, finish_s, scene_total_s) = breakdown.context("the FMU run")?;
-    let mut plant_json = cosim::run::plant_for(&case, &sus)?.export();
+    let (timings, finish_s, total_s) = breakdown.context("the FMU run")?;
+    Ok(SceneFigures { rtf: scene_rtf, timings, finish_s, total_s })
+}
+
+/// Seconds per simulated second of the experiment's 4-leg co-simulation driven by fmpy with a
+/// NumPy plant (exported into `dir`).
+fn time_fmpy_cosim(python: &Path, e: &Experiment, fmu_path: &Path, dir: &Path) -> Result<f64> {
+    let mut plant_json = cosim::run::plant_for(&e.case, &e.sus)?.export();
     plant_json["dt"] = json!(1e-3);
-    plant_json["floor"] =
-        json!({"disp": cosim_floor.disp, "vel": cosim_floor.vel, "acc": cosim_floor.acc});
+    plant_json["floor"] = json!({"disp": e.floor.disp, "vel": e.floor.vel, "acc": e.floor.acc});
     let plant_path = dir.join("plant.json");
     std::fs::write(&plant_path, plant_json.to_string())?;
-    let fmpy_s_per_s = python_figure(
-        &python,
+    python_figure(
+        python,
         &[
             "benches/fmpy_cosim.py".as_ref(),
             fmu_path.as_os_str(),
@@ -252,90 +357,123 @@ pub fn run(a: &BenchArgs) -> Result<()> {
             "5".as_ref(),
         ],
         "fmpy co-simulation benchmark",
-    )?;
+    )
+}
 
+/// The reference model's real-time factor on the experiment.
+fn time_reference_model(e: &Experiment) -> Result<f64> {
     // 1 (reference model only): the default 60 s experiment's real-time factor, on the floor
     // `mrsim study` synthesizes for the same settings.
-    let floor = cosim::study::floor(&cosim_settings);
+    let floor = cosim::study::floor(&e.settings);
     let start = Instant::now();
-    cosim::study::run_case(&case, &cosim_settings, &floor)?;
-    let reference_rtf = 60.0 / start.elapsed().as_secs_f64();
+    cosim::study::run_case(&e.case, &e.settings, &floor)?;
+    Ok(60.0 / start.elapsed().as_secs_f64())
+}
 
-    let figures = json!({
-        "fmu_step_cycle_ns": fmu_ns,
-        "inprocess_step_cycle_ns": in_process_ns,
-        "fmpy_step_cycle_ns": fmpy_ns,
-        "fmpy_vs_rust_step_ratio": fmpy_ns / fmu_ns,
-        "fmu_vs_inprocess_ratio": fmu_ns / in_process_ns,
-        "seat_case_frequencies_per_s_1_thread": seat_rate[0],
-        "seat_case_frequencies_per_s_2_threads": seat_rate[1],
-        "seat_thread_scaling": seat_rate[1] / seat_rate[0],
-        "seat_s_per_case_frequency": per_case_frequency_s,
-        "seat_skyhook_s_per_frequency": rust_sky,
-        "scipy_seat_skyhook_s_per_frequency": scipy_s,
-        "seat_vs_scipy_ratio": scipy_s / rust_sky,
-        "reference_model_realtime_factor": reference_rtf,
-        "cosim_realtime_factor": rtf[0],
-        "cosim_inprocess_realtime_factor": rtf[1],
-        "fmpy_cosim_realtime_factor": 1.0 / fmpy_s_per_s,
-        "fmpy_cosim_ratio": rtf[0] * fmpy_s_per_s,
-        "scene_cosim_recording_realtime_factor": scene_rtf[0],
-        "scene_cosim_recording_inprocess_realtime_factor": scene_rtf[1],
-        "scene_cosim_wall_s": scene_total_s,
-        "scene_cosim_breakdown_s": {
-            "scene_step_s": tm.plant_step_s,
-            "fmu_calls_s": tm.legs_s,
-            "sensors_and_metrics_s": tm.sensors_s,
-            "frame_capture_s": tm.recording_s,
-            "recording_write_s": finish_s,
-        },
-        "cores": std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
-    });
-    say!("mrsim bench (ratios measured side by side in this run)");
-    say!("  FMU step cycle from Rust (fmi crate)   {fmu_ns:>12.0} ns");
-    say!(
-        "  same leg in process                    {in_process_ns:>12.0} ns   (FMU/in-process {:.2}×)",
-        fmu_ns / in_process_ns
-    );
-    say!(
-        "  FMU step cycle from fmpy (Python)      {fmpy_ns:>12.0} ns   (fmpy/Rust {:.1}×)",
-        fmpy_ns / fmu_ns
-    );
-    say!("  seat sweep, 1 thread                   {:>12.1} case-frequencies/s", seat_rate[0]);
-    say!(
-        "  seat sweep, 2 threads                  {:>12.1} case-frequencies/s   (scaling {:.2}×)",
-        seat_rate[1],
-        seat_rate[1] / seat_rate[0]
-    );
-    say!("  seat Skyhook frequency, Rust           {rust_sky:>12.4} s");
-    say!(
-        "  seat Skyhook frequency, SciPy          {scipy_s:>12.4} s   (SciPy/Rust {:.0}×)",
-        scipy_s / rust_sky
-    );
-    say!("  reference model, 60 s Pyramid Skyhook  {reference_rtf:>12.0}× real time");
-    say!(
-        "  default run: scene + 4 FMUs + .rrd     {:>12.0}× real time   (in process {:.0}×)",
-        scene_rtf[0],
-        scene_rtf[1]
-    );
-    let pct = |x: f64| 100.0 * x / scene_total_s;
-    say!(
-        "    breakdown: scene step {:.0} %, FMU calls {:.0} %, sensors and metrics {:.0} %, frames {:.0} %, writing the .rrd {:.0} %",
-        pct(tm.plant_step_s),
-        pct(tm.legs_s),
-        pct(tm.sensors_s),
-        pct(tm.recording_s),
-        pct(finish_s)
-    );
-    say!("  co-simulation, reference plant, 4 FMUs {:>11.0}× real time", rtf[0]);
-    say!("  co-simulation, reference plant, in process {:>7.0}× real time", rtf[1]);
-    say!(
-        "  co-simulation driven by fmpy + NumPy   {:>12.2}× real time   (ours {:.0}× faster)",
-        1.0 / fmpy_s_per_s,
-        rtf[0] * fmpy_s_per_s
-    );
-    if let Some(path) = &a.json {
-        super::write_json(path, &figures)?;
+/// Every figure of one `mrsim bench` run.
+struct Figures {
+    step: StepFigures,
+    seat_sweep: SeatSweepFigures,
+    seat_scipy: SeatScipyFigures,
+    reference_rtf: f64,
+    cosim_rtf: [f64; 2],
+    fmpy_s_per_s: f64,
+    scene: SceneFigures,
+}
+
+impl Figures {
+    /// The figures as the JSON of `--json` (keys name their unit).
+    fn json(&self) -> serde_json::Value {
+        let StepFigures { fmu_ns, in_process_ns, fmpy_ns } = self.step;
+        let SeatSweepFigures { rate: seat_rate, per_case_frequency_s } = self.seat_sweep;
+        let SeatScipyFigures { rust_sky, scipy_s } = self.seat_scipy;
+        let (reference_rtf, rtf, fmpy_s_per_s) =
+            (self.reference_rtf, self.cosim_rtf, self.fmpy_s_per_s);
+        let SceneFigures { rtf: scene_rtf, timings: tm, finish_s, total_s: scene_total_s } =
+            self.scene;
+        json!({
+            "fmu_step_cycle_ns": fmu_ns,
+            "inprocess_step_cycle_ns": in_process_ns,
+            "fmpy_step_cycle_ns": fmpy_ns,
+            "fmpy_vs_rust_step_ratio": fmpy_ns / fmu_ns,
+            "fmu_vs_inprocess_ratio": fmu_ns / in_process_ns,
+            "seat_case_frequencies_per_s_1_thread": seat_rate[0],
+            "seat_case_frequencies_per_s_2_threads": seat_rate[1],
+            "seat_thread_scaling": seat_rate[1] / seat_rate[0],
+            "seat_s_per_case_frequency": per_case_frequency_s,
+            "seat_skyhook_s_per_frequency": rust_sky,
+            "scipy_seat_skyhook_s_per_frequency": scipy_s,
+            "seat_vs_scipy_ratio": scipy_s / rust_sky,
+            "reference_model_realtime_factor": reference_rtf,
+            "cosim_realtime_factor": rtf[0],
+            "cosim_inprocess_realtime_factor": rtf[1],
+            "fmpy_cosim_realtime_factor": 1.0 / fmpy_s_per_s,
+            "fmpy_cosim_ratio": rtf[0] * fmpy_s_per_s,
+            "scene_cosim_recording_realtime_factor": scene_rtf[0],
+            "scene_cosim_recording_inprocess_realtime_factor": scene_rtf[1],
+            "scene_cosim_wall_s": scene_total_s,
+            "scene_cosim_breakdown_s": {
+                "scene_step_s": tm.plant_step_s,
+                "fmu_calls_s": tm.legs_s,
+                "sensors_and_metrics_s": tm.sensors_s,
+                "frame_capture_s": tm.recording_s,
+                "recording_write_s": finish_s,
+            },
+            "cores": std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
+        })
     }
-    Ok(())
+
+    /// Prints the figures side by side.
+    fn print(&self) {
+        let StepFigures { fmu_ns, in_process_ns, fmpy_ns } = self.step;
+        let seat_rate = self.seat_sweep.rate;
+        let SeatScipyFigures { rust_sky, scipy_s } = self.seat_scipy;
+        let (reference_rtf, rtf, fmpy_s_per_s) =
+            (self.reference_rtf, self.cosim_rtf, self.fmpy_s_per_s);
+        let SceneFigures { rtf: scene_rtf, timings: tm, finish_s, total_s: scene_total_s } =
+            self.scene;
+        say!("mrsim bench (ratios measured side by side in this run)");
+        say!("  FMU step cycle from Rust (fmi crate)   {fmu_ns:>12.0} ns");
+        say!(
+            "  same leg in process                    {in_process_ns:>12.0} ns   (FMU/in-process {:.2}×)",
+            fmu_ns / in_process_ns
+        );
+        say!(
+            "  FMU step cycle from fmpy (Python)      {fmpy_ns:>12.0} ns   (fmpy/Rust {:.1}×)",
+            fmpy_ns / fmu_ns
+        );
+        say!("  seat sweep, 1 thread                   {:>12.1} case-frequencies/s", seat_rate[0]);
+        say!(
+            "  seat sweep, 2 threads                  {:>12.1} case-frequencies/s   (scaling {:.2}×)",
+            seat_rate[1],
+            seat_rate[1] / seat_rate[0]
+        );
+        say!("  seat Skyhook frequency, Rust           {rust_sky:>12.4} s");
+        say!(
+            "  seat Skyhook frequency, SciPy          {scipy_s:>12.4} s   (SciPy/Rust {:.0}×)",
+            scipy_s / rust_sky
+        );
+        say!("  reference model, 60 s Pyramid Skyhook  {reference_rtf:>12.0}× real time");
+        say!(
+            "  default run: scene + 4 FMUs + .rrd     {:>12.0}× real time   (in process {:.0}×)",
+            scene_rtf[0],
+            scene_rtf[1]
+        );
+        let pct = |x: f64| 100.0 * x / scene_total_s;
+        say!(
+            "    breakdown: scene step {:.0} %, FMU calls {:.0} %, sensors and metrics {:.0} %, frames {:.0} %, writing the .rrd {:.0} %",
+            pct(tm.plant_step_s),
+            pct(tm.legs_s),
+            pct(tm.sensors_s),
+            pct(tm.recording_s),
+            pct(finish_s)
+        );
+        say!("  co-simulation, reference plant, 4 FMUs {:>11.0}× real time", rtf[0]);
+        say!("  co-simulation, reference plant, in process {:>7.0}× real time", rtf[1]);
+        say!(
+            "  co-simulation driven by fmpy + NumPy   {:>12.2}× real time   (ours {:.0}× faster)",
+            1.0 / fmpy_s_per_s,
+            rtf[0] * fmpy_s_per_s
+        );
+    }
 }

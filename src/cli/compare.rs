@@ -3,6 +3,7 @@
 //! shape of table 6.2, with radar plots; the cases run in parallel over the cores.
 
 use crate::cli::disturbance::FloorArgs;
+use crate::cli::fmu::TemporaryFmu;
 use crate::{metrics_table, plot};
 use anyhow::{Context, Result, ensure};
 use clap::Args;
@@ -10,6 +11,7 @@ use cosim::plant::Engine;
 use cosim::run::Legs;
 use cosim::study::Control;
 use cosim::{CoSim, Scenario};
+use models::signals::FloorRecord;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -74,32 +76,20 @@ fn radar_path(base: &Path, control: Control) -> PathBuf {
     base.with_file_name(name)
 }
 
-/// Runs `mrsim compare`.
-pub fn run(a: &CompareArgs) -> Result<()> {
-    ensure!(!a.configs.is_empty() && !a.controls.is_empty(), "nothing to compare");
-    if let Some(p) = &a.radar {
-        super::ensure_svg(p)?;
-    }
-    let (floor, _, floor_name) = a.floor.load()?;
-    let dt = a.floor.dt;
-    let duration = if a.floor.record.is_some() { floor.duration() } else { a.floor.duration };
-    let steps = (duration / dt).round() as usize;
-    let packaged =
-        if a.in_process { None } else { Some(crate::cli::fmu::TemporaryFmu::package()?) };
-    let cases: Vec<(String, Control)> =
-        a.configs.iter().flat_map(|c| a.controls.iter().map(move |k| (c.clone(), *k))).collect();
-    say!(
-        "compare: {} configurations × {} control laws, {floor_name} floor, {duration} s at {dt} s, engine {:?}, legs {}",
-        a.configs.len(),
-        a.controls.len(),
-        a.engine,
-        if a.in_process { "in process" } else { "FMU" }
-    );
-    let rows = cases
+/// Runs every case in parallel as a full co-simulation and times each one.
+fn run_cases(
+    a: &CompareArgs,
+    cases: &[(String, Control)],
+    packaged: Option<&TemporaryFmu>,
+    floor: &FloorRecord,
+    steps: usize,
+    dt: f64,
+) -> Result<Vec<Row>> {
+    cases
         .par_iter()
         .map(|(config, control)| {
             let scenario = Scenario::new(config, *control).with_temperature(a.temperature);
-            let legs = match &packaged {
+            let legs = match packaged {
                 Some(t) => Legs::Fmu(&t.path),
                 None => Legs::InProcess,
             };
@@ -107,7 +97,7 @@ pub fn run(a: &CompareArgs) -> Result<()> {
             let outcome = CoSim::builder(&scenario)
                 .legs(legs)
                 .plant(a.engine)
-                .floor(&floor)
+                .floor(floor)
                 .duration(steps as f64 * dt)
                 .build()
                 .and_then(|sim| sim.run(&mut ()))
@@ -119,64 +109,105 @@ pub fn run(a: &CompareArgs) -> Result<()> {
                 wall_s: start.elapsed().as_secs_f64(),
             })
         })
-        .collect::<Result<Vec<Row>>>()?;
-    for control in &a.controls {
-        let block: Vec<&Row> = rows.iter().filter(|r| r.control == *control).collect();
-        say!("\n  {control:?}");
-        let mut head = format!("  {:<8}", "metric");
+        .collect::<Result<Vec<Row>>>()
+}
+
+/// Prints the metrics and events of every configuration under `control`, and draws its radar
+/// plot when asked.
+fn print_control(a: &CompareArgs, control: Control, rows: &[Row]) -> Result<()> {
+    let block: Vec<&Row> = rows.iter().filter(|r| r.control == control).collect();
+    say!("\n  {control:?}");
+    let mut head = format!("  {:<8}", "metric");
+    for r in &block {
+        head.push_str(&format!(" {:>10}", r.config));
+    }
+    say!("{head}");
+    for (k, (name, _)) in metrics_table::NAMES.iter().enumerate() {
+        let unit = if k == 9 { "in" } else { "g" };
+        let mut line = format!("  {name:<5}{unit:<3}");
         for r in &block {
-            head.push_str(&format!(" {:>10}", r.config));
-        }
-        say!("{head}");
-        for (k, (name, _)) in metrics_table::NAMES.iter().enumerate() {
-            let unit = if k == 9 { "in" } else { "g" };
-            let mut line = format!("  {name:<5}{unit:<3}");
-            for r in &block {
-                line.push_str(&format!(" {:>10.3}", r.outcome.metrics.display()[k]));
-            }
-            say!("{line}");
-        }
-        let mut line = format!("  {:<8}", "events");
-        for r in &block {
-            line.push_str(&format!(" {:>10}", r.outcome.events.len()));
+            line.push_str(&format!(" {:>10.3}", r.outcome.metrics.display()[k]));
         }
         say!("{line}");
-        if let Some(base) = &a.radar {
-            let labels: Vec<&str> = metrics_table::NAMES.iter().map(|(n, _)| *n).collect();
-            let sets: Vec<(&str, Vec<f64>)> = block
-                .iter()
-                .map(|r| (r.config.as_str(), r.outcome.metrics.display().to_vec()))
-                .collect();
-            let path = radar_path(base, *control);
-            plot::radar(&path, &format!("{control:?}: metrics by configuration"), &labels, &sets)?;
-            say!("  radar plot: {}", path.display());
-        }
+    }
+    let mut line = format!("  {:<8}", "events");
+    for r in &block {
+        line.push_str(&format!(" {:>10}", r.outcome.events.len()));
+    }
+    say!("{line}");
+    if let Some(base) = &a.radar {
+        let labels: Vec<&str> = metrics_table::NAMES.iter().map(|(n, _)| *n).collect();
+        let sets: Vec<(&str, Vec<f64>)> = block
+            .iter()
+            .map(|r| (r.config.as_str(), r.outcome.metrics.display().to_vec()))
+            .collect();
+        let path = radar_path(base, control);
+        plot::radar(&path, &format!("{control:?}: metrics by configuration"), &labels, &sets)?;
+        say!("  radar plot: {}", path.display());
+    }
+    Ok(())
+}
+
+/// Writes the settings and every case's metrics, events and wall time as JSON to `path`.
+fn write_results(
+    path: &Path,
+    a: &CompareArgs,
+    rows: &[Row],
+    floor_name: &str,
+    duration: f64,
+    dt: f64,
+) -> Result<()> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    }
+    let cases: Vec<serde_json::Value> = rows
+        .iter()
+        .map(|r| {
+            serde_json::json!({
+                "config": r.config,
+                "control": r.control,
+                "mode_frequencies_hz": r.outcome.mode_frequencies,
+                "metrics": metrics_table::si(&r.outcome.metrics),
+                "metrics_display": metrics_table::display(&r.outcome.metrics),
+                "events": r.outcome.events,
+                "wall_time_s": r.wall_s,
+            })
+        })
+        .collect();
+    let v = serde_json::json!({
+        "settings": {"disturbance": floor_name, "duration_s": duration, "step_s": dt, "seed": a.floor.seed,
+                     "engine": a.engine, "in_process": a.in_process, "temperature_c": a.temperature},
+        "cases": cases,
+    });
+    super::write_json(path, &v)
+}
+
+/// Runs `mrsim compare`.
+pub fn run(a: &CompareArgs) -> Result<()> {
+    ensure!(!a.configs.is_empty() && !a.controls.is_empty(), "nothing to compare");
+    if let Some(p) = &a.radar {
+        super::ensure_svg(p)?;
+    }
+    let (floor, _, floor_name) = a.floor.load()?;
+    let dt = a.floor.dt;
+    let duration = if a.floor.record.is_some() { floor.duration() } else { a.floor.duration };
+    let steps = (duration / dt).round() as usize;
+    let packaged = if a.in_process { None } else { Some(TemporaryFmu::package()?) };
+    let cases: Vec<(String, Control)> =
+        a.configs.iter().flat_map(|c| a.controls.iter().map(move |k| (c.clone(), *k))).collect();
+    say!(
+        "compare: {} configurations × {} control laws, {floor_name} floor, {duration} s at {dt} s, engine {:?}, legs {}",
+        a.configs.len(),
+        a.controls.len(),
+        a.engine,
+        if a.in_process { "in process" } else { "FMU" }
+    );
+    let rows = run_cases(a, &cases, packaged.as_ref(), &floor, steps, dt)?;
+    for control in &a.controls {
+        print_control(a, *control, &rows)?;
     }
     if let Some(path) = &a.json {
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir)
-                .with_context(|| format!("cannot create {}", dir.display()))?;
-        }
-        let cases: Vec<serde_json::Value> = rows
-            .iter()
-            .map(|r| {
-                serde_json::json!({
-                    "config": r.config,
-                    "control": r.control,
-                    "mode_frequencies_hz": r.outcome.mode_frequencies,
-                    "metrics": metrics_table::si(&r.outcome.metrics),
-                    "metrics_display": metrics_table::display(&r.outcome.metrics),
-                    "events": r.outcome.events,
-                    "wall_time_s": r.wall_s,
-                })
-            })
-            .collect();
-        let v = serde_json::json!({
-            "settings": {"disturbance": floor_name, "duration_s": duration, "step_s": dt, "seed": a.floor.seed,
-                         "engine": a.engine, "in_process": a.in_process, "temperature_c": a.temperature},
-            "cases": cases,
-        });
-        super::write_json(path, &v)?;
+        write_results(path, a, &rows, &floor_name, duration, dt)?;
     }
     Ok(())
 }

@@ -127,8 +127,8 @@ fn positive(name: &str, v: f64) -> Result<()> {
     Ok(())
 }
 
-/// Runs `mrsim damper`.
-pub fn run(a: &DamperArgs) -> Result<()> {
+/// Checks the stroke, cycle and step options and the plot paths.
+fn validate(a: &DamperArgs) -> Result<()> {
     positive("amp", a.amp)?;
     positive("freq", a.freq)?;
     ensure!(a.cycles >= 1, "--cycles must be at least 1");
@@ -136,17 +136,12 @@ pub fn run(a: &DamperArgs) -> Result<()> {
     for p in [&a.plot_velocity, &a.plot_displacement].into_iter().flatten() {
         super::ensure_svg(p)?;
     }
-    let set = load_dataset(&a.dataset)?;
-    let q_star = a.q_star.unwrap_or(-0.5 * set.stroke_m);
-    ensure!(
-        q_star <= 0.0 && q_star - a.amp >= -set.stroke_m && q_star + a.amp <= 0.0,
-        "the stroke q* ± amp = {q_star} ± {} m leaves the damper's 0 to -{} m stroke",
-        a.amp,
-        set.stroke_m
-    );
-    let plant = LumpedDamper::new(set.model_at(a.temperature)?, q_star);
-    let controller_model = LumpedDamper::new(set.model_at(a.char_temperature)?, q_star);
-    let (mode, label) = match (a.control, a.current) {
+    Ok(())
+}
+
+/// The control mode of the rig and its label, from --control, --gain and --current.
+fn control_mode(a: &DamperArgs, set: &DamperDataSet) -> Result<(ControlMode, String)> {
+    Ok(match (a.control, a.current) {
         (Some(RigControl::Off), _) => (ControlMode::Off, "off".to_string()),
         (Some(RigControl::On), _) => (ControlMode::PassiveOn, "on".to_string()),
         (Some(RigControl::Skyhook), _) => {
@@ -171,13 +166,20 @@ pub fn run(a: &DamperArgs) -> Result<()> {
             }
             (ControlMode::Off, format!("constant {c} A"))
         }
-    };
-    let constant = a.control.is_none().then(|| a.current.unwrap_or(0.0));
-    let mut controller = LegController::new(mode, controller_model, set.phi_max_a);
+    })
+}
 
-    let omega = 2.0 * PI * a.freq;
-    let dt = 1.0 / (a.freq * a.steps_per_cycle as f64);
-    let mut lag = CoilLag::new(set.coil_lag_s, constant.unwrap_or(0.0));
+/// Strokes the damper through every cycle at steps of `dt` and returns every sample.
+fn simulate(
+    a: &DamperArgs,
+    q_star: f64,
+    omega: f64,
+    dt: f64,
+    constant: Option<f64>,
+    plant: &LumpedDamper,
+    controller: &mut LegController,
+    mut lag: CoilLag,
+) -> Vec<Sample> {
     let total = a.cycles * a.steps_per_cycle;
     let mut samples = Vec::with_capacity(total + 1);
     for k in 0..=total {
@@ -214,12 +216,21 @@ pub fn run(a: &DamperArgs) -> Result<()> {
         });
         lag.step(cmd, dt);
     }
+    samples
+}
 
-    let last = &samples[total - a.steps_per_cycle..];
+/// Summarizes the last cycle: energy, equivalent damping, peak force and rms current.
+fn summarize(
+    a: &DamperArgs,
+    set: &DamperDataSet,
+    label: String,
+    last: &[Sample],
+    omega: f64,
+) -> Summary {
     let q: Vec<f64> = last.iter().map(|s| s.stroke_m).collect();
     let resist: Vec<f64> = last.iter().map(|s| -s.force_on_body_n).collect();
     let energy = loop_energy(&q, &resist, omega);
-    let summary = Summary {
+    Summary {
         dataset: set.name.clone(),
         temperature_c: a.temperature,
         frequency_hz: a.freq,
@@ -231,13 +242,23 @@ pub fn run(a: &DamperArgs) -> Result<()> {
         rms_current_a: (last.iter().map(|s| s.current_a * s.current_a).sum::<f64>()
             / last.len() as f64)
             .sqrt(),
-    };
+    }
+}
 
+/// Writes the CSV, the JSON summary and the force-loop plots that were asked for.
+fn write_outputs(
+    a: &DamperArgs,
+    set: &DamperDataSet,
+    samples: &[Sample],
+    last: &[Sample],
+    summary: &Summary,
+    q_star: f64,
+) -> Result<()> {
     if let Some(path) = &a.csv {
-        write_csv(path, &samples)?;
+        write_csv(path, samples)?;
     }
     if let Some(path) = &a.json {
-        super::write_json(path, &summary)?;
+        super::write_json(path, summary)?;
     }
     let caption =
         format!("{} damper, {}, {} Hz, {} °C", set.name, summary.control, a.freq, a.temperature);
@@ -261,6 +282,11 @@ pub fn run(a: &DamperArgs) -> Result<()> {
             &[Series { label: "model", points: pts }],
         )?;
     }
+    Ok(())
+}
+
+/// Prints the run and its summary figures.
+fn print_summary(a: &DamperArgs, set: &DamperDataSet, summary: &Summary) {
     say!(
         "{} damper ({}), {} at {} °C, stroke {} m at {} Hz",
         set.name,
@@ -274,6 +300,36 @@ pub fn run(a: &DamperArgs) -> Result<()> {
     say!("  equivalent damping (3.15)     {:>10.1} N s/m", summary.equivalent_damping_n_s_per_m);
     say!("  peak force                    {:>10.1} N", summary.peak_force_n);
     say!("  rms actual current            {:>10.3} A", summary.rms_current_a);
+}
+
+/// Runs `mrsim damper`.
+pub fn run(a: &DamperArgs) -> Result<()> {
+    validate(a)?;
+    let set = load_dataset(&a.dataset)?;
+    let q_star = a.q_star.unwrap_or(-0.5 * set.stroke_m);
+    ensure!(
+        q_star <= 0.0 && q_star - a.amp >= -set.stroke_m && q_star + a.amp <= 0.0,
+        "the stroke q* ± amp = {q_star} ± {} m leaves the damper's 0 to -{} m stroke",
+        a.amp,
+        set.stroke_m
+    );
+    let plant = LumpedDamper::new(set.model_at(a.temperature)?, q_star);
+    let controller_model = LumpedDamper::new(set.model_at(a.char_temperature)?, q_star);
+    let (mode, label) = control_mode(a, &set)?;
+    let constant = a.control.is_none().then(|| a.current.unwrap_or(0.0));
+    let mut controller = LegController::new(mode, controller_model, set.phi_max_a);
+
+    let omega = 2.0 * PI * a.freq;
+    let dt = 1.0 / (a.freq * a.steps_per_cycle as f64);
+    let lag = CoilLag::new(set.coil_lag_s, constant.unwrap_or(0.0));
+    let samples = simulate(a, q_star, omega, dt, constant, &plant, &mut controller, lag);
+
+    let total = a.cycles * a.steps_per_cycle;
+    let last = &samples[total - a.steps_per_cycle..];
+    let summary = summarize(a, &set, label, last, omega);
+
+    write_outputs(a, &set, &samples, last, &summary, q_star)?;
+    print_summary(a, &set, &summary);
     Ok(())
 }
 

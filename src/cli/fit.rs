@@ -118,8 +118,11 @@ fn toml_list(v: &[f64]) -> String {
     format!("[{}]", v.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(", "))
 }
 
-/// Runs `mrsim fit`.
-pub fn run(a: &FitArgs) -> Result<()> {
+/// Cycles grouped by (temperature bin, current in mA).
+type Groups<'a> = BTreeMap<(i64, i64), Vec<&'a Cycle>>;
+
+/// Reads the record and splits it into complete cycles; returns the record's name and the cycles.
+fn load_cycles(a: &FitArgs) -> Result<(String, Vec<Cycle>)> {
     ensure!(a.temperature_step > 0.0, "--temperature-step must be positive");
     let (t, x, f, temp, cur) = read(&a.record)?;
     let file = a.record.display().to_string();
@@ -132,9 +135,14 @@ pub fn run(a: &FitArgs) -> Result<()> {
             a.min_cycles.max(1)
         );
     }
+    Ok((file, cycles))
+}
+
+/// Fits every cycle alone and reports each one's frequency, energy error, CCF and γ.
+fn cycle_reports(cycles: &[Cycle]) -> Result<Vec<CycleReport>> {
     let per_cycle: Vec<Fit> =
         cycles.par_iter().map(|c| fit_cycles(&[c])).collect::<Result<_, _>>()?;
-    let reports: Vec<CycleReport> = cycles
+    Ok(cycles
         .iter()
         .zip(&per_cycle)
         .enumerate()
@@ -147,20 +155,30 @@ pub fn run(a: &FitArgs) -> Result<()> {
             ccf: fit.ccf,
             gamma_n_per_m: fit.params.gamma(c.omega),
         })
-        .collect();
+        .collect())
+}
+
+/// Groups the cycles by temperature bin × current.
+fn group_cycles(cycles: &[Cycle], temperature_step: f64) -> Groups<'_> {
     // Groups: temperature bin × current (rounded to 1 mA).
-    let mut groups: BTreeMap<(i64, i64), Vec<&Cycle>> = BTreeMap::new();
-    for c in &cycles {
-        let tb = (c.temperature_c.unwrap_or(25.0) / a.temperature_step).round() as i64;
+    let mut groups: Groups = BTreeMap::new();
+    for c in cycles {
+        let tb = (c.temperature_c.unwrap_or(25.0) / temperature_step).round() as i64;
         let cb = (c.current_a.unwrap_or(0.0) * 1000.0).round() as i64;
         groups.entry((tb, cb)).or_default().push(c);
     }
-    let keys: Vec<(i64, i64)> = groups.keys().copied().collect();
-    let fits: Vec<Fit> =
-        keys.par_iter().map(|k| fit_cycles(&groups[k])).collect::<Result<_, _>>()?;
-    let group_reports: Vec<GroupReport> = keys
-        .iter()
-        .zip(&fits)
+    groups
+}
+
+/// Reports each group's bin, cycle count, distinct frequencies and fitted parameters.
+fn summarize_groups(
+    keys: &[(i64, i64)],
+    fits: &[Fit],
+    groups: &Groups,
+    temperature_step: f64,
+) -> Vec<GroupReport> {
+    keys.iter()
+        .zip(fits)
         .map(|(k, fit)| {
             let mut freqs: Vec<f64> = groups[k]
                 .iter()
@@ -169,7 +187,7 @@ pub fn run(a: &FitArgs) -> Result<()> {
             freqs.sort_by(f64::total_cmp);
             freqs.dedup();
             GroupReport {
-                temperature_c: k.0 as f64 * a.temperature_step,
+                temperature_c: k.0 as f64 * temperature_step,
                 current_a: k.1 as f64 / 1000.0,
                 cycles: groups[k].len(),
                 frequencies_hz: freqs,
@@ -179,12 +197,19 @@ pub fn run(a: &FitArgs) -> Result<()> {
                 rms_residual_n: fit.rms_residual_n,
             }
         })
-        .collect();
-    let worst_de = reports.iter().map(|r| r.energy_error_percent).fold(0.0, f64::max);
-    let worst_ccf = reports.iter().map(|r| r.ccf).fold(1.0, f64::min);
+        .collect()
+}
+
+/// Prints the identification summary and the table of group parameters.
+fn print_groups(
+    file: &str,
+    cycles: usize,
+    group_reports: &[GroupReport],
+    worst_de: f64,
+    worst_ccf: f64,
+) {
     say!(
-        "identified {} cycle(s) of {file} in {} group(s); worst cycle: energy error {worst_de:.3} % (2.24), CCF {worst_ccf:.4} (2.27)",
-        cycles.len(),
+        "identified {cycles} cycle(s) of {file} in {} group(s); worst cycle: energy error {worst_de:.3} % (2.24), CCF {worst_ccf:.4} (2.27)",
         group_reports.len()
     );
     say!(
@@ -202,7 +227,7 @@ pub fn run(a: &FitArgs) -> Result<()> {
         "ΔE[%]",
         "CCF"
     );
-    for g in &group_reports {
+    for g in group_reports {
         let p = &g.params;
         say!(
             "  {:>6.1} {:>6.3} {:>6} {:>9.1} {:>9.1} {:>9.1} {:>7.3} {:>8.1} {:>7.3} {:>8.2}  {:>7.3} {:>7.4}",
@@ -225,98 +250,138 @@ pub fn run(a: &FitArgs) -> Result<()> {
             );
         }
     }
-    let mut quadratic = serde_json::Value::Null;
-    if let Some(path) = &a.dataset_out {
-        let mut by_temp: BTreeMap<i64, Vec<&GroupReport>> = BTreeMap::new();
-        for (k, g) in keys.iter().zip(&group_reports) {
-            by_temp.entry(k.0).or_default().push(g);
-        }
-        let phi_max = group_reports.iter().map(|g| g.current_a).fold(0.0, f64::max);
+}
+
+/// Builds the TOML text of the damper data set: a header and one table per temperature bin.
+fn dataset_text(
+    a: &FitArgs,
+    file: &str,
+    keys: &[(i64, i64)],
+    group_reports: &[GroupReport],
+    worst_de: f64,
+    worst_ccf: f64,
+) -> Result<String> {
+    let mut by_temp: BTreeMap<i64, Vec<&GroupReport>> = BTreeMap::new();
+    for (k, g) in keys.iter().zip(group_reports) {
+        by_temp.entry(k.0).or_default().push(g);
+    }
+    let phi_max = group_reports.iter().map(|g| g.current_a).fold(0.0, f64::max);
+    ensure!(
+        phi_max > 0.0,
+        "{file}: all cycles are at 0 A; a data set needs currents (a current_a column)"
+    );
+    let mut text = format!(
+        "# Damper data set identified by `mrsim fit` from {file}.\n# Each table row holds the group fit (2.22) of the cycles at that current and temperature;\n# worst cycle energy error {worst_de:.3} % (2.24), CCF {worst_ccf:.4} (2.27).\n\nname = {:?}\ndescription = {:?}\nphi_max_a = {phi_max:?}  # largest current in the record\ncoil_lag_s = {:?}  # given with --coil-lag (not identifiable from constant-current loops)\nstroke_m = {:?}  # given with --stroke\nextended_length_m = {:?}  # given with --extended-length\n",
+        a.name,
+        format!("identified from {file}"),
+        a.coil_lag,
+        a.stroke,
+        a.extended_length
+    );
+    for (tb, gs) in &by_temp {
         ensure!(
-            phi_max > 0.0,
-            "{file}: all cycles are at 0 A; a data set needs currents (a current_a column)"
+            gs.len() >= 3,
+            "{file}: {} °C has {} current(s); the quadratic in current (4.52) needs at least 3 for --dataset-out",
+            *tb as f64 * a.temperature_step,
+            gs.len()
         );
-        let mut text = format!(
-            "# Damper data set identified by `mrsim fit` from {file}.\n# Each table row holds the group fit (2.22) of the cycles at that current and temperature;\n# worst cycle energy error {worst_de:.3} % (2.24), CCF {worst_ccf:.4} (2.27).\n\nname = {:?}\ndescription = {:?}\nphi_max_a = {phi_max:?}  # largest current in the record\ncoil_lag_s = {:?}  # given with --coil-lag (not identifiable from constant-current loops)\nstroke_m = {:?}  # given with --stroke\nextended_length_m = {:?}  # given with --extended-length\n",
-            a.name,
-            format!("identified from {file}"),
-            a.coil_lag,
-            a.stroke,
-            a.extended_length
-        );
-        for (tb, gs) in &by_temp {
-            ensure!(
-                gs.len() >= 3,
-                "{file}: {} °C has {} current(s); the quadratic in current (4.52) needs at least 3 for --dataset-out",
-                *tb as f64 * a.temperature_step,
-                gs.len()
-            );
-            let col = |f: &dyn Fn(&LumpedParameters) -> f64| {
-                toml_list(&gs.iter().map(|g| f(&g.params)).collect::<Vec<_>>())
-            };
-            text.push_str(&format!(
-                "\n[[table]]\ntemperature_c = {:?}  # bin of {} °C\ncurrents_a = {}\nf0_n = {}\nk_d_n_per_m = {}\nc_po_n_s_per_m = {}\nm_f_kg = {}\nf_y_n = {}\nlambda1_per_s = {}\nlambda2_s_per_m = {}\n",
-                *tb as f64 * a.temperature_step,
-                a.temperature_step,
-                toml_list(&gs.iter().map(|g| g.current_a).collect::<Vec<_>>()),
-                col(&|p| p.f0), col(&|p| p.k_d), col(&|p| p.c_po), col(&|p| p.m_f), col(&|p| p.f_y), col(&|p| p.lambda1), col(&|p| p.lambda2)
-            ));
-        }
-        // The data set must load as every command will load it.
-        let set = DamperDataSet::from_toml(&path.display().to_string(), &text)
-            .context("the identified parameters do not form a valid data set")?;
-        std::fs::write(path, &text).with_context(|| format!("cannot write {}", path.display()))?;
-        let coeffs: Vec<serde_json::Value> = set
-            .table
-            .iter()
-            .map(|t| {
-                let q = set.model_at(t.temperature_c).expect("tabulated temperature");
-                serde_json::json!({"temperature_c": t.temperature_c, "coefficients_p0_p1_p2": q.coefficients})
-            })
-            .collect();
-        quadratic = serde_json::Value::Array(coeffs);
-        say!(
-            "wrote damper data set {} ({} table(s); quadratic coefficients of (4.52) fitted per table)",
-            path.display(),
-            set.table.len()
+        let col = |f: &dyn Fn(&LumpedParameters) -> f64| {
+            toml_list(&gs.iter().map(|g| f(&g.params)).collect::<Vec<_>>())
+        };
+        text.push_str(&format!(
+            "\n[[table]]\ntemperature_c = {:?}  # bin of {} °C\ncurrents_a = {}\nf0_n = {}\nk_d_n_per_m = {}\nc_po_n_s_per_m = {}\nm_f_kg = {}\nf_y_n = {}\nlambda1_per_s = {}\nlambda2_s_per_m = {}\n",
+            *tb as f64 * a.temperature_step,
+            a.temperature_step,
+            toml_list(&gs.iter().map(|g| g.current_a).collect::<Vec<_>>()),
+            col(&|p| p.f0), col(&|p| p.k_d), col(&|p| p.c_po), col(&|p| p.m_f), col(&|p| p.f_y), col(&|p| p.lambda1), col(&|p| p.lambda2)
+        ));
+    }
+    Ok(text)
+}
+
+/// Checks that `text` loads as a damper data set, writes it to `path` and returns the
+/// quadratic coefficients of (4.52) fitted per table as JSON.
+fn write_dataset(path: &Path, text: &str) -> Result<serde_json::Value> {
+    // The data set must load as every command will load it.
+    let set = DamperDataSet::from_toml(&path.display().to_string(), text)
+        .context("the identified parameters do not form a valid data set")?;
+    std::fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))?;
+    let coeffs: Vec<serde_json::Value> = set
+        .table
+        .iter()
+        .map(|t| {
+            let q = set.model_at(t.temperature_c).expect("tabulated temperature");
+            serde_json::json!({"temperature_c": t.temperature_c, "coefficients_p0_p1_p2": q.coefficients})
+        })
+        .collect();
+    say!(
+        "wrote damper data set {} ({} table(s); quadratic coefficients of (4.52) fitted per table)",
+        path.display(),
+        set.table.len()
+    );
+    Ok(serde_json::Value::Array(coeffs))
+}
+
+/// Draws measured and model force-velocity loops of the first cycle of up to four groups.
+fn plot_loops(
+    path: &Path,
+    temperature_step: f64,
+    keys: &[(i64, i64)],
+    fits: &[Fit],
+    groups: &Groups,
+) -> Result<()> {
+    super::ensure_svg(path)?;
+    let mut labels = Vec::new();
+    let mut points = Vec::new();
+    for (k, fit) in keys.iter().zip(fits).take(4) {
+        let c = groups[k][0];
+        labels.push(format!(
+            "measured {:.0} °C {:.2} A",
+            k.0 as f64 * temperature_step,
+            k.1 as f64 / 1000.0
+        ));
+        points.push(c.x_dot.iter().copied().zip(c.force.iter().copied()).collect::<Vec<_>>());
+        labels.push(format!(
+            "model {:.0} °C {:.2} A",
+            k.0 as f64 * temperature_step,
+            k.1 as f64 / 1000.0
+        ));
+        points.push(
+            (0..c.x.len())
+                .map(|i| (c.x_dot[i], fit.params.rig_force(c.x[i], c.x_dot[i], c.x_ddot[i])))
+                .collect(),
         );
     }
+    let series: Vec<Series> =
+        labels.iter().zip(points).map(|(l, p)| Series { label: l, points: p }).collect();
+    plot::xy(path, "measured and model force loops (2.16)", "velocity [m/s]", "force [N]", &series)
+}
+
+/// Runs `mrsim fit`.
+pub fn run(a: &FitArgs) -> Result<()> {
+    let (file, cycles) = load_cycles(a)?;
+    let reports = cycle_reports(&cycles)?;
+    let groups = group_cycles(&cycles, a.temperature_step);
+    let keys: Vec<(i64, i64)> = groups.keys().copied().collect();
+    let fits: Vec<Fit> =
+        keys.par_iter().map(|k| fit_cycles(&groups[k])).collect::<Result<_, _>>()?;
+    let group_reports = summarize_groups(&keys, &fits, &groups, a.temperature_step);
+    let worst_de = reports.iter().map(|r| r.energy_error_percent).fold(0.0, f64::max);
+    let worst_ccf = reports.iter().map(|r| r.ccf).fold(1.0, f64::min);
+    print_groups(&file, cycles.len(), &group_reports, worst_de, worst_ccf);
+    let quadratic = match &a.dataset_out {
+        Some(path) => {
+            let text = dataset_text(a, &file, &keys, &group_reports, worst_de, worst_ccf)?;
+            write_dataset(path, &text)?
+        }
+        None => serde_json::Value::Null,
+    };
     if let Some(path) = &a.json {
         let v = serde_json::json!({"record": file, "cycles": reports, "groups": group_reports, "quadratic_in_current": quadratic});
         super::write_json(path, &v)?;
     }
     if let Some(path) = &a.plot_loops {
-        super::ensure_svg(path)?;
-        let mut labels = Vec::new();
-        let mut points = Vec::new();
-        for (k, fit) in keys.iter().zip(&fits).take(4) {
-            let c = groups[k][0];
-            labels.push(format!(
-                "measured {:.0} °C {:.2} A",
-                k.0 as f64 * a.temperature_step,
-                k.1 as f64 / 1000.0
-            ));
-            points.push(c.x_dot.iter().copied().zip(c.force.iter().copied()).collect::<Vec<_>>());
-            labels.push(format!(
-                "model {:.0} °C {:.2} A",
-                k.0 as f64 * a.temperature_step,
-                k.1 as f64 / 1000.0
-            ));
-            points.push(
-                (0..c.x.len())
-                    .map(|i| (c.x_dot[i], fit.params.rig_force(c.x[i], c.x_dot[i], c.x_ddot[i])))
-                    .collect(),
-            );
-        }
-        let series: Vec<Series> =
-            labels.iter().zip(points).map(|(l, p)| Series { label: l, points: p }).collect();
-        plot::xy(
-            path,
-            "measured and model force loops (2.16)",
-            "velocity [m/s]",
-            "force [N]",
-            &series,
-        )?;
+        plot_loops(path, a.temperature_step, &keys, &fits, &groups)?;
     }
     Ok(())
 }

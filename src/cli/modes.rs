@@ -4,8 +4,9 @@
 use crate::config;
 use anyhow::{Context, Result};
 use clap::Args;
+use models::suspension::{Mode, Suspension};
 use serde::Serialize;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Options of `mrsim modes`.
 #[derive(Debug, Args)]
@@ -75,14 +76,19 @@ struct ModesReport {
     effectiveness_mean: f64,
 }
 
-/// Runs `mrsim modes`.
-pub fn run(a: &ModesArgs) -> Result<()> {
+/// Loads the configuration and applies the payload variant of the options.
+fn load_suspension(a: &ModesArgs) -> Result<Suspension> {
     let mut sus = config::suspension(&a.config, a.temperature)?;
     if let Some((mass, fraction, inertia)) = a.payload.variant(&sus)? {
         let height = sus.payload_size_m[2];
         sus = sus.with_payload(mass, fraction * height, inertia);
     }
-    let modes = match a.source {
+    Ok(sus)
+}
+
+/// Computes the modes from the chosen source: the reference model or the scene's linearization.
+fn compute_modes(a: &ModesArgs, sus: &Suspension) -> Result<Vec<Mode>> {
+    Ok(match a.source {
         Source::Reference => {
             sus.modes_with(a.gravity_stiffness).context("the mass matrix is singular")?
         }
@@ -91,14 +97,18 @@ pub fn run(a: &ModesArgs) -> Result<()> {
                 !a.gravity_stiffness,
                 "--gravity-stiffness applies to the reference model; the scene always has gravity"
             );
-            let rest = cosim::run::rest_forces(&sus, a.temperature)?;
-            let scene = scene::Scene::new(&sus, &rest, scene::SceneOptions::default())
+            let rest = cosim::run::rest_forces(sus, a.temperature)?;
+            let scene = scene::Scene::new(sus, &rest, scene::SceneOptions::default())
                 .with_context(|| format!("the Rapier scene of {}", a.config))?;
             let a =
                 scene.linearize().state_matrix().context("the scene's mass matrix is singular")?;
             sus.modes_of(&a)
         }
-    };
+    })
+}
+
+/// Collects the modes and the configuration's figures into the report.
+fn build_report(a: &ModesArgs, sus: &Suspension, modes: &[Mode]) -> ModesReport {
     let rows: Vec<ModeRow> = modes
         .iter()
         .map(|m| ModeRow {
@@ -113,7 +123,7 @@ pub fn run(a: &ModesArgs) -> Result<()> {
         })
         .collect();
     let mean = rows.iter().map(|r| r.effectiveness).sum::<f64>() / rows.len().max(1) as f64;
-    let report = ModesReport {
+    ModesReport {
         config: sus.name.clone(),
         payload_mass_kg: sus.payload.mass_kg,
         cg_height_m: sus.payload.cg_m[2],
@@ -122,7 +132,11 @@ pub fn run(a: &ModesArgs) -> Result<()> {
         source: a.source,
         modes: rows,
         effectiveness_mean: mean,
-    };
+    }
+}
+
+/// Prints the configuration line and the table of modes.
+fn print_report(a: &ModesArgs, sus: &Suspension, report: &ModesReport) {
     say!(
         "{}: {} kg, CG {:.3} m above the cabinet bottom, {} springs, {} dampers at {} °C (zero current{})",
         report.config,
@@ -158,46 +172,59 @@ pub fn run(a: &ModesArgs) -> Result<()> {
         );
     }
     say!("  mean effectiveness (6.5): {:.2}", report.effectiveness_mean);
+}
+
+/// Writes every mode shape animated into the Rerun recording at `path`.
+fn write_recording(path: &Path, sus: &Suspension, report: &ModesReport) -> Result<()> {
+    let layout = viewer::ModesLayout {
+        name: sus.name.clone(),
+        cabinet_size_m: sus.payload_size_m,
+        cabinet_box_center_m: sus.payload_box_center_m,
+        cg_m: sus.payload.cg_m,
+        legs: sus.dampers.iter().map(|d| (d.floor_point, d.body_point)).collect(),
+        springs: sus
+            .springs
+            .iter()
+            .map(|s| {
+                let free: [f64; 3] =
+                    std::array::from_fn(|k| s.body_point[k] + s.axis[k] * s.preload_compression_m);
+                (free, s.body_point)
+            })
+            .collect(),
+        amplitude_m: 0.15,
+        frames_per_cycle: 48,
+    };
+    let shapes: Vec<viewer::ModeShape> = report
+        .modes
+        .iter()
+        .map(|m| viewer::ModeShape {
+            name: m.name.clone(),
+            frequency_hz: m.frequency_hz,
+            effectiveness: m.effectiveness,
+            shape: m.shape,
+        })
+        .collect();
+    let written = viewer::record_modes(path, &layout, &shapes)?;
+    say!(
+        "  recording: {} ({} modes animated; open with `rerun {}`)",
+        written.display(),
+        shapes.len(),
+        written.display()
+    );
+    Ok(())
+}
+
+/// Runs `mrsim modes`.
+pub fn run(a: &ModesArgs) -> Result<()> {
+    let sus = load_suspension(a)?;
+    let modes = compute_modes(a, &sus)?;
+    let report = build_report(a, &sus, &modes);
+    print_report(a, &sus, &report);
     if let Some(path) = &a.json {
         super::write_json(path, &report)?;
     }
     if let Some(path) = &a.rrd {
-        let layout = viewer::ModesLayout {
-            name: sus.name.clone(),
-            cabinet_size_m: sus.payload_size_m,
-            cabinet_box_center_m: sus.payload_box_center_m,
-            cg_m: sus.payload.cg_m,
-            legs: sus.dampers.iter().map(|d| (d.floor_point, d.body_point)).collect(),
-            springs: sus
-                .springs
-                .iter()
-                .map(|s| {
-                    let free: [f64; 3] = std::array::from_fn(|k| {
-                        s.body_point[k] + s.axis[k] * s.preload_compression_m
-                    });
-                    (free, s.body_point)
-                })
-                .collect(),
-            amplitude_m: 0.15,
-            frames_per_cycle: 48,
-        };
-        let shapes: Vec<viewer::ModeShape> = report
-            .modes
-            .iter()
-            .map(|m| viewer::ModeShape {
-                name: m.name.clone(),
-                frequency_hz: m.frequency_hz,
-                effectiveness: m.effectiveness,
-                shape: m.shape,
-            })
-            .collect();
-        let written = viewer::record_modes(path, &layout, &shapes)?;
-        say!(
-            "  recording: {} ({} modes animated; open with `rerun {}`)",
-            written.display(),
-            shapes.len(),
-            written.display()
-        );
+        write_recording(path, &sus, &report)?;
     }
     Ok(())
 }

@@ -2,15 +2,16 @@
 //! the `fmi` crate) coupled to the plant — with the metrics of table 5.1 as table and JSON.
 
 use crate::cli::disturbance::FloorArgs;
+use crate::cli::fmu::TemporaryFmu;
 use crate::{config, metrics_table};
 use anyhow::{Context, Result, ensure};
 use clap::Args;
 use cosim::plant::Engine;
-use cosim::run::{Legs, layout};
-use cosim::study::Control;
+use cosim::run::{Legs, RunOutcome, layout};
+use cosim::study::{Case, Control};
 use cosim::{CoSim, Observer};
 use std::io::IsTerminal;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// Options of `mrsim run`.
@@ -224,80 +225,76 @@ impl Observer for RunObserver<'_> {
     }
 }
 
-/// Runs `mrsim run`.
-pub fn run(a: &RunArgs) -> Result<()> {
-    // Stale outputs of an earlier run must not survive a failed one looking complete: remove
-    // them before anything can fail.
+/// What the printed summary and the JSON say about a finished run besides its outcome.
+struct RunFacts<'a> {
+    floor_name: &'a str,
+    duration: f64,
+    dt: f64,
+    legs_label: &'a str,
+    wall: f64,
+}
+
+/// Removes stale outputs of an earlier run, so that they cannot survive a failed one looking
+/// complete.
+fn remove_stale_outputs(a: &RunArgs) -> Result<()> {
     for p in a.json.iter().chain((!a.no_rrd).then_some(&a.rrd)) {
         if p.exists() {
             std::fs::remove_file(p).with_context(|| format!("cannot replace {}", p.display()))?;
         }
     }
-    ensure!(
-        a.record_hz.is_finite() && a.record_hz > 0.0,
-        "--record-hz must be a positive number of frames per second, got {}",
-        a.record_hz
-    );
-    let base = config::suspension(&a.config, a.temperature)?;
-    let mut scenario = cosim::Scenario::new(&a.config, a.control).with_temperature(a.temperature);
-    scenario.characterization_c = a.char_temperature;
-    scenario.payload = a.payload.variant(&base)?;
-    let case = scenario.case(format!("{} {:?}", a.config, a.control));
-    let (floor, _, floor_name) = a.floor.load()?;
-    let dt = a.floor.dt;
-    let duration = if a.floor.record.is_some() { floor.duration() } else { a.floor.duration };
-    let steps = (duration / dt).round() as usize;
-    let packaged = if a.in_process || a.damper_fmu.is_some() {
-        None
-    } else {
-        Some(crate::cli::fmu::TemporaryFmu::package()?)
-    };
-    let legs = match (&packaged, &a.damper_fmu) {
+    Ok(())
+}
+
+/// Packages our damper-leg FMU unless the legs run in process or another FMU is given.
+fn package_fmu(a: &RunArgs) -> Result<Option<TemporaryFmu>> {
+    Ok(if a.in_process || a.damper_fmu.is_some() { None } else { Some(TemporaryFmu::package()?) })
+}
+
+/// The legs of the run: in process, the given FMU or the packaged one.
+fn choose_legs<'a>(a: &'a RunArgs, packaged: Option<&'a TemporaryFmu>) -> Legs<'a> {
+    match (packaged, &a.damper_fmu) {
         _ if a.in_process => Legs::InProcess,
         (_, Some(p)) => Legs::Fmu(p),
         (Some(t), None) => Legs::Fmu(&t.path),
         (None, None) => unreachable!("packaged above"),
-    };
-    let legs_label = match &legs {
-        Legs::InProcess => "in process".to_string(),
-        Legs::Fmu(p) => format!("FMU {}", p.display()),
-    };
-    let bar = if std::io::stderr().is_terminal() && steps > 2000 {
+    }
+}
+
+/// The progress bar: shown on a terminal for runs of more than 2000 steps, hidden otherwise.
+fn progress_bar(steps: usize) -> indicatif::ProgressBar {
+    if std::io::stderr().is_terminal() && steps > 2000 {
         indicatif::ProgressBar::new(steps as u64)
     } else {
         indicatif::ProgressBar::hidden()
-    };
-    let sus = cosim::study::adapt(base, &case)?;
-    let mut recorder =
-        if a.no_rrd { None } else { Some(viewer::RunRecorder::create(&a.rrd, &layout(&sus)?)?) };
-    let record_every = ((1.0 / a.record_hz) / dt).round().max(1.0) as usize;
-    let mut trajectory = Vec::new();
-    let start = Instant::now();
-    let sim = CoSim::builder(&scenario)
-        .legs(legs)
-        .plant(a.engine)
-        .floor(&floor)
-        .duration(steps as f64 * dt)
-        .build()?;
-    let mut observer = RunObserver {
-        bar: &bar,
-        recorder: recorder.as_mut(),
-        trajectory: a.json.is_some().then_some(&mut trajectory),
-        every: record_every,
-    };
-    let outcome =
-        sim.run(&mut observer).with_context(|| format!("co-simulation of {}", case.label));
-    let outcome = match outcome {
-        Ok(o) => o,
+    }
+}
+
+/// Runs the co-simulation watched by the progress bar, the recording and the trajectory; on a
+/// failure the recording is abandoned.
+fn run_watched(
+    sim: &CoSim<'_>,
+    bar: &indicatif::ProgressBar,
+    recorder: &mut Option<viewer::RunRecorder>,
+    trajectory: Option<&mut Vec<Pose>>,
+    every: usize,
+    label: &str,
+) -> Result<RunOutcome> {
+    let mut observer = RunObserver { bar, recorder: recorder.as_mut(), trajectory, every };
+    let outcome = sim.run(&mut observer).with_context(|| format!("co-simulation of {label}"));
+    match outcome {
+        Ok(o) => Ok(o),
         Err(e) => {
             if let Some(r) = recorder.take() {
                 r.abandon();
             }
-            return Err(e);
+            Err(e)
         }
-    };
-    bar.finish_and_clear();
-    let wall = start.elapsed().as_secs_f64();
+    }
+}
+
+/// Prints the run, its wall and loop times, the metrics of table 5.1 and the events.
+fn print_summary(a: &RunArgs, facts: &RunFacts, outcome: &RunOutcome) {
+    let RunFacts { floor_name, duration, dt, legs_label, wall } = *facts;
     say!(
         "co-simulation: {} with {:?} control, {floor_name} floor, {duration} s at {dt} s steps, legs {legs_label}",
         a.config,
@@ -317,44 +314,57 @@ pub fn run(a: &RunArgs) -> Result<()> {
     for e in &outcome.events {
         say!("  event at {:.3} s: {} ({})", e.time_s, e.kind, e.element);
     }
+}
+
+/// Writes the JSON results to `PATH.partial` beside `path` and returns that partial file.
+fn write_partial_json(
+    path: &Path,
+    a: &RunArgs,
+    facts: &RunFacts,
+    case: &Case,
+    trajectory: &[Pose],
+    outcome: &RunOutcome,
+) -> Result<PathBuf> {
+    let RunFacts { floor_name, duration, dt, legs_label, wall } = *facts;
     let rrd = (!a.no_rrd).then(|| a.rrd.clone());
-    // The JSON goes to `PATH.partial` first; both outputs are moved into place only when both
-    // are complete.
-    let json_partial = match &a.json {
-        Some(path) => {
-            if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-                std::fs::create_dir_all(dir)
-                    .with_context(|| format!("cannot create {}", dir.display()))?;
-            }
-            let mut partial = path.clone().into_os_string();
-            partial.push(".partial");
-            let partial = PathBuf::from(partial);
-            let v = serde_json::json!({
-            "scenario": {
-                "config": a.config, "control": a.control, "disturbance": floor_name, "duration_s": duration, "step_s": dt,
-                "seed": a.floor.seed, "floor_scale": a.floor.scale, "temperature_c": a.temperature, "characterization_c": a.char_temperature,
-                "payload": case.payload, "legs": legs_label, "engine": a.engine, "record_hz": a.record_hz,
-            },
-            "engine": a.engine,
-            "rrd": rrd,
-            "trajectory": trajectory,
-            "mode_frequencies_hz": outcome.mode_frequencies,
-            "metrics": metrics_table::si(&outcome.metrics),
-            "metrics_display": metrics_table::display(&outcome.metrics),
-            "metrics_hat": metrics_table::hat(&outcome.metrics),
-            "metrics_hat_band_rms": metrics_table::hat(&outcome.metrics),
-            "metrics_hat_area_hz": metrics_table::hat_area(&outcome.metrics),
-            "events": outcome.events,
-            "central_gains": outcome.central_gains.as_ref().map(crate::cli::study::central_gains_json),
-            "wall_time_s": wall,
-            "timings": outcome.timings,
-            "sim_time_s": duration,
-            });
-            super::write_json(&partial, &v)?;
-            Some((partial, path))
-        }
-        None => None,
-    };
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    }
+    let mut partial = path.to_path_buf().into_os_string();
+    partial.push(".partial");
+    let partial = PathBuf::from(partial);
+    let v = serde_json::json!({
+    "scenario": {
+        "config": a.config, "control": a.control, "disturbance": floor_name, "duration_s": duration, "step_s": dt,
+        "seed": a.floor.seed, "floor_scale": a.floor.scale, "temperature_c": a.temperature, "characterization_c": a.char_temperature,
+        "payload": case.payload, "legs": legs_label, "engine": a.engine, "record_hz": a.record_hz,
+    },
+    "engine": a.engine,
+    "rrd": rrd,
+    "trajectory": trajectory,
+    "mode_frequencies_hz": outcome.mode_frequencies,
+    "metrics": metrics_table::si(&outcome.metrics),
+    "metrics_display": metrics_table::display(&outcome.metrics),
+    "metrics_hat": metrics_table::hat(&outcome.metrics),
+    "metrics_hat_band_rms": metrics_table::hat(&outcome.metrics),
+    "metrics_hat_area_hz": metrics_table::hat_area(&outcome.metrics),
+    "events": outcome.events,
+    "central_gains": outcome.central_gains.as_ref().map(crate::cli::study::central_gains_json),
+    "wall_time_s": wall,
+    "timings": outcome.timings,
+    "sim_time_s": duration,
+    });
+    super::write_json(&partial, &v)?;
+    Ok(partial)
+}
+
+/// Finishes the recording and moves the JSON into place; a failed recording deletes the
+/// partial JSON.
+fn finish_outputs(
+    recorder: Option<viewer::RunRecorder>,
+    outcome: &RunOutcome,
+    json_partial: Option<(PathBuf, &Path)>,
+) -> Result<()> {
     if let Some(r) = recorder {
         let frames = r.frames();
         match r.finish(&metrics_table::markdown(&outcome.metrics, &outcome.events)) {
@@ -376,4 +386,66 @@ pub fn run(a: &RunArgs) -> Result<()> {
             .with_context(|| format!("cannot write {}", path.display()))?;
     }
     Ok(())
+}
+
+/// Runs `mrsim run`.
+pub fn run(a: &RunArgs) -> Result<()> {
+    // Stale outputs of an earlier run must not survive a failed one looking complete: remove
+    // them before anything can fail.
+    remove_stale_outputs(a)?;
+    ensure!(
+        a.record_hz.is_finite() && a.record_hz > 0.0,
+        "--record-hz must be a positive number of frames per second, got {}",
+        a.record_hz
+    );
+    let base = config::suspension(&a.config, a.temperature)?;
+    let mut scenario = cosim::Scenario::new(&a.config, a.control).with_temperature(a.temperature);
+    scenario.characterization_c = a.char_temperature;
+    scenario.payload = a.payload.variant(&base)?;
+    let case = scenario.case(format!("{} {:?}", a.config, a.control));
+    let (floor, _, floor_name) = a.floor.load()?;
+    let dt = a.floor.dt;
+    let duration = if a.floor.record.is_some() { floor.duration() } else { a.floor.duration };
+    let steps = (duration / dt).round() as usize;
+    let packaged = package_fmu(a)?;
+    let legs = choose_legs(a, packaged.as_ref());
+    let legs_label = match &legs {
+        Legs::InProcess => "in process".to_string(),
+        Legs::Fmu(p) => format!("FMU {}", p.display()),
+    };
+    let bar = progress_bar(steps);
+    let sus = cosim::study::adapt(base, &case)?;
+    let mut recorder =
+        if a.no_rrd { None } else { Some(viewer::RunRecorder::create(&a.rrd, &layout(&sus)?)?) };
+    let record_every = ((1.0 / a.record_hz) / dt).round().max(1.0) as usize;
+    let mut trajectory = Vec::new();
+    let start = Instant::now();
+    let sim = CoSim::builder(&scenario)
+        .legs(legs)
+        .plant(a.engine)
+        .floor(&floor)
+        .duration(steps as f64 * dt)
+        .build()?;
+    let outcome = run_watched(
+        &sim,
+        &bar,
+        &mut recorder,
+        a.json.is_some().then_some(&mut trajectory),
+        record_every,
+        &case.label,
+    )?;
+    bar.finish_and_clear();
+    let wall = start.elapsed().as_secs_f64();
+    let facts = RunFacts { floor_name: &floor_name, duration, dt, legs_label: &legs_label, wall };
+    print_summary(a, &facts, &outcome);
+    // The JSON goes to `PATH.partial` first; both outputs are moved into place only when both
+    // are complete.
+    let json_partial = match &a.json {
+        Some(path) => {
+            let partial = write_partial_json(path, a, &facts, &case, &trajectory, &outcome)?;
+            Some((partial, path.as_path()))
+        }
+        None => None,
+    };
+    finish_outputs(recorder, &outcome, json_partial)
 }

@@ -6,6 +6,7 @@ use crate::config;
 use crate::plot::{self, Series};
 use anyhow::{Context, Result, ensure};
 use clap::{Args, ValueEnum};
+use models::damper::DamperDataSet;
 use models::seat::{HarmonicResponse, Occupant, SeatModel};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -129,9 +130,35 @@ pub fn cases(a: &SeatArgs) -> Result<Vec<Case>> {
     ensure!(a.points >= 2, "--points must be at least 2");
     ensure!(a.max_cycles >= 3, "--max-cycles must be at least 3");
     let set = config::dataset(&a.dataset)?;
-    let freqs: Vec<f64> = (0..a.points)
+    let freqs = frequencies(a);
+    let prepared: Vec<(Case, SeatModel)> = case_specs(a)
+        .into_iter()
+        .map(|spec| prepare_case(&set, &freqs, spec))
+        .collect::<Result<_>>()?;
+    let responses = sweep_responses(a, &prepared, &freqs)?;
+    let mut out = Vec::with_capacity(prepared.len());
+    for (c, (mut case, _)) in prepared.into_iter().enumerate() {
+        let rs = &responses[c * freqs.len()..(c + 1) * freqs.len()];
+        fill_results(&mut case, rs, &freqs, a.max_cycles);
+        out.push(case);
+    }
+    Ok(out)
+}
+
+/// One case of the study: occupant, temperature, control, characterization temperature and
+/// friction.
+type CaseSpec = (OccupantArg, f64, SeatControl, f64, FrictionArg);
+
+/// The sweep's log-spaced frequencies [Hz].
+fn frequencies(a: &SeatArgs) -> Vec<f64> {
+    (0..a.points)
         .map(|k| a.freq_min * (a.freq_max / a.freq_min).powf(k as f64 / (a.points - 1) as f64))
-        .collect();
+        .collect()
+}
+
+/// Every case of the study in table order; Control Off only at the first characterization
+/// temperature, which it does not use.
+fn case_specs(a: &SeatArgs) -> Vec<CaseSpec> {
     let mut specs = Vec::new();
     for &o in &a.occupants {
         for &t in &a.temperatures {
@@ -149,77 +176,91 @@ pub fn cases(a: &SeatArgs) -> Result<Vec<Case>> {
             }
         }
     }
-    let build = |(o, t, c, ch, fr): (OccupantArg, f64, SeatControl, f64, FrictionArg)| -> Result<(Case, SeatModel)> {
-        let occupant = match o {
-            OccupantArg::Female5th => Occupant::Female5th,
-            OccupantArg::Male50th => Occupant::Male50th,
-            OccupantArg::Male95th => Occupant::Male95th,
-        };
-        let m = occupant.sprung_mass_kg();
-        let k_a = 55e3;
-        let gain = (c == SeatControl::Skyhook).then(|| SeatModel::critical_skyhook_gain(k_a, m));
-        let model = SeatModel {
-            mass_kg: m,
-            k_a,
-            plant: set.model_at(t)?,
-            controller_model: set.model_at(ch)?,
-            skyhook_gain: gain,
-            phi_max_a: set.phi_max_a,
-            coil_lag_s: set.coil_lag_s,
-            friction: fr == FrictionArg::On,
-        };
-        let case = Case {
-            occupant: occupant.name().into(),
-            temperature_c: t,
-            control: if gain.is_some() { "skyhook".into() } else { "off".into() },
-            characterization_c: ch,
-            friction: model.friction,
-            sprung_mass_kg: m,
-            skyhook_gain_n_s_per_m: gain,
-            resonance_hz: 0.0,
-            peak_transmissibility: 0.0,
-            steady_state_reached: true,
-            frequencies_hz: freqs.clone(),
-            transmissibility: vec![],
-            zeta_eq: vec![],
-            rms_current_a: vec![],
-            cycles: vec![],
-        };
-        Ok((case, model))
+    specs
+}
+
+/// The seat model of one case and its row, still without the sweep's results.
+fn prepare_case(
+    set: &DamperDataSet,
+    freqs: &[f64],
+    (o, t, c, ch, fr): CaseSpec,
+) -> Result<(Case, SeatModel)> {
+    let occupant = match o {
+        OccupantArg::Female5th => Occupant::Female5th,
+        OccupantArg::Male50th => Occupant::Male50th,
+        OccupantArg::Male95th => Occupant::Male95th,
     };
-    let prepared: Vec<(Case, SeatModel)> = specs.into_iter().map(build).collect::<Result<_>>()?;
+    let m = occupant.sprung_mass_kg();
+    let k_a = 55e3;
+    let gain = (c == SeatControl::Skyhook).then(|| SeatModel::critical_skyhook_gain(k_a, m));
+    let model = SeatModel {
+        mass_kg: m,
+        k_a,
+        plant: set.model_at(t)?,
+        controller_model: set.model_at(ch)?,
+        skyhook_gain: gain,
+        phi_max_a: set.phi_max_a,
+        coil_lag_s: set.coil_lag_s,
+        friction: fr == FrictionArg::On,
+    };
+    let case = Case {
+        occupant: occupant.name().into(),
+        temperature_c: t,
+        control: if gain.is_some() { "skyhook".into() } else { "off".into() },
+        characterization_c: ch,
+        friction: model.friction,
+        sprung_mass_kg: m,
+        skyhook_gain_n_s_per_m: gain,
+        resonance_hz: 0.0,
+        peak_transmissibility: 0.0,
+        steady_state_reached: true,
+        frequencies_hz: freqs.to_vec(),
+        transmissibility: vec![],
+        zeta_eq: vec![],
+        rms_current_a: vec![],
+        cycles: vec![],
+    };
+    Ok((case, model))
+}
+
+/// The harmonic response of every case at every frequency (case-major), on `--threads`
+/// workers (default: the global pool).
+fn sweep_responses(
+    a: &SeatArgs,
+    prepared: &[(Case, SeatModel)],
+    freqs: &[f64],
+) -> Result<Vec<HarmonicResponse>> {
     // Every (case, frequency) pair is independent: spread them all over the pool.
     let jobs: Vec<(usize, f64)> =
         (0..prepared.len()).flat_map(|c| freqs.iter().map(move |&f| (c, f))).collect();
     let run = || -> Vec<HarmonicResponse> {
         jobs.par_iter().map(|&(c, f)| prepared[c].1.harmonic_response(f, a.max_cycles)).collect()
     };
-    let responses = match a.threads {
+    Ok(match a.threads {
         Some(n) => rayon::ThreadPoolBuilder::new()
             .num_threads(n.max(1))
             .build()
             .context("cannot start the worker threads")?
             .install(run),
         None => run(),
-    };
-    let mut out = Vec::with_capacity(prepared.len());
-    for (c, (mut case, _)) in prepared.into_iter().enumerate() {
-        let rs = &responses[c * freqs.len()..(c + 1) * freqs.len()];
-        case.transmissibility = rs.iter().map(|r| r.transmissibility).collect();
-        case.zeta_eq = rs.iter().map(|r| r.zeta_eq).collect();
-        case.rms_current_a = rs.iter().map(|r| r.rms_current_a).collect();
-        case.cycles = rs.iter().map(|r| r.cycles).collect();
-        case.steady_state_reached = rs.iter().all(|r| r.cycles < a.max_cycles);
-        let (k, peak) = case
-            .transmissibility
-            .iter()
-            .enumerate()
-            .fold((0, 0.0), |b, (k, &v)| if v > b.1 { (k, v) } else { b });
-        case.resonance_hz = freqs[k];
-        case.peak_transmissibility = peak;
-        out.push(case);
-    }
-    Ok(out)
+    })
+}
+
+/// Fills a case's row from its responses `rs` at `freqs`: the curves, whether every frequency
+/// settled within `max_cycles`, and the resonance.
+fn fill_results(case: &mut Case, rs: &[HarmonicResponse], freqs: &[f64], max_cycles: usize) {
+    case.transmissibility = rs.iter().map(|r| r.transmissibility).collect();
+    case.zeta_eq = rs.iter().map(|r| r.zeta_eq).collect();
+    case.rms_current_a = rs.iter().map(|r| r.rms_current_a).collect();
+    case.cycles = rs.iter().map(|r| r.cycles).collect();
+    case.steady_state_reached = rs.iter().all(|r| r.cycles < max_cycles);
+    let (k, peak) = case
+        .transmissibility
+        .iter()
+        .enumerate()
+        .fold((0, 0.0), |b, (k, &v)| if v > b.1 { (k, v) } else { b });
+    case.resonance_hz = freqs[k];
+    case.peak_transmissibility = peak;
 }
 
 fn label(c: &Case) -> String {

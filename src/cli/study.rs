@@ -8,7 +8,7 @@ use anyhow::{Context, Result, ensure};
 use clap::{Args, Subcommand};
 use cosim::study::{self, Case, CaseResult, Control, Settings};
 use rayon::prelude::*;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// The studies.
 #[derive(Debug, Subcommand)]
@@ -167,29 +167,10 @@ pub fn central_gains_json(g: &[f64; 6]) -> serde_json::Value {
     })
 }
 
-/// Runs `mrsim study …`.
-pub fn run(study: &Study) -> Result<()> {
-    let a = args(study);
-    if let Some(p) = &a.radar {
-        super::ensure_svg(p)?;
-    }
-    let (settings, results) = results(study)?;
-    let hats = matches!(study, Study::Perturbations(_));
-    say!(
-        "study `{}` on the reference model: {} disturbance, {} s at {} s steps, seed {}",
-        name(study),
-        a.disturbance.model().spectrum().name,
-        settings.duration_s,
-        settings.dt,
-        settings.seed
-    );
-    let width = results.iter().map(|r| r.label.len()).max().unwrap_or(10).max(10);
-    let mut head = format!("  {:<8}", "metric");
-    for r in &results {
-        head.push_str(&format!(" {:>w$}", r.label, w = width));
-    }
-    say!("{head}");
-    let rows: Vec<(String, Vec<f64>)> = if hats {
+/// The metric rows of the table and radar plot: m1…m7 as m̂ and m8…m10 for the perturbation
+/// study (`hats`), m1…m10 otherwise.
+fn metric_rows(results: &[CaseResult], hats: bool) -> Vec<(String, Vec<f64>)> {
+    if hats {
         let mut v: Vec<(String, Vec<f64>)> = (0..7)
             .map(|k| {
                 (
@@ -214,8 +195,21 @@ pub fn run(study: &Study) -> Result<()> {
                 )
             })
             .collect()
-    };
-    for (label, values) in &rows {
+    }
+}
+
+/// Prints the table's header line: one column per case.
+fn print_header(results: &[CaseResult], width: usize) {
+    let mut head = format!("  {:<8}", "metric");
+    for r in results {
+        head.push_str(&format!(" {:>w$}", r.label, w = width));
+    }
+    say!("{head}");
+}
+
+/// Prints the metric rows, the mean effectiveness and the centralized gains of each case.
+fn print_rows(results: &[CaseResult], rows: &[(String, Vec<f64>)], width: usize) {
+    for (label, values) in rows {
         let unit = if label == "m10" {
             "in"
         } else if label.ends_with("_hat") {
@@ -230,11 +224,11 @@ pub fn run(study: &Study) -> Result<()> {
         say!("{line}");
     }
     let mut line = format!("  {:<8}", "eps");
-    for r in &results {
+    for r in results {
         line.push_str(&format!(" {:>w$.2}", r.effectiveness_mean, w = width));
     }
     say!("{line}");
-    for r in &results {
+    for r in results {
         if let Some(g) = r.central_gains {
             say!(
                 "  {} gains (4.111): x, y, z {:.0}, {:.0}, {:.0} N s/m; φ, θ, ψ {:.0}, {:.0}, {:.0} N m s/rad",
@@ -248,25 +242,57 @@ pub fn run(study: &Study) -> Result<()> {
             );
         }
     }
-    if let Some(path) = &a.json {
-        let cases: Vec<serde_json::Value> = results
-            .iter()
-            .map(|r| {
-                serde_json::json!({
-                    "label": r.label,
-                    "mode_frequencies_hz": r.mode_frequencies_hz,
-                    "effectiveness_mean": r.effectiveness_mean,
-                    "metrics": metrics_table::si(&r.metrics),
-                    "metrics_display": metrics_table::display(&r.metrics),
-                    "metrics_hat": metrics_table::hat(&r.metrics),
-                    "metrics_hat_band_rms": metrics_table::hat(&r.metrics),
-                    "metrics_hat_area_hz": metrics_table::hat_area(&r.metrics),
-                    "central_gains": r.central_gains.as_ref().map(central_gains_json),
-                })
+}
+
+/// Writes the study's settings and every case's metrics as JSON to `path`.
+fn write_results(
+    path: &Path,
+    study: &Study,
+    settings: &Settings,
+    results: &[CaseResult],
+) -> Result<()> {
+    let cases: Vec<serde_json::Value> = results
+        .iter()
+        .map(|r| {
+            serde_json::json!({
+                "label": r.label,
+                "mode_frequencies_hz": r.mode_frequencies_hz,
+                "effectiveness_mean": r.effectiveness_mean,
+                "metrics": metrics_table::si(&r.metrics),
+                "metrics_display": metrics_table::display(&r.metrics),
+                "metrics_hat": metrics_table::hat(&r.metrics),
+                "metrics_hat_band_rms": metrics_table::hat(&r.metrics),
+                "metrics_hat_area_hz": metrics_table::hat_area(&r.metrics),
+                "central_gains": r.central_gains.as_ref().map(central_gains_json),
             })
-            .collect();
-        let v = serde_json::json!({"study": name(study), "engine": "reference", "settings": settings, "cases": cases});
-        super::write_json(path, &v)?;
+        })
+        .collect();
+    let v = serde_json::json!({"study": name(study), "engine": "reference", "settings": settings, "cases": cases});
+    super::write_json(path, &v)
+}
+
+/// Runs `mrsim study …`.
+pub fn run(study: &Study) -> Result<()> {
+    let a = args(study);
+    if let Some(p) = &a.radar {
+        super::ensure_svg(p)?;
+    }
+    let (settings, results) = results(study)?;
+    let hats = matches!(study, Study::Perturbations(_));
+    say!(
+        "study `{}` on the reference model: {} disturbance, {} s at {} s steps, seed {}",
+        name(study),
+        a.disturbance.model().spectrum().name,
+        settings.duration_s,
+        settings.dt,
+        settings.seed
+    );
+    let width = results.iter().map(|r| r.label.len()).max().unwrap_or(10).max(10);
+    print_header(&results, width);
+    let rows = metric_rows(&results, hats);
+    print_rows(&results, &rows, width);
+    if let Some(path) = &a.json {
+        write_results(path, study, &settings, &results)?;
     }
     if let Some(path) = &a.radar {
         let labels: Vec<&str> = rows.iter().map(|(l, _)| l.as_str()).collect();

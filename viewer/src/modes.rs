@@ -6,6 +6,7 @@
 use crate::{ViewerError, commit, open, paths, rerun_err};
 use re_sdk::blueprint::components::{LoopMode, PlayState};
 use re_sdk::blueprint::{Blueprint, ContainerLike, Grid, Spatial3DView, TimePanel};
+use re_sdk::{RecordingStream, RecordingStreamError};
 use re_sdk_types::archetypes::{Boxes3D, LineStrips3D, Transform3D, ViewCoordinates};
 use re_sdk_types::components::FillMode;
 use re_sdk_types::datatypes::Quaternion;
@@ -83,13 +84,9 @@ fn title(m: &ModeShape) -> String {
     format!("{} — {:.2} Hz, ε = {:.2}", m.name, m.frequency_hz, m.effectiveness)
 }
 
-/// Writes the animated `modes` of `layout` to `path` (via `path.partial`).
-pub fn record_modes(
-    path: impl AsRef<Path>,
-    layout: &ModesLayout,
-    modes: &[ModeShape],
-) -> Result<PathBuf, ViewerError> {
-    let path = path.as_ref().to_path_buf();
+/// The blueprint of the modes: one 3D view per mode in a grid, all played on the looping
+/// `phase` timeline.
+fn modes_blueprint(layout: &ModesLayout, modes: &[ModeShape]) -> Blueprint {
     let columns = (modes.len() as f64).sqrt().ceil().max(1.0) as u32;
     let views: Vec<ContainerLike> = modes
         .iter()
@@ -98,7 +95,7 @@ pub fn record_modes(
             Spatial3DView::new(title(m)).with_origin(format!("/{}", mode_entity(k))).into()
         })
         .collect();
-    let blueprint = Blueprint::new(Grid::new(views).with_grid_columns(columns))
+    Blueprint::new(Grid::new(views).with_grid_columns(columns))
         .with_auto_layout(false)
         .with_auto_views(false)
         .with_time_panel(
@@ -107,82 +104,129 @@ pub fn record_modes(
                 .with_fps(layout.frames_per_cycle as f64)
                 .with_play_state(PlayState::Playing)
                 .with_loop_mode(LoopMode::All),
-        );
-    let (rec, partial) = open(&path, "mrsim-modes", blueprint)?;
-    let err = rerun_err(&path);
-    let half = layout.cabinet_size_m.map(|s| (s / 2.0) as f32);
-    let center = layout.cabinet_box_center_m.map(|c| c as f32);
+        )
+}
+
+/// The eight corners of the cabinet box relative to the CG [m].
+fn box_corners(layout: &ModesLayout) -> Vec<[f64; 3]> {
     let cg = layout.cg_m;
-    let corners: Vec<[f64; 3]> = (0..8)
+    (0..8)
         .map(|b| {
             std::array::from_fn(|i| {
                 let sign = if b >> i & 1 == 1 { 1.0 } else { -1.0 };
                 layout.cabinet_box_center_m[i] + sign * layout.cabinet_size_m[i] / 2.0 - cg[i]
             })
         })
-        .collect();
+        .collect()
+}
+
+/// Logs the static parts of the mode at `root`: its axes, the translucent undeformed box and
+/// the titled cabinet box.
+fn log_mode_static(
+    rec: &RecordingStream,
+    err: &impl Fn(RecordingStreamError) -> ViewerError,
+    root: &str,
+    m: &ModeShape,
+    center: [f32; 3],
+    half: [f32; 3],
+) -> Result<(), ViewerError> {
+    rec.log_static(root, &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(err)?;
+    rec.log_static(
+        format!("{root}/undeformed"),
+        &Boxes3D::from_centers_and_half_sizes([center], [half])
+            .with_colors([[200u8, 200, 210, 60]])
+            .with_fill_mode(FillMode::Solid),
+    )
+    .map_err(err)?;
+    rec.log_static(
+        format!("{root}/cabinet/box"),
+        &Boxes3D::from_centers_and_half_sizes([center], [half])
+            .with_colors([[255u8, 140, 30, 255]])
+            .with_labels([title(m)]),
+    )
+    .map_err(err)?;
+    Ok(())
+}
+
+/// The factor that makes the largest box-corner displacement of the shape (`t`, `r`) the
+/// layout's amplitude.
+fn mode_scale(layout: &ModesLayout, corners: &[[f64; 3]], t: [f64; 3], r: [f64; 3]) -> f64 {
+    let biggest = corners
+        .iter()
+        .map(|c| {
+            let rc = cross(r, *c);
+            norm([t[0] + rc[0], t[1] + rc[1], t[2] + rc[2]])
+        })
+        .fold(0.0, f64::max);
+    layout.amplitude_m / biggest.max(1e-12)
+}
+
+/// Logs one cycle of the mode at `root` on the `phase` timeline: the cabinet, legs and springs
+/// displaced by the translation `t` and rotation `r` of its shape, scaled by `scale`.
+fn log_mode_frames(
+    rec: &RecordingStream,
+    err: &impl Fn(RecordingStreamError) -> ViewerError,
+    layout: &ModesLayout,
+    root: &str,
+    t: [f64; 3],
+    r: [f64; 3],
+    scale: f64,
+) -> Result<(), ViewerError> {
+    let cg = layout.cg_m;
+    for j in 0..layout.frames_per_cycle {
+        let s =
+            scale * (2.0 * std::f64::consts::PI * j as f64 / layout.frames_per_cycle as f64).sin();
+        let rot = r.map(|c| c * s);
+        let moved = |p: [f64; 3]| -> [f32; 3] {
+            let rel = [p[0] - cg[0], p[1] - cg[1], p[2] - cg[2]];
+            let q = rotate(rot, rel);
+            std::array::from_fn(|i| (cg[i] + t[i] * s + q[i]) as f32)
+        };
+        rec.set_time_sequence(paths::PHASE, j as i64);
+        let origin = moved([0.0; 3]);
+        rec.log(
+            format!("{root}/cabinet"),
+            &Transform3D::from_translation_rotation(origin, Quaternion::from_xyzw(quaternion(rot))),
+        )
+        .map_err(err)?;
+        let f32s = |p: [f64; 3]| p.map(|c| c as f32);
+        rec.log(
+            format!("{root}/legs"),
+            &LineStrips3D::new(layout.legs.iter().map(|(a, b)| vec![f32s(*a), moved(*b)]))
+                .with_colors([[255u8, 120, 0, 255]])
+                .with_radii([0.012f32]),
+        )
+        .map_err(err)?;
+        rec.log(
+            format!("{root}/springs"),
+            &LineStrips3D::new(layout.springs.iter().map(|(a, b)| vec![f32s(*a), moved(*b)]))
+                .with_colors([[60u8, 110, 230, 255]])
+                .with_radii([0.02f32]),
+        )
+        .map_err(err)?;
+    }
+    Ok(())
+}
+
+/// Writes the animated `modes` of `layout` to `path` (via `path.partial`).
+pub fn record_modes(
+    path: impl AsRef<Path>,
+    layout: &ModesLayout,
+    modes: &[ModeShape],
+) -> Result<PathBuf, ViewerError> {
+    let path = path.as_ref().to_path_buf();
+    let (rec, partial) = open(&path, "mrsim-modes", modes_blueprint(layout, modes))?;
+    let err = rerun_err(&path);
+    let half = layout.cabinet_size_m.map(|s| (s / 2.0) as f32);
+    let center = layout.cabinet_box_center_m.map(|c| c as f32);
+    let corners = box_corners(layout);
     for (k, m) in modes.iter().enumerate() {
         let root = mode_entity(k);
-        rec.log_static(root.clone(), &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(&err)?;
-        rec.log_static(
-            format!("{root}/undeformed"),
-            &Boxes3D::from_centers_and_half_sizes([center], [half])
-                .with_colors([[200u8, 200, 210, 60]])
-                .with_fill_mode(FillMode::Solid),
-        )
-        .map_err(&err)?;
-        rec.log_static(
-            format!("{root}/cabinet/box"),
-            &Boxes3D::from_centers_and_half_sizes([center], [half])
-                .with_colors([[255u8, 140, 30, 255]])
-                .with_labels([title(m)]),
-        )
-        .map_err(&err)?;
+        log_mode_static(&rec, &err, &root, m, center, half)?;
         let t = [m.shape[0], m.shape[1], m.shape[2]];
         let r = [m.shape[3], m.shape[4], m.shape[5]];
-        let biggest = corners
-            .iter()
-            .map(|c| {
-                let rc = cross(r, *c);
-                norm([t[0] + rc[0], t[1] + rc[1], t[2] + rc[2]])
-            })
-            .fold(0.0, f64::max);
-        let scale = layout.amplitude_m / biggest.max(1e-12);
-        for j in 0..layout.frames_per_cycle {
-            let s = scale
-                * (2.0 * std::f64::consts::PI * j as f64 / layout.frames_per_cycle as f64).sin();
-            let rot = r.map(|c| c * s);
-            let moved = |p: [f64; 3]| -> [f32; 3] {
-                let rel = [p[0] - cg[0], p[1] - cg[1], p[2] - cg[2]];
-                let q = rotate(rot, rel);
-                std::array::from_fn(|i| (cg[i] + t[i] * s + q[i]) as f32)
-            };
-            rec.set_time_sequence(paths::PHASE, j as i64);
-            let origin = moved([0.0; 3]);
-            rec.log(
-                format!("{root}/cabinet"),
-                &Transform3D::from_translation_rotation(
-                    origin,
-                    Quaternion::from_xyzw(quaternion(rot)),
-                ),
-            )
-            .map_err(&err)?;
-            let f32s = |p: [f64; 3]| p.map(|c| c as f32);
-            rec.log(
-                format!("{root}/legs"),
-                &LineStrips3D::new(layout.legs.iter().map(|(a, b)| vec![f32s(*a), moved(*b)]))
-                    .with_colors([[255u8, 120, 0, 255]])
-                    .with_radii([0.012f32]),
-            )
-            .map_err(&err)?;
-            rec.log(
-                format!("{root}/springs"),
-                &LineStrips3D::new(layout.springs.iter().map(|(a, b)| vec![f32s(*a), moved(*b)]))
-                    .with_colors([[60u8, 110, 230, 255]])
-                    .with_radii([0.02f32]),
-            )
-            .map_err(&err)?;
-        }
+        let scale = mode_scale(layout, &corners, t, r);
+        log_mode_frames(&rec, &err, layout, &root, t, r, scale)?;
     }
     commit(rec, &partial, &path)?;
     Ok(path)

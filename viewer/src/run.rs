@@ -4,11 +4,11 @@
 //! all on the `sim_time` timeline, with a default blueprint that arranges them.
 
 use crate::{ViewerError, color, commit, open, paths, rerun_err};
-use re_sdk::RecordingStream;
 use re_sdk::blueprint::{
     Blueprint, Horizontal, Spatial3DView, TextDocumentView, TimePanel, TimeSeriesView, Vertical,
 };
 use re_sdk::log::TimeColumn;
+use re_sdk::{RecordingStream, RecordingStreamError};
 use re_sdk_types::SerializationResult;
 use re_sdk_types::archetypes::{
     Arrows3D, Boxes3D, LineStrips3D, Scalars, SeriesLines, TextDocument, Transform3D,
@@ -138,6 +138,83 @@ fn blueprint(name: &str) -> Blueprint {
     .with_time_panel(TimePanel::new().with_timeline(paths::SIM_TIME))
 }
 
+/// Logs the static parts of the 3D scene: axes, cabinet box, floor slab, line widths and labels
+/// of the legs, springs and top-corner trail.
+fn log_static_scene(
+    rec: &RecordingStream,
+    err: &impl Fn(RecordingStreamError) -> ViewerError,
+    layout: &RunLayout,
+) -> Result<(), ViewerError> {
+    rec.log_static(paths::WORLD, &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(err)?;
+    let half = layout.cabinet_size_m.map(|s| (s / 2.0) as f32);
+    rec.log_static(
+        paths::CABINET_BOX,
+        &Boxes3D::from_centers_and_half_sizes([f32s(layout.cabinet_box_center_m)], [half])
+            .with_colors([[170u8, 180, 200, 255]])
+            .with_labels([layout.name.clone()]),
+    )
+    .map_err(err)?;
+    let slab = (layout.cabinet_size_m[0].max(layout.cabinet_size_m[1]) * 1.5) as f32;
+    rec.log_static(
+        format!("{}/slab", paths::FLOOR),
+        &Boxes3D::from_centers_and_half_sizes(
+            [[0.0f32, 0.0, layout.floor_z_m as f32 - 0.025]],
+            [[slab, slab, 0.025]],
+        )
+        .with_colors([[90u8, 90, 90, 255]])
+        .with_fill_mode(FillMode::Solid),
+    )
+    .map_err(err)?;
+    rec.log_static(
+        paths::LEGS,
+        &LineStrips3D::update_fields()
+            .with_radii([0.012f32])
+            .with_labels(layout.legs.iter().cloned()),
+    )
+    .map_err(err)?;
+    rec.log_static(paths::SPRINGS, &LineStrips3D::update_fields().with_radii([0.02f32]))
+        .map_err(err)?;
+    rec.log_static(
+        paths::TRAIL,
+        &LineStrips3D::update_fields()
+            .with_colors([[250u8, 200, 40, 255]])
+            .with_labels([format!("top corner ×{}", layout.trail_scale)]),
+    )
+    .map_err(err)?;
+    Ok(())
+}
+
+/// Logs the names and colours of the time series: the top-corner accelerations and each leg's
+/// stroke, force and current.
+fn log_series_styles(
+    rec: &RecordingStream,
+    err: &impl Fn(RecordingStreamError) -> ViewerError,
+    layout: &RunLayout,
+) -> Result<(), ViewerError> {
+    let series = |entity: String, name: &str, rgb: [u8; 3]| {
+        rec.log_static(entity, &SeriesLines::new().with_names([name]).with_colors([rgb]))
+    };
+    for (k, axis) in ["x", "y", "z"].iter().enumerate() {
+        let rgb = [[220, 60, 60], [60, 170, 60], [60, 90, 220]][k];
+        series(format!("{}/{axis}", paths::ACCEL), &format!("a_{axis} [m/s²]"), rgb)
+            .map_err(err)?;
+    }
+    for (i, leg) in layout.legs.iter().enumerate() {
+        let rgb = [
+            [230, 120, 30],
+            [40, 150, 200],
+            [150, 80, 200],
+            [90, 170, 70],
+            [200, 60, 120],
+            [120, 120, 40],
+        ][i % 6];
+        for (root, unit) in [(paths::STROKE, "m"), (paths::FORCE, "N"), (paths::CURRENT, "A")] {
+            series(format!("{root}/{leg}"), &format!("{leg} [{unit}]"), rgb).map_err(err)?;
+        }
+    }
+    Ok(())
+}
+
 /// Writes a run's recording. The frames are kept as they come and sent as columns when the
 /// recording is finished — one chunk per entity instead of one log call per entity and frame,
 /// which keeps recording cheap beside the simulation.
@@ -174,63 +251,8 @@ impl RunRecorder {
         let path = path.as_ref().to_path_buf();
         let (rec, partial) = open(&path, "mrsim", blueprint(&layout.name))?;
         let err = rerun_err(&path);
-        rec.log_static(paths::WORLD, &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(&err)?;
-        let half = layout.cabinet_size_m.map(|s| (s / 2.0) as f32);
-        rec.log_static(
-            paths::CABINET_BOX,
-            &Boxes3D::from_centers_and_half_sizes([f32s(layout.cabinet_box_center_m)], [half])
-                .with_colors([[170u8, 180, 200, 255]])
-                .with_labels([layout.name.clone()]),
-        )
-        .map_err(&err)?;
-        let slab = (layout.cabinet_size_m[0].max(layout.cabinet_size_m[1]) * 1.5) as f32;
-        rec.log_static(
-            format!("{}/slab", paths::FLOOR),
-            &Boxes3D::from_centers_and_half_sizes(
-                [[0.0f32, 0.0, layout.floor_z_m as f32 - 0.025]],
-                [[slab, slab, 0.025]],
-            )
-            .with_colors([[90u8, 90, 90, 255]])
-            .with_fill_mode(FillMode::Solid),
-        )
-        .map_err(&err)?;
-        rec.log_static(
-            paths::LEGS,
-            &LineStrips3D::update_fields()
-                .with_radii([0.012f32])
-                .with_labels(layout.legs.iter().cloned()),
-        )
-        .map_err(&err)?;
-        rec.log_static(paths::SPRINGS, &LineStrips3D::update_fields().with_radii([0.02f32]))
-            .map_err(&err)?;
-        rec.log_static(
-            paths::TRAIL,
-            &LineStrips3D::update_fields()
-                .with_colors([[250u8, 200, 40, 255]])
-                .with_labels([format!("top corner ×{}", layout.trail_scale)]),
-        )
-        .map_err(&err)?;
-        let series = |entity: String, name: &str, rgb: [u8; 3]| {
-            rec.log_static(entity, &SeriesLines::new().with_names([name]).with_colors([rgb]))
-        };
-        for (k, axis) in ["x", "y", "z"].iter().enumerate() {
-            let rgb = [[220, 60, 60], [60, 170, 60], [60, 90, 220]][k];
-            series(format!("{}/{axis}", paths::ACCEL), &format!("a_{axis} [m/s²]"), rgb)
-                .map_err(&err)?;
-        }
-        for (i, leg) in layout.legs.iter().enumerate() {
-            let rgb = [
-                [230, 120, 30],
-                [40, 150, 200],
-                [150, 80, 200],
-                [90, 170, 70],
-                [200, 60, 120],
-                [120, 120, 40],
-            ][i % 6];
-            for (root, unit) in [(paths::STROKE, "m"), (paths::FORCE, "N"), (paths::CURRENT, "A")] {
-                series(format!("{root}/{leg}"), &format!("{leg} [{unit}]"), rgb).map_err(&err)?;
-            }
-        }
+        log_static_scene(&rec, &err, layout)?;
+        log_series_styles(&rec, &err, layout)?;
         let n = layout.legs.len();
         Ok(Self {
             rec,

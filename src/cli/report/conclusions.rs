@@ -100,9 +100,24 @@ fn configurations(o: &Ours, k: usize) -> Result<[f64; 5]> {
     Ok(out)
 }
 
+/// The seat study's conclusions (3.5).
 fn seat(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
-    let peak = |c: &str, t: u32, ch: u32| o.get(&format!("seat.{c}.{t}.{ch}.peak"));
-    let f = |c: &str, t: u32, ch: u32| o.get(&format!("seat.{c}.{t}.{ch}.f"));
+    seat_temperature(o, rows)?;
+    seat_occupants(o, rows)?;
+    seat_characterization(o, rows)
+}
+
+/// The seat study's `what` (`peak` or `f`) under control `c` at `t` °C with the controller
+/// characterized at `ch` °C.
+fn seat_value(o: &Ours, c: &str, t: u32, ch: u32, what: &str) -> Result<f64> {
+    o.get(&format!("seat.{c}.{t}.{ch}.{what}"))
+}
+
+/// 3.5.1: the resonant peak from 0 to 100 °C without control and with Skyhook, and the passive
+/// resonance frequency.
+fn seat_temperature(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let peak = |c: &str, t: u32, ch: u32| seat_value(o, c, t, ch, "peak");
+    let f = |c: &str, t: u32, ch: u32| seat_value(o, c, t, ch, "f");
     let off_rise = peak("off", 100, 50)? / peak("off", 0, 50)? - 1.0;
     let sky_rise = peak("skyhook", 100, 50)? / peak("skyhook", 0, 50)? - 1.0;
     rows.push(Row {
@@ -140,6 +155,11 @@ fn seat(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         status: Status::of(count(&[f100 > f0]), 1),
         cause: "",
     });
+    Ok(())
+}
+
+/// 3.5.2: the 95th-percentile male against the 5th-percentile female under Skyhook.
+fn seat_occupants(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
     let occ = |who: &str, t: u32, what: &str| o.get(&format!("seat.{who}.skyhook.{t}.50.{what}"));
     let mut checks = Vec::new();
     let mut ours = Vec::new();
@@ -176,6 +196,12 @@ fn seat(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         status: Status::of(count(&checks), checks.len()),
         cause: "",
     });
+    Ok(())
+}
+
+/// 3.5.3: the controller characterized at 0 °C against 50 °C, run at 100 °C.
+fn seat_characterization(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let peak = |c: &str, t: u32, ch: u32| seat_value(o, c, t, ch, "peak");
     let (cold, warm) = (peak("skyhook", 100, 0)?, peak("skyhook", 100, 50)?);
     rows.push(Row {
         source: "3.5.3",
@@ -196,8 +222,22 @@ const T54_EXPERIMENT: [[f64; 8]; 3] = [
     [0.121, f64::NAN, 0.072, 0.063, 0.058, 0.150, 0.059, 0.431],
 ];
 
+/// The Colored-floor experiment's conclusions (5.6.2.1, 5.7, 5.8; table 5.4, scene).
 fn colored_experiment(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
-    let case = |c: &str| format!("t54.scene.{c}");
+    colored_resonant_cuts(o, rows)?;
+    colored_m1_and_m7(o, rows)?;
+    colored_overall(o, rows)?;
+    colored_model_and_rigid(o, rows)
+}
+
+/// The key prefix of table 5.4's scene run under control `c`.
+fn t54_scene_case(c: &str) -> String {
+    format!("t54.scene.{c}")
+}
+
+/// Skyhook's and SMC's cuts of the resonant metrics m3–m6 against Control Off.
+fn colored_resonant_cuts(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let case = t54_scene_case;
     let mut cuts = Vec::new();
     let mut positive = Vec::new();
     for c in ["skyhook", "smc"] {
@@ -222,6 +262,12 @@ fn colored_experiment(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
                 it cuts m6 by about a quarter). The identified Pyramid has no yaw authority of \
                 its own (ε6 = 0).",
     });
+    Ok(())
+}
+
+/// m1 with and without control, and Control Off's high-frequency isolation m7.
+fn colored_m1_and_m7(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let case = t54_scene_case;
     let (off1, sky1, smc1) =
         (o.m(&case("off"), 1)?, o.m(&case("skyhook"), 1)?, o.m(&case("smc"), 1)?);
     let near = |r: f64| (0.8..1.2).contains(&r);
@@ -249,6 +295,12 @@ fn colored_experiment(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         status: Status::of(count(&[off7 < sky7 && off7 < smc7, (0.25..0.65).contains(&lower)]), 2),
         cause: "",
     });
+    Ok(())
+}
+
+/// The overall RMS m8 and the maximum acceleration m9 of the three laws.
+fn colored_overall(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let case = t54_scene_case;
     let (off8, sky8, smc8) =
         (o.m(&case("off"), 8)?, o.m(&case("skyhook"), 8)?, o.m(&case("smc"), 8)?);
     rows.push(Row {
@@ -282,6 +334,12 @@ fn colored_experiment(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         status: Status::of(count(&[sky9 > off9.max(smc9)]), 1),
         cause: "A single transient of the real table; our synthesized floor has none.",
     });
+    Ok(())
+}
+
+/// The model's m8 against the experiment's, under control and on the rigid path.
+fn colored_model_and_rigid(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let case = t54_scene_case;
     let mut diffs = Vec::new();
     for (i, c) in ["off", "skyhook", "smc"].iter().enumerate() {
         diffs.push(o.m(&case(c), 8)? / T54_EXPERIMENT[i][7] - 1.0);
@@ -376,22 +434,42 @@ fn launch(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
     Ok(())
 }
 
+/// The modal effectiveness conclusions (6.2.1, 6.2.2).
 fn effectiveness(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
-    let e = |c: &str| -> Result<[f64; 6]> {
-        let mut v = [0.0; 6];
-        for (j, slot) in v.iter_mut().enumerate() {
-            *slot = o.eps(c, j + 1)?;
-        }
-        Ok(v)
-    };
-    let fmt = |v: &[f64]| v.iter().map(|x| format!("{x:.2}")).collect::<Vec<_>>().join(", ");
-    let p = e("pyramid")?;
+    let (p, v) = pyramid_and_vertical_eps(o, rows)?;
+    trapezoid_and_vee_eps(o, &p, &v, rows)?;
+    hexapod_eps(o, rows)?;
+    pyramid_controllability(o, rows)
+}
+
+/// ε1–ε6 of a configuration.
+fn eps_of(o: &Ours, c: &str) -> Result<[f64; 6]> {
+    let mut v = [0.0; 6];
+    for (j, slot) in v.iter_mut().enumerate() {
+        *slot = o.eps(c, j + 1)?;
+    }
+    Ok(v)
+}
+
+/// Effectivenesses to two decimals, comma-separated.
+fn fmt_eps(v: &[f64]) -> String {
+    v.iter().map(|x| format!("{x:.2}")).collect::<Vec<_>>().join(", ")
+}
+
+/// The mean of ε1–ε6.
+fn mean_eps(x: &[f64; 6]) -> f64 {
+    x.iter().sum::<f64>() / 6.0
+}
+
+/// The Pyramid's and the Vertical layout's effectiveness rows; returns their ε1–ε6.
+fn pyramid_and_vertical_eps(o: &Ours, rows: &mut Vec<Row>) -> Result<([f64; 6], [f64; 6])> {
+    let p = eps_of(o, "pyramid")?;
     rows.push(Row {
         source: "6.2.1",
         claim: "the Pyramid has little authority over the 1st rocking modes and less over yaw; \
                 ε3–ε5 are much better",
         theirs: "ε1–ε6 0.20, 0.33, 0.64, 0.64, 0.74, 0.01".into(),
-        ours: format!("ε1–ε6 {}", fmt(&p)),
+        ours: format!("ε1–ε6 {}", fmt_eps(&p)),
         status: Status::of(
             count(&[
                 p[0] < 0.4,
@@ -403,20 +481,25 @@ fn effectiveness(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         ),
         cause: "",
     });
-    let v = e("vertical")?;
+    let v = eps_of(o, "vertical")?;
     rows.push(Row {
         source: "6.2.2",
         claim: "the Vertical layout raises ε1, ε2 dramatically and loses ε3, ε4",
         theirs: "ε1, ε2 0.66, 0.82; ε3, ε4 0.20, 0.25".into(),
-        ours: format!("ε1, ε2 {}; ε3, ε4 {}", fmt(&v[..2]), fmt(&v[2..4])),
+        ours: format!("ε1, ε2 {}; ε3, ε4 {}", fmt_eps(&v[..2]), fmt_eps(&v[2..4])),
         status: Status::of(
             count(&[v[0] > 2.0 * p[0], v[1] > 2.0 * p[1], v[2] < 0.5 * p[2], v[3] < 0.5 * p[3]]),
             4,
         ),
         cause: "",
     });
-    let t = e("trapezoid")?;
-    let mean = |x: &[f64; 6]| x.iter().sum::<f64>() / 6.0;
+    Ok((p, v))
+}
+
+/// The Trapezoid's and the Vee's effectiveness rows, against the Pyramid's `p` and the
+/// Vertical's `v`.
+fn trapezoid_and_vee_eps(o: &Ours, p: &[f64; 6], v: &[f64; 6], rows: &mut Vec<Row>) -> Result<()> {
+    let t = eps_of(o, "trapezoid")?;
     rows.push(Row {
         source: "6.2.2",
         claim: "the Trapezoid's ε1, ε2, ε5 nearly match the Vertical's while ε3, ε4 are higher; \
@@ -424,11 +507,11 @@ fn effectiveness(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "ε1, ε2, ε5 0.61, 0.76, 0.99; ε3, ε4 0.36, 0.30; mean 0.51".into(),
         ours: format!(
             "ε1, ε2, ε5 {}, {:.2}; ε3, ε4 {}; mean {:.2} (Vertical {:.2})",
-            fmt(&t[..2]),
+            fmt_eps(&t[..2]),
             t[4],
-            fmt(&t[2..4]),
-            mean(&t),
-            mean(&v)
+            fmt_eps(&t[2..4]),
+            mean_eps(&t),
+            mean_eps(v)
         ),
         status: Status::of(
             count(&[
@@ -436,14 +519,14 @@ fn effectiveness(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
                 t[1] > 0.8 * v[1],
                 t[4] > 0.9 * v[4],
                 t[2] > v[2] && t[3] > v[3],
-                mean(&t) > mean(&v),
+                mean_eps(&t) > mean_eps(v),
             ]),
             5,
         ),
         cause: "The Trapezoid's radii are identified from table 6.1 \
                 with the other layouts'; see the identification's residuals.",
     });
-    let vee = e("vee")?;
+    let vee = eps_of(o, "vee")?;
     rows.push(Row {
         source: "6.2.2",
         claim: "the Vee enhances yaw (ε6) and keeps ε2, ε3, ε5 high; ε1 and ε4 are poor",
@@ -462,12 +545,17 @@ fn effectiveness(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         ),
         cause: "",
     });
-    let all: Vec<[f64; 6]> = CONFIGS.iter().map(|c| e(c)).collect::<Result<_>>()?;
+    Ok(())
+}
+
+/// The Hexapod's uniformity, yaw effectiveness and mean against the other layouts.
+fn hexapod_eps(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let all: Vec<[f64; 6]> = CONFIGS.iter().map(|c| eps_of(o, c)).collect::<Result<_>>()?;
     let spread = |x: &[f64; 6]| {
         x.iter().copied().fold(f64::NEG_INFINITY, f64::max)
             - x.iter().copied().fold(f64::INFINITY, f64::min)
     };
-    let means: [f64; 5] = std::array::from_fn(|i| mean(&all[i]));
+    let means: [f64; 5] = std::array::from_fn(|i| mean_eps(&all[i]));
     let spreads: [f64; 5] = std::array::from_fn(|i| spread(&all[i]));
     let yaws: [f64; 5] = std::array::from_fn(|i| all[i][5]);
     rows.push(Row {
@@ -492,6 +580,11 @@ fn effectiveness(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         ),
         cause: "",
     });
+    Ok(())
+}
+
+/// The Pyramid's controllability rank on the yaw mode (6.2.1).
+fn pyramid_controllability(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
     let (rank, states) = (o.get("modes.pyramid.5.rank")?, o.get("modes.pyramid.states")?);
     rows.push(Row {
         source: "6.2.1",
@@ -689,7 +782,19 @@ fn control(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
 
 /// Perturbation cases: 0–4 Control Off (1200 lb, 600 lb, CG 1/2, 0 °C, 100 °C), 5–9 Skyhook.
 fn perturbations(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
-    let p = |i: usize| format!("study.perturbations.{i}");
+    payload_resonant(o, rows)?;
+    payload_isolation(o, rows)?;
+    cg_and_temperature(o, rows)
+}
+
+/// The key prefix of perturbation case `i`.
+fn perturbation_case(i: usize) -> String {
+    format!("study.perturbations.{i}")
+}
+
+/// 6.4.1: the payload's effect on the resonant metrics without control, and on m̂5 with Skyhook.
+fn payload_resonant(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let p = perturbation_case;
     let mut worse = Vec::new();
     for k in 1..=6 {
         worse.push(o.hat(&p(0), k)? > o.hat(&p(1), k)?);
@@ -716,6 +821,12 @@ fn perturbations(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
                 6.4); the excess is in the 1200 lb case, and with it the degradation. Without \
                 control ours degrades by about the dissertation's 13 %.",
     });
+    Ok(())
+}
+
+/// 6.4.1: the payload's effect on high-frequency isolation, m8, m10 and Skyhook's m̂1, m̂2.
+fn payload_isolation(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let p = perturbation_case;
     let hat7 = [o.hat(&p(0), 7)? < o.hat(&p(1), 7)?, o.hat(&p(5), 7)? < o.hat(&p(6), 7)?];
     let (s8h, s8l) = (o.m(&p(5), 8)?, o.m(&p(6), 8)?);
     rows.push(Row {
@@ -771,11 +882,18 @@ fn perturbations(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         status: Status::of(count(&sky_better_12), 4),
         cause: "",
     });
-    cg_and_temperature(o, rows)
+    Ok(())
 }
 
+/// The CG height (6.4.2) and temperature (6.4.3) conclusions.
 fn cg_and_temperature(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
-    let p = |i: usize| format!("study.perturbations.{i}");
+    cg_height(o, rows)?;
+    temperature(o, rows)
+}
+
+/// 6.4.2: CG 1/2 against CG 1/3, with and without control.
+fn cg_height(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let p = perturbation_case;
     // Table 6.5's ten: m̂1–m̂7, m8–m10; CG 1/2 (case 2, 7) against CG 1/3 (0, 5).
     let value = |i: usize, k: usize| if k <= 7 { o.hat(&p(i), k) } else { o.m(&p(i), k) };
     let mut improved = 0;
@@ -826,6 +944,12 @@ fn cg_and_temperature(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         status: Status::of(count(&sky_better), 12),
         cause: "The yaw exception rests on small differences (0.48 against 0.57 in table 6.5).",
     });
+    Ok(())
+}
+
+/// 6.4.3: 0 °C against 100 °C, with and without control.
+fn temperature(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    let p = perturbation_case;
     let rise =
         |cold: usize, hot: usize| -> Result<f64> { Ok(o.m(&p(hot), 5)? / o.m(&p(cold), 5)? - 1.0) };
     let (off, sky) = (rise(3, 4)?, rise(8, 9)?);

@@ -386,32 +386,73 @@ fn rigid_paths(v: &mut Values, floors: &[(&str, &models::signals::FloorRecord)])
     Ok(())
 }
 
+/// The seed-1 floors of the co-simulations and the rigid paths.
+struct RunFloors {
+    delivered: models::signals::FloorRecord,
+    launch: models::signals::FloorRecord,
+    colored: models::signals::FloorRecord,
+    small: models::signals::FloorRecord,
+    measured: models::signals::FloorRecord,
+}
+
+impl RunFloors {
+    /// Synthesizes the delivered, launch, colored, 1 % colored and measured floors, in that
+    /// order.
+    fn synthesize() -> Result<Self> {
+        let delivered = floor(Kind::ColoredDelivered, 1.0)?;
+        let launch = floor(Kind::Launch, 1.0)?;
+        let colored = floor(Kind::Colored, 1.0)?;
+        let small = floor(Kind::Colored, 0.01)?;
+        let measured = floor(Kind::ColoredMeasured, 1.0)?;
+        Ok(Self { delivered, launch, colored, small, measured })
+    }
+}
+
+/// One co-simulation of [`engine_runs`]: its key, engine, control and floor.
+type EngineJob<'a> = (String, Engine, Control, &'a models::signals::FloorRecord);
+
 fn runs(v: &mut Values) -> Result<()> {
-    let delivered = floor(Kind::ColoredDelivered, 1.0)?;
-    let launch = floor(Kind::Launch, 1.0)?;
-    let colored = floor(Kind::Colored, 1.0)?;
-    let small = floor(Kind::Colored, 0.01)?;
-    let measured = floor(Kind::ColoredMeasured, 1.0)?;
+    let floors = RunFloors::synthesize()?;
     let rigid = [
-        ("delivered", &delivered),
-        ("measured", &measured),
-        ("colored", &colored),
-        ("launch", &launch),
+        ("delivered", &floors.delivered),
+        ("measured", &floors.measured),
+        ("colored", &floors.colored),
+        ("launch", &floors.launch),
     ];
     rigid_paths(v, &rigid)?;
+    engine_runs(v, &floors)?;
+    default_runs(v)?;
+    scene_against_reference(v)?;
+    t54_cuts(v)?;
+    t54_against_model(v)?;
+    t54_m9(v);
+    Ok(())
+}
+
+/// The co-simulations of table 5.4 (Off, Skyhook, SMC on the delivered floor) and of the small
+/// and full colored floors (Control Off) on both engines, then table 5.3's on the launch floor
+/// (scene).
+fn engine_jobs(floors: &RunFloors) -> Vec<EngineJob<'_>> {
     let mut jobs = Vec::new();
     let controls = [("off", Control::Off), ("skyhook", Control::Skyhook), ("smc", Control::Smc)];
     for engine in [Engine::Scene, Engine::Reference] {
         let e = if engine == Engine::Scene { "scene" } else { "reference" };
         for (c, control) in controls {
-            jobs.push((format!("t54.{e}.{c}"), engine, control, &delivered));
+            jobs.push((format!("t54.{e}.{c}"), engine, control, &floors.delivered));
         }
-        jobs.push((format!("small.{e}"), engine, Control::Off, &small));
-        jobs.push((format!("full.{e}"), engine, Control::Off, &colored));
+        jobs.push((format!("small.{e}"), engine, Control::Off, &floors.small));
+        jobs.push((format!("full.{e}"), engine, Control::Off, &floors.colored));
     }
     for (c, control) in controls {
-        jobs.push((format!("t53.scene.{c}"), Engine::Scene, control, &launch));
+        jobs.push((format!("t53.scene.{c}"), Engine::Scene, control, &floors.launch));
     }
+    jobs
+}
+
+/// Runs the [`engine_jobs`] in parallel and sets each one's metrics, event count and first
+/// event time.
+fn engine_runs(v: &mut Values, floors: &RunFloors) -> Result<()> {
+    let jobs = engine_jobs(floors);
     let results = jobs
         .par_iter()
         .map(|(key, engine, control, floor)| {
@@ -427,7 +468,12 @@ fn runs(v: &mut Values) -> Result<()> {
             v.set(format!("{key}.first_event_s"), first);
         }
     }
-    default_runs(v)?;
+    Ok(())
+}
+
+/// The scene's difference from the reference model [%] per metric on the small and full
+/// colored floors.
+fn scene_against_reference(v: &mut Values) -> Result<()> {
     for k in 1..=10 {
         for set in ["small", "full"] {
             let d = v.get(&format!("{set}.scene.m{k}"))?
@@ -436,6 +482,12 @@ fn runs(v: &mut Values) -> Result<()> {
             v.set(format!("{set}.diff.m{k}"), 100.0 * d);
         }
     }
+    Ok(())
+}
+
+/// The smallest and largest cut [%] of m3–m5 by Skyhook and SMC against Control Off (table 5.4,
+/// scene).
+fn t54_cuts(v: &mut Values) -> Result<()> {
     let mut cuts = Vec::new();
     for c in ["skyhook", "smc"] {
         for m in ["m3", "m4", "m5"] {
@@ -449,6 +501,12 @@ fn runs(v: &mut Values) -> Result<()> {
     }
     v.set("t54.cut_min_pct", cuts.iter().copied().fold(f64::INFINITY, f64::min));
     v.set("t54.cut_max_pct", cuts.iter().copied().fold(f64::NEG_INFINITY, f64::max));
+    Ok(())
+}
+
+/// Table 5.4 against the dissertation's model on both engines (the largest factor, and the
+/// metrics beyond 1.5×) and against its experiment's m8 (the largest difference).
+fn t54_against_model(v: &mut Values) -> Result<()> {
     // Table 5.4's model column (m1, m3–m8 for Off, Skyhook, SMC) and experiment m8: the largest
     // factor between ours and the model, and the largest m8 difference from the experiment.
     let model = [
@@ -479,6 +537,11 @@ fn runs(v: &mut Values) -> Result<()> {
         m8 = m8.max((v.get(&format!("t54.scene.{c}.m8"))? / exp - 1.0).abs());
     }
     v.set("t54.m8_exp_max_pct", 100.0 * m8);
+    Ok(())
+}
+
+/// The dissertation's table 5.4 m9 values in g.
+fn t54_m9(v: &mut Values) {
     // Table 5.4's m9 is printed as g but its numbers are m/s² (34.346 / 9.807 = 3.50 g against
     // table 5.2's Rigid 3.46 g): the dissertation's values converted once, here.
     for (key, value) in [
@@ -493,7 +556,6 @@ fn runs(v: &mut Values) -> Result<()> {
     ] {
         v.set(format!("diss.t54.m9.{key}"), value / models::signals::G);
     }
-    Ok(())
 }
 
 /// Which reading of 6.4's "area under the transmissibility curves" fits the dissertation's own
