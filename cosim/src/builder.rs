@@ -6,10 +6,10 @@
 //! A [`Scenario`] has no study-only options (force scaling, damper or gain overrides), so a
 //! co-simulation cannot be asked for them: they belong to [`crate::study::Case`].
 
+use crate::error::{CoSimError, Result};
 use crate::plant::Engine;
 use crate::run::{Legs, RunOptions, RunOutcome, run};
 use crate::study::{Case, Control};
-use anyhow::{Result, ensure};
 use models::leg::defaults;
 use models::signals::FloorRecord;
 
@@ -118,7 +118,7 @@ impl<'a> CoSim<'a> {
     /// let scenario = Scenario::new("pyramid", Control::Skyhook);
     /// let outcome = CoSim::builder(&scenario).floor(&floor).build()?.run(&mut ())?;
     /// println!("m8 = {:.3} g", outcome.metrics.display()[7]);
-    /// # Ok::<(), anyhow::Error>(())
+    /// # Ok::<(), cosim::CoSimError>(())
     /// ```
     pub fn builder(scenario: &'a Scenario) -> CoSimBuilder<'a> {
         CoSimBuilder {
@@ -183,28 +183,37 @@ impl<'a> CoSimBuilder<'a> {
     /// Checks the options and fixes the number of steps.
     pub fn build(self) -> Result<CoSim<'a>> {
         let Some(floor) = self.floor else {
-            anyhow::bail!("a co-simulation needs a floor motion (CoSimBuilder::floor)")
+            return Err(options("a co-simulation needs a floor motion (CoSimBuilder::floor)"));
         };
-        ensure!(
-            floor.dt.is_finite() && floor.dt > 0.0 && floor.len() >= 2,
-            "the floor record needs a positive sample period and at least two samples"
-        );
+        if !(floor.dt.is_finite() && floor.dt > 0.0 && floor.len() >= 2) {
+            return Err(options(
+                "the floor record needs a positive sample period and at least two samples",
+            ));
+        }
         // The record is periodic over its length (models::signals::synthesize), so the run may
         // take every one of its samples.
         let available = floor.len();
         let steps = match self.duration_s {
             None => available,
             Some(d) => {
-                ensure!(d.is_finite() && d > 0.0, "the duration must be positive, got {d} s");
+                if !(d.is_finite() && d > 0.0) {
+                    return Err(options(format!("the duration must be positive, got {d} s")));
+                }
                 let steps = (d / floor.dt).round() as usize;
-                ensure!(
-                    steps <= available,
-                    "the floor record lasts {} s, shorter than the {d} s asked for",
-                    available as f64 * floor.dt
-                );
+                if steps > available {
+                    return Err(options(format!(
+                        "the floor record lasts {} s, shorter than the {d} s asked for",
+                        available as f64 * floor.dt
+                    )));
+                }
                 steps.max(1)
             }
         };
         Ok(CoSim { scenario: self.scenario, legs: self.legs, engine: self.engine, floor, steps })
     }
+}
+
+/// An options error.
+fn options(message: impl Into<String>) -> CoSimError {
+    CoSimError::Options(message.into())
 }

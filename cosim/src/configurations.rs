@@ -1,9 +1,9 @@
 //! Suspension configurations: the built-in URDF files of `urdf/` or a user's file, and damper
 //! data sets by name or path.
 
-use anyhow::{Context, Result, bail};
+use crate::error::{CoSimError, Result};
 use models::damper::DamperDataSet;
-use models::suspension::Suspension;
+use models::suspension::{Suspension, SuspensionSpec};
 use std::path::Path;
 
 /// The configurations of chapters 5–6, compiled in from `urdf/`.
@@ -26,7 +26,7 @@ pub fn dataset(spec: &str) -> Result<DamperDataSet> {
         return Ok(DamperDataSet::builtin(spec)?);
     }
     let text = std::fs::read_to_string(spec)
-        .with_context(|| format!("cannot read damper data set {spec}"))?;
+        .map_err(|source| CoSimError::Read { path: format!("damper data set {spec}"), source })?;
     Ok(DamperDataSet::from_toml(spec, &text)?)
 }
 
@@ -39,17 +39,17 @@ pub fn suspension(spec: &str, temperature_c: f64) -> Result<Suspension> {
             let path = Path::new(spec);
             if !path.exists() {
                 let names: Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
-                bail!(
-                    "unknown configuration `{spec}`: give one of {} or the path of a URDF file",
-                    names.join(", ")
-                );
+                return Err(CoSimError::UnknownConfiguration {
+                    name: spec.into(),
+                    known: names.join(", "),
+                });
             }
             let text = std::fs::read_to_string(path)
-                .with_context(|| format!("cannot read {}", path.display()))?;
+                .map_err(|source| CoSimError::Read { path: path.display().to_string(), source })?;
             (path.display().to_string(), text, path.parent().map(Path::to_path_buf))
         }
     };
-    let mut sus = Suspension::from_urdf(&origin, &text)?;
+    let mut sus = SuspensionSpec::from_urdf(&origin, &text)?;
     // A data-set path in the URDF is relative to the URDF's folder: resolve it once here, so
     // every later lookup (plants, legs, the FMU's parameter) reads the same file.
     if let Some(b) = &base {
@@ -59,8 +59,8 @@ pub fn suspension(spec: &str, temperature_c: f64) -> Result<Suspension> {
             }
         }
     }
-    sus.with_damper_parameters(temperature_c, dataset)
-        .with_context(|| format!("{origin}: damper data set"))
+    sus.resolve(temperature_c, dataset)
+        .map_err(|e| CoSimError::ConfigurationDataSet { origin, source: Box::new(e) })
 }
 
 /// Inertia about the CG of the GSE cabinet for the payload variants of 5.5.2 and 6.4:

@@ -1,8 +1,8 @@
 //! A damper-leg FMU loaded through the `fmi` crate: ours or any third-party FMU with the
 //! documented inputs and outputs.
 
+use crate::error::{CoSimError, Result};
 use crate::legs::LegUnit;
-use anyhow::{Context, Result, bail};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::schema::Causality;
@@ -42,10 +42,13 @@ impl DamperFmu {
     /// the right causality; the error lists everything missing or wrong.
     pub fn load(path: &Path) -> Result<Self> {
         let import: Fmi2Import = fmi::import::from_path(path)
-            .with_context(|| format!("cannot load the FMU {}", path.display()))?;
+            .map_err(|e| CoSimError::Fmu(format!("cannot load the FMU {}: {e}", path.display())))?;
         let md = import.model_description();
         if md.co_simulation.is_none() {
-            bail!("{}: the FMU has no Co-Simulation interface", path.display());
+            return Err(fmu_error(format!(
+                "{}: the FMU has no Co-Simulation interface",
+                path.display()
+            )));
         }
         let vars: HashMap<&str, (&Causality, u32)> = md
             .model_variables
@@ -70,7 +73,11 @@ impl DamperFmu {
         let inputs = INPUTS.map(|n| find(n, Causality::Input));
         let outputs = OUTPUTS.map(|n| find(n, Causality::Output));
         if !problems.is_empty() {
-            bail!("{} cannot serve as a damper leg: {}", path.display(), problems.join("; "));
+            return Err(fmu_error(format!(
+                "{} cannot serve as a damper leg: {}",
+                path.display(),
+                problems.join("; ")
+            )));
         }
         let parameters = md
             .model_variables
@@ -87,32 +94,35 @@ impl DamperFmu {
         let mut inst = self
             .import
             .instantiate_cs(name, false, false)
-            .with_context(|| format!("{name}: fmi2Instantiate failed"))?;
+            .map_err(|e| fmu_error(format!("{name}: fmi2Instantiate failed: {e}")))?;
         let vr = |n: &str| {
             self.parameters
                 .get(n)
                 .copied()
-                .with_context(|| format!("{name}: the FMU has no parameter `{n}`"))
+                .ok_or_else(|| fmu_error(format!("{name}: the FMU has no parameter `{n}`")))
         };
         for (n, v) in &params.reals {
             Common::set_real(&mut inst, &[vr(n)?], &[*v])
-                .map_err(|e| anyhow::anyhow!("{name}: setting `{n}` = {v}: {e:?}"))?;
+                .map_err(|e| fmu_error(format!("{name}: setting `{n}` = {v}: {e:?}")))?;
         }
         if let Some(mode) = params.control_mode {
             Common::set_integer(&mut inst, &[vr("control_mode")?], &[mode])
-                .map_err(|e| anyhow::anyhow!("{name}: control_mode = {mode}: {e:?}"))?;
+                .map_err(|e| fmu_error(format!("{name}: control_mode = {mode}: {e:?}")))?;
         }
         if let Some(ds) = &params.dataset {
-            let value = std::ffi::CString::new(ds.as_str())?;
+            let value = std::ffi::CString::new(ds.as_str())
+                .map_err(|_| fmu_error(format!("{name}: dataset `{ds}` contains a NUL byte")))?;
             Common::set_string(&mut inst, &[vr("dataset")?], &[value])
-                .map_err(|e| anyhow::anyhow!("{name}: dataset = {ds}: {e:?}"))?;
+                .map_err(|e| fmu_error(format!("{name}: dataset = {ds}: {e:?}")))?;
         }
         Common::setup_experiment(&mut inst, None, 0.0, None)
-            .map_err(|e| anyhow::anyhow!("{name}: fmi2SetupExperiment: {e:?}"))?;
+            .map_err(|e| fmu_error(format!("{name}: fmi2SetupExperiment: {e:?}")))?;
         Common::enter_initialization_mode(&mut inst)
-            .map_err(|e| anyhow::anyhow!("{name}: fmi2EnterInitializationMode: {e:?}"))?;
+            .map_err(|e| fmu_error(format!("{name}: fmi2EnterInitializationMode: {e:?}")))?;
         Common::exit_initialization_mode(&mut inst).map_err(|e| {
-            anyhow::anyhow!("{name}: fmi2ExitInitializationMode (see the FMU's log above): {e:?}")
+            fmu_error(format!(
+                "{name}: fmi2ExitInitializationMode (see the FMU's log above): {e:?}"
+            ))
         })?;
         Ok(FmuLeg { inst, name: name.into(), inputs: self.inputs, outputs: self.outputs })
     }
@@ -129,20 +139,25 @@ pub struct FmuLeg {
 impl LegUnit for FmuLeg {
     fn set_inputs(&mut self, u: &LegInputs) -> Result<()> {
         Common::set_real(&mut self.inst, &self.inputs, &u.to_array())
-            .map_err(|e| anyhow::anyhow!("{}: fmi2SetReal: {e:?}", self.name))?;
+            .map_err(|e| fmu_error(format!("{}: fmi2SetReal: {e:?}", self.name)))?;
         Ok(())
     }
 
     fn outputs(&mut self) -> Result<LegOutputs> {
         let mut v = [0.0; 5];
         Common::get_real(&mut self.inst, &self.outputs, &mut v)
-            .map_err(|e| anyhow::anyhow!("{}: fmi2GetReal: {e:?}", self.name))?;
+            .map_err(|e| fmu_error(format!("{}: fmi2GetReal: {e:?}", self.name)))?;
         Ok(LegOutputs::from_array(v))
     }
 
     fn step(&mut self, t: f64, h: f64) -> Result<()> {
         CoSimulation::do_step(&self.inst, t, h, true)
-            .map_err(|e| anyhow::anyhow!("{}: fmi2DoStep at t = {t}: {e:?}", self.name))?;
+            .map_err(|e| fmu_error(format!("{}: fmi2DoStep at t = {t}: {e:?}", self.name)))?;
         Ok(())
     }
+}
+
+/// An FMU error with its message.
+fn fmu_error(message: String) -> CoSimError {
+    CoSimError::Fmu(message)
 }

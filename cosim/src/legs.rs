@@ -4,7 +4,7 @@
 
 pub use crate::fmu_leg::{DamperFmu, LegParameters};
 
-use anyhow::Result;
+use crate::error::Result;
 use models::leg::{DamperLeg, LegInputs, LegOutputs};
 
 /// A damper leg as the master drives it at each communication point: set the inputs, read the

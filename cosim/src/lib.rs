@@ -20,20 +20,26 @@
 //!     .build()?;
 //! let outcome = sim.run(&mut ())?;
 //! println!("m8 = {:.3} g", outcome.metrics.display()[7]);
-//! # Ok::<(), anyhow::Error>(())
+//! # Ok::<(), cosim::CoSimError>(())
 //! ```
+//!
+//! Errors are [`CoSimError`]s, each naming what is at fault.
 //!
 //! Modules: [`builder`] (the [`CoSim`] builder, [`Scenario`], [`Observer`]), [`run`] (the step
 //! loop), [`plant`] (the Rapier scene and the reference plant behind one trait), [`legs`] (a leg
-//! as an FMU through the `fmi` crate or in process), [`study`] (the chapter 6 studies on the
+//! as an FMU through the `fmi` crate or in process), [`observers`] (a run's Rerun recording),
+//! [`study`] (the chapter 6 studies on the
 //! reference model) and [`configurations`] (the built-in URDFs and damper data sets).
 
 pub mod builder;
 pub mod configurations;
+pub mod error;
 mod fmu_leg;
 pub mod legs;
+pub mod observers;
 pub mod plant;
 pub mod run;
 pub mod study;
 
 pub use builder::{CoSim, CoSimBuilder, Observer, Scenario};
+pub use error::{CoSimError, Result};

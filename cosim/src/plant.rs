@@ -2,7 +2,7 @@
 //! (`scene`, the default) and the small-angle reference plant of chapter 4 (`reference`). Both
 //! take held axial damper forces and give the sensor readings of 4.58/4.89 and table 5.1.
 
-use anyhow::Result;
+use crate::error::Result;
 use models::leg::LegInputs;
 use models::suspension::Suspension;
 use models::suspension::limits::{Event, LimitMonitor, LimitReading};

@@ -2,13 +2,12 @@
 //! each leg's inputs, reads its force (direct feedthrough), steps the legs, applies the forces to
 //! the plant and steps it. Centralized Skyhook runs here and drives the legs in force-command mode.
 
-use crate::configurations as config;
+use crate::error::{CoSimError, Result};
 use crate::legs::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
 use crate::plant::{Engine, Plant, ReferencePlant, ScenePlant};
 use crate::study::{Case, Control, CornerRecord, suspension};
-use anyhow::{Context, Result};
 use models::control::{CentralizedSkyhook, Skyhook, sensors::CentralSignals};
-use models::leg::{DamperLeg, LegConfig};
+use models::leg::{DamperLeg, LegConfig, LegInputs};
 use models::metrics::{Metrics, ModeFrequencies};
 use models::signals::FloorRecord;
 use models::suspension::Suspension;
@@ -63,8 +62,7 @@ pub fn rest_forces(sus: &Suspension, temperature_c: f64) -> Result<Vec<f64>> {
     sus.dampers
         .iter()
         .map(|d| {
-            let set = config::dataset(&d.dataset)?;
-            Ok(models::damper::LumpedDamper::new(set.model_at(temperature_c)?, d.q_star_m)
+            Ok(models::damper::LumpedDamper::new(d.dataset.model_at(temperature_c)?, d.q_star_m)
                 .rest_force(0.0))
         })
         .collect()
@@ -89,7 +87,7 @@ pub fn make_plant(engine: Engine, case: &Case, sus: &Suspension) -> Result<Box<d
 pub fn layout(sus: &Suspension) -> Result<viewer::RunLayout> {
     let mut phi_max: f64 = 0.0;
     for d in &sus.dampers {
-        phi_max = phi_max.max(config::dataset(&d.dataset)?.phi_max_a);
+        phi_max = phi_max.max(d.dataset.phi_max_a);
     }
     let floor_z = sus.dampers.iter().map(|d| d.floor_point[2]).fold(f64::INFINITY, f64::min);
     let weight = sus.payload.mass_kg * scene::statics::G;
@@ -115,50 +113,61 @@ pub struct RunOptions {
     pub record_every: usize,
 }
 
-/// [`run`] on `engine` without progress reports or recording (studies, comparisons, benchmarks).
-pub fn run_unrecorded(
-    case: &Case,
-    floor: &FloorRecord,
-    dt: f64,
-    steps: usize,
-    legs: Legs,
-    engine: Engine,
-) -> Result<RunOutcome> {
-    run(case, floor, dt, steps, legs, RunOptions { engine, record_every: 0 }, |_| {}, |_| Ok(()))
+/// What the one step loop ([`drive`]) advances: the plant coupled to its legs, or the
+/// chapter 6 reference simulation.
+pub(crate) trait Stepper {
+    /// Advances one communication step.
+    fn advance(&mut self) -> Result<()>;
+    /// Time reached [s].
+    fn time(&self) -> f64;
+    /// The top corner's absolute acceleration as its accelerometer reads it [m/s²] and its
+    /// displacement from equilibrium [m].
+    fn corner(&self) -> (Vector3<f64>, Vector3<f64>);
 }
 
-/// Runs `case` under `floor` for `steps` steps of `dt` on `options.engine`, calling `progress`
-/// with the step index and `on_frame` with every `options.record_every`-th state.
-pub fn run(
-    case: &Case,
+/// The one step loop under every co-simulation and study: advance, record the top corner for
+/// table 5.1 against the floor, stop on divergence (`what` names the simulation), then hand the
+/// step to `after` (frames, progress). Its own wall time goes to `timings`.
+pub(crate) fn drive<S: Stepper>(
+    system: &mut S,
     floor: &FloorRecord,
-    dt: f64,
     steps: usize,
-    legs: Legs,
-    options: RunOptions,
-    mut progress: impl FnMut(usize),
-    mut on_frame: impl FnMut(&viewer::Frame) -> Result<()>,
-) -> Result<RunOutcome> {
-    anyhow::ensure!(
-        case.force_scale == 1.0 && case.damper_override.is_none() && case.central_gains.is_none(),
-        "the co-simulation runs the legs' own dampers and the sized centralized gains: force scaling, damper overrides and gain overrides are study options"
-    );
-    let sus = suspension(case)?;
-    // Table 5.1's bands are centred on the modes of the plant's physics, which includes the
-    // gravity (preload) stiffness on both engines.
-    let modes = sus.modes_with(true).context("the mass matrix is singular")?;
-    let freqs = ModeFrequencies::from_modes(&modes)
-        .context("the configuration lacks a mode of table 5.1")?;
+    what: &dyn Fn() -> String,
+    timings: &mut Timings,
+    mut after: impl FnMut(usize, &S) -> Result<()>,
+) -> Result<CornerRecord> {
+    let mut record = CornerRecord::new(steps);
+    for k in 0..steps {
+        system.advance()?;
+        let clock = Instant::now();
+        let t = system.time();
+        let (w, _, wa) = floor.at(t);
+        let (a, d) = system.corner();
+        record.record(k, &a, &d, &w, &wa);
+        if !a.iter().all(|v| v.is_finite()) {
+            return Err(CoSimError::Diverged { what: what(), time_s: t });
+        }
+        let recorded = Instant::now();
+        timings.sensors_s += (recorded - clock).as_secs_f64();
+        after(k, system)?;
+        timings.recording_s += recorded.elapsed().as_secs_f64();
+    }
+    Ok(record)
+}
+
+/// The leg units of `sus` under `case`'s control law: FMU instances of `fmu`, or the library in
+/// process.
+fn leg_units(
+    case: &Case,
+    sus: &Suspension,
+    fmu: Option<&DamperFmu>,
+) -> Result<Vec<Box<dyn LegUnit>>> {
     let mode = case.control.leg_mode();
     let mode_value = fmu::variables::control_mode_value(&mode);
-    let fmu = match legs {
-        Legs::Fmu(path) => Some(DamperFmu::load(path)?),
-        Legs::InProcess => None,
-    };
     let mut units: Vec<Box<dyn LegUnit>> = Vec::new();
     for d in &sus.dampers {
-        let set = config::dataset(&d.dataset)?;
-        units.push(match &fmu {
+        let set = &d.dataset;
+        units.push(match fmu {
             Some(f) => {
                 let params = LegParameters {
                     reals: vec![
@@ -168,7 +177,7 @@ pub fn run(
                         ("characterization_temperature_c".into(), case.characterization_c),
                     ],
                     control_mode: Some(mode_value),
-                    dataset: Some(d.dataset.clone()),
+                    dataset: Some(d.dataset_source.clone()),
                 };
                 Box::new(f.instantiate(&d.name, &params)?)
             }
@@ -182,118 +191,211 @@ pub fn run(
             })?)),
         });
     }
-    let central = if case.control == Control::CentralSkyhook {
-        Some(CentralizedSkyhook::for_suspension(&sus, Skyhook::default().gain_n_s_per_m)?)
-    } else {
-        None
-    };
-    let mut plant = make_plant(options.engine, case, &sus)?;
-    plant.start_on(floor);
-    let corner = Vector3::from(
-        sus.accelerometers
-            .iter()
-            .find(|(n, _)| n == "top_corner")
-            .context("the configuration has no `top_corner` accelerometer")?
-            .1,
-    );
-    let mut record = CornerRecord::new(steps);
-    let mut forces = vec![0.0; units.len()];
-    let mut currents = vec![0.0; units.len()];
-    let frame = |plant: &dyn Plant, forces: &[f64], currents: &[f64], a: &Vector3<f64>| {
-        let g = plant.geometry(floor);
-        let q = g.cabinet.rotation.quaternion();
-        viewer::Frame {
-            time_s: plant.time(),
-            cabinet_translation_m: g.cabinet.translation.vector.into(),
-            cabinet_quaternion_xyzw: [q.i, q.j, q.k, q.w],
-            floor_offset_m: g.floor_offset.into(),
-            legs: g
-                .legs
-                .iter()
-                .enumerate()
-                .map(|(i, (d, p))| viewer::LegFrame {
-                    pivot_m: (*d).into(),
-                    pin_m: (*p).into(),
-                    force_n: forces[i],
-                    current_a: currents[i],
-                    stroke_m: plant.leg_inputs(i, floor, case.temperature_c).stroke_m
-                        - sus.dampers[i].q_star_m,
-                })
-                .collect(),
-            springs: g
-                .springs
-                .iter()
-                .map(|(a, c, f)| viewer::SpringFrame {
-                    free_end_m: (*a).into(),
-                    seat_m: (*c).into(),
-                    force_n: *f,
-                })
-                .collect(),
-            corner_m: g.cabinet.transform_point(&corner.into()).coords.into(),
-            corner_accel_mps2: (*a).into(),
-        }
-    };
-    let mut timings = Timings::default();
-    let started = Instant::now();
-    if options.record_every > 0 {
-        on_frame(&frame(plant.as_ref(), &forces, &currents, &Vector3::zeros()))?;
-    }
-    timings.recording_s += started.elapsed().as_secs_f64();
-    let mut inputs = Vec::with_capacity(units.len());
-    for k in 0..steps {
+    Ok(units)
+}
+
+/// A plant coupled to its legs, as the master steps them (and the centralized law between them,
+/// which drives the legs in force-command mode).
+struct Coupled<'a> {
+    plant: Box<dyn Plant>,
+    units: Vec<Box<dyn LegUnit>>,
+    central: Option<CentralizedSkyhook>,
+    floor: &'a FloorRecord,
+    sus: &'a Suspension,
+    temperature_c: f64,
+    dt: f64,
+    /// The top-corner accelerometer in the cabinet frame.
+    corner: Vector3<f64>,
+    inputs: Vec<LegInputs>,
+    forces: Vec<f64>,
+    currents: Vec<f64>,
+    timings: Timings,
+}
+
+impl Stepper for Coupled<'_> {
+    /// Reads the sensors, sets each leg's inputs, reads its force (direct feedthrough), steps
+    /// the legs, applies the forces to the plant and steps it.
+    fn advance(&mut self) -> Result<()> {
         let mut clock = Instant::now();
         let mut lap = |into: &mut f64| {
             let now = Instant::now();
             *into += (now - clock).as_secs_f64();
             clock = now;
         };
-        let t = plant.time();
-        inputs.clear();
-        inputs.extend((0..units.len()).map(|i| plant.leg_inputs(i, floor, case.temperature_c)));
-        if let Some(law) = &central {
+        let t = self.plant.time();
+        let (plant, floor, temperature_c) = (&self.plant, self.floor, self.temperature_c);
+        self.inputs.clear();
+        self.inputs
+            .extend((0..self.units.len()).map(|i| plant.leg_inputs(i, floor, temperature_c)));
+        if let Some(law) = &self.central {
             let s = CentralSignals {
-                velocity: plant.velocity(),
-                q_dot: inputs.iter().map(|u| u.stroke_velocity_mps).collect(),
+                velocity: self.plant.velocity(),
+                q_dot: self.inputs.iter().map(|u| u.stroke_velocity_mps).collect(),
             };
             let d = law.command_forces(&s)?;
-            for (u, f) in inputs.iter_mut().zip(d.forces) {
+            for (u, f) in self.inputs.iter_mut().zip(d.forces) {
                 u.force_command_n = f;
             }
         }
-        lap(&mut timings.sensors_s);
-        for (i, (unit, u)) in units.iter_mut().zip(&inputs).enumerate() {
+        lap(&mut self.timings.sensors_s);
+        for (i, (unit, u)) in self.units.iter_mut().zip(&self.inputs).enumerate() {
             unit.set_inputs(u)?;
             let out = unit.outputs()?;
-            forces[i] = out.force_n;
-            currents[i] = out.current_a;
-            unit.step(t, dt)?;
+            self.forces[i] = out.force_n;
+            self.currents[i] = out.current_a;
+            unit.step(t, self.dt)?;
         }
-        lap(&mut timings.legs_s);
-        plant.step(&forces, floor, dt)?;
-        lap(&mut timings.plant_step_s);
-        let (w, _, wa) = floor.at(plant.time());
-        // The table 5.1 accelerometer is body-fixed (5.3): its axes turn with the cabinet.
-        let a = plant.point_acceleration_in_cabinet(&corner);
-        record.record(k, &a, &plant.point_displacement(&corner), &w, &wa);
-        anyhow::ensure!(
-            a.iter().all(|v| v.is_finite()),
-            "the co-simulation diverged at t = {} s",
-            plant.time()
-        );
-        lap(&mut timings.sensors_s);
-        if options.record_every > 0 && (k + 1) % options.record_every == 0 {
-            on_frame(&frame(plant.as_ref(), &forces, &currents, &a))?;
-        }
-        lap(&mut timings.recording_s);
-        progress(k);
+        lap(&mut self.timings.legs_s);
+        self.plant.step(&self.forces, self.floor, self.dt)?;
+        lap(&mut self.timings.plant_step_s);
+        Ok(())
     }
-    timings.total_s = started.elapsed().as_secs_f64();
-    let metrics = record.metrics(dt, &freqs);
-    Ok(RunOutcome {
-        metrics,
-        mode_frequencies: freqs,
-        events: plant.events().to_vec(),
-        timings,
-        central_gains: central.as_ref().map(|law| law.gains),
+
+    fn time(&self) -> f64 {
+        self.plant.time()
+    }
+
+    fn corner(&self) -> (Vector3<f64>, Vector3<f64>) {
+        // The table 5.1 accelerometer is body-fixed (5.3): its axes turn with the cabinet.
+        (
+            self.plant.point_acceleration_in_cabinet(&self.corner),
+            self.plant.point_displacement(&self.corner),
+        )
+    }
+}
+
+impl Coupled<'_> {
+    /// The recorded state: bodies, leg forces and currents, and the corner acceleration `a`.
+    fn frame(&self, a: &Vector3<f64>) -> viewer::Frame {
+        let (plant, floor) = (self.plant.as_ref(), self.floor);
+        let g = plant.geometry(floor);
+        let q = g.cabinet.rotation.quaternion();
+        let legs = g.legs.iter().enumerate().map(|(i, (d, p))| viewer::LegFrame {
+            pivot_m: (*d).into(),
+            pin_m: (*p).into(),
+            force_n: self.forces[i],
+            current_a: self.currents[i],
+            stroke_m: plant.leg_inputs(i, floor, self.temperature_c).stroke_m
+                - self.sus.dampers[i].q_star_m,
+        });
+        let springs = g.springs.iter().map(|(a, c, f)| viewer::SpringFrame {
+            free_end_m: (*a).into(),
+            seat_m: (*c).into(),
+            force_n: *f,
+        });
+        viewer::Frame {
+            time_s: plant.time(),
+            cabinet_translation_m: g.cabinet.translation.vector.into(),
+            cabinet_quaternion_xyzw: [q.i, q.j, q.k, q.w],
+            floor_offset_m: g.floor_offset.into(),
+            legs: legs.collect(),
+            springs: springs.collect(),
+            corner_m: g.cabinet.transform_point(&self.corner.into()).coords.into(),
+            corner_accel_mps2: (*a).into(),
+        }
+    }
+}
+
+/// The plant of `case` on `engine` coupled to its legs, started on `floor`.
+fn couple<'a>(
+    case: &Case,
+    sus: &'a Suspension,
+    floor: &'a FloorRecord,
+    dt: f64,
+    legs: Legs,
+    engine: Engine,
+) -> Result<Coupled<'a>> {
+    let fmu = match legs {
+        Legs::Fmu(path) => Some(DamperFmu::load(path)?),
+        Legs::InProcess => None,
+    };
+    let units = leg_units(case, sus, fmu.as_ref())?;
+    let central = if case.control == Control::CentralSkyhook {
+        Some(CentralizedSkyhook::for_suspension(sus, Skyhook::default().gain_n_s_per_m)?)
+    } else {
+        None
+    };
+    let mut plant = make_plant(engine, case, sus)?;
+    plant.start_on(floor);
+    let corner = Vector3::from(
+        sus.accelerometers.iter().find(|(n, _)| n == "top_corner").ok_or_else(no_top_corner)?.1,
+    );
+    let n = units.len();
+    Ok(Coupled {
+        plant,
+        units,
+        central,
+        floor,
+        sus,
+        temperature_c: case.temperature_c,
+        dt,
+        corner,
+        inputs: Vec::with_capacity(n),
+        forces: vec![0.0; n],
+        currents: vec![0.0; n],
+        timings: Timings::default(),
     })
+}
+
+/// Runs `case` under `floor` for `steps` steps of `dt` on `options.engine`, calling `progress`
+/// with the step index and `on_frame` with every `options.record_every`-th state: the engine
+/// under [`crate::CoSim::run`], which every caller goes through.
+pub(crate) fn run(
+    case: &Case,
+    floor: &FloorRecord,
+    dt: f64,
+    steps: usize,
+    legs: Legs,
+    options: RunOptions,
+    mut progress: impl FnMut(usize),
+    mut on_frame: impl FnMut(&viewer::Frame) -> Result<()>,
+) -> Result<RunOutcome> {
+    if !(case.force_scale == 1.0 && case.damper_override.is_none() && case.central_gains.is_none())
+    {
+        return Err(CoSimError::Options("the co-simulation runs the legs' own dampers and the sized centralized gains: force scaling, damper overrides and gain overrides are study options".into()));
+    }
+    let sus = suspension(case)?;
+    // Table 5.1's bands are centred on the modes of the plant's physics, which includes the
+    // gravity (preload) stiffness on both engines.
+    let modes = sus.modes_with(true).ok_or_else(singular_mass)?;
+    let freqs = ModeFrequencies::from_modes(&modes).ok_or_else(|| {
+        CoSimError::Configuration("the configuration lacks a mode of table 5.1".into())
+    })?;
+    let mut system = couple(case, &sus, floor, dt, legs, options.engine)?;
+    let mut timings = Timings::default();
+    let started = Instant::now();
+    if options.record_every > 0 {
+        on_frame(&system.frame(&Vector3::zeros()))?;
+    }
+    timings.recording_s += started.elapsed().as_secs_f64();
+    let every = options.record_every;
+    let what = || "the co-simulation".to_string();
+    let record = drive(&mut system, floor, steps, &what, &mut timings, |k, s| {
+        if every > 0 && (k + 1) % every == 0 {
+            on_frame(&s.frame(&s.corner().0))?;
+        }
+        progress(k);
+        Ok(())
+    })?;
+    timings.sensors_s += system.timings.sensors_s;
+    timings.legs_s = system.timings.legs_s;
+    timings.plant_step_s = system.timings.plant_step_s;
+    timings.total_s = started.elapsed().as_secs_f64();
+    Ok(RunOutcome {
+        metrics: record.metrics(dt, &freqs),
+        mode_frequencies: freqs,
+        events: system.plant.events().to_vec(),
+        timings,
+        central_gains: system.central.as_ref().map(|law| law.gains),
+    })
+}
+
+/// The error of a configuration without the table 5.1 accelerometer.
+pub(crate) fn no_top_corner() -> CoSimError {
+    CoSimError::Configuration("the configuration has no `top_corner` accelerometer".into())
+}
+
+/// The error of a configuration whose mass matrix cannot be inverted.
+pub(crate) fn singular_mass() -> CoSimError {
+    CoSimError::Configuration("the mass matrix is singular".into())
 }

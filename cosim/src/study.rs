@@ -4,7 +4,9 @@
 //! the metric set of table 5.1 at the cabinet top corner.
 
 use crate::configurations as config;
-use anyhow::{Context, Result, bail};
+use crate::error::{CoSimError, Result};
+use crate::run::{Stepper, Timings, drive};
+use crate::run::{no_top_corner, singular_mass};
 use models::control::{CentralizedSkyhook, ControlMode, LegController, Skyhook, SlidingMode};
 use models::damper::{DamperDataSet, LumpedDamper};
 use models::leg::defaults;
@@ -137,9 +139,7 @@ pub fn adapt(mut sus: Suspension, case: &Case) -> Result<Suspension> {
         s.lateral_n_per_m *= case.spring_scale;
     }
     if let Some(set) = &case.damper_override {
-        sus = sus.with_damper_parameters(case.temperature_c, |_| {
-            Ok::<_, models::damper::DataSetError>(set.clone())
-        })?;
+        sus = sus.with_dataset(set, case.temperature_c)?;
     }
     Ok(sus)
 }
@@ -147,22 +147,21 @@ pub fn adapt(mut sus: Suspension, case: &Case) -> Result<Suspension> {
 /// Runs one case on the reference model under `floor` and computes its metrics.
 pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result<CaseResult> {
     let sus = suspension(case)?;
-    let modes = sus.modes().context("the mass matrix is singular")?;
-    let freqs = ModeFrequencies::from_modes(&modes)
-        .with_context(|| format!("{}: the configuration lacks a mode of table 5.1", case.config))?;
+    let modes = sus.modes().ok_or_else(singular_mass)?;
+    let freqs = ModeFrequencies::from_modes(&modes).ok_or_else(|| {
+        CoSimError::Configuration(format!(
+            "{}: the configuration lacks a mode of table 5.1",
+            case.config
+        ))
+    })?;
     let effectiveness_mean =
         modes.iter().map(|m| m.effectiveness).sum::<f64>() / modes.len() as f64;
-    let set_for = |name: &str| -> Result<DamperDataSet> {
-        match &case.damper_override {
-            Some(s) => Ok(s.clone()),
-            None => config::dataset(name),
-        }
-    };
     let mut plants = Vec::new();
     let mut legs = Vec::new();
     let mode = case.control.leg_mode();
     for d in &sus.dampers {
-        let set = set_for(&d.dataset)?;
+        // The case's damper override is already each damper's data set (`adapt`).
+        let set = &d.dataset;
         let plant = LumpedDamper::new(set.model_at(case.temperature_c)?, d.q_star_m);
         let model = LumpedDamper::new(set.model_at(case.characterization_c)?, d.q_star_m);
         plants.push(plant);
@@ -179,23 +178,15 @@ pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result
     } else {
         Controllers::Decentralized(legs)
     };
-    let mut sim = ReferenceSimulation::new(&sus, plants, controllers, settings.dt, false)
+    let sim = ReferenceSimulation::new(&sus, plants, controllers, settings.dt, false)
         .with_force_scale(case.force_scale);
-    sim.start_on(floor);
-    let corner = sus
-        .accelerometer("top_corner")
-        .context("the configuration has no `top_corner` accelerometer")?;
+    let corner = sus.accelerometer("top_corner").ok_or_else(no_top_corner)?;
+    let mut system = Reference { sim, floor, corner, time_s: 0.0 };
+    system.sim.start_on(floor);
     let steps = (settings.duration_s / settings.dt).round() as usize;
-    let mut record = CornerRecord::new(steps);
-    for k in 0..steps {
-        let report = sim.step(floor)?;
-        let (w, _, wa) = floor.at(report.time_s);
-        let a = sim.point_acceleration(&corner);
-        record.record(k, &a, &sim.point_displacement(&corner), &w, &wa);
-        if !a.iter().all(|v| v.is_finite()) {
-            bail!("{}: the simulation diverged at t = {} s", case.label, report.time_s);
-        }
-    }
+    let what = || format!("{}: the simulation", case.label);
+    let mut timings = Timings::default();
+    let record = drive(&mut system, floor, steps, &what, &mut timings, |_, _| Ok(()))?;
     let metrics = record.metrics(settings.dt, &freqs);
     Ok(CaseResult {
         label: case.label.clone(),
@@ -204,6 +195,31 @@ pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result
         metrics,
         central_gains,
     })
+}
+
+/// The reference simulation of chapter 4 (plant, dampers and controllers in one integrator) as
+/// the step loop drives it.
+struct Reference<'a> {
+    sim: ReferenceSimulation,
+    floor: &'a FloorRecord,
+    /// The top corner relative to the CG.
+    corner: Vector3<f64>,
+    time_s: f64,
+}
+
+impl Stepper for Reference<'_> {
+    fn advance(&mut self) -> Result<()> {
+        self.time_s = self.sim.step(self.floor)?.time_s;
+        Ok(())
+    }
+
+    fn time(&self) -> f64 {
+        self.time_s
+    }
+
+    fn corner(&self) -> (Vector3<f64>, Vector3<f64>) {
+        (self.sim.point_acceleration(&self.corner), self.sim.point_displacement(&self.corner))
+    }
 }
 
 /// The top corner's series that table 5.1's metrics are computed from, one sample per step:

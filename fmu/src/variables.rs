@@ -255,12 +255,22 @@ pub fn variables() -> Vec<Variable> {
     table().to_vec()
 }
 
+/// The variable table: inputs, parameters, Sliding Mode bounds, outputs, enumeration, string.
 fn build() -> Vec<Variable> {
+    let mut v = input_variables();
+    v.extend(controller_parameters());
+    v.extend(leg_parameters());
+    v.extend(smc_bound_parameters());
+    v.extend(output_variables());
+    v
+}
+
+/// The inputs: the leg's stroke state, the upper attachment's motion, the force command and the
+/// temperature.
+fn input_variables() -> Vec<Variable> {
     use Causality::*;
-    let sky = models::control::Skyhook::default();
-    let smc = SlidingMode::default();
     use models::leg::defaults;
-    let mut v = vec![
+    vec![
         real(
             "stroke_m",
             vr::STROKE,
@@ -317,6 +327,15 @@ fn build() -> Vec<Variable> {
             Some(defaults::TEMPERATURE_C),
             "operating temperature of the damper",
         ),
+    ]
+}
+
+/// The control-law gains (5.4).
+fn controller_parameters() -> Vec<Variable> {
+    use Causality::*;
+    let sky = models::control::Skyhook::default();
+    let smc = SlidingMode::default();
+    vec![
         real(
             "skyhook_gain_n_s_per_m",
             vr::SKYHOOK_GAIN,
@@ -333,6 +352,14 @@ fn build() -> Vec<Variable> {
             Some(smc.gain_per_s),
             "Sliding Mode surface slope G (4.75), 7.5 1/s from 5.4",
         ),
+    ]
+}
+
+/// The leg parameters: largest current, coil lag, static stroke and characterization temperature.
+fn leg_parameters() -> Vec<Variable> {
+    use Causality::*;
+    use models::leg::defaults;
+    vec![
         real(
             "phi_max_a",
             vr::PHI_MAX,
@@ -365,7 +392,13 @@ fn build() -> Vec<Variable> {
             Some(defaults::CHARACTERIZATION_TEMPERATURE_C),
             "temperature of the controller's damper model (3.5.3)",
         ),
-    ];
+    ]
+}
+
+/// The fifteen Sliding Mode bounds (4.66)-(4.73), in [`SMC_BOUNDS`] order.
+fn smc_bound_parameters() -> Vec<Variable> {
+    use Causality::*;
+    let mut v = Vec::new();
     let mut bounds = SlidingModeBounds::default();
     for (k, (name, unit, field)) in SMC_BOUNDS.iter().enumerate() {
         let value = *field(&mut bounds);
@@ -378,16 +411,62 @@ fn build() -> Vec<Variable> {
             "Sliding Mode parameter range, estimate or bound (4.66)-(4.73)",
         ));
     }
-    v.extend([
-        real("damper_force_n", vr::FORCE, Output, "N", None, "damper force on the body along the damper axis f_d (4.22)"),
-        real("current_cmd_a", vr::CURRENT_CMD, Output, "A", None, "command current held over the last step (4.53)-(4.56)"),
-        real("current_a", vr::CURRENT, Output, "A", None, "actual coil current after the lag (4.42)"),
-        real("power_w", vr::POWER, Output, "W", None, "mechanical power dissipated, -f_d dq/dt"),
-        real("desired_force_n", vr::DESIRED_FORCE, Output, "N", None, "desired force of the control law over the last step"),
-        Variable { name: "control_mode", vr: vr::CONTROL_MODE, causality: Parameter, kind: Kind::ControlMode { start: ControlModeValue::Skyhook as i32 }, description: "control law" },
-        Variable { name: "dataset", vr: vr::DATASET, causality: Parameter, kind: Kind::String { start: defaults::DATASET }, description: "damper data set: a file name under resources/ (gse, efv or NAME.toml) or an absolute path" },
-    ]);
     v
+}
+
+/// The outputs, the control-mode enumeration and the data-set string.
+fn output_variables() -> Vec<Variable> {
+    use Causality::*;
+    use models::leg::defaults;
+    vec![
+        real(
+            "damper_force_n",
+            vr::FORCE,
+            Output,
+            "N",
+            None,
+            "damper force on the body along the damper axis f_d (4.22)",
+        ),
+        real(
+            "current_cmd_a",
+            vr::CURRENT_CMD,
+            Output,
+            "A",
+            None,
+            "command current held over the last step (4.53)-(4.56)",
+        ),
+        real(
+            "current_a",
+            vr::CURRENT,
+            Output,
+            "A",
+            None,
+            "actual coil current after the lag (4.42)",
+        ),
+        real("power_w", vr::POWER, Output, "W", None, "mechanical power dissipated, -f_d dq/dt"),
+        real(
+            "desired_force_n",
+            vr::DESIRED_FORCE,
+            Output,
+            "N",
+            None,
+            "desired force of the control law over the last step",
+        ),
+        Variable {
+            name: "control_mode",
+            vr: vr::CONTROL_MODE,
+            causality: Parameter,
+            kind: Kind::ControlMode { start: ControlModeValue::Skyhook as i32 },
+            description: "control law",
+        },
+        Variable {
+            name: "dataset",
+            vr: vr::DATASET,
+            causality: Parameter,
+            kind: Kind::String { start: defaults::DATASET },
+            description: "damper data set: a file name under resources/ (gse, efv or NAME.toml) or an absolute path",
+        },
+    ]
 }
 
 /// The GUID: a name-based (SHA-1, version 5) UUID of the canonical text of the variable table,
@@ -415,6 +494,7 @@ pub fn model_description() -> String {
     String::from_utf8(w.into_inner()).expect("quick-xml writes UTF-8")
 }
 
+/// Writes `modelDescription.xml` into `w`: the root element, then one section after another.
 fn write_model_description(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     let vars = variables();
     let guid = guid();
@@ -430,126 +510,190 @@ fn write_model_description(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
             ("numberOfEventIndicators", "0"),
         ])
         .write_inner_content(|w| {
-            w.create_element("CoSimulation")
-                .with_attributes([
-                    ("modelIdentifier", MODEL_IDENTIFIER),
-                    ("canHandleVariableCommunicationStepSize", "true"),
-                    ("canInterpolateInputs", "false"),
-                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
-                    ("canNotUseMemoryManagementFunctions", "true"),
-                    ("canGetAndSetFMUstate", "true"),
-                    ("canSerializeFMUstate", "true"),
-                    ("providesDirectionalDerivative", "false"),
-                ])
-                .write_empty()?;
-            w.create_element("UnitDefinitions").write_inner_content(|w| {
-                for (name, exps, offset) in UNITS {
-                    let names = ["kg", "m", "s", "A", "K", "rad"];
-                    let vals: Vec<(String, String)> = names
-                        .iter()
-                        .zip(exps)
-                        .filter(|(_, e)| *e != 0)
-                        .map(|(n, e)| (n.to_string(), e.to_string()))
-                        .chain((offset != 0.0).then(|| ("offset".to_string(), fmt_real(offset))))
-                        .collect();
-                    w.create_element("Unit").with_attribute(("name", name)).write_inner_content(|w| {
-                        w.create_element("BaseUnit")
-                            .with_attributes(vals.iter().map(|(a, b)| (a.as_str(), b.as_str())))
-                            .write_empty()?;
-                        Ok(())
-                    })?;
-                }
+            write_co_simulation(w)?;
+            write_unit_definitions(w)?;
+            write_type_definitions(w)?;
+            write_log_categories(w)?;
+            write_default_experiment(w)?;
+            write_model_variables(w, &vars)?;
+            write_model_structure(w, &vars)?;
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// The `CoSimulation` element: the model identifier and the capability flags.
+fn write_co_simulation(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("CoSimulation")
+        .with_attributes([
+            ("modelIdentifier", MODEL_IDENTIFIER),
+            ("canHandleVariableCommunicationStepSize", "true"),
+            ("canInterpolateInputs", "false"),
+            ("canBeInstantiatedOnlyOncePerProcess", "false"),
+            ("canNotUseMemoryManagementFunctions", "true"),
+            ("canGetAndSetFMUstate", "true"),
+            ("canSerializeFMUstate", "true"),
+            ("providesDirectionalDerivative", "false"),
+        ])
+        .write_empty()?;
+    Ok(())
+}
+
+/// The `UnitDefinitions` element, from [`UNITS`].
+fn write_unit_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("UnitDefinitions").write_inner_content(|w| {
+        for (name, exps, offset) in UNITS {
+            let names = ["kg", "m", "s", "A", "K", "rad"];
+            let vals: Vec<(String, String)> = names
+                .iter()
+                .zip(exps)
+                .filter(|(_, e)| *e != 0)
+                .map(|(n, e)| (n.to_string(), e.to_string()))
+                .chain((offset != 0.0).then(|| ("offset".to_string(), fmt_real(offset))))
+                .collect();
+            w.create_element("Unit").with_attribute(("name", name)).write_inner_content(|w| {
+                w.create_element("BaseUnit")
+                    .with_attributes(vals.iter().map(|(a, b)| (a.as_str(), b.as_str())))
+                    .write_empty()?;
                 Ok(())
             })?;
-            w.create_element("TypeDefinitions").write_inner_content(|w| {
-                w.create_element("SimpleType").with_attribute(("name", "ControlMode")).write_inner_content(|w| {
-                    w.create_element("Enumeration").write_inner_content(|w| {
-                        for (name, value, desc) in CONTROL_MODES {
-                            let value = value.to_string();
-                            w.create_element("Item")
-                                .with_attributes([("name", name), ("value", value.as_str()), ("description", desc)])
-                                .write_empty()?;
-                        }
-                        Ok(())
-                    })?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+/// The `TypeDefinitions` element: the `ControlMode` enumeration, from [`CONTROL_MODES`].
+fn write_type_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("TypeDefinitions").write_inner_content(|w| {
+        w.create_element("SimpleType")
+            .with_attribute(("name", "ControlMode"))
+            .write_inner_content(|w| {
+                w.create_element("Enumeration").write_inner_content(|w| {
+                    for (name, value, desc) in CONTROL_MODES {
+                        let value = value.to_string();
+                        w.create_element("Item")
+                            .with_attributes([
+                                ("name", name),
+                                ("value", value.as_str()),
+                                ("description", desc),
+                            ])
+                            .write_empty()?;
+                    }
                     Ok(())
                 })?;
                 Ok(())
             })?;
-            w.create_element("LogCategories").write_inner_content(|w| {
-                for (name, desc) in LOG_CATEGORIES {
-                    w.create_element("Category").with_attributes([("name", name), ("description", desc)]).write_empty()?;
-                }
-                Ok(())
-            })?;
-            w.create_element("DefaultExperiment")
-                .with_attributes([("startTime", "0.0"), ("stopTime", "1.0"), ("stepSize", "0.001")])
+        Ok(())
+    })?;
+    Ok(())
+}
+
+/// The `LogCategories` element, from [`LOG_CATEGORIES`].
+fn write_log_categories(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("LogCategories").write_inner_content(|w| {
+        for (name, desc) in LOG_CATEGORIES {
+            w.create_element("Category")
+                .with_attributes([("name", name), ("description", desc)])
                 .write_empty()?;
-            w.create_element("ModelVariables").write_inner_content(|w| {
-                for v in &vars {
-                    let (causality, variability, initial) = match (v.causality, &v.kind) {
-                        (Causality::Input, _) => ("input", "continuous", None),
-                        (Causality::Output, _) => ("output", "continuous", Some("calculated")),
-                        (Causality::Parameter, _) => ("parameter", "fixed", Some("exact")),
-                    };
-                    let vr = v.vr.to_string();
-                    let mut attrs = vec![
-                        ("name", v.name),
-                        ("valueReference", vr.as_str()),
-                        ("description", v.description),
-                        ("causality", causality),
-                        ("variability", variability),
-                    ];
-                    if let Some(i) = initial {
-                        attrs.push(("initial", i));
-                    }
-                    w.create_element("ScalarVariable").with_attributes(attrs).write_inner_content(|w| {
-                        match &v.kind {
-                            Kind::Real { unit, start } => {
-                                let s = start.map(fmt_real);
-                                let mut a = Vec::new();
-                                if !unit.is_empty() {
-                                    a.push(("unit", *unit));
-                                }
-                                if let Some(s) = &s {
-                                    a.push(("start", s.as_str()));
-                                }
-                                w.create_element("Real").with_attributes(a).write_empty()?;
-                            }
-                            Kind::ControlMode { start } => {
-                                let s = start.to_string();
-                                w.create_element("Enumeration")
-                                    .with_attributes([("declaredType", "ControlMode"), ("start", s.as_str())])
-                                    .write_empty()?;
-                            }
-                            Kind::String { start } => {
-                                w.create_element("String").with_attribute(("start", *start)).write_empty()?;
-                            }
-                        }
-                        Ok(())
-                    })?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+/// The `DefaultExperiment` element.
+fn write_default_experiment(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("DefaultExperiment")
+        .with_attributes([("startTime", "0.0"), ("stopTime", "1.0"), ("stepSize", "0.001")])
+        .write_empty()?;
+    Ok(())
+}
+
+/// The `ModelVariables` element: one `ScalarVariable` per entry of `vars`.
+fn write_model_variables(w: &mut Writer<Vec<u8>>, vars: &[Variable]) -> io::Result<()> {
+    w.create_element("ModelVariables").write_inner_content(|w| {
+        for v in vars {
+            write_scalar_variable(w, v)?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+/// One `ScalarVariable` element with its causality, variability and initial attributes.
+fn write_scalar_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
+    let (causality, variability, initial) = match (v.causality, &v.kind) {
+        (Causality::Input, _) => ("input", "continuous", None),
+        (Causality::Output, _) => ("output", "continuous", Some("calculated")),
+        (Causality::Parameter, _) => ("parameter", "fixed", Some("exact")),
+    };
+    let vr = v.vr.to_string();
+    let mut attrs = vec![
+        ("name", v.name),
+        ("valueReference", vr.as_str()),
+        ("description", v.description),
+        ("causality", causality),
+        ("variability", variability),
+    ];
+    if let Some(i) = initial {
+        attrs.push(("initial", i));
+    }
+    w.create_element("ScalarVariable")
+        .with_attributes(attrs)
+        .write_inner_content(|w| write_variable_type(w, &v.kind))?;
+    Ok(())
+}
+
+/// The type element of a `ScalarVariable` (`Real`, `Enumeration` or `String`) with its start.
+fn write_variable_type(w: &mut Writer<Vec<u8>>, kind: &Kind) -> io::Result<()> {
+    match kind {
+        Kind::Real { unit, start } => {
+            let s = start.map(fmt_real);
+            let mut a = Vec::new();
+            if !unit.is_empty() {
+                a.push(("unit", *unit));
+            }
+            if let Some(s) = &s {
+                a.push(("start", s.as_str()));
+            }
+            w.create_element("Real").with_attributes(a).write_empty()?;
+        }
+        Kind::ControlMode { start } => {
+            let s = start.to_string();
+            w.create_element("Enumeration")
+                .with_attributes([("declaredType", "ControlMode"), ("start", s.as_str())])
+                .write_empty()?;
+        }
+        Kind::String { start } => {
+            w.create_element("String").with_attribute(("start", *start)).write_empty()?;
+        }
+    }
+    Ok(())
+}
+
+/// The `ModelStructure` element: every output as an output and as an initial unknown, by its
+/// 1-based index in `vars`.
+fn write_model_structure(w: &mut Writer<Vec<u8>>, vars: &[Variable]) -> io::Result<()> {
+    let outputs: Vec<String> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, _)| (i + 1).to_string())
+        .collect();
+    w.create_element("ModelStructure").write_inner_content(|w| {
+        for tag in ["Outputs", "InitialUnknowns"] {
+            w.create_element(tag).write_inner_content(|w| {
+                for index in &outputs {
+                    w.create_element("Unknown")
+                        .with_attribute(("index", index.as_str()))
+                        .write_empty()?;
                 }
                 Ok(())
             })?;
-            let outputs: Vec<String> = vars
-                .iter()
-                .enumerate()
-                .filter(|(_, v)| v.causality == Causality::Output)
-                .map(|(i, _)| (i + 1).to_string())
-                .collect();
-            w.create_element("ModelStructure").write_inner_content(|w| {
-                for tag in ["Outputs", "InitialUnknowns"] {
-                    w.create_element(tag).write_inner_content(|w| {
-                        for index in &outputs {
-                            w.create_element("Unknown").with_attribute(("index", index.as_str())).write_empty()?;
-                        }
-                        Ok(())
-                    })?;
-                }
-                Ok(())
-            })?;
-            Ok(())
-        })?;
+        }
+        Ok(())
+    })?;
     Ok(())
 }
 

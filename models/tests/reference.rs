@@ -2,7 +2,7 @@
 
 use models::control::{ControlMode, LegController, Skyhook};
 use models::damper::{DamperDataSet, LumpedDamper, StrokeState};
-use models::suspension::Suspension;
+use models::suspension::SuspensionSpec;
 use models::suspension::reference::{Controllers, HarmonicFloor, ReferenceSimulation, StillFloor};
 use nalgebra::DVector;
 
@@ -37,9 +37,9 @@ fn linear_set() -> DamperDataSet {
 fn linear_free_decay_matches_the_matrix_exponential() {
     let (path, text) = urdf("pyramid");
     let set = linear_set();
-    let sus = Suspension::from_urdf(&path, &text)
+    let sus = SuspensionSpec::from_urdf(&path, &text)
         .unwrap()
-        .with_damper_parameters(25.0, |_| Ok::<_, models::damper::DataSetError>(set.clone()))
+        .resolve(25.0, |_| Ok::<_, models::damper::DataSetError>(set.clone()))
         .unwrap();
     let plants: Vec<LumpedDamper> = sus
         .dampers
@@ -76,9 +76,9 @@ fn linear_free_decay_matches_the_matrix_exponential() {
 fn symmetric_heave_reduces_to_the_single_dof_model() {
     let (path, text) = urdf("vertical");
     let gse = DamperDataSet::builtin("gse").unwrap();
-    let sus = Suspension::from_urdf(&path, &text)
+    let sus = SuspensionSpec::from_urdf(&path, &text)
         .unwrap()
-        .with_damper_parameters(25.0, DamperDataSet::builtin)
+        .resolve(25.0, DamperDataSet::builtin)
         .unwrap();
     let plant = LumpedDamper::new(gse.model_at(25.0).unwrap(), -0.0762);
     let controller_model = LumpedDamper::new(gse.model_at(50.0).unwrap(), -0.0762);

@@ -2,7 +2,7 @@
 
 use models::control::{LegGeometry, gamma_matrix};
 use models::damper::DamperDataSet;
-use models::suspension::{CoilSpring, DamperLink, Payload, Suspension};
+use models::suspension::{CoilSpring, DamperLink, Payload, Suspension, SuspensionSpec};
 use nalgebra::{DMatrix, SymmetricEigen, Vector3};
 
 fn payload(m: f64) -> Payload {
@@ -14,16 +14,21 @@ fn payload(m: f64) -> Payload {
 }
 
 fn damper(body_point: [f64; 3], floor_point: [f64; 3], k_d0: f64, c_po0: f64) -> DamperLink {
+    // A linear damper: k_d0 and c_po0 at every current (no field dependence, no yield force).
+    let mut coefficients = [[0.0; 3]; 7];
+    coefficients[1][0] = k_d0;
+    coefficients[2][0] = c_po0;
     DamperLink {
         name: "leg".into(),
-        dataset: "gse".into(),
+        dataset_source: "gse".into(),
+        dataset: DamperDataSet::builtin("gse").unwrap(),
         q_star_m: -0.0762,
         body_point,
         floor_point,
         k_d0,
         c_po0,
         m_f0: 0.0,
-        model: None,
+        model: models::damper::CurrentQuadratic { coefficients },
         coil_lag_s: 0.025,
         cylinder: Default::default(),
         rod: Default::default(),
@@ -148,10 +153,7 @@ const CONFIGS: [(&str, usize); 5] =
 fn load(name: &str) -> Suspension {
     let path = format!("{}/../urdf/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap();
-    Suspension::from_urdf(&path, &text)
-        .unwrap()
-        .with_damper_parameters(25.0, DamperDataSet::builtin)
-        .unwrap()
+    SuspensionSpec::from_urdf(&path, &text).unwrap().resolve(25.0, DamperDataSet::builtin).unwrap()
 }
 
 /// Every configuration file is written at static equilibrium (5.8): the spring preloads and the
@@ -252,7 +254,7 @@ fn malformed_urdf_names_file_and_element() {
         (good.replacen("</robot>", "", 1), "not"),
     ];
     for (text, needle) in cases {
-        let err = Suspension::from_urdf("broken.urdf", &text).unwrap_err().to_string();
+        let err = SuspensionSpec::from_urdf("broken.urdf", &text).unwrap_err().to_string();
         assert!(err.starts_with("broken.urdf") && err.contains(needle), "{err}");
     }
 }

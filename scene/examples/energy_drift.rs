@@ -4,15 +4,15 @@
 //! second. Run from the repository root: `cargo run -p mrsim-scene --example energy_drift`.
 
 use models::damper::{DamperDataSet, LumpedDamper};
-use models::suspension::Suspension;
+use models::suspension::SuspensionSpec;
 use models::suspension::reference::StillFloor;
 use scene::{LegChain, Scene, SceneOptions};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let set = DamperDataSet::from_toml("gse", &std::fs::read_to_string("models/data/gse.toml")?)?;
     let sus =
-        Suspension::from_urdf("pyramid.urdf", &std::fs::read_to_string("urdf/pyramid.urdf")?)?
-            .with_damper_parameters(25.0, |_| Ok::<_, models::damper::DataSetError>(set.clone()))?;
+        SuspensionSpec::from_urdf("pyramid.urdf", &std::fs::read_to_string("urdf/pyramid.urdf")?)?
+            .resolve(25.0, |_| Ok::<_, models::damper::DataSetError>(set.clone()))?;
     let model = set.model_at(25.0)?;
     let rest: Vec<f64> =
         sus.dampers.iter().map(|d| LumpedDamper::new(model, d.q_star_m).rest_force(0.0)).collect();

@@ -16,8 +16,10 @@
 //!
 //! ```no_run
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
-//! use models::suspension::{Suspension, reference::StillFloor};
-//! let sus = Suspension::from_urdf("pyramid.urdf", &std::fs::read_to_string("urdf/pyramid.urdf")?)?;
+//! use models::suspension::{SuspensionSpec, reference::StillFloor};
+//! let text = std::fs::read_to_string("urdf/pyramid.urdf")?;
+//! let sus = SuspensionSpec::from_urdf("pyramid.urdf", &text)?
+//!     .resolve(25.0, models::damper::DamperDataSet::builtin)?;
 //! let rest = vec![0.0; sus.dampers.len()];
 //! let mut scene = scene::Scene::new(&sus, &rest, scene::SceneOptions::default())?;
 //! for _ in 0..1000 {

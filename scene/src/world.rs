@@ -8,9 +8,9 @@
 use crate::SceneError;
 use crate::sensors::LegReading;
 use crate::statics::{G, LegMass, Spring};
-use models::suspension::Suspension;
 use models::suspension::limits::{LimitMonitor, LimitReading};
 use models::suspension::reference::FloorMotion;
+use models::suspension::{DamperLink, LegLink, Suspension};
 use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
 use rapier3d_f64::prelude::*;
 
@@ -128,10 +128,210 @@ fn positive(element: &str, mass_kg: f64) -> Result<(), SceneError> {
     }
 }
 
+/// A damper leg checked for construction: its URDF entry, floor pivot D and cabinet pin d [m],
+/// length at mid-stroke [m] and mass distribution.
+type CheckedLeg<'a> = (&'a DamperLink, Vector3<f64>, Vector3<f64>, f64, LegMass);
+
+/// Checks the scene's inputs and returns the cabinet's inertia tensor.
+fn validated_inertia(
+    sus: &Suspension,
+    rest_forces: &[f64],
+    options: SceneOptions,
+) -> Result<Matrix3<f64>, SceneError> {
+    positive("cabinet", sus.payload.mass_kg)?;
+    if rest_forces.len() != sus.dampers.len() {
+        return Err(SceneError::Invalid {
+            element: "dampers".into(),
+            message: format!("{} rest forces for {} dampers", rest_forces.len(), sus.dampers.len()),
+        });
+    }
+    if options.substeps == 0 || options.joint_iterations == 0 {
+        return Err(SceneError::Invalid {
+            element: "scene options".into(),
+            message: "substeps and joint iterations must be at least 1".into(),
+        });
+    }
+    let inertia = Matrix3::from(sus.payload.inertia_kg_m2).transpose();
+    if inertia.symmetric_eigenvalues().iter().any(|&e| e.is_nan() || e <= 0.0) {
+        return Err(SceneError::Invalid {
+            element: "cabinet".into(),
+            message: "inertia tensor must be positive definite".into(),
+        });
+    }
+    Ok(inertia)
+}
+
+/// Every damper leg's geometry and masses, checked for a nonzero length and positive masses.
+fn checked_legs(sus: &Suspension) -> Result<Vec<CheckedLeg<'_>>, SceneError> {
+    let mut legs_geo = Vec::new();
+    for d in &sus.dampers {
+        let pivot = Vector3::from(d.floor_point);
+        let pin = Vector3::from(d.body_point);
+        let len = (pin - pivot).norm();
+        if len.is_nan() || len <= 1e-6 {
+            return Err(SceneError::ZeroLengthLeg { leg: d.name.clone() });
+        }
+        positive(&format!("damper leg `{}` cylinder", d.name), d.cylinder.mass_kg)?;
+        positive(&format!("damper leg `{}` rod", d.name), d.rod.mass_kg)?;
+        legs_geo.push((d, pivot, pin, len, LegMass::of(d)));
+    }
+    Ok(legs_geo)
+}
+
+/// Inserts the kinematic floor, then the cabinet with the URDF's mass, CG and inertia; returns
+/// their handles (floor, cabinet).
+fn insert_floor_and_cabinet(
+    world: &mut PhysicsWorld,
+    sus: &Suspension,
+    cg: &Vector3<f64>,
+    inertia: &Matrix3<f64>,
+) -> (RigidBodyHandle, RigidBodyHandle) {
+    let floor =
+        world.insert_body(RigidBodyBuilder::kinematic_position_based().can_sleep(false).build());
+    let cabinet = world.insert_body(
+        RigidBodyBuilder::dynamic()
+            .can_sleep(false)
+            .additional_mass_properties(MassProperties::with_inertia_matrix(
+                to_glam(cg),
+                sus.payload.mass_kg,
+                Matrix::from_cols_array(&[
+                    inertia[(0, 0)],
+                    inertia[(1, 0)],
+                    inertia[(2, 0)],
+                    inertia[(0, 1)],
+                    inertia[(1, 1)],
+                    inertia[(2, 1)],
+                    inertia[(0, 2)],
+                    inertia[(1, 2)],
+                    inertia[(2, 2)],
+                ]),
+            ))
+            .build(),
+    );
+    (floor, cabinet)
+}
+
+/// A leg link as a dynamic body at `at`, oriented by `rot`, with the URDF link's mass properties.
+fn leg_link(at: Vector3<f64>, rot: UnitQuaternion<f64>, l: &LegLink) -> RigidBody {
+    RigidBodyBuilder::dynamic()
+        .can_sleep(false)
+        .pose(pose_from_iso(&Isometry3::from_parts(at.into(), rot)))
+        .additional_mass_properties(MassProperties::new(
+            Vector::new(0.0, 0.0, l.com_m),
+            l.mass_kg,
+            Vector::new(l.inertia_kg_m2[0], l.inertia_kg_m2[0], l.inertia_kg_m2[1].max(1e-9)),
+        ))
+        .build()
+}
+
+/// Joins leg `d`'s cylinder and rod by the prismatic stroke joint, formulated as `leg_chain` says.
+fn insert_stroke_joint(
+    world: &mut PhysicsWorld,
+    cylinder: RigidBodyHandle,
+    rod: RigidBodyHandle,
+    len: f64,
+    leg_chain: LegChain,
+    d: &DamperLink,
+) -> Result<(), SceneError> {
+    let stroke = PrismaticJointBuilder::new(Vector::Z)
+        .local_anchor1(Vector::new(0.0, 0.0, len))
+        .local_anchor2(Vector::ZERO)
+        .build();
+    match leg_chain {
+        LegChain::ImpulseJoints => {
+            world.insert_impulse_joint(cylinder, rod, stroke);
+        }
+        LegChain::Multibody => {
+            let handle = world.insert_multibody_joint(cylinder, rod, stroke).ok_or_else(|| {
+                SceneError::Invalid {
+                    element: format!("damper leg `{}`", d.name),
+                    message: "its stroke joint would close a loop".into(),
+                }
+            })?;
+            if let Some((mb, _)) = world.multibody_joints.get_mut(handle) {
+                // Rapier damps free angular DOFs by default; the physics has none.
+                mb.damping_mut().fill(0.0);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The universal joint at the floor pivot `pivot` of a leg oriented by `rot`.
+fn universal_joint(pivot: Vector3<f64>, rot: UnitQuaternion<f64>) -> GenericJoint {
+    // Universal joint at the floor: the leg swings freely but cannot spin about its
+    // axis (the joint frames' X axis is the leg axis).
+    let x_to_z =
+        UnitQuaternion::rotation_between(&Vector3::x(), &Vector3::z()).expect("not opposite");
+    let frame_floor = Isometry3::from_parts(pivot.into(), rot * x_to_z);
+    GenericJointBuilder::new(JointAxesMask::LIN_AXES | JointAxesMask::ANG_X)
+        .local_frame1(pose_from_iso(&frame_floor))
+        .local_frame2(pose_from_iso(&Isometry3::from_parts(Translation3::identity(), x_to_z)))
+        .contacts_enabled(false)
+        .build()
+}
+
+/// Inserts one damper leg: its cylinder and rod, the stroke joint, the universal joint to the
+/// floor and the spherical joint to the cabinet, in that order.
+fn insert_leg(
+    world: &mut PhysicsWorld,
+    floor: RigidBodyHandle,
+    cabinet: RigidBodyHandle,
+    geo: CheckedLeg<'_>,
+    leg_chain: LegChain,
+) -> Result<LegBodies, SceneError> {
+    let (d, pivot, pin, len, mass) = geo;
+    let u = (pin - pivot) / len;
+    let rot = UnitQuaternion::rotation_between(&Vector3::z(), &u).unwrap_or_else(|| {
+        UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
+    });
+    let cylinder = world.insert_body(leg_link(pivot, rot, &d.cylinder));
+    let rod = world.insert_body(leg_link(pin, rot, &d.rod));
+    insert_stroke_joint(world, cylinder, rod, len, leg_chain, d)?;
+    let universal = universal_joint(pivot, rot);
+    world.insert_impulse_joint(floor, cylinder, universal);
+    let ball = SphericalJointBuilder::new()
+        .local_anchor1(Vector::ZERO)
+        .local_anchor2(to_glam(&pin))
+        .contacts_enabled(false)
+        .build();
+    world.insert_impulse_joint(rod, cabinet, ball);
+    Ok(LegBodies {
+        name: d.name.clone(),
+        cylinder,
+        rod,
+        pivot,
+        pin,
+        length_eq: len,
+        q_star: d.q_star_m,
+        mass,
+    })
+}
+
+/// Sets the solver: one outer iteration of `joint_iterations` warm-started PGS sweeps, no CCD.
+fn configure_solver(world: &mut PhysicsWorld, joint_iterations: usize) {
+    world.integration_parameters.num_solver_iterations = 1;
+    world.integration_parameters.num_internal_pgs_iterations = joint_iterations;
+    world.integration_parameters.warmstart_joints = true;
+    world.integration_parameters.max_ccd_substeps = 0;
+}
+
+/// Folds the additional mass properties of the cabinet and leg links into their bodies.
+fn fold_mass_properties(world: &mut PhysicsWorld, cabinet: RigidBodyHandle, legs: &[LegBodies]) {
+    // Fold the additional mass properties in before anything reads them.
+    for h in [cabinet].into_iter().chain(legs.iter().flat_map(|l| [l.cylinder, l.rod])) {
+        let colliders = &world.colliders;
+        if let Some(rb) = world.bodies.get_mut(h) {
+            rb.recompute_mass_properties_from_colliders(colliders);
+        }
+    }
+}
+
 impl Scene {
     /// The scene of `sus` at its static equilibrium, where damper `i` exerts `rest_forces[i]`
     /// (its zero-field force at q*, [`models::damper::LumpedDamper::rest_force`]). The damper
-    /// parameters of `sus` ([`Suspension::with_damper_parameters`]) serve the linearization.
+    /// parameters of `sus` (resolved by [`models::suspension::SuspensionSpec::resolve`]) serve
+    /// the linearization.
     ///
     /// The URDF's spring free ends come from (5.8)–(5.10) for the payload alone; the leg links'
     /// own weight shifts that balance slightly, so the free ends are moved by the smallest
@@ -142,157 +342,20 @@ impl Scene {
         rest_forces: &[f64],
         options: SceneOptions,
     ) -> Result<Self, SceneError> {
-        positive("cabinet", sus.payload.mass_kg)?;
-        if rest_forces.len() != sus.dampers.len() {
-            return Err(SceneError::Invalid {
-                element: "dampers".into(),
-                message: format!(
-                    "{} rest forces for {} dampers",
-                    rest_forces.len(),
-                    sus.dampers.len()
-                ),
-            });
-        }
-        if options.substeps == 0 || options.joint_iterations == 0 {
-            return Err(SceneError::Invalid {
-                element: "scene options".into(),
-                message: "substeps and joint iterations must be at least 1".into(),
-            });
-        }
-        let inertia = Matrix3::from(sus.payload.inertia_kg_m2).transpose();
-        if inertia.symmetric_eigenvalues().iter().any(|&e| e.is_nan() || e <= 0.0) {
-            return Err(SceneError::Invalid {
-                element: "cabinet".into(),
-                message: "inertia tensor must be positive definite".into(),
-            });
-        }
+        let inertia = validated_inertia(sus, rest_forces, options)?;
         let cg = sus.cg();
-        let mut legs_geo = Vec::new();
-        for d in &sus.dampers {
-            let pivot = Vector3::from(d.floor_point);
-            let pin = Vector3::from(d.body_point);
-            let len = (pin - pivot).norm();
-            if len.is_nan() || len <= 1e-6 {
-                return Err(SceneError::ZeroLengthLeg { leg: d.name.clone() });
-            }
-            positive(&format!("damper leg `{}` cylinder", d.name), d.cylinder.mass_kg)?;
-            positive(&format!("damper leg `{}` rod", d.name), d.rod.mass_kg)?;
-            legs_geo.push((d, pivot, pin, len, LegMass::of(d)));
-        }
+        let legs_geo = checked_legs(sus)?;
         let (springs, preload_correction_m) = crate::statics::balanced_springs(sus, rest_forces)?;
 
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, 0.0, -G);
-        let floor = world
-            .insert_body(RigidBodyBuilder::kinematic_position_based().can_sleep(false).build());
-        let cabinet = world.insert_body(
-            RigidBodyBuilder::dynamic()
-                .can_sleep(false)
-                .additional_mass_properties(MassProperties::with_inertia_matrix(
-                    to_glam(&cg),
-                    sus.payload.mass_kg,
-                    Matrix::from_cols_array(&[
-                        inertia[(0, 0)],
-                        inertia[(1, 0)],
-                        inertia[(2, 0)],
-                        inertia[(0, 1)],
-                        inertia[(1, 1)],
-                        inertia[(2, 1)],
-                        inertia[(0, 2)],
-                        inertia[(1, 2)],
-                        inertia[(2, 2)],
-                    ]),
-                ))
-                .build(),
-        );
+        let (floor, cabinet) = insert_floor_and_cabinet(&mut world, sus, &cg, &inertia);
         let mut legs = Vec::new();
-        for (d, pivot, pin, len, mass) in legs_geo {
-            let u = (pin - pivot) / len;
-            let rot = UnitQuaternion::rotation_between(&Vector3::z(), &u).unwrap_or_else(|| {
-                UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
-            });
-            let link = |at: Vector3<f64>, l: &models::suspension::LegLink| {
-                RigidBodyBuilder::dynamic()
-                    .can_sleep(false)
-                    .pose(pose_from_iso(&Isometry3::from_parts(at.into(), rot)))
-                    .additional_mass_properties(MassProperties::new(
-                        Vector::new(0.0, 0.0, l.com_m),
-                        l.mass_kg,
-                        Vector::new(
-                            l.inertia_kg_m2[0],
-                            l.inertia_kg_m2[0],
-                            l.inertia_kg_m2[1].max(1e-9),
-                        ),
-                    ))
-                    .build()
-            };
-            let cylinder = world.insert_body(link(pivot, &d.cylinder));
-            let rod = world.insert_body(link(pin, &d.rod));
-            let stroke = PrismaticJointBuilder::new(Vector::Z)
-                .local_anchor1(Vector::new(0.0, 0.0, len))
-                .local_anchor2(Vector::ZERO)
-                .build();
-            match options.leg_chain {
-                LegChain::ImpulseJoints => {
-                    world.insert_impulse_joint(cylinder, rod, stroke);
-                }
-                LegChain::Multibody => {
-                    let handle =
-                        world.insert_multibody_joint(cylinder, rod, stroke).ok_or_else(|| {
-                            SceneError::Invalid {
-                                element: format!("damper leg `{}`", d.name),
-                                message: "its stroke joint would close a loop".into(),
-                            }
-                        })?;
-                    if let Some((mb, _)) = world.multibody_joints.get_mut(handle) {
-                        // Rapier damps free angular DOFs by default; the physics has none.
-                        mb.damping_mut().fill(0.0);
-                    }
-                }
-            }
-            // Universal joint at the floor: the leg swings freely but cannot spin about its
-            // axis (the joint frames' X axis is the leg axis).
-            let x_to_z = UnitQuaternion::rotation_between(&Vector3::x(), &Vector3::z())
-                .expect("not opposite");
-            let frame_floor = Isometry3::from_parts(pivot.into(), rot * x_to_z);
-            let universal =
-                GenericJointBuilder::new(JointAxesMask::LIN_AXES | JointAxesMask::ANG_X)
-                    .local_frame1(pose_from_iso(&frame_floor))
-                    .local_frame2(pose_from_iso(&Isometry3::from_parts(
-                        Translation3::identity(),
-                        x_to_z,
-                    )))
-                    .contacts_enabled(false)
-                    .build();
-            world.insert_impulse_joint(floor, cylinder, universal);
-            let ball = SphericalJointBuilder::new()
-                .local_anchor1(Vector::ZERO)
-                .local_anchor2(to_glam(&pin))
-                .contacts_enabled(false)
-                .build();
-            world.insert_impulse_joint(rod, cabinet, ball);
-            legs.push(LegBodies {
-                name: d.name.clone(),
-                cylinder,
-                rod,
-                pivot,
-                pin,
-                length_eq: len,
-                q_star: d.q_star_m,
-                mass,
-            });
+        for geo in legs_geo {
+            legs.push(insert_leg(&mut world, floor, cabinet, geo, options.leg_chain)?);
         }
-        world.integration_parameters.num_solver_iterations = 1;
-        world.integration_parameters.num_internal_pgs_iterations = options.joint_iterations;
-        world.integration_parameters.warmstart_joints = true;
-        world.integration_parameters.max_ccd_substeps = 0;
-        // Fold the additional mass properties in before anything reads them.
-        for h in [cabinet].into_iter().chain(legs.iter().flat_map(|l| [l.cylinder, l.rod])) {
-            let colliders = &world.colliders;
-            if let Some(rb) = world.bodies.get_mut(h) {
-                rb.recompute_mass_properties_from_colliders(colliders);
-            }
-        }
+        configure_solver(&mut world, options.joint_iterations);
+        fold_mass_properties(&mut world, cabinet, &legs);
         let n_legs = legs.len();
         let mut scene = Self {
             world,

@@ -3,8 +3,8 @@
 //! conservation, forced response at small amplitude, and malformed scenes.
 
 use models::damper::{DamperDataSet, LumpedDamper, StrokeState};
-use models::suspension::Suspension;
 use models::suspension::reference::{FloorMotion, StillFloor};
+use models::suspension::{Suspension, SuspensionSpec};
 use nalgebra::{DMatrix, Vector3};
 use scene::statics::G;
 use scene::{Scene, SceneError, SceneOptions};
@@ -26,11 +26,9 @@ fn urdf_text(name: &str) -> (String, String) {
 fn setup(name: &str) -> (Suspension, Vec<LumpedDamper>, Vec<f64>) {
     let (path, text) = urdf_text(name);
     let set = dataset();
-    let sus = Suspension::from_urdf(&path, &text)
+    let sus = SuspensionSpec::from_urdf(&path, &text)
         .unwrap()
-        .with_damper_parameters(TEMPERATURE_C, |_| {
-            Ok::<_, models::damper::DataSetError>(set.clone())
-        })
+        .resolve(TEMPERATURE_C, |_| Ok::<_, models::damper::DataSetError>(set.clone()))
         .unwrap();
     let dampers: Vec<LumpedDamper> = sus
         .dampers
@@ -315,9 +313,9 @@ fn malformed_scenes_name_the_element() {
 
     let (path, text) = urdf_text("pyramid");
     let bad = text.replacen("<parent link=\"leg1_cross\"/>", "<parent link=\"leg1_crosss\"/>", 1);
-    let e = Suspension::from_urdf(&path, &bad).err().unwrap().to_string();
+    let e = SuspensionSpec::from_urdf(&path, &bad).err().unwrap().to_string();
     assert!(e.contains("leg1_crosss"), "{e}");
     let bad = text.replacen("<mass value=\"2.5\"/>", "<mass value=\"0\"/>", 1);
-    let e = Suspension::from_urdf(&path, &bad).err().unwrap().to_string();
+    let e = SuspensionSpec::from_urdf(&path, &bad).err().unwrap().to_string();
     assert!(e.contains("leg1_cylinder") && e.contains("mass"), "{e}");
 }

@@ -8,6 +8,8 @@ use crate::cli::seat::{self, FrictionArg, OccupantArg, SeatArgs, SeatControl};
 use anyhow::{Context, Result, ensure};
 use clap::Args;
 use cosim::legs::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
+use cosim::observers::Recording;
+use cosim::{CoSim, Scenario};
 use models::control::{ControlMode, Skyhook};
 use models::damper::DamperDataSet;
 use models::leg::{DamperLeg, LegConfig, LegInputs};
@@ -247,6 +249,7 @@ fn time_seat_against_scipy(python: &Path, dir: &Path) -> Result<SeatScipyFigures
 /// run.
 struct Experiment {
     case: cosim::study::Case,
+    scenario: Scenario,
     sus: models::suspension::Suspension,
     settings: cosim::study::Settings,
     floor: models::signals::FloorRecord,
@@ -265,7 +268,8 @@ impl Experiment {
             disturbance: models::signals::DisturbanceKind::Colored,
         };
         let floor = models::signals::synthesize(&settings.disturbance.spectrum(), 60.0, 1e-3, 1);
-        Ok(Self { case, sus, settings, floor })
+        let scenario = Scenario::new(&case.config, case.control);
+        Ok(Self { case, scenario, sus, settings, floor })
     }
 }
 
@@ -279,14 +283,13 @@ fn time_reference_cosim(e: &Experiment, fmu_path: &Path) -> Result<[f64; 2]> {
         [cosim::run::Legs::Fmu(fmu_path), cosim::run::Legs::InProcess].into_iter().enumerate()
     {
         let start = Instant::now();
-        cosim::run::run_unrecorded(
-            &e.case,
-            &e.floor,
-            1e-3,
-            60_000,
-            legs,
-            cosim::plant::Engine::Reference,
-        )?;
+        let sim = CoSim::builder(&e.scenario)
+            .legs(legs)
+            .plant(cosim::plant::Engine::Reference)
+            .floor(&e.floor)
+            .duration(60.0)
+            .build()?;
+        sim.run(&mut ())?;
         rtf[k] = 60.0 / start.elapsed().as_secs_f64();
     }
     Ok(rtf)
@@ -315,18 +318,13 @@ fn time_scene_cosim(e: &Experiment, fmu_path: &Path, dir: &Path) -> Result<Scene
         let rrd = dir.join(format!("bench{k}.rrd"));
         let start = Instant::now();
         let mut recorder = viewer::RunRecorder::create(&rrd, &cosim::run::layout(&e.sus)?)?;
-        let options =
-            cosim::run::RunOptions { engine: cosim::plant::Engine::Scene, record_every: 10 };
-        let outcome = cosim::run::run(
-            &e.case,
-            &e.floor,
-            1e-3,
-            60_000,
-            legs,
-            options,
-            |_| {},
-            |f| Ok(recorder.log_frame(f)?),
-        )?;
+        let sim = CoSim::builder(&e.scenario)
+            .legs(legs)
+            .plant(cosim::plant::Engine::Scene)
+            .floor(&e.floor)
+            .duration(60.0)
+            .build()?;
+        let outcome = sim.run(&mut Recording::new(&mut recorder, 10))?;
         let finish = Instant::now();
         recorder.finish(&crate::metrics_table::markdown(&outcome.metrics, &outcome.events))?;
         let finish_s = finish.elapsed().as_secs_f64();

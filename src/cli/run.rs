@@ -210,7 +210,7 @@ impl Observer for RunObserver<'_> {
         }
     }
 
-    fn frame(&mut self, f: &viewer::Frame) -> Result<()> {
+    fn frame(&mut self, f: &viewer::Frame) -> cosim::Result<()> {
         if let Some(t) = self.trajectory.as_mut() {
             t.push(Pose {
                 position_m: f.cabinet_translation_m,

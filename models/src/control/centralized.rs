@@ -241,11 +241,11 @@ impl CentralizedSkyhook {
     /// ```
     /// use models::control::{CentralizedSkyhook, Skyhook};
     /// use models::damper::DamperDataSet;
-    /// use models::suspension::Suspension;
+    /// use models::suspension::SuspensionSpec;
     /// let text = std::fs::read_to_string("../urdf/trapezoid.urdf").unwrap();
-    /// let sus = Suspension::from_urdf("trapezoid.urdf", &text)
+    /// let sus = SuspensionSpec::from_urdf("trapezoid.urdf", &text)
     ///     .unwrap()
-    ///     .with_damper_parameters(25.0, DamperDataSet::builtin)
+    ///     .resolve(25.0, DamperDataSet::builtin)
     ///     .unwrap();
     /// let law = CentralizedSkyhook::for_suspension(&sus, Skyhook::default().gain_n_s_per_m).unwrap();
     /// let zeta = |k: usize| law.gains[k] / sus.diagonal_critical_damping()[k];

@@ -58,13 +58,36 @@ pub struct LegLink {
     pub inertia_kg_m2: [f64; 2],
 }
 
-/// One MR damper's attachment geometry, its data set and its zero-field linear parameters.
+/// One MR damper as the configuration gives it: attachment geometry, leg links and its data set
+/// by name. [`SuspensionSpec::resolve`] turns it into a [`DamperLink`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct DamperLink {
+pub struct DamperSpec {
     /// Name of the leg.
     pub name: String,
     /// Name or path of the damper data set.
     pub dataset: String,
+    /// Static stroke q* [m] (4.22).
+    pub q_star_m: f64,
+    /// Upper attachment d_i on the body, in the payload frame [m].
+    pub body_point: [f64; 3],
+    /// Lower attachment D_i on the floor, in the payload frame at equilibrium [m].
+    pub floor_point: [f64; 3],
+    /// The leg's cylinder link (with its universal joint's cross lumped in), from the URDF.
+    pub cylinder: LegLink,
+    /// The leg's rod link, from the URDF.
+    pub rod: LegLink,
+}
+
+/// One MR damper of a resolved suspension: its geometry, the data set it owns, and its
+/// current-quadratic model and zero-field linear parameters at the suspension's temperature.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DamperLink {
+    /// Name of the leg.
+    pub name: String,
+    /// The data set's name or path as the configuration gives it (the FMU's `dataset`).
+    pub dataset_source: String,
+    /// The damper's data set.
+    pub dataset: crate::damper::DamperDataSet,
     /// Static stroke q* [m] (4.22).
     pub q_star_m: f64,
     /// Upper attachment d_i on the body, in the payload frame [m].
@@ -77,18 +100,43 @@ pub struct DamperLink {
     pub c_po0: f64,
     /// Zero-field fluid inertia m_f,0 [kg] (4.33).
     pub m_f0: f64,
-    /// The damper's current-quadratic model (4.52), once its data set is resolved; the
+    /// The damper's current-quadratic model (4.52) at the suspension's temperature; the
     /// controllability analysis (6.2) needs its first-order coefficients (4.35).
-    #[serde(skip)]
-    pub model: Option<crate::damper::CurrentQuadratic>,
+    pub model: crate::damper::CurrentQuadratic,
     /// Coil lag τ [s] of the data set (4.42).
     pub coil_lag_s: f64,
     /// The leg's cylinder link (with its universal joint's cross lumped in), from the URDF.
-    #[serde(default)]
     pub cylinder: LegLink,
     /// The leg's rod link, from the URDF.
-    #[serde(default)]
     pub rod: LegLink,
+}
+
+impl DamperSpec {
+    /// The damper with data set `dataset` (read from [`DamperSpec::dataset`]) at
+    /// `temperature_c`: its zero-field k_d,0, c_po,0, m_f,0 (4.33) and model (4.52).
+    pub fn resolve(
+        &self,
+        dataset: crate::damper::DamperDataSet,
+        temperature_c: f64,
+    ) -> Result<DamperLink, crate::damper::DataSetError> {
+        let model = dataset.model_at(temperature_c)?;
+        let p = model.at(0.0);
+        Ok(DamperLink {
+            name: self.name.clone(),
+            dataset_source: self.dataset.clone(),
+            coil_lag_s: dataset.coil_lag_s,
+            dataset,
+            q_star_m: self.q_star_m,
+            body_point: self.body_point,
+            floor_point: self.floor_point,
+            k_d0: p.k_d,
+            c_po0: p.c_po,
+            m_f0: p.m_f.max(0.0),
+            model,
+            cylinder: self.cylinder,
+            rod: self.rod,
+        })
+    }
 }
 
 impl DamperLink {
@@ -112,14 +160,15 @@ pub fn skew(p: &Vector3<f64>) -> Matrix3<f64> {
 }
 
 /// A suspension: payload, coil springs and damper legs — the one description every consumer uses.
+/// `D` is [`DamperLink`] once the dampers' data sets are resolved (the default, what every
+/// analysis takes) and [`DamperSpec`] as the URDF gives it ([`SuspensionSpec`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Suspension {
+pub struct Suspension<D = DamperLink> {
     /// Configuration name (the URDF robot name).
     pub name: String,
     /// Outer size of the payload box [m] (x, y, z), from the payload's visual box.
     pub payload_size_m: [f64; 3],
     /// Centre of the payload's visual box in the payload frame [m].
-    #[serde(default)]
     pub payload_box_center_m: [f64; 3],
     /// Named accelerometer locations in the payload frame [m] (`top_corner`, `cg`, …).
     pub accelerometers: Vec<(String, [f64; 3])>,
@@ -128,10 +177,46 @@ pub struct Suspension {
     /// The coil springs.
     pub springs: Vec<CoilSpring>,
     /// The dampers.
-    pub dampers: Vec<DamperLink>,
+    pub dampers: Vec<D>,
 }
 
-impl Suspension {
+/// A suspension as its URDF describes it, before the dampers' data sets are read.
+pub type SuspensionSpec = Suspension<DamperSpec>;
+
+impl SuspensionSpec {
+    /// The suspension with each damper's data set, found by `resolve` from its name or path,
+    /// at `temperature_c` ([`DamperSpec::resolve`]).
+    pub fn resolve<E>(
+        self,
+        temperature_c: f64,
+        mut resolve: impl FnMut(&str) -> Result<crate::damper::DamperDataSet, E>,
+    ) -> Result<Suspension, E>
+    where
+        E: From<crate::damper::DataSetError>,
+    {
+        let dampers = self
+            .dampers
+            .iter()
+            .map(|d| Ok(d.resolve(resolve(&d.dataset)?, temperature_c)?))
+            .collect::<Result<Vec<_>, E>>()?;
+        Ok(self.with_dampers(dampers))
+    }
+}
+
+impl<D> Suspension<D> {
+    /// The same payload and springs with other dampers.
+    fn with_dampers<T>(self, dampers: Vec<T>) -> Suspension<T> {
+        Suspension {
+            name: self.name,
+            payload_size_m: self.payload_size_m,
+            payload_box_center_m: self.payload_box_center_m,
+            accelerometers: self.accelerometers,
+            payload: self.payload,
+            springs: self.springs,
+            dampers,
+        }
+    }
+
     /// The CG in the payload frame.
     pub fn cg(&self) -> Vector3<f64> {
         Vector3::from(self.payload.cg_m)
@@ -139,7 +224,10 @@ impl Suspension {
 
     /// The same suspension with another payload: mass [kg], CG height above the payload frame
     /// origin [m] and inertia diagonal about the CG [kg m²] (a scenario override, 6.4).
-    pub fn with_payload(&self, mass_kg: f64, cg_height_m: f64, inertia_diag: [f64; 3]) -> Self {
+    pub fn with_payload(&self, mass_kg: f64, cg_height_m: f64, inertia_diag: [f64; 3]) -> Self
+    where
+        D: Clone,
+    {
         let mut s = self.clone();
         s.payload.mass_kg = mass_kg;
         s.payload.cg_m[2] = cg_height_m;
@@ -155,7 +243,9 @@ impl Suspension {
             .find(|(n, _)| n == name)
             .map(|(_, p)| Vector3::from(*p) - self.cg())
     }
+}
 
+impl Suspension {
     /// Generalized mass matrix M̄ (4.9) in the global frame (4.10, with T_BO = I).
     pub fn mass_matrix(&self) -> Matrix6<f64> {
         let mut m = Matrix6::zeros();
@@ -266,37 +356,33 @@ impl Suspension {
             .collect()
     }
 
-    /// Fills each damper's zero-field k_d,0, c_po,0, m_f,0 (4.33) from its data set at
-    /// `temperature_c`; `resolve` turns a data-set name or path into the data set.
-    pub fn with_damper_parameters<E>(
-        mut self,
+    /// The same suspension with every damper's data set replaced by `dataset` at
+    /// `temperature_c` (a study's damper override, e.g. the passive baseline of 6.4).
+    pub fn with_dataset(
+        &self,
+        dataset: &crate::damper::DamperDataSet,
         temperature_c: f64,
-        mut resolve: impl FnMut(&str) -> Result<crate::damper::DamperDataSet, E>,
-    ) -> Result<Self, E>
-    where
-        E: From<crate::damper::DataSetError>,
-    {
-        for d in &mut self.dampers {
-            let set = resolve(&d.dataset)?;
-            let model = set.model_at(temperature_c)?;
-            let p = model.at(0.0);
-            (d.k_d0, d.c_po0, d.m_f0) = (p.k_d, p.c_po, p.m_f.max(0.0));
-            d.model = Some(model);
-            d.coil_lag_s = set.coil_lag_s;
+    ) -> Result<Self, crate::damper::DataSetError> {
+        let mut s = self.clone();
+        for d in &mut s.dampers {
+            let spec = DamperSpec {
+                name: d.name.clone(),
+                dataset: dataset.name.clone(),
+                q_star_m: d.q_star_m,
+                body_point: d.body_point,
+                floor_point: d.floor_point,
+                cylinder: d.cylinder,
+                rod: d.rod,
+            };
+            *d = spec.resolve(dataset.clone(), temperature_c)?;
         }
-        Ok(self)
+        Ok(s)
     }
 
     /// Static axial force of each damper on the body at rest at q* and zero field,
     /// `f0 − k_d q*` of (4.22) [N] (positive: pushing the body away from the floor).
     pub fn damper_static_forces(&self) -> Vec<f64> {
-        self.dampers
-            .iter()
-            .map(|d| {
-                let f0 = d.model.map_or(0.0, |m| m.at(0.0).f0);
-                f0 - d.k_d0 * d.q_star_m
-            })
-            .collect()
+        self.dampers.iter().map(|d| d.model.at(0.0).f0 - d.k_d0 * d.q_star_m).collect()
     }
 
     /// Geometric (preload) stiffness the linear model of chapter 4 leaves out: the static forces

@@ -77,7 +77,7 @@ fn rank(m: &DMatrix<Complex<f64>>) -> usize {
 impl Suspension {
     /// The six modes at zero current (6.2.1), ordered as in table 6.1: 1st rocking x, 1st rocking
     /// y, 2nd rocking x, 2nd rocking y, vertical translation, yaw (further modes of a kind follow).
-    /// Damper parameters must be filled first ([`Suspension::with_damper_parameters`]).
+    /// The dampers' data sets come with the resolved suspension ([`super::SuspensionSpec::resolve`]).
     pub fn modes(&self) -> Option<Vec<Mode>> {
         self.modes_with(false)
     }
@@ -208,11 +208,8 @@ impl Suspension {
         for (i, d) in self.dampers.iter().enumerate() {
             let lam = d.lambda(&cg);
             let q_dot = (lam * v)[0];
-            let s = d.model.map_or(0.0, |m| {
-                let p1 = m.order(1);
-                let p0 = m.at(0.0);
-                p1.f0 - p1.c_po * q_dot - p1.f_y * (q_dot * p0.lambda2).tanh()
-            });
+            let (p1, p0) = (d.model.order(1), d.model.at(0.0));
+            let s = p1.f0 - p1.c_po * q_dot - p1.f_y * (q_dot * p0.lambda2).tanh();
             let beta = mu_inv * lam.transpose() * s;
             a.view_mut((6, 12 + i), (6, 1)).copy_from(&beta);
             let tau = if d.coil_lag_s > 0.0 { d.coil_lag_s } else { 0.025 };

@@ -333,7 +333,8 @@ fn run_in_process(
     floor: &models::signals::FloorRecord,
     engine: Engine,
 ) -> Result<cosim::run::RunOutcome> {
-    CoSim::builder(scenario).legs(Legs::InProcess).plant(engine).floor(floor).build()?.run(&mut ())
+    let sim = CoSim::builder(scenario).legs(Legs::InProcess).plant(engine).floor(floor).build()?;
+    Ok(sim.run(&mut ())?)
 }
 
 /// The default experiment of `scripts/run` (Pyramid, Skyhook, delivered floor, 60 s, the scene)
