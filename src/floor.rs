@@ -1,7 +1,8 @@
 //! Floor records as CSV: the columns `mrsim disturbance` writes, and measured records read back.
 
 use anyhow::{Context, Result, bail};
-use models::signals::{FloorRecord, G, RecordQuantity};
+use models::signals::{FloorRecord, RecordQuantity};
+use models::units::G;
 use std::path::Path;
 
 /// The columns of a floor CSV, in order.
@@ -62,7 +63,7 @@ impl RecordUnits {
         match self {
             Self::M => (RecordQuantity::Displacement, 1.0),
             Self::Mm => (RecordQuantity::Displacement, 1e-3),
-            Self::In => (RecordQuantity::Displacement, 0.0254),
+            Self::In => (RecordQuantity::Displacement, models::units::INCH_M),
             Self::Mps2 => (RecordQuantity::Acceleration { highpass_hz }, 1.0),
             Self::G => (RecordQuantity::Acceleration { highpass_hz }, G),
         }

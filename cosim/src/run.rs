@@ -90,7 +90,7 @@ pub fn layout(sus: &Suspension) -> Result<viewer::RunLayout> {
         phi_max = phi_max.max(d.dataset.phi_max_a);
     }
     let floor_z = sus.dampers.iter().map(|d| d.floor_point[2]).fold(f64::INFINITY, f64::min);
-    let weight = sus.payload.mass_kg * scene::statics::G;
+    let weight = sus.payload.mass_kg * models::units::G;
     Ok(viewer::RunLayout {
         name: sus.name.clone(),
         cabinet_size_m: sus.payload_size_m,

@@ -7,9 +7,11 @@
 //! - [`control`]: the control laws of chapter 4 — Control Off, Passive On, decentralized Skyhook
 //!   (4.64–4.65) and Sliding Mode (4.66–4.88), centralized Skyhook (4.104–4.111) — fed by the
 //!   sensor signals real hardware measures (4.58, 4.89).
+//! - [`rig`]: the damper test rig of 2.3 and 5.2.1.2, built on [`leg::DamperLeg`].
 //! - [`suspension`]: the small-angle 6-DOF reference model of chapter 4 (4.9–4.20, 4.24, 4.33, 4.44).
 //!
-//! Everything is in SI units; the dissertation's inches and g appear only at display edges.
+//! Everything is in SI units; the dissertation's inches and g appear only at display edges
+//! ([`units`]).
 //! This crate performs no I/O beyond parsing data-set text handed to it.
 //!
 //! ```
@@ -25,6 +27,8 @@ pub mod control;
 pub mod damper;
 pub mod leg;
 pub mod metrics;
+pub mod rig;
 pub mod seat;
 pub mod signals;
 pub mod suspension;
+pub mod units;

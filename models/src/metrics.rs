@@ -193,8 +193,8 @@ impl Metrics {
 impl Metrics {
     /// The metrics in the dissertation's display units: m1–m9 in g, m10 in inches.
     pub fn display(&self) -> [f64; 10] {
-        let mut d = self.m.map(|v| v / crate::signals::G);
-        d[9] = self.m[9] / 0.0254;
+        let mut d = self.m.map(|v| v / crate::units::G);
+        d[9] = self.m[9] / crate::units::INCH_M;
         d
     }
 }

@@ -90,6 +90,9 @@ pub const STEADY_TOLERANCE: f64 = 1e-3;
 /// Base velocity amplitude |ẇ| held constant over frequency (3.4.2).
 pub const BASE_VELOCITY_MPS: f64 = 0.5;
 
+/// The seat's coil-spring axial stiffness k_a [N/m] (3.4.1: 55 kN/m).
+pub const SPRING_K_A_N_PER_M: f64 = 55e3;
+
 fn without_friction(mut m: CurrentQuadratic) -> CurrentQuadratic {
     // f_y is the fourth-from-last parameter (index 4): remove its constant (zero-field) term.
     m.coefficients[4][0] = 0.0;
@@ -97,6 +100,31 @@ fn without_friction(mut m: CurrentQuadratic) -> CurrentQuadratic {
 }
 
 impl SeatModel {
+    /// The seat of chapter 3 for `occupant` on the 55 kN/m spring (3.4.1) with the damper of
+    /// `dataset` at `temperature_c`, its controller's model characterized at
+    /// `characterization_c` (3.5.3); Skyhook at ζ = 1 when `skyhook` (3.4.2), else Control Off.
+    pub fn for_occupant(
+        occupant: Occupant,
+        dataset: &crate::damper::DamperDataSet,
+        temperature_c: f64,
+        characterization_c: f64,
+        skyhook: bool,
+        friction: bool,
+    ) -> Result<Self, crate::damper::DataSetError> {
+        let mass_kg = occupant.sprung_mass_kg();
+        let k_a = SPRING_K_A_N_PER_M;
+        Ok(Self {
+            mass_kg,
+            k_a,
+            plant: dataset.model_at(temperature_c)?,
+            controller_model: dataset.model_at(characterization_c)?,
+            skyhook_gain: skyhook.then(|| Self::critical_skyhook_gain(k_a, mass_kg)),
+            phi_max_a: dataset.phi_max_a,
+            coil_lag_s: dataset.coil_lag_s,
+            friction,
+        })
+    }
+
     /// C_sky for a skyhook damping ratio ζ = 1: 2 √(k_a m) (3.4.2).
     pub fn critical_skyhook_gain(k_a: f64, mass_kg: f64) -> f64 {
         2.0 * (k_a * mass_kg).sqrt()
@@ -106,7 +134,7 @@ impl SeatModel {
     /// weight, −k_a q* + f0 − k_d q* = m g.
     pub fn static_stroke(&self) -> f64 {
         let p = self.plant.at(0.0);
-        (p.f0 - self.mass_kg * 9.81) / (self.k_a + p.k_d)
+        (p.f0 - self.mass_kg * crate::units::G) / (self.k_a + p.k_d)
     }
 
     /// Steady-state response to w = (|ẇ|/ω) sin ωt: integrates (RK4 with at least 400 steps per

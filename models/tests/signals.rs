@@ -2,9 +2,10 @@
 
 use models::metrics::{MetricOptions, ModeFrequencies, compute};
 use models::signals::{
-    DisturbanceKind, FloorRecord, G, RecordError, RecordQuantity, WelchOptions, band_rms,
-    synthesize, welch,
+    DisturbanceKind, FloorRecord, RecordError, RecordQuantity, WelchOptions, band_rms, synthesize,
+    welch,
 };
+use models::units::G;
 
 fn rms(x: &[f64]) -> f64 {
     (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()

@@ -7,7 +7,7 @@ use models::suspension::Suspension;
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Vector3};
 
 /// Standard gravity [m/s²] (the one of `models`).
-pub use models::signals::G;
+pub use models::units::G;
 
 /// A coil spring as a three-axis linear spring (4.12): `K = k_l I + (k_a − k_l) a aᵀ` in the
 /// floor's axes, between a free-end point fixed to the floor and a seat fixed to the cabinet. The

@@ -208,23 +208,13 @@ struct SeatScipyFigures {
 /// Times the Skyhook seat at 2 and 5 Hz in SciPy (on the model written to `dir`) and in Rust.
 fn time_seat_against_scipy(python: &Path, dir: &Path) -> Result<SeatScipyFigures> {
     let efv = DamperDataSet::builtin("efv")?;
-    let m = models::seat::Occupant::Male50th.sprung_mass_kg();
-    let plant = efv.model_at(100.0)?;
-    let ctrl = efv.model_at(50.0)?;
-    let model = models::seat::SeatModel {
-        mass_kg: m,
-        k_a: 55e3,
-        plant,
-        controller_model: ctrl,
-        skyhook_gain: Some(models::seat::SeatModel::critical_skyhook_gain(55e3, m)),
-        phi_max_a: efv.phi_max_a,
-        coil_lag_s: efv.coil_lag_s,
-        friction: true,
-    };
+    let occupant = models::seat::Occupant::Male50th;
+    let model = models::seat::SeatModel::for_occupant(occupant, &efv, 100.0, 50.0, true, true)?;
+    let (m, plant, ctrl) = (model.mass_kg, model.plant, model.controller_model);
     let q_star = model.static_stroke();
     let rest = models::damper::LumpedDamper::new(ctrl, q_star).rest_force(0.0);
     let coeffs = json!({
-        "plant": plant.coefficients, "controller": ctrl.coefficients, "mass": m, "k_a": 55e3, "q_star": q_star,
+        "plant": plant.coefficients, "controller": ctrl.coefficients, "mass": m, "k_a": model.k_a, "q_star": q_star,
         "tau": efv.coil_lag_s, "gain": model.skyhook_gain, "phi_max": efv.phi_max_a, "rest_force": rest,
     });
     let coeff_path = dir.join("seat.json");

@@ -4,10 +4,10 @@
 use crate::plot::{self, Series};
 use anyhow::{Context, Result, bail, ensure};
 use clap::{Args, ValueEnum};
-use models::control::{ControlMode, LegController, Skyhook, SlidingMode, sensors::LegSignals};
-use models::damper::{CoilLag, DamperDataSet, LumpedDamper, StrokeState, loop_energy};
+use models::control::{ControlMode, Skyhook, SlidingMode};
+use models::damper::{DamperDataSet, loop_energy};
+use models::rig::{Rig, RigDrive, RigSample, RigStroke};
 use serde::Serialize;
-use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
 /// Control laws selectable on the rig.
@@ -83,20 +83,6 @@ pub struct DamperArgs {
     pub plot_displacement: Option<PathBuf>,
 }
 
-/// One sample of the rig run.
-#[derive(Debug, Clone, Copy, Serialize)]
-struct Sample {
-    time_s: f64,
-    stroke_m: f64,
-    velocity_mps: f64,
-    force_n: f64,
-    current_cmd_a: f64,
-    current_a: f64,
-    acceleration_mps2: f64,
-    force_on_body_n: f64,
-    desired_force_n: Option<f64>,
-}
-
 /// The summary printed and written as JSON.
 #[derive(Debug, Serialize)]
 struct Summary {
@@ -169,62 +155,12 @@ fn control_mode(a: &DamperArgs, set: &DamperDataSet) -> Result<(ControlMode, Str
     })
 }
 
-/// Strokes the damper through every cycle at steps of `dt` and returns every sample.
-fn simulate(
-    a: &DamperArgs,
-    q_star: f64,
-    omega: f64,
-    dt: f64,
-    constant: Option<f64>,
-    plant: &LumpedDamper,
-    controller: &mut LegController,
-    mut lag: CoilLag,
-) -> Vec<Sample> {
-    let total = a.cycles * a.steps_per_cycle;
-    let mut samples = Vec::with_capacity(total + 1);
-    for k in 0..=total {
-        let t = k as f64 * dt;
-        let (x, v, acc) = (
-            a.amp * (omega * t).sin(),
-            a.amp * omega * (omega * t).cos(),
-            -a.amp * omega * omega * (omega * t).sin(),
-        );
-        let s = StrokeState { q: q_star + x, q_dot: v, q_ddot: acc };
-        let signals = LegSignals { stroke: s, vel_z_mps: v, disp_z_m: x };
-        let (cmd, desired) = match constant {
-            Some(c) => (c, None),
-            None => {
-                let c = controller.command(&signals, 0.0);
-                (c.current_cmd_a, c.desired_force_n)
-            }
-        };
-        // The force at this instant uses the current reached so far; the command then acts
-        // over the following step (zero-order hold, exact lag 4.42).
-        let phi = lag.current();
-        let f_body = plant.force_on_body(&s, phi);
-        let force = -(f_body - plant.rest_force(phi));
-        samples.push(Sample {
-            time_s: t,
-            stroke_m: s.q,
-            velocity_mps: v,
-            force_n: force,
-            current_cmd_a: cmd,
-            current_a: phi,
-            acceleration_mps2: acc,
-            force_on_body_n: f_body,
-            desired_force_n: desired,
-        });
-        lag.step(cmd, dt);
-    }
-    samples
-}
-
 /// Summarizes the last cycle: energy, equivalent damping, peak force and rms current.
 fn summarize(
     a: &DamperArgs,
     set: &DamperDataSet,
     label: String,
-    last: &[Sample],
+    last: &[RigSample],
     omega: f64,
 ) -> Summary {
     let q: Vec<f64> = last.iter().map(|s| s.stroke_m).collect();
@@ -249,8 +185,8 @@ fn summarize(
 fn write_outputs(
     a: &DamperArgs,
     set: &DamperDataSet,
-    samples: &[Sample],
-    last: &[Sample],
+    samples: &[RigSample],
+    last: &[RigSample],
     summary: &Summary,
     q_star: f64,
 ) -> Result<()> {
@@ -313,16 +249,15 @@ pub fn run(a: &DamperArgs) -> Result<()> {
         a.amp,
         set.stroke_m
     );
-    let plant = LumpedDamper::new(set.model_at(a.temperature)?, q_star);
-    let controller_model = LumpedDamper::new(set.model_at(a.char_temperature)?, q_star);
     let (mode, label) = control_mode(a, &set)?;
-    let constant = a.control.is_none().then(|| a.current.unwrap_or(0.0));
-    let mut controller = LegController::new(mode, controller_model, set.phi_max_a);
-
-    let omega = 2.0 * PI * a.freq;
-    let dt = 1.0 / (a.freq * a.steps_per_cycle as f64);
-    let lag = CoilLag::new(set.coil_lag_s, constant.unwrap_or(0.0));
-    let samples = simulate(a, q_star, omega, dt, constant, &plant, &mut controller, lag);
+    let drive = match a.control {
+        Some(_) => RigDrive::Law(mode),
+        None => RigDrive::Constant(a.current.unwrap_or(0.0)),
+    };
+    let stroke = RigStroke { amplitude_m: a.amp, frequency_hz: a.freq, q_star_m: q_star };
+    let omega = stroke.omega();
+    let mut rig = Rig::new(&set, stroke, drive, a.temperature, a.char_temperature)?;
+    let samples = rig.run(a.cycles, a.steps_per_cycle)?;
 
     let total = a.cycles * a.steps_per_cycle;
     let last = &samples[total - a.steps_per_cycle..];
@@ -333,7 +268,7 @@ pub fn run(a: &DamperArgs) -> Result<()> {
     Ok(())
 }
 
-fn write_csv(path: &Path, samples: &[Sample]) -> Result<()> {
+fn write_csv(path: &Path, samples: &[RigSample]) -> Result<()> {
     let mut w =
         csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
     for s in samples {

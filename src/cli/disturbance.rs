@@ -6,8 +6,9 @@ use crate::plot::{self, Series};
 use anyhow::{Result, ensure};
 use clap::{Args, ValueEnum};
 use models::signals::{
-    DisturbanceKind, FloorRecord, FloorSpectrum, G, WelchOptions, synthesize, welch,
+    DisturbanceKind, FloorRecord, FloorSpectrum, WelchOptions, synthesize, welch,
 };
+use models::units::G;
 use std::path::PathBuf;
 
 /// The built-in disturbances.
@@ -160,7 +161,7 @@ pub fn run(a: &DisturbanceArgs) -> Result<()> {
             rms / G,
             rms,
             peak / G,
-            disp / 0.0254
+            disp / models::units::INCH_M
         );
     }
     if let Some(path) = &a.csv {

@@ -50,7 +50,7 @@ pub enum FrictionArg {
     after_help = "Example:\n  mrsim seat --occupants 50th-male --temperatures 0,100 --controls off,skyhook --json seat.json \\\n    --plot-transmissibility seat_tr.svg --plot-zeta seat_zeta.svg\n\n\
 Harmonic floor motion with |w'| = 0.5 m/s at every frequency (3.4.2); steady state is detected by the\n\
 cycle RMS acceleration repeating to 1e-3 twice in a row. Sprung mass: 71 % of the occupant plus\n\
-13.7 kg of equipment (3.4); spring k_a = 55 kN/m; the efv damper (or --dataset)."
+13.7 kg of equipment (3.4); spring k_a = 55 kN/m (models::seat::SPRING_K_A_N_PER_M); the efv damper (or --dataset)."
 )]
 pub struct SeatArgs {
     /// Occupants.
@@ -190,19 +190,9 @@ fn prepare_case(
         OccupantArg::Male50th => Occupant::Male50th,
         OccupantArg::Male95th => Occupant::Male95th,
     };
-    let m = occupant.sprung_mass_kg();
-    let k_a = 55e3;
-    let gain = (c == SeatControl::Skyhook).then(|| SeatModel::critical_skyhook_gain(k_a, m));
-    let model = SeatModel {
-        mass_kg: m,
-        k_a,
-        plant: set.model_at(t)?,
-        controller_model: set.model_at(ch)?,
-        skyhook_gain: gain,
-        phi_max_a: set.phi_max_a,
-        coil_lag_s: set.coil_lag_s,
-        friction: fr == FrictionArg::On,
-    };
+    let skyhook = c == SeatControl::Skyhook;
+    let model = SeatModel::for_occupant(occupant, set, t, ch, skyhook, fr == FrictionArg::On)?;
+    let (m, gain) = (model.mass_kg, model.skyhook_gain);
     let case = Case {
         occupant: occupant.name().into(),
         temperature_c: t,

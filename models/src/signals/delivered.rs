@@ -35,8 +35,8 @@
 //! are rescaled until the estimator of table 5.1 gives the band's target (three passes), and the
 //! lines outside the bands are rescaled to keep the axis's power. Phases stay as drawn.
 
-use super::G;
 use super::spectrum::{WelchOptions, band_rms, welch};
+use crate::units::G;
 use num_complex::Complex;
 use realfft::RealFftPlanner;
 use serde::{Deserialize, Serialize};

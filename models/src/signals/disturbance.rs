@@ -2,9 +2,9 @@
 //! phase, deterministic amplitude, inverse real FFT; velocity and displacement follow in the
 //! frequency domain (dividing by iω and −ω²), so the three are exactly consistent.
 
-use super::G;
 use super::delivered::{AxisShaping, RealizationTargets, delivered_shaping};
 use super::record::FloorRecord;
+use crate::units::G;
 use num_complex::Complex;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;

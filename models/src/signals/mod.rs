@@ -9,6 +9,3 @@ mod spectrum;
 pub use disturbance::{DisturbanceKind, FloorSpectrum, synthesize};
 pub use record::{FloorRecord, RecordError, RecordQuantity};
 pub use spectrum::{Spectrum, WelchOptions, band_rms, cross_spectrum, h1_transmissibility, welch};
-
-/// Standard gravity [m/s²], for the dissertation's g at the display edge.
-pub const G: f64 = 9.80665;

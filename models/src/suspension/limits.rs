@@ -4,13 +4,14 @@
 //! Every plant (the reference plant and the Rapier scene) reports through one [`LimitMonitor`].
 
 use super::Suspension;
+use crate::units::INCH_M;
 use nalgebra::Vector3;
 use serde::Serialize;
 
 /// Half the damper stroke about mid-stroke [m] (5.2.1.1: 6 in in all).
-pub const STROKE_HALF_M: f64 = 3.0 * 0.0254;
+pub const STROKE_HALF_M: f64 = 3.0 * INCH_M;
 /// Largest spring deflection from its free length [m] (5.5.3: the coil's outer diameter, 5.68 in).
-pub const SPRING_LIMIT_M: f64 = 5.68 * 0.0254;
+pub const SPRING_LIMIT_M: f64 = 5.68 * INCH_M;
 
 /// A limit crossed during a run (reported once per element, at its first crossing).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -82,7 +83,7 @@ impl LimitMonitor {
                 self.once(time_s, format!("spring{}", j + 1), || {
                     format!(
                         "spring deflection {:.3} in beyond the coil's 5.68 in outer diameter (5.5.3)",
-                        d / 0.0254
+                        d / INCH_M
                     )
                 });
             }

@@ -68,8 +68,8 @@ impl Values {
         for (axis, (rms, peak)) in
             ["x", "y", "z"].iter().zip(m.rms_axis_mps2.iter().zip(m.peak_axis_mps2))
         {
-            self.set(format!("{prefix}.rms_{axis}"), rms / models::signals::G);
-            self.set(format!("{prefix}.peak_{axis}"), peak / models::signals::G);
+            self.set(format!("{prefix}.rms_{axis}"), rms / models::units::G);
+            self.set(format!("{prefix}.peak_{axis}"), peak / models::units::G);
         }
     }
 }
@@ -555,7 +555,7 @@ fn t54_m9(v: &mut Values) {
         ("smc.exp", 10.591),
         ("smc.model", 10.861),
     ] {
-        v.set(format!("diss.t54.m9.{key}"), value / models::signals::G);
+        v.set(format!("diss.t54.m9.{key}"), value / models::units::G);
     }
 }
 
