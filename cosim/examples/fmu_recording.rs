@@ -22,9 +22,9 @@ fn main() -> Result<()> {
     let rrd = PathBuf::from(args.next().context(usage)?);
     let seconds: f64 = args.next().map_or(Ok(5.0), |s| s.parse()).context(usage)?;
     let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), seconds, 1e-3, 1);
-    let scenario = Scenario::new("pyramid", Control::Skyhook);
-    let sus = cosim::configurations::suspension(&scenario.config, scenario.temperature_c)?;
-    let mut recorder = viewer::RunRecorder::create(&rrd, &cosim::run::layout(&sus)?)?;
+    let scenario = Scenario::new("pyramid", Control::Skyhook)?;
+    let sus = &scenario.suspension;
+    let mut recorder = viewer::RunRecorder::create(&rrd, &cosim::run::layout(sus)?)?;
     let sim = CoSim::builder(&scenario)
         .legs(Legs::Fmu(&fmu))
         .plant(Engine::Scene)

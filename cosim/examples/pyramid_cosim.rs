@@ -31,7 +31,7 @@ fn main() -> Result<()> {
     let seconds: f64 = std::env::args().nth(1).map_or(Ok(10.0), |s| s.parse())?;
     let dt = 1e-3;
     let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), seconds, dt, 1);
-    let scenario = Scenario::new("pyramid", Control::Skyhook);
+    let scenario = Scenario::new("pyramid", Control::Skyhook)?;
     for engine in [Engine::Scene, Engine::Reference] {
         println!("{engine:?}:");
         let sim =

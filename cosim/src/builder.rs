@@ -4,24 +4,27 @@
 //! [`Observer`].
 //!
 //! A [`Scenario`] has no study-only options (force scaling, damper or gain overrides), so a
-//! co-simulation cannot be asked for them: they belong to [`crate::study::Case`].
+//! co-simulation cannot be asked for them: they belong to [`crate::study::Case`], a different
+//! type.
 
 use crate::error::{CoSimError, Result};
 use crate::plant::Engine;
-use crate::run::{Legs, RunOptions, RunOutcome, run};
-use crate::study::{Case, Control};
+use crate::run::{Legs, RunOutcome, run};
+use crate::study::Control;
 use models::leg::defaults;
 use models::signals::FloorRecord;
+use models::suspension::Suspension;
+use models::suspension::limits::Event;
 
-/// What a co-simulation simulates.
+/// What a co-simulation simulates: a resolved suspension (its URDF read once, its dampers' data
+/// sets at the operating temperature, its payload), the control law, and the temperature the
+/// controller's inverse model was characterized at.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
-    /// Configuration: a built-in name (`pyramid`, …) or a URDF path.
-    pub config: String,
+    /// The suspension, its dampers resolved at [`Scenario::temperature_c`].
+    pub suspension: Suspension,
     /// The control law.
     pub control: Control,
-    /// Payload mass [kg], CG height fraction and inertia diagonal [kg m²], if overridden (6.4).
-    pub payload: Option<(f64, f64, [f64; 3])>,
     /// Damper operating temperature [°C].
     pub temperature_c: f64,
     /// Temperature the controller's inverse model was characterized at [°C] (3.5.3).
@@ -29,41 +32,50 @@ pub struct Scenario {
 }
 
 impl Scenario {
-    /// `config` under `control` with the dissertation's defaults: 544 kg, CG at 1/3, dampers at
-    /// 25 °C characterized at 50 °C (5.5.2, 3.5.3).
-    pub fn new(config: impl Into<String>, control: Control) -> Self {
+    /// `config` (a built-in name such as `pyramid`, or a URDF path) under `control` with the
+    /// dissertation's defaults: 544 kg, CG at 1/3, dampers at 25 °C characterized at 50 °C
+    /// (5.5.2, 3.5.3).
+    pub fn new(config: &str, control: Control) -> Result<Self> {
+        let temperature_c = defaults::TEMPERATURE_C;
+        let suspension = crate::configurations::suspension(config, temperature_c)?;
+        Ok(Self::from_suspension(suspension, control, temperature_c))
+    }
+
+    /// `suspension` (resolved at `temperature_c`) under `control`, the controller characterized
+    /// at 50 °C (3.5.3).
+    pub fn from_suspension(suspension: Suspension, control: Control, temperature_c: f64) -> Self {
         Self {
-            config: config.into(),
+            suspension,
             control,
-            payload: None,
-            temperature_c: defaults::TEMPERATURE_C,
+            temperature_c,
             characterization_c: defaults::CHARACTERIZATION_TEMPERATURE_C,
         }
     }
 
-    /// The same scenario at another damper temperature [°C].
-    pub fn with_temperature(mut self, temperature_c: f64) -> Self {
+    /// The same scenario at another damper temperature [°C] (the dampers re-resolved from the
+    /// data sets they own).
+    pub fn with_temperature(mut self, temperature_c: f64) -> Result<Self> {
+        self.suspension = self.suspension.at_temperature(temperature_c)?;
         self.temperature_c = temperature_c;
+        Ok(self)
+    }
+
+    /// The same scenario with the controller characterized at `characterization_c` [°C].
+    pub fn with_characterization(mut self, characterization_c: f64) -> Self {
+        self.characterization_c = characterization_c;
         self
     }
 
-    /// The same scenario with another payload: mass [kg], CG height fraction, inertia diagonal.
+    /// The same scenario with another payload: mass [kg], CG height as a fraction of the
+    /// cabinet height, inertia diagonal about the CG [kg m²] (6.4).
     pub fn with_payload(mut self, mass_kg: f64, cg_fraction: f64, inertia: [f64; 3]) -> Self {
-        self.payload = Some((mass_kg, cg_fraction, inertia));
+        let height = cg_fraction * self.suspension.payload_size_m[2];
+        self.suspension = self.suspension.with_payload(mass_kg, height, inertia);
         self
-    }
-
-    /// The study case this scenario is (no study-only options).
-    pub fn case(&self, label: impl Into<String>) -> Case {
-        let mut case = Case::new(label, &self.config, self.control);
-        case.payload = self.payload;
-        case.temperature_c = self.temperature_c;
-        case.characterization_c = self.characterization_c;
-        case
     }
 }
 
-/// What a running co-simulation reports to: progress, recorded frames. Every method has a
+/// What a running co-simulation reports to: progress, recorded frames, limit events. Every method has a
 /// default that ignores the report, so an observer implements only what it needs.
 pub trait Observer {
     /// Every this many steps the run builds a [`viewer::Frame`] and calls [`Observer::frame`]
@@ -79,6 +91,9 @@ pub trait Observer {
     fn frame(&mut self, _frame: &viewer::Frame) -> Result<()> {
         Ok(())
     }
+
+    /// A working limit crossed for the first time (5.5.3, 5.2.1.1), as it happens.
+    fn event(&mut self, _event: &Event) {}
 }
 
 /// The observer that ignores everything.
@@ -115,7 +130,7 @@ impl<'a> CoSim<'a> {
     /// use models::signals::{DisturbanceKind, synthesize};
     ///
     /// let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), 10.0, 1e-3, 1);
-    /// let scenario = Scenario::new("pyramid", Control::Skyhook);
+    /// let scenario = Scenario::new("pyramid", Control::Skyhook)?;
     /// let outcome = CoSim::builder(&scenario).floor(&floor).build()?.run(&mut ())?;
     /// println!("m8 = {:.3} g", outcome.metrics.display()[7]);
     /// # Ok::<(), cosim::CoSimError>(())
@@ -137,21 +152,7 @@ impl<'a> CoSim<'a> {
 
     /// Runs the co-simulation, reporting to `observer`.
     pub fn run(&self, observer: &mut dyn Observer) -> Result<RunOutcome> {
-        let case = self.scenario.case(&self.scenario.config);
-        let options = RunOptions { engine: self.engine, record_every: observer.frame_every() };
-        let steps = self.steps;
-        // The loop takes two callbacks; both reach the one observer, one at a time.
-        let observer = std::cell::RefCell::new(observer);
-        run(
-            &case,
-            self.floor,
-            self.floor.dt,
-            steps,
-            self.legs,
-            options,
-            |k| observer.borrow_mut().progress(k, steps),
-            |f| observer.borrow_mut().frame(f),
-        )
+        run(self.scenario, self.floor, self.steps, self.legs, self.engine, observer)
     }
 }
 

@@ -12,7 +12,7 @@
 //! use models::signals::{DisturbanceKind, synthesize};
 //!
 //! let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), 10.0, 1e-3, 1);
-//! let scenario = Scenario::new("pyramid", Control::Skyhook);
+//! let scenario = Scenario::new("pyramid", Control::Skyhook)?;
 //! let sim = CoSim::builder(&scenario)
 //!     .legs(Legs::InProcess)
 //!     .plant(Engine::Scene)

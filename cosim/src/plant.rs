@@ -5,7 +5,7 @@
 use crate::error::Result;
 use models::leg::LegInputs;
 use models::suspension::Suspension;
-use models::suspension::limits::{Event, LimitMonitor, LimitReading};
+use models::suspension::limits::LimitSample;
 use models::suspension::plant::RigidPlant;
 use models::suspension::reference::FloorMotion;
 use nalgebra::{Isometry3, UnitQuaternion, Vector3};
@@ -55,8 +55,9 @@ pub trait Plant {
     fn point_acceleration_in_cabinet(&self, p: &Vector3<f64>) -> Vector3<f64>;
     /// Displacement of point `p` from equilibrium [m].
     fn point_displacement(&self, p: &Vector3<f64>) -> Vector3<f64>;
-    /// The limits crossed so far (end stops, 5.5.3), checked after every step.
-    fn events(&self) -> &[Event];
+    /// The readings of the limit checks (end stops, 5.5.3) after the last step, into `out`'s
+    /// buffers.
+    fn limit_sample(&self, floor: &dyn FloorMotion, out: &mut LimitSample);
     /// Body positions for the recording.
     fn geometry(&self, floor: &dyn FloorMotion) -> Geometry;
 }
@@ -68,7 +69,6 @@ pub struct ReferencePlant {
     /// The springs preloaded for this payload's equilibrium (the plant's own assumption), for
     /// the limit checks and the recording.
     springs: Vec<scene::statics::Spring>,
-    monitor: LimitMonitor,
 }
 
 impl ReferencePlant {
@@ -78,10 +78,9 @@ impl ReferencePlant {
     pub fn new(sus: &Suspension, rest_forces: Vec<f64>) -> Result<Self> {
         let (springs, _) = scene::statics::balanced_springs(sus, &rest_forces)?;
         Ok(Self {
-            plant: RigidPlant::new(sus, rest_forces, true),
+            plant: RigidPlant::new(sus, rest_forces, true).ok_or_else(crate::run::singular_mass)?,
             sus: sus.clone(),
             springs,
-            monitor: LimitMonitor::new(sus),
         })
     }
 
@@ -117,19 +116,21 @@ impl Plant for ReferencePlant {
 
     fn step(&mut self, forces: &[f64], floor: &dyn FloorMotion, h: f64) -> Result<()> {
         self.plant.step(forces, floor, h);
-        let strokes: Vec<f64> = (0..self.sus.dampers.len())
-            .map(|i| self.plant.leg_inputs(i, floor, 0.0).stroke_m - self.sus.dampers[i].q_star_m)
-            .collect();
-        let (f, c) = (self.floor_pose(floor), self.pose());
-        let compressions: Vec<f64> = self.springs.iter().map(|s| s.compression(&f, &c)).collect();
-        let cg_rel = self.point_displacement(&self.sus.cg()) - f.translation.vector;
-        let reading = LimitReading {
-            stroke_from_mid_m: &strokes,
-            spring_compression_m: &compressions,
-            cg_offset_m: [cg_rel.x, cg_rel.y],
-        };
-        self.monitor.check(self.plant.time(), &reading);
         Ok(())
+    }
+
+    fn limit_sample(&self, floor: &dyn FloorMotion, out: &mut LimitSample) {
+        out.stroke_from_mid_m.clear();
+        out.stroke_from_mid_m.extend(
+            (0..self.sus.dampers.len()).map(|i| {
+                self.plant.leg_inputs(i, floor, 0.0).stroke_m - self.sus.dampers[i].q_star_m
+            }),
+        );
+        let (f, c) = (self.floor_pose(floor), self.pose());
+        out.spring_compression_m.clear();
+        out.spring_compression_m.extend(self.springs.iter().map(|s| s.compression(&f, &c)));
+        let cg_rel = self.point_displacement(&self.sus.cg()) - f.translation.vector;
+        out.cg_offset_m = [cg_rel.x, cg_rel.y];
     }
 
     fn point_acceleration(&self, p: &Vector3<f64>) -> Vector3<f64> {
@@ -142,10 +143,6 @@ impl Plant for ReferencePlant {
 
     fn point_displacement(&self, p: &Vector3<f64>) -> Vector3<f64> {
         self.plant.point_displacement(&(p - self.sus.cg()))
-    }
-
-    fn events(&self) -> &[Event] {
-        self.monitor.events()
     }
 
     fn geometry(&self, floor: &dyn FloorMotion) -> Geometry {
@@ -227,8 +224,8 @@ impl Plant for ScenePlant {
         self.scene.point_displacement(p)
     }
 
-    fn events(&self) -> &[Event] {
-        self.scene.events()
+    fn limit_sample(&self, _floor: &dyn FloorMotion, out: &mut LimitSample) {
+        self.scene.limit_sample(out)
     }
 
     fn geometry(&self, _floor: &dyn FloorMotion) -> Geometry {

@@ -2,10 +2,12 @@
 //! each leg's inputs, reads its force (direct feedthrough), steps the legs, applies the forces to
 //! the plant and steps it. Centralized Skyhook runs here and drives the legs in force-command mode.
 
+use crate::builder::{Observer, Scenario};
 use crate::error::{CoSimError, Result};
 use crate::legs::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
+use crate::observers::Limits;
 use crate::plant::{Engine, Plant, ReferencePlant, ScenePlant};
-use crate::study::{Case, Control, CornerRecord, suspension};
+use crate::study::{Control, CornerRecord};
 use models::control::{CentralizedSkyhook, Skyhook, sensors::CentralSignals};
 use models::leg::{DamperLeg, LegConfig, LegInputs};
 use models::metrics::{Metrics, ModeFrequencies};
@@ -68,14 +70,16 @@ pub fn rest_forces(sus: &Suspension, temperature_c: f64) -> Result<Vec<f64>> {
         .collect()
 }
 
-/// The reference plant of `case` (for the benchmark's export of its matrices).
-pub fn plant_for(case: &Case, sus: &Suspension) -> Result<RigidPlant> {
-    Ok(RigidPlant::new(sus, rest_forces(sus, case.temperature_c)?, false))
+/// The reference plant of `scenario` (for the benchmark's export of its matrices).
+pub fn plant_for(scenario: &Scenario) -> Result<RigidPlant> {
+    let sus = &scenario.suspension;
+    RigidPlant::new(sus, rest_forces(sus, scenario.temperature_c)?, false).ok_or_else(singular_mass)
 }
 
-/// The plant of `case` on `engine`.
-pub fn make_plant(engine: Engine, case: &Case, sus: &Suspension) -> Result<Box<dyn Plant>> {
-    let rest = rest_forces(sus, case.temperature_c)?;
+/// The plant of `scenario` on `engine`.
+pub fn make_plant(engine: Engine, scenario: &Scenario) -> Result<Box<dyn Plant>> {
+    let sus = &scenario.suspension;
+    let rest = rest_forces(sus, scenario.temperature_c)?;
     Ok(match engine {
         Engine::Scene => Box::new(ScenePlant::new(sus, &rest)?),
         Engine::Reference => Box::new(ReferencePlant::new(sus, rest)?),
@@ -102,15 +106,6 @@ pub fn layout(sus: &Suspension) -> Result<viewer::RunLayout> {
         max_current_a: phi_max,
         trail_scale: 10.0,
     })
-}
-
-/// How a run is made.
-#[derive(Debug, Clone, Copy)]
-pub struct RunOptions {
-    /// The plant.
-    pub engine: Engine,
-    /// Hand a frame to the recorder every this many steps (0: never).
-    pub record_every: usize,
 }
 
 /// What the one step loop ([`drive`]) advances: the plant coupled to its legs, or the
@@ -155,14 +150,11 @@ pub(crate) fn drive<S: Stepper>(
     Ok(record)
 }
 
-/// The leg units of `sus` under `case`'s control law: FMU instances of `fmu`, or the library in
+/// The leg units of `sus` under `scenario`'s control law: FMU instances of `fmu`, or the library in
 /// process.
-fn leg_units(
-    case: &Case,
-    sus: &Suspension,
-    fmu: Option<&DamperFmu>,
-) -> Result<Vec<Box<dyn LegUnit>>> {
-    let mode = case.control.leg_mode();
+fn leg_units(scenario: &Scenario, fmu: Option<&DamperFmu>) -> Result<Vec<Box<dyn LegUnit>>> {
+    let sus = &scenario.suspension;
+    let mode = scenario.control.leg_mode();
     let mode_value = fmu::variables::control_mode_value(&mode);
     let mut units: Vec<Box<dyn LegUnit>> = Vec::new();
     for d in &sus.dampers {
@@ -174,7 +166,7 @@ fn leg_units(
                         ("q_star_m".into(), d.q_star_m),
                         ("phi_max_a".into(), set.phi_max_a),
                         ("coil_lag_s".into(), set.coil_lag_s),
-                        ("characterization_temperature_c".into(), case.characterization_c),
+                        ("characterization_temperature_c".into(), scenario.characterization_c),
                     ],
                     control_mode: Some(mode_value),
                     dataset: Some(d.dataset_source.clone()),
@@ -187,7 +179,7 @@ fn leg_units(
                 mode,
                 phi_max_a: set.phi_max_a,
                 coil_lag_s: set.coil_lag_s,
-                characterization_temperature_c: case.characterization_c,
+                characterization_temperature_c: scenario.characterization_c,
             })?)),
         });
     }
@@ -296,10 +288,9 @@ impl Coupled<'_> {
     }
 }
 
-/// The plant of `case` on `engine` coupled to its legs, started on `floor`.
+/// The plant of `scenario` on `engine` coupled to its legs, started on `floor`.
 fn couple<'a>(
-    case: &Case,
-    sus: &'a Suspension,
+    scenario: &'a Scenario,
     floor: &'a FloorRecord,
     dt: f64,
     legs: Legs,
@@ -309,13 +300,14 @@ fn couple<'a>(
         Legs::Fmu(path) => Some(DamperFmu::load(path)?),
         Legs::InProcess => None,
     };
-    let units = leg_units(case, sus, fmu.as_ref())?;
-    let central = if case.control == Control::CentralSkyhook {
+    let sus = &scenario.suspension;
+    let units = leg_units(scenario, fmu.as_ref())?;
+    let central = if scenario.control == Control::CentralSkyhook {
         Some(CentralizedSkyhook::for_suspension(sus, Skyhook::default().gain_n_s_per_m)?)
     } else {
         None
     };
-    let mut plant = make_plant(engine, case, sus)?;
+    let mut plant = make_plant(engine, scenario)?;
     plant.start_on(floor);
     let corner = Vector3::from(
         sus.accelerometers.iter().find(|(n, _)| n == "top_corner").ok_or_else(no_top_corner)?.1,
@@ -327,7 +319,7 @@ fn couple<'a>(
         central,
         floor,
         sus,
-        temperature_c: case.temperature_c,
+        temperature_c: scenario.temperature_c,
         dt,
         corner,
         inputs: Vec::with_capacity(n),
@@ -337,44 +329,42 @@ fn couple<'a>(
     })
 }
 
-/// Runs `case` under `floor` for `steps` steps of `dt` on `options.engine`, calling `progress`
-/// with the step index and `on_frame` with every `options.record_every`-th state: the engine
-/// under [`crate::CoSim::run`], which every caller goes through.
+/// Runs `scenario` under `floor` for `steps` steps of `dt` on `engine`, reporting progress,
+/// every `observer.frame_every()`-th state and each limit event to `observer`: the engine under
+/// [`crate::CoSim::run`], which every caller goes through.
 pub(crate) fn run(
-    case: &Case,
+    scenario: &Scenario,
     floor: &FloorRecord,
-    dt: f64,
     steps: usize,
     legs: Legs,
-    options: RunOptions,
-    mut progress: impl FnMut(usize),
-    mut on_frame: impl FnMut(&viewer::Frame) -> Result<()>,
+    engine: Engine,
+    observer: &mut dyn Observer,
 ) -> Result<RunOutcome> {
-    if !(case.force_scale == 1.0 && case.damper_override.is_none() && case.central_gains.is_none())
-    {
-        return Err(CoSimError::Options("the co-simulation runs the legs' own dampers and the sized centralized gains: force scaling, damper overrides and gain overrides are study options".into()));
-    }
-    let sus = suspension(case)?;
+    let (sus, dt) = (&scenario.suspension, floor.dt);
     // Table 5.1's bands are centred on the modes of the plant's physics, which includes the
     // gravity (preload) stiffness on both engines.
     let modes = sus.modes_with(true).ok_or_else(singular_mass)?;
     let freqs = ModeFrequencies::from_modes(&modes).ok_or_else(|| {
         CoSimError::Configuration("the configuration lacks a mode of table 5.1".into())
     })?;
-    let mut system = couple(case, &sus, floor, dt, legs, options.engine)?;
+    let mut system = couple(scenario, floor, dt, legs, engine)?;
+    let mut limits = Limits::new(sus);
     let mut timings = Timings::default();
     let started = Instant::now();
-    if options.record_every > 0 {
-        on_frame(&system.frame(&Vector3::zeros()))?;
+    let every = observer.frame_every();
+    if every > 0 {
+        observer.frame(&system.frame(&Vector3::zeros()))?;
     }
     timings.recording_s += started.elapsed().as_secs_f64();
-    let every = options.record_every;
     let what = || "the co-simulation".to_string();
     let record = drive(&mut system, floor, steps, &what, &mut timings, |k, s| {
-        if every > 0 && (k + 1) % every == 0 {
-            on_frame(&s.frame(&s.corner().0))?;
+        for event in limits.check(s.plant.as_ref(), floor) {
+            observer.event(event);
         }
-        progress(k);
+        if every > 0 && (k + 1) % every == 0 {
+            observer.frame(&s.frame(&s.corner().0))?;
+        }
+        observer.progress(k, steps);
         Ok(())
     })?;
     timings.sensors_s += system.timings.sensors_s;
@@ -384,7 +374,7 @@ pub(crate) fn run(
     Ok(RunOutcome {
         metrics: record.metrics(dt, &freqs),
         mode_frequencies: freqs,
-        events: system.plant.events().to_vec(),
+        events: limits.into_events(),
         timings,
         central_gains: system.central.as_ref().map(|law| law.gains),
     })

@@ -8,7 +8,7 @@
 use crate::SceneError;
 use crate::sensors::LegReading;
 use crate::statics::{G, LegMass, Spring};
-use models::suspension::limits::{LimitMonitor, LimitReading};
+use models::suspension::limits::LimitSample;
 use models::suspension::reference::FloorMotion;
 use models::suspension::{DamperLink, LegLink, Suspension};
 use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
@@ -88,7 +88,18 @@ pub struct Scene {
     pub(crate) equilibrium_energy: (f64, f64),
     external: (Vector3<f64>, Vector3<f64>),
     pub(crate) readings: Vec<LegReading>,
-    monitor: LimitMonitor,
+    work: StepWorkspace,
+}
+
+/// Buffers a step reuses, so that stepping allocates nothing once they have grown.
+#[derive(Debug, Default)]
+struct StepWorkspace {
+    /// Each leg's stroke velocity at the start of the step.
+    qd0: Vec<f64>,
+    /// Each spring's force on the cabinet and its seat, world [N, m].
+    spring: Vec<(Vector3<f64>, Vector3<f64>)>,
+    /// Each leg's floor pivot and cabinet pin, world [m].
+    ends: Vec<(Vector3<f64>, Vector3<f64>)>,
 }
 
 pub(crate) fn to_glam(v: &Vector3<f64>) -> Vector {
@@ -383,7 +394,7 @@ impl Scene {
             equilibrium_energy: (0.0, 0.0),
             external: (Vector3::zeros(), Vector3::zeros()),
             readings: Vec::new(),
-            monitor: LimitMonitor::new(sus),
+            work: StepWorkspace::default(),
         };
         scene.equilibrium_energy = scene.raw_energies();
         scene.refresh_readings();
@@ -525,15 +536,17 @@ impl Scene {
         let dt = h / n as f64;
         self.world.integration_parameters.dt = dt;
         let v0 = self.velocity();
-        let qd0: Vec<f64> =
-            (0..self.legs.len()).map(|i| self.leg_reading(i).stroke_velocity_mps).collect();
+        // The workspace's buffers are reused from step to step: no allocation per step.
+        let mut work = std::mem::take(&mut self.work);
+        work.qd0.clear();
+        work.qd0.extend((0..self.legs.len()).map(|i| self.leg_reading(i).stroke_velocity_mps));
         for s in 0..n {
             let t1 = self.time + (s + 1) as f64 * dt;
             let (w, _, _) = floor.at(t1);
             if let Some(b) = self.world.bodies.get_mut(self.floor) {
                 b.set_next_kinematic_translation(Vector::new(w[0], w[1], w[2]));
             }
-            self.apply_forces(forces);
+            self.apply_forces(forces, &mut work);
             self.world.step();
             self.floor_offset = Vector3::from(w);
         }
@@ -544,41 +557,48 @@ impl Scene {
             (Vector3::new(acc[0], acc[1], acc[2]), Vector3::new(acc[3], acc[4], acc[5]));
         // Read every leg once: the stroke acceleration is the change of its rate over the step.
         self.refresh_readings();
-        for (i, qd) in qd0.iter().enumerate() {
+        for (i, qd) in work.qd0.iter().enumerate() {
             let a = (self.readings[i].stroke_velocity_mps - qd) / h;
             self.stroke_accel[i] = a;
             self.readings[i].stroke_acceleration_mps2 = a;
         }
+        self.work = work;
         if !acc.iter().chain(&v1).all(|x| x.is_finite()) {
             return Err(SceneError::Diverged {
                 time_s: self.time,
                 what: "cabinet velocity".into(),
             });
         }
-        let strokes: Vec<f64> = (0..self.legs.len())
-            .map(|i| self.leg_reading(i).stroke_m - self.legs[i].q_star)
-            .collect();
-        let compressions = self.spring_compressions();
-        let cg_rel = self.cg_position() - self.cg - self.floor_offset;
-        let reading = LimitReading {
-            stroke_from_mid_m: &strokes,
-            spring_compression_m: &compressions,
-            cg_offset_m: [cg_rel.x, cg_rel.y],
-        };
-        self.monitor.check(self.time, &reading);
         Ok(())
     }
 
-    fn apply_forces(&mut self, damper: &[f64]) {
+    /// The limit checks' readings after the last step (5.5.3, 5.2.1.1): strokes from mid-stroke,
+    /// spring compressions, the CG's horizontal offset from the floor; into `out`'s buffers.
+    pub fn limit_sample(&self, out: &mut LimitSample) {
+        out.stroke_from_mid_m.clear();
+        out.stroke_from_mid_m.extend(
+            (0..self.legs.len()).map(|i| self.leg_reading(i).stroke_m - self.legs[i].q_star),
+        );
+        let (f, c) = (self.floor_pose(), self.cabinet_pose());
+        out.spring_compression_m.clear();
+        out.spring_compression_m.extend(self.springs.iter().map(|s| s.compression(&f, &c)));
+        let cg_rel = self.cg_position() - self.cg - self.floor_offset;
+        out.cg_offset_m = [cg_rel.x, cg_rel.y];
+    }
+
+    /// Sets the spring, damper and external forces of one substep, through `work`'s buffers.
+    fn apply_forces(&mut self, damper: &[f64], work: &mut StepWorkspace) {
         let floor = self.floor_pose();
         let cabinet = self.cabinet_pose();
-        let spring: Vec<(Vector3<f64>, Vector3<f64>)> = self
-            .springs
-            .iter()
-            .map(|s| (s.force(&floor, &cabinet), cabinet.transform_point(&s.seat.into()).coords))
-            .collect();
-        let ends: Vec<(Vector3<f64>, Vector3<f64>)> =
-            (0..self.legs.len()).map(|i| self.leg_ends(i)).collect();
+        work.spring.clear();
+        work.spring.extend(
+            self.springs.iter().map(|s| {
+                (s.force(&floor, &cabinet), cabinet.transform_point(&s.seat.into()).coords)
+            }),
+        );
+        work.ends.clear();
+        work.ends.extend((0..self.legs.len()).map(|i| self.leg_ends(i)));
+        let (spring, ends) = (&work.spring, &work.ends);
         // Every dynamic body carries user forces only from this step (Rapier keeps them).
         let bodies = &mut self.world.bodies;
         for h in dynamic_handles(self.cabinet, &self.legs) {
@@ -589,7 +609,7 @@ impl Scene {
         }
         let cg = self.cg_position();
         if let Some(b) = self.world.bodies.get_mut(self.cabinet) {
-            for (f, at) in &spring {
+            for (f, at) in spring {
                 b.add_force_at_point(to_glam(f), to_glam(at), false);
             }
             b.add_force_at_point(to_glam(&self.external.0), to_glam(&cg), false);
@@ -609,10 +629,5 @@ impl Scene {
                 b.add_force_at_point(to_glam(&(-u * f)), to_glam(&d), false);
             }
         }
-    }
-
-    /// The limits crossed so far (end stops, 5.5.3).
-    pub fn events(&self) -> &[models::suspension::limits::Event] {
-        self.monitor.events()
     }
 }

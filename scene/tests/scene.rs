@@ -3,6 +3,7 @@
 //! conservation, forced response at small amplitude, and malformed scenes.
 
 use models::damper::{DamperDataSet, LumpedDamper, StrokeState};
+use models::suspension::limits::{LimitMonitor, LimitSample};
 use models::suspension::reference::{FloorMotion, StillFloor};
 use models::suspension::{Suspension, SuspensionSpec};
 use nalgebra::{DMatrix, Vector3};
@@ -75,10 +76,14 @@ fn starts_in_static_equilibrium_with_the_sag_of_5_8() {
         let (sus, dampers, rest) = setup(name);
         let mut scene = Scene::new(&sus, &rest, SceneOptions::default()).unwrap();
         let mut worst: f64 = 0.0;
+        // The working limits are watched from outside the scene, after every step.
+        let (mut limits, mut sample) = (LimitMonitor::new(&sus), LimitSample::default());
         for _ in 0..2000 {
             let f = zero_field_forces(&scene, &dampers);
             scene.step(&f, &StillFloor, 1e-3).unwrap();
             worst = worst.max(scene.point_displacement(&sus.cg()).norm());
+            scene.limit_sample(&mut sample);
+            limits.check(scene.time(), &sample.reading());
         }
         // Vertical balance of (5.8), summed over the N identical springs.
         let mut load = sus.payload.mass_kg * G;
@@ -109,7 +114,7 @@ fn starts_in_static_equilibrium_with_the_sag_of_5_8() {
             worst < 1e-4 * sag,
             "{name}: the cabinet moved {worst} m from its start (sag {sag} m)"
         );
-        assert!(scene.events().is_empty(), "{name}: {:?}", scene.events());
+        assert!(limits.events().is_empty(), "{name}: {:?}", limits.events());
     }
 }
 

@@ -258,7 +258,7 @@ impl Experiment {
             disturbance: models::signals::DisturbanceKind::Colored,
         };
         let floor = models::signals::synthesize(&settings.disturbance.spectrum(), 60.0, 1e-3, 1);
-        let scenario = Scenario::new(&case.config, case.control);
+        let scenario = Scenario::new(&case.config, case.control)?;
         Ok(Self { case, scenario, sus, settings, floor })
     }
 }
@@ -331,7 +331,7 @@ fn time_scene_cosim(e: &Experiment, fmu_path: &Path, dir: &Path) -> Result<Scene
 /// Seconds per simulated second of the experiment's 4-leg co-simulation driven by fmpy with a
 /// NumPy plant (exported into `dir`).
 fn time_fmpy_cosim(python: &Path, e: &Experiment, fmu_path: &Path, dir: &Path) -> Result<f64> {
-    let mut plant_json = cosim::run::plant_for(&e.case, &e.sus)?.export();
+    let mut plant_json = cosim::run::plant_for(&e.scenario)?.export();
     plant_json["dt"] = json!(1e-3);
     plant_json["floor"] = json!({"disp": e.floor.disp, "vel": e.floor.vel, "acc": e.floor.acc});
     let plant_path = dir.join("plant.json");

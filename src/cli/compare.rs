@@ -88,7 +88,7 @@ fn run_cases(
     cases
         .par_iter()
         .map(|(config, control)| {
-            let scenario = Scenario::new(config, *control).with_temperature(a.temperature);
+            let scenario = Scenario::new(config, *control)?.with_temperature(a.temperature)?;
             let legs = match packaged {
                 Some(t) => Legs::Fmu(&t.path),
                 None => Legs::InProcess,

@@ -8,7 +8,7 @@ use anyhow::{Context, Result, ensure};
 use clap::Args;
 use cosim::plant::Engine;
 use cosim::run::{Legs, RunOutcome, layout};
-use cosim::study::{Case, Control};
+use cosim::study::Control;
 use cosim::{CoSim, Observer};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -321,7 +321,7 @@ fn write_partial_json(
     path: &Path,
     a: &RunArgs,
     facts: &RunFacts,
-    case: &Case,
+    payload: Option<(f64, f64, [f64; 3])>,
     trajectory: &[Pose],
     outcome: &RunOutcome,
 ) -> Result<PathBuf> {
@@ -337,7 +337,7 @@ fn write_partial_json(
     "scenario": {
         "config": a.config, "control": a.control, "disturbance": floor_name, "duration_s": duration, "step_s": dt,
         "seed": a.floor.seed, "floor_scale": a.floor.scale, "temperature_c": a.temperature, "characterization_c": a.char_temperature,
-        "payload": case.payload, "legs": legs_label, "engine": a.engine, "record_hz": a.record_hz,
+        "payload": payload, "legs": legs_label, "engine": a.engine, "record_hz": a.record_hz,
     },
     "engine": a.engine,
     "rrd": rrd,
@@ -399,10 +399,13 @@ pub fn run(a: &RunArgs) -> Result<()> {
         a.record_hz
     );
     let base = config::suspension(&a.config, a.temperature)?;
-    let mut scenario = cosim::Scenario::new(&a.config, a.control).with_temperature(a.temperature);
-    scenario.characterization_c = a.char_temperature;
-    scenario.payload = a.payload.variant(&base)?;
-    let case = scenario.case(format!("{} {:?}", a.config, a.control));
+    let payload = a.payload.variant(&base)?;
+    let mut scenario = cosim::Scenario::from_suspension(base, a.control, a.temperature)
+        .with_characterization(a.char_temperature);
+    if let Some((mass, fraction, inertia)) = payload {
+        scenario = scenario.with_payload(mass, fraction, inertia);
+    }
+    let label = format!("{} {:?}", a.config, a.control);
     let (floor, _, floor_name) = a.floor.load()?;
     let dt = a.floor.dt;
     let duration = if a.floor.record.is_some() { floor.duration() } else { a.floor.duration };
@@ -414,9 +417,11 @@ pub fn run(a: &RunArgs) -> Result<()> {
         Legs::Fmu(p) => format!("FMU {}", p.display()),
     };
     let bar = progress_bar(steps);
-    let sus = cosim::study::adapt(base, &case)?;
-    let mut recorder =
-        if a.no_rrd { None } else { Some(viewer::RunRecorder::create(&a.rrd, &layout(&sus)?)?) };
+    let mut recorder = if a.no_rrd {
+        None
+    } else {
+        Some(viewer::RunRecorder::create(&a.rrd, &layout(&scenario.suspension)?)?)
+    };
     let record_every = ((1.0 / a.record_hz) / dt).round().max(1.0) as usize;
     let mut trajectory = Vec::new();
     let start = Instant::now();
@@ -432,7 +437,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
         &mut recorder,
         a.json.is_some().then_some(&mut trajectory),
         record_every,
-        &case.label,
+        &label,
     )?;
     bar.finish_and_clear();
     let wall = start.elapsed().as_secs_f64();
@@ -442,7 +447,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
     // are complete.
     let json_partial = match &a.json {
         Some(path) => {
-            let partial = write_partial_json(path, a, &facts, &case, &trajectory, &outcome)?;
+            let partial = write_partial_json(path, a, &facts, payload, &trajectory, &outcome)?;
             Some((partial, path.as_path()))
         }
         None => None,

@@ -1,7 +1,8 @@
 //! The working limits of a suspension as events, not silent clipping: damper end stops (±3 in of
 //! stroke about mid-stroke, 5.2.1.1) and the stability limits of 5.5.3 (spring deflection no
 //! larger than the coil's 5.68 in outer diameter; the CG inside the perimeter of the springs).
-//! Every plant (the reference plant and the Rapier scene) reports through one [`LimitMonitor`].
+//! Every plant (the reference plant and the Rapier scene) fills a [`LimitSample`] after each step,
+//! and one [`LimitMonitor`], outside the plants, turns the samples into events.
 
 use super::Suspension;
 use crate::units::INCH_M;
@@ -33,6 +34,29 @@ pub struct LimitReading<'a> {
     pub spring_compression_m: &'a [f64],
     /// The CG's horizontal displacement relative to the floor [m] (x, y).
     pub cg_offset_m: [f64; 2],
+}
+
+/// A plant's readings for the limit checks, in buffers a plant refills after every step (no
+/// allocation once they have grown to the suspension's size).
+#[derive(Debug, Clone, Default)]
+pub struct LimitSample {
+    /// Each damper's stroke from its mid-stroke q* [m].
+    pub stroke_from_mid_m: Vec<f64>,
+    /// Each spring's axial compression from its free length [m].
+    pub spring_compression_m: Vec<f64>,
+    /// The CG's horizontal displacement relative to the floor [m] (x, y).
+    pub cg_offset_m: [f64; 2],
+}
+
+impl LimitSample {
+    /// The sample as a reading.
+    pub fn reading(&self) -> LimitReading<'_> {
+        LimitReading {
+            stroke_from_mid_m: &self.stroke_from_mid_m,
+            spring_compression_m: &self.spring_compression_m,
+            cg_offset_m: self.cg_offset_m,
+        }
+    }
 }
 
 /// Watches the limits of one suspension and keeps the events.

@@ -140,6 +140,19 @@ impl DamperSpec {
 }
 
 impl DamperLink {
+    /// The damper as its configuration gives it.
+    pub fn spec(&self) -> DamperSpec {
+        DamperSpec {
+            name: self.name.clone(),
+            dataset: self.dataset_source.clone(),
+            q_star_m: self.q_star_m,
+            body_point: self.body_point,
+            floor_point: self.floor_point,
+            cylinder: self.cylinder,
+            rod: self.rod,
+        }
+    }
+
     /// Unit vector d̂₃ from D_i to d_i, the damper axis.
     pub fn axis(&self) -> Vector3<f64> {
         (Vector3::from(self.body_point) - Vector3::from(self.floor_point)).normalize()
@@ -365,16 +378,18 @@ impl Suspension {
     ) -> Result<Self, crate::damper::DataSetError> {
         let mut s = self.clone();
         for d in &mut s.dampers {
-            let spec = DamperSpec {
-                name: d.name.clone(),
-                dataset: dataset.name.clone(),
-                q_star_m: d.q_star_m,
-                body_point: d.body_point,
-                floor_point: d.floor_point,
-                cylinder: d.cylinder,
-                rod: d.rod,
-            };
+            let spec = DamperSpec { dataset: dataset.name.clone(), ..d.spec() };
             *d = spec.resolve(dataset.clone(), temperature_c)?;
+        }
+        Ok(s)
+    }
+
+    /// The same suspension with each damper's model at `temperature_c`, from the data set it
+    /// owns.
+    pub fn at_temperature(&self, temperature_c: f64) -> Result<Self, crate::damper::DataSetError> {
+        let mut s = self.clone();
+        for d in &mut s.dampers {
+            *d = d.spec().resolve(d.dataset.clone(), temperature_c)?;
         }
         Ok(s)
     }

@@ -27,17 +27,18 @@ pub struct RigidPlant {
 impl RigidPlant {
     /// The plant of `sus` at rest in static equilibrium, where each damper exerts
     /// `static_force[i]` (its zero-field force at q*, which the springs' preload balances).
-    /// With `geometric` the preload stiffness is included.
-    pub fn new(sus: &Suspension, static_force: Vec<f64>, geometric: bool) -> Self {
+    /// With `geometric` the preload stiffness is included. `None` when the generalized mass
+    /// matrix (4.9) is singular (a payload without mass or inertia).
+    pub fn new(sus: &Suspension, static_force: Vec<f64>, geometric: bool) -> Option<Self> {
         let cg = sus.cg();
         let mut stiffness = sus.spring_stiffness();
         if geometric {
             stiffness += sus.geometric_stiffness();
         }
         let mass = sus.mass_matrix();
-        Self {
+        Some(Self {
             mass,
-            mass_inv: mass.try_inverse().unwrap_or_else(Matrix6::zeros),
+            mass_inv: mass.try_inverse()?,
             stiffness,
             lambda: sus.dampers.iter().map(|d| d.lambda(&cg)).collect(),
             points: sus.dampers.iter().map(|d| Vector3::from(d.body_point) - cg).collect(),
@@ -47,7 +48,7 @@ impl RigidPlant {
             x: Vector6::zeros(),
             v: Vector6::zeros(),
             a: Vector6::zeros(),
-        }
+        })
     }
 
     fn lift(t: &[f64; 3]) -> Vector6<f64> {

@@ -345,7 +345,7 @@ fn default_runs(v: &mut Values) -> Result<()> {
         .into_par_iter()
         .map(|seed| {
             let floor = floor_seeded(Kind::ColoredDelivered, 1.0, seed)?;
-            run_in_process(&Scenario::new("pyramid", Control::Skyhook), &floor, Engine::Scene)
+            run_in_process(&Scenario::new("pyramid", Control::Skyhook)?, &floor, Engine::Scene)
                 .with_context(|| format!("the default run, seed {seed}"))
         })
         .collect::<Result<Vec<_>>>()?;
@@ -457,7 +457,7 @@ fn engine_runs(v: &mut Values, floors: &RunFloors) -> Result<()> {
     let results = jobs
         .par_iter()
         .map(|(key, engine, control, floor)| {
-            let out = run_in_process(&Scenario::new("pyramid", *control), floor, *engine)
+            let out = run_in_process(&Scenario::new("pyramid", *control)?, floor, *engine)
                 .with_context(|| key.clone())?;
             Ok((key.clone(), out))
         })
