@@ -17,6 +17,20 @@ pub const NAMES: [(&str, &str); 10] = [
     ("m10", "impingement: max. relative displacement"),
 ];
 
+/// `object` (a JSON object) with the metric fields every result carries: `metrics` (SI),
+/// `metrics_display` (g, in), `metrics_hat` and `metrics_hat_band_rms` (the band-RMS m̂),
+/// `metrics_hat_area_hz` (the m̂ of 6.4 as areas).
+pub fn with_metrics(mut object: Value, m: &Metrics) -> Value {
+    if let Value::Object(map) = &mut object {
+        map.insert("metrics".into(), si(m));
+        map.insert("metrics_display".into(), display(m));
+        map.insert("metrics_hat".into(), hat(m));
+        map.insert("metrics_hat_band_rms".into(), hat(m));
+        map.insert("metrics_hat_area_hz".into(), hat_area(m));
+    }
+    object
+}
+
 /// `{"m1": …, …}` in SI (m/s², m).
 pub fn si(m: &Metrics) -> Value {
     Value::Object(

@@ -8,7 +8,7 @@ use models::suspension::Suspension;
 use models::suspension::limits::LimitSample;
 use models::suspension::plant::RigidPlant;
 use models::suspension::reference::FloorMotion;
-use nalgebra::{Isometry3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Vector3};
 use serde::Serialize;
 
 /// Which plant a run couples to the legs.
@@ -85,10 +85,7 @@ impl ReferencePlant {
     }
 
     fn pose(&self) -> Isometry3<f64> {
-        let x = self.plant.displacement();
-        let rot = UnitQuaternion::from_scaled_axis(Vector3::new(x[3], x[4], x[5]));
-        let cg = self.sus.cg();
-        Isometry3::from_parts((cg + Vector3::new(x[0], x[1], x[2]) - rot * cg).into(), rot)
+        models::suspension::cabinet_pose(&self.sus.cg(), &self.plant.displacement())
     }
 
     fn floor_pose(&self, floor: &dyn FloorMotion) -> Isometry3<f64> {

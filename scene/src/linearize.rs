@@ -8,7 +8,7 @@
 use crate::Scene;
 use crate::statics::G;
 use models::suspension::skew;
-use nalgebra::{DMatrix, Isometry3, Matrix3, Matrix3x6, Matrix6, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{DMatrix, Isometry3, Matrix3, Matrix3x6, Matrix6, Vector3, Vector6};
 
 /// M, K and C of `M ẍ + C ẋ + K x = 0` about the equilibrium, in the coordinates of (4.1):
 /// CG displacement and small rotation [x, y, z, φ, θ, ψ], global axes.
@@ -52,9 +52,8 @@ impl Scene {
     /// `x` (CG translation, rotation vector) and moving with `v` = [v_CG; ω], the floor at rest
     /// and each leg quasi-static.
     fn generalized_force(&self, x: &Vector6<f64>, v: &Vector6<f64>) -> Vector6<f64> {
-        let rot = UnitQuaternion::from_scaled_axis(Vector3::new(x[3], x[4], x[5]));
+        let pose = models::suspension::cabinet_pose(&self.cg, &(*x).into());
         let cg = self.cg + Vector3::new(x[0], x[1], x[2]);
-        let pose = Isometry3::from_parts((cg - rot * self.cg).into(), rot);
         let floor = Isometry3::identity();
         let (lin, ang) = (Vector3::new(v[0], v[1], v[2]), Vector3::new(v[3], v[4], v[5]));
         let mut f = Vector3::new(0.0, 0.0, -G * self.mass_kg);

@@ -139,13 +139,7 @@ pub fn balanced_springs(
         .map(|s| {
             let axis = Vector3::from(s.axis).normalize();
             let seat = Vector3::from(s.body_point);
-            Spring::new(
-                seat + axis * s.preload_compression_m,
-                seat,
-                axis,
-                s.axial_n_per_m,
-                s.lateral_n_per_m,
-            )
+            Spring::new(s.free_end(), seat, axis, s.axial_n_per_m, s.lateral_n_per_m)
         })
         .collect();
     let id = Isometry3::identity();

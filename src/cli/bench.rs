@@ -261,6 +261,16 @@ impl Experiment {
         let scenario = Scenario::new(&case.config, case.control)?;
         Ok(Self { case, scenario, sus, settings, floor })
     }
+
+    /// The experiment's 60 s co-simulation with `legs` on `engine`.
+    fn cosim<'a>(
+        &'a self,
+        legs: cosim::run::Legs<'a>,
+        engine: cosim::plant::Engine,
+    ) -> Result<CoSim<'a>> {
+        let sim = CoSim::builder(&self.scenario).legs(legs).plant(engine).floor(&self.floor);
+        Ok(sim.duration(60.0).build()?)
+    }
 }
 
 /// Real-time factors of the experiment's co-simulation on the reference plant, through the FMUs
@@ -273,13 +283,7 @@ fn time_reference_cosim(e: &Experiment, fmu_path: &Path) -> Result<[f64; 2]> {
         [cosim::run::Legs::Fmu(fmu_path), cosim::run::Legs::InProcess].into_iter().enumerate()
     {
         let start = Instant::now();
-        let sim = CoSim::builder(&e.scenario)
-            .legs(legs)
-            .plant(cosim::plant::Engine::Reference)
-            .floor(&e.floor)
-            .duration(60.0)
-            .build()?;
-        sim.run(&mut ())?;
+        e.cosim(legs, cosim::plant::Engine::Reference)?.run(&mut ())?;
         rtf[k] = 60.0 / start.elapsed().as_secs_f64();
     }
     Ok(rtf)
@@ -308,12 +312,7 @@ fn time_scene_cosim(e: &Experiment, fmu_path: &Path, dir: &Path) -> Result<Scene
         let rrd = dir.join(format!("bench{k}.rrd"));
         let start = Instant::now();
         let mut recorder = viewer::RunRecorder::create(&rrd, &cosim::run::layout(&e.sus)?)?;
-        let sim = CoSim::builder(&e.scenario)
-            .legs(legs)
-            .plant(cosim::plant::Engine::Scene)
-            .floor(&e.floor)
-            .duration(60.0)
-            .build()?;
+        let sim = e.cosim(legs, cosim::plant::Engine::Scene)?;
         let outcome = sim.run(&mut Recording::new(&mut recorder, 10))?;
         let finish = Instant::now();
         recorder.finish(&crate::metrics_table::markdown(&outcome.metrics, &outcome.events))?;

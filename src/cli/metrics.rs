@@ -161,12 +161,8 @@ pub fn run(a: &MetricsArgs) -> Result<()> {
         let v = serde_json::json!({
             "response": a.response.display().to_string(),
             "mode_frequencies_hz": freqs,
-            "metrics": metrics_table::si(&m),
-            "metrics_display": metrics_table::display(&m),
-            "metrics_hat": metrics_table::hat(&m),
-            "metrics_hat_band_rms": metrics_table::hat(&m),
-            "metrics_hat_area_hz": metrics_table::hat_area(&m),
         });
+        let v = metrics_table::with_metrics(v, &m);
         super::write_json(path, &v)?;
     }
     if let Some(path) = &a.radar {

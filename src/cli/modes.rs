@@ -182,15 +182,7 @@ fn write_recording(path: &Path, sus: &Suspension, report: &ModesReport) -> Resul
         cabinet_box_center_m: sus.payload_box_center_m,
         cg_m: sus.payload.cg_m,
         legs: sus.dampers.iter().map(|d| (d.floor_point, d.body_point)).collect(),
-        springs: sus
-            .springs
-            .iter()
-            .map(|s| {
-                let free: [f64; 3] =
-                    std::array::from_fn(|k| s.body_point[k] + s.axis[k] * s.preload_compression_m);
-                (free, s.body_point)
-            })
-            .collect(),
+        springs: sus.springs.iter().map(|s| (s.free_end().into(), s.body_point)).collect(),
         amplitude_m: 0.15,
         frames_per_cycle: 48,
     };

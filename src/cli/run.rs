@@ -343,17 +343,13 @@ fn write_partial_json(
     "rrd": rrd,
     "trajectory": trajectory,
     "mode_frequencies_hz": outcome.mode_frequencies,
-    "metrics": metrics_table::si(&outcome.metrics),
-    "metrics_display": metrics_table::display(&outcome.metrics),
-    "metrics_hat": metrics_table::hat(&outcome.metrics),
-    "metrics_hat_band_rms": metrics_table::hat(&outcome.metrics),
-    "metrics_hat_area_hz": metrics_table::hat_area(&outcome.metrics),
     "events": outcome.events,
     "central_gains": outcome.central_gains.as_ref().map(crate::cli::study::central_gains_json),
     "wall_time_s": wall,
     "timings": outcome.timings,
     "sim_time_s": duration,
     });
+    let v = metrics_table::with_metrics(v, &outcome.metrics);
     super::write_json(&partial, &v)?;
     Ok(partial)
 }

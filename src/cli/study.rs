@@ -254,17 +254,13 @@ fn write_results(
     let cases: Vec<serde_json::Value> = results
         .iter()
         .map(|r| {
-            serde_json::json!({
+            let case = serde_json::json!({
                 "label": r.label,
                 "mode_frequencies_hz": r.mode_frequencies_hz,
                 "effectiveness_mean": r.effectiveness_mean,
-                "metrics": metrics_table::si(&r.metrics),
-                "metrics_display": metrics_table::display(&r.metrics),
-                "metrics_hat": metrics_table::hat(&r.metrics),
-                "metrics_hat_band_rms": metrics_table::hat(&r.metrics),
-                "metrics_hat_area_hz": metrics_table::hat_area(&r.metrics),
                 "central_gains": r.central_gains.as_ref().map(central_gains_json),
-            })
+            });
+            metrics_table::with_metrics(case, &r.metrics)
         })
         .collect();
     let v = serde_json::json!({"study": name(study), "engine": "reference", "settings": settings, "cases": cases});

@@ -16,7 +16,7 @@ mod urdf;
 pub use modes::{Mode, ModeKind};
 pub use urdf::SuspensionError;
 
-use nalgebra::{DMatrix, Matrix3, Matrix6, RowVector6, Vector3};
+use nalgebra::{DMatrix, Isometry3, Matrix3, Matrix6, RowVector6, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// The rigid payload.
@@ -43,6 +43,23 @@ pub struct CoilSpring {
     pub lateral_n_per_m: f64,
     /// Static compression δ_s along the axis at equilibrium [m] (5.8).
     pub preload_compression_m: f64,
+}
+
+impl CoilSpring {
+    /// The spring's free end in the payload frame [m]: the seat moved along the axis by the
+    /// static compression δ_s (5.8), where the floor holds the spring.
+    pub fn free_end(&self) -> Vector3<f64> {
+        let axis = Vector3::from(self.axis).normalize();
+        Vector3::from(self.body_point) + axis * self.preload_compression_m
+    }
+}
+
+/// The cabinet frame's pose for the generalized displacement x̄ = [x, y, z, φ, θ, ψ] (4.1) of a
+/// CG at `cg` (payload frame): the CG translated by [x, y, z], the cabinet turned about it by the
+/// rotation vector [φ, θ, ψ] — the small-angle coordinates read as a finite rotation.
+pub fn cabinet_pose(cg: &Vector3<f64>, x: &[f64; 6]) -> Isometry3<f64> {
+    let rot = UnitQuaternion::from_scaled_axis(Vector3::new(x[3], x[4], x[5]));
+    Isometry3::from_parts((cg + Vector3::new(x[0], x[1], x[2]) - rot * cg).into(), rot)
 }
 
 /// Mass properties of one rigid link of a damper leg (the cylinder or the rod), in the link's
