@@ -153,8 +153,8 @@ impl Plant for ReferencePlant {
                 .iter()
                 .map(|d| {
                     (
-                        f.transform_point(&d.floor_point.into()).coords,
-                        pose.transform_point(&d.body_point.into()).coords,
+                        f.transform_point(&d.floor_point).coords,
+                        pose.transform_point(&d.body_point).coords,
                     )
                 })
                 .collect(),

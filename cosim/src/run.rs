@@ -309,9 +309,13 @@ fn couple<'a>(
     };
     let mut plant = make_plant(engine, scenario)?;
     plant.start_on(floor);
-    let corner = Vector3::from(
-        sus.accelerometers.iter().find(|(n, _)| n == "top_corner").ok_or_else(no_top_corner)?.1,
-    );
+    let corner = sus
+        .accelerometers
+        .iter()
+        .find(|(n, _)| n == "top_corner")
+        .ok_or_else(no_top_corner)?
+        .1
+        .coords;
     let n = units.len();
     Ok(Coupled {
         plant,

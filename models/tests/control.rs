@@ -5,7 +5,7 @@ use models::control::{
     delegate, gamma_matrix, sensors::LegSignals,
 };
 use models::damper::{DamperDataSet, LumpedDamper, StrokeState};
-use nalgebra::{DMatrix, DVector, Vector3, Vector6};
+use nalgebra::{DMatrix, DVector, Point3, Vector3, Vector6};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -129,8 +129,8 @@ fn centralized_search_matches_brute_force() {
         for _ in 0..300 {
             let legs: Vec<LegGeometry> = (0..n)
                 .map(|_| LegGeometry {
-                    body_point: std::array::from_fn(|_| rng.random_range(-0.6..0.6)),
-                    floor_point: std::array::from_fn(|_| rng.random_range(-0.6..0.6)),
+                    body_point: Point3::from(std::array::from_fn(|_| rng.random_range(-0.6..0.6))),
+                    floor_point: Point3::from(std::array::from_fn(|_| rng.random_range(-0.6..0.6))),
                 })
                 .collect();
             let gamma = gamma_matrix(&legs).unwrap();
@@ -163,23 +163,30 @@ fn centralized_search_matches_brute_force() {
 #[test]
 fn gamma_maps_axial_forces_to_the_resultant_wrench() {
     let legs = [
-        LegGeometry { body_point: [0.5, 0.2, -0.4], floor_point: [0.1, 0.2, -0.8] },
-        LegGeometry { body_point: [-0.5, -0.2, -0.4], floor_point: [-0.5, 0.3, -0.9] },
+        LegGeometry {
+            body_point: Point3::from([0.5, 0.2, -0.4]),
+            floor_point: Point3::from([0.1, 0.2, -0.8]),
+        },
+        LegGeometry {
+            body_point: Point3::from([-0.5, -0.2, -0.4]),
+            floor_point: Point3::from([-0.5, 0.3, -0.9]),
+        },
     ];
     let gamma = gamma_matrix(&legs).unwrap();
     let forces = [120.0, -80.0];
     let wrench = &gamma * DVector::from_column_slice(&forces);
     let (mut f, mut m) = (Vector3::zeros(), Vector3::zeros());
     for (leg, fi) in legs.iter().zip(forces) {
-        let p = Vector3::from(leg.body_point);
-        let u = (p - Vector3::from(leg.floor_point)).normalize();
+        let p = leg.body_point.coords;
+        let u = (p - leg.floor_point.coords).normalize();
         f += u * fi;
         m += p.cross(&(u * fi));
     }
     for k in 0..3 {
         assert!((wrench[k] - f[k]).abs() < 1e-12 && (wrench[k + 3] - m[k]).abs() < 1e-12);
     }
-    let degenerate = [LegGeometry { body_point: [0.0; 3], floor_point: [0.0; 3] }];
+    let degenerate =
+        [LegGeometry { body_point: Point3::from([0.0; 3]), floor_point: Point3::from([0.0; 3]) }];
     assert!(gamma_matrix(&degenerate).is_err());
 }
 
@@ -190,7 +197,10 @@ fn gamma_maps_axial_forces_to_the_resultant_wrench() {
 fn centralized_ties_spread_the_load() {
     let legs: Vec<LegGeometry> = [(0.3, 0.3), (-0.3, 0.3), (-0.3, -0.3), (0.3, -0.3)]
         .iter()
-        .map(|&(x, y)| LegGeometry { body_point: [x, y, -0.7], floor_point: [x, y, -1.2] })
+        .map(|&(x, y)| LegGeometry {
+            body_point: Point3::from([x, y, -0.7]),
+            floor_point: Point3::from([x, y, -1.2]),
+        })
         .collect();
     let gamma = gamma_matrix(&legs).unwrap();
     let nu = Vector6::new(0.0, 0.0, -1000.0, 0.0, 0.0, 0.0);

@@ -3,13 +3,13 @@
 use models::control::{LegGeometry, gamma_matrix};
 use models::damper::DamperDataSet;
 use models::suspension::{CoilSpring, DamperLink, Payload, Suspension, SuspensionSpec};
-use nalgebra::{DMatrix, SymmetricEigen, Vector3};
+use nalgebra::{DMatrix, Point3, SymmetricEigen, Vector3};
 
 fn payload(m: f64) -> Payload {
     Payload {
         mass_kg: m,
         inertia_kg_m2: [[200.0, 0.0, 0.0], [0.0, 214.0, 0.0], [0.0, 0.0, 68.0]],
-        cg_m: [0.0; 3],
+        cg_m: Point3::origin(),
     }
 }
 
@@ -23,8 +23,8 @@ fn damper(body_point: [f64; 3], floor_point: [f64; 3], k_d0: f64, c_po0: f64) ->
         dataset_source: "gse".into(),
         dataset: DamperDataSet::builtin("gse").unwrap(),
         q_star_m: -0.0762,
-        body_point,
-        floor_point,
+        body_point: body_point.into(),
+        floor_point: floor_point.into(),
         k_d0,
         c_po0,
         m_f0: 0.0,
@@ -53,7 +53,7 @@ fn symmetric() -> Suspension {
     let (a, b, h, r, l) = (0.9, 0.3, 0.33, 0.25, 0.3);
     let springs = [(a, b), (a, -b), (-a, b), (-a, -b)]
         .map(|(x, y)| CoilSpring {
-            body_point: [x, y, -h],
+            body_point: Point3::new(x, y, -h),
             axis: [0.0, 0.0, 1.0],
             axial_n_per_m: 19.6e3,
             lateral_n_per_m: 8.9e3,
@@ -75,7 +75,7 @@ fn symmetric() -> Suspension {
 fn one_leg_vertical_case_is_the_textbook_oscillator() {
     let (m, k, kd, c) = (136.0, 19.6e3, 1e4, 500.0);
     let spring = CoilSpring {
-        body_point: [0.0, 0.0, -0.3],
+        body_point: Point3::new(0.0, 0.0, -0.3),
         axis: [0.0, 0.0, 1.0],
         axial_n_per_m: k,
         lateral_n_per_m: 0.0,
@@ -169,12 +169,12 @@ fn urdf_configurations_are_in_static_equilibrium() {
         for s in &sus.springs {
             let f = Vector3::from(s.axis) * s.axial_n_per_m * s.preload_compression_m;
             force += f;
-            moment += (Vector3::from(s.body_point) - cg).cross(&f);
+            moment += (s.body_point.coords - cg).cross(&f);
         }
         for d in &sus.dampers {
             let f = d.axis() * (-d.k_d0 * d.q_star_m); // (4.22) at rest, f0 = 0 for gse
             force += f;
-            moment += (Vector3::from(d.body_point) - cg).cross(&f);
+            moment += (d.body_point.coords - cg).cross(&f);
         }
         let weight = sus.payload.mass_kg * 9.81;
         assert!((force - Vector3::new(0.0, 0.0, weight)).norm() < 1e-3 * weight, "{name}: {force}");
@@ -401,7 +401,7 @@ fn decentralized_skyhook_generalized_damping_matches_the_leg_law() {
             let v = nalgebra::Vector6::from(v);
             let mut sum = nalgebra::Vector6::zeros();
             for leg in &sus.dampers {
-                let top = Vector3::from(leg.body_point) - cg;
+                let top = leg.body_point.coords - cg;
                 let omega = Vector3::new(v[3], v[4], v[5]);
                 let z_dot = v[2] + omega.cross(&top).z;
                 let signals = LegSignals { vel_z_mps: z_dot, ..Default::default() };

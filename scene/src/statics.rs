@@ -138,7 +138,7 @@ pub fn balanced_springs(
         .iter()
         .map(|s| {
             let axis = Vector3::from(s.axis).normalize();
-            let seat = Vector3::from(s.body_point);
+            let seat = s.body_point.coords;
             Spring::new(s.free_end(), seat, axis, s.axial_n_per_m, s.lateral_n_per_m)
         })
         .collect();
@@ -151,7 +151,7 @@ pub fn balanced_springs(
         moment += (s.seat - cg).cross(&f);
     }
     for (d, &rest) in sus.dampers.iter().zip(rest_forces) {
-        let (pivot, pin) = (Vector3::from(d.floor_point), Vector3::from(d.body_point));
+        let (pivot, pin) = (d.floor_point.coords, d.body_point.coords);
         let f = LegMass::of(d).pin_force(&pivot, &pin, rest);
         force += f;
         moment += (pin - cg).cross(&f);

@@ -176,8 +176,8 @@ fn validated_inertia(
 fn checked_legs(sus: &Suspension) -> Result<Vec<CheckedLeg<'_>>, SceneError> {
     let mut legs_geo = Vec::new();
     for d in &sus.dampers {
-        let pivot = Vector3::from(d.floor_point);
-        let pin = Vector3::from(d.body_point);
+        let pivot = d.floor_point.coords;
+        let pin = d.body_point.coords;
         let len = (pin - pivot).norm();
         if len.is_nan() || len <= 1e-6 {
             return Err(SceneError::ZeroLengthLeg { leg: d.name.clone() });
@@ -381,11 +381,7 @@ impl Scene {
             rest_forces: rest_forces.to_vec(),
             damper_stiffness: sus.dampers.iter().map(|d| d.k_d0).collect(),
             damper_damping: sus.dampers.iter().map(|d| d.c_po0).collect(),
-            accelerometers: sus
-                .accelerometers
-                .iter()
-                .map(|(n, p)| (n.clone(), Vector3::from(*p)))
-                .collect(),
+            accelerometers: sus.accelerometers.iter().map(|(n, p)| (n.clone(), p.coords)).collect(),
             preload_correction_m,
             time: 0.0,
             floor_offset: Vector3::zeros(),

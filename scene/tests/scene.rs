@@ -6,7 +6,7 @@ use models::damper::{DamperDataSet, LumpedDamper, StrokeState};
 use models::suspension::limits::{LimitMonitor, LimitSample};
 use models::suspension::reference::{FloorMotion, StillFloor};
 use models::suspension::{Suspension, SuspensionSpec};
-use nalgebra::{DMatrix, Vector3};
+use nalgebra::DMatrix;
 use scene::statics::G;
 use scene::{Scene, SceneError, SceneOptions};
 
@@ -88,7 +88,7 @@ fn starts_in_static_equilibrium_with_the_sag_of_5_8() {
         // Vertical balance of (5.8), summed over the N identical springs.
         let mut load = sus.payload.mass_kg * G;
         for (d, f) in sus.dampers.iter().zip(&rest) {
-            let (pivot, pin) = (Vector3::from(d.floor_point), Vector3::from(d.body_point));
+            let (pivot, pin) = (d.floor_point.coords, d.body_point.coords);
             let len = (pin - pivot).norm();
             let u = (pin - pivot) / len;
             let axial = f - d.rod.mass_kg * G * u.z;
@@ -126,7 +126,7 @@ fn reference_undamped(sus: &Suspension) -> (Vec<f64>, DMatrix<f64>) {
     let cg = sus.cg();
     let mut mass = sus.mass_matrix() + sus.damper_inertia();
     for d in &sus.dampers {
-        let (pivot, pin) = (Vector3::from(d.floor_point), Vector3::from(d.body_point));
+        let (pivot, pin) = (d.floor_point.coords, d.body_point.coords);
         let len = (pin - pivot).norm();
         let legs = scene::statics::LegMass::of(d);
         let mut e = nalgebra::Matrix3x6::zeros();

@@ -180,9 +180,9 @@ fn write_recording(path: &Path, sus: &Suspension, report: &ModesReport) -> Resul
         name: sus.name.clone(),
         cabinet_size_m: sus.payload_size_m,
         cabinet_box_center_m: sus.payload_box_center_m,
-        cg_m: sus.payload.cg_m,
-        legs: sus.dampers.iter().map(|d| (d.floor_point, d.body_point)).collect(),
-        springs: sus.springs.iter().map(|s| (s.free_end().into(), s.body_point)).collect(),
+        cg_m: sus.payload.cg_m.into(),
+        legs: sus.dampers.iter().map(|d| (d.floor_point.into(), d.body_point.into())).collect(),
+        springs: sus.springs.iter().map(|s| (s.free_end().into(), s.body_point.into())).collect(),
         amplitude_m: 0.15,
         frames_per_cycle: 48,
     };

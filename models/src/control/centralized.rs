@@ -5,7 +5,7 @@
 use super::Skyhook;
 use super::sensors::CentralSignals;
 use crate::suspension::Suspension;
-use nalgebra::{DMatrix, DVector, Vector3, Vector6};
+use nalgebra::{DMatrix, DVector, Point3, Vector6};
 use serde::Serialize;
 
 /// Largest number of dampers the 2^N search accepts (65 536 combinations).
@@ -43,12 +43,12 @@ pub enum ControlError {
 
 /// Attachment geometry of one damper at static equilibrium, in the global frame with the origin
 /// at the body's CG: `body_point` is d_i, `floor_point` is D_i [m].
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LegGeometry {
     /// Upper attachment d_i relative to the CG [m].
-    pub body_point: [f64; 3],
+    pub body_point: Point3<f64>,
     /// Lower attachment D_i relative to the CG [m].
-    pub floor_point: [f64; 3],
+    pub floor_point: Point3<f64>,
 }
 
 /// The (6 × N) Jacobian Γ of (4.98): column i is `[u_i; p_i × u_i]`, with u_i the unit vector from
@@ -56,8 +56,8 @@ pub struct LegGeometry {
 pub fn gamma_matrix(legs: &[LegGeometry]) -> Result<DMatrix<f64>, ControlError> {
     let mut g = DMatrix::zeros(6, legs.len());
     for (i, leg) in legs.iter().enumerate() {
-        let p = Vector3::from(leg.body_point);
-        let l = p - Vector3::from(leg.floor_point);
+        let p = leg.body_point.coords;
+        let l = p - leg.floor_point.coords;
         let len = l.norm();
         if len.is_nan() || len <= 0.0 {
             return Err(ControlError::DegenerateDamper(i));

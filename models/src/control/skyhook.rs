@@ -2,7 +2,7 @@
 
 use super::{clip, sensors::LegSignals};
 use crate::suspension::Suspension;
-use nalgebra::{Matrix6, RowVector6, Vector3};
+use nalgebra::{Matrix6, RowVector6};
 use serde::{Deserialize, Serialize};
 
 /// Decentralized Skyhook: damp the absolute vertical velocity of the upper attachment point.
@@ -50,7 +50,7 @@ impl Skyhook {
         sus.dampers
             .iter()
             .map(|d| {
-                let p = Vector3::from(d.body_point) - cg;
+                let p = d.body_point.coords - cg;
                 // e_zᵀ [I −P] ẋ̄ = ż + φ̇ p_y − θ̇ p_x.
                 let vertical = RowVector6::new(0.0, 0.0, 1.0, p.y, -p.x, 0.0);
                 d.lambda(&cg).transpose() * vertical * self.gain_n_s_per_m

@@ -6,7 +6,6 @@
 
 use super::Suspension;
 use crate::units::INCH_M;
-use nalgebra::Vector3;
 use serde::Serialize;
 
 /// Half the damper stroke about mid-stroke [m] (5.2.1.1: 6 in in all).
@@ -75,7 +74,7 @@ impl LimitMonitor {
         // No springs, no perimeter to leave.
         let perimeter = (!sus.springs.is_empty()).then(|| {
             sus.springs.iter().fold((0.0f64, 0.0f64), |(x, y), s| {
-                let p = Vector3::from(s.body_point) - cg;
+                let p = s.body_point.coords - cg;
                 (x.max(p.x.abs()), y.max(p.y.abs()))
             })
         });

@@ -16,25 +16,25 @@ mod urdf;
 pub use modes::{Mode, ModeKind};
 pub use urdf::SuspensionError;
 
-use nalgebra::{DMatrix, Isometry3, Matrix3, Matrix6, RowVector6, UnitQuaternion, Vector3};
+use nalgebra::{DMatrix, Isometry3, Matrix3, Matrix6, Point3, RowVector6, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// The rigid payload.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Payload {
     /// Mass m [kg].
     pub mass_kg: f64,
     /// Inertia tensor about the CG in body axes [kg m²] (the I_ij of 4.9).
     pub inertia_kg_m2: [[f64; 3]; 3],
     /// Position of the CG in the payload link frame [m].
-    pub cg_m: [f64; 3],
+    pub cg_m: Point3<f64>,
 }
 
 /// One coil spring: constant axial and lateral stiffness in its own frame (4.12).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CoilSpring {
     /// Seat k_i on the body, in the payload frame [m].
-    pub body_point: [f64; 3],
+    pub body_point: Point3<f64>,
     /// Spring axis k̂₃ in global coordinates (unit vector).
     pub axis: [f64; 3],
     /// Axial stiffness k_a [N/m].
@@ -50,7 +50,7 @@ impl CoilSpring {
     /// static compression δ_s (5.8), where the floor holds the spring.
     pub fn free_end(&self) -> Vector3<f64> {
         let axis = Vector3::from(self.axis).normalize();
-        Vector3::from(self.body_point) + axis * self.preload_compression_m
+        self.body_point.coords + axis * self.preload_compression_m
     }
 }
 
@@ -77,7 +77,7 @@ pub struct LegLink {
 
 /// One MR damper as the configuration gives it: attachment geometry, leg links and its data set
 /// by name. [`SuspensionSpec::resolve`] turns it into a [`DamperLink`].
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct DamperSpec {
     /// Name of the leg.
     pub name: String,
@@ -86,9 +86,9 @@ pub struct DamperSpec {
     /// Static stroke q* [m] (4.22).
     pub q_star_m: f64,
     /// Upper attachment d_i on the body, in the payload frame [m].
-    pub body_point: [f64; 3],
+    pub body_point: Point3<f64>,
     /// Lower attachment D_i on the floor, in the payload frame at equilibrium [m].
-    pub floor_point: [f64; 3],
+    pub floor_point: Point3<f64>,
     /// The leg's cylinder link (with its universal joint's cross lumped in), from the URDF.
     pub cylinder: LegLink,
     /// The leg's rod link, from the URDF.
@@ -97,7 +97,7 @@ pub struct DamperSpec {
 
 /// One MR damper of a resolved suspension: its geometry, the data set it owns, and its
 /// current-quadratic model and zero-field linear parameters at the suspension's temperature.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct DamperLink {
     /// Name of the leg.
     pub name: String,
@@ -108,9 +108,9 @@ pub struct DamperLink {
     /// Static stroke q* [m] (4.22).
     pub q_star_m: f64,
     /// Upper attachment d_i on the body, in the payload frame [m].
-    pub body_point: [f64; 3],
+    pub body_point: Point3<f64>,
     /// Lower attachment D_i on the floor, in the payload frame at equilibrium [m].
-    pub floor_point: [f64; 3],
+    pub floor_point: Point3<f64>,
     /// Zero-field stiffness k_d,0 [N/m] (4.33).
     pub k_d0: f64,
     /// Zero-field post-yield damping c_po,0 [N s/m] (4.33).
@@ -172,14 +172,14 @@ impl DamperLink {
 
     /// Unit vector d̂₃ from D_i to d_i, the damper axis.
     pub fn axis(&self) -> Vector3<f64> {
-        (Vector3::from(self.body_point) - Vector3::from(self.floor_point)).normalize()
+        (self.body_point.coords - self.floor_point.coords).normalize()
     }
 
     /// Λ_i = [0 0 1] T_DO [I  −P_d] (4.24) for a CG at `cg`: the stroke of a generalized
     /// displacement (4.23).
     pub fn lambda(&self, cg: &Vector3<f64>) -> RowVector6<f64> {
         let u = self.axis();
-        let moment = (Vector3::from(self.body_point) - cg).cross(&u);
+        let moment = (self.body_point.coords - cg).cross(&u);
         RowVector6::new(u.x, u.y, u.z, moment.x, moment.y, moment.z)
     }
 }
@@ -192,7 +192,7 @@ pub fn skew(p: &Vector3<f64>) -> Matrix3<f64> {
 /// A suspension: payload, coil springs and damper legs — the one description every consumer uses.
 /// `D` is [`DamperLink`] once the dampers' data sets are resolved (the default, what every
 /// analysis takes) and [`DamperSpec`] as the URDF gives it ([`SuspensionSpec`]).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Suspension<D = DamperLink> {
     /// Configuration name (the URDF robot name).
     pub name: String,
@@ -201,7 +201,7 @@ pub struct Suspension<D = DamperLink> {
     /// Centre of the payload's visual box in the payload frame [m].
     pub payload_box_center_m: [f64; 3],
     /// Named accelerometer locations in the payload frame [m] (`top_corner`, `cg`, …).
-    pub accelerometers: Vec<(String, [f64; 3])>,
+    pub accelerometers: Vec<(String, Point3<f64>)>,
     /// The payload.
     pub payload: Payload,
     /// The coil springs.
@@ -249,7 +249,7 @@ impl<D> Suspension<D> {
 
     /// The CG in the payload frame.
     pub fn cg(&self) -> Vector3<f64> {
-        Vector3::from(self.payload.cg_m)
+        self.payload.cg_m.coords
     }
 
     /// The same suspension with another payload: mass [kg], CG height above the payload frame
@@ -268,10 +268,7 @@ impl<D> Suspension<D> {
 
     /// A named accelerometer location relative to the CG [m].
     pub fn accelerometer(&self, name: &str) -> Option<Vector3<f64>> {
-        self.accelerometers
-            .iter()
-            .find(|(n, _)| n == name)
-            .map(|(_, p)| Vector3::from(*p) - self.cg())
+        self.accelerometers.iter().find(|(n, _)| n == name).map(|(_, p)| p.coords - self.cg())
     }
 }
 
@@ -296,7 +293,7 @@ impl Suspension {
             // diag(k_l, k_l, k_a) in any frame with k̂₃ = a: k_l I + (k_a − k_l) a aᵀ.
             let k = Matrix3::identity() * s.lateral_n_per_m
                 + a * a.transpose() * (s.axial_n_per_m - s.lateral_n_per_m);
-            let p = skew(&(Vector3::from(s.body_point) - self.cg()));
+            let p = skew(&(s.body_point.coords - self.cg()));
             let mut ki = Matrix6::zeros();
             ki.fixed_view_mut::<3, 3>(0, 0).copy_from(&k);
             ki.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-k * p));
@@ -380,8 +377,8 @@ impl Suspension {
         self.dampers
             .iter()
             .map(|d| crate::control::LegGeometry {
-                body_point: (Vector3::from(d.body_point) - cg).into(),
-                floor_point: (Vector3::from(d.floor_point) - cg).into(),
+                body_point: (d.body_point.coords - cg).into(),
+                floor_point: (d.floor_point.coords - cg).into(),
             })
             .collect()
     }
@@ -439,16 +436,16 @@ impl Suspension {
         };
         for s in &self.springs {
             let f = Vector3::from(s.axis).normalize() * s.axial_n_per_m * s.preload_compression_m;
-            rotational(f, Vector3::from(s.body_point) - cg);
+            rotational(f, s.body_point.coords - cg);
         }
         for (d, p_axial) in self.dampers.iter().zip(self.damper_static_forces()) {
-            rotational(d.axis() * p_axial, Vector3::from(d.body_point) - cg);
+            rotational(d.axis() * p_axial, d.body_point.coords - cg);
         }
         for (d, p_axial) in self.dampers.iter().zip(self.damper_static_forces()) {
             let u = d.axis();
-            let len = (Vector3::from(d.body_point) - Vector3::from(d.floor_point)).norm();
+            let len = (d.body_point.coords - d.floor_point.coords).norm();
             let lateral = (Matrix3::identity() - u * u.transpose()) * (-p_axial / len);
-            let p = skew(&(Vector3::from(d.body_point) - cg));
+            let p = skew(&(d.body_point.coords - cg));
             let mut map = nalgebra::Matrix3x6::zeros();
             map.fixed_view_mut::<3, 3>(0, 0).copy_from(&Matrix3::identity());
             map.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-p));

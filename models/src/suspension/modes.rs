@@ -179,9 +179,9 @@ impl Suspension {
             .dampers
             .iter()
             .map(|d| {
-                let p = Vector3::from(d.body_point) - cg;
+                let p = d.body_point.coords - cg;
                 let v = t + r.cross(&p); // [I  −P] V_j, (6.3)
-                let l = Vector3::from(d.body_point) - Vector3::from(d.floor_point);
+                let l = d.body_point.coords - d.floor_point.coords;
                 let n = v.norm() * l.norm();
                 if n > 0.0 { v.dot(&l).abs() / n } else { 0.0 }
             })

@@ -41,7 +41,7 @@ impl RigidPlant {
             mass_inv: mass.try_inverse()?,
             stiffness,
             lambda: sus.dampers.iter().map(|d| d.lambda(&cg)).collect(),
-            points: sus.dampers.iter().map(|d| Vector3::from(d.body_point) - cg).collect(),
+            points: sus.dampers.iter().map(|d| d.body_point.coords - cg).collect(),
             q_star: sus.dampers.iter().map(|d| d.q_star_m).collect(),
             static_force,
             time: 0.0,

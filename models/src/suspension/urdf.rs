@@ -4,7 +4,7 @@
 //! urdf-rs drops elements it does not know.
 
 use super::{CoilSpring, DamperSpec, LegLink, Payload, Suspension, SuspensionSpec};
-use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use std::collections::HashMap;
 
 const DRAKE: &str = "http://drake.mit.edu";
@@ -324,7 +324,7 @@ impl<'a, 'i> Tree<'a, 'i> {
         let payload = Payload {
             mass_kg: inertial.mass.value,
             inertia_kg_m2: tensor.transpose().into(),
-            cg_m: inertial.origin.xyz.0,
+            cg_m: inertial.origin.xyz.0.into(),
         };
         let (payload_size_m, payload_box_center_m) = payload_link
             .visual
@@ -607,16 +607,17 @@ impl<'a, 'i> Tree<'a, 'i> {
     }
 
     /// The accelerometers: each `mrsim:accelerometer`'s name and position in the payload frame.
-    fn read_accelerometers(&self) -> Result<Vec<(String, [f64; 3])>, SuspensionError> {
+    fn read_accelerometers(&self) -> Result<Vec<(String, Point3<f64>)>, SuspensionError> {
         let r = &self.r;
-        let mut accelerometers: Vec<(String, [f64; 3])> = Vec::new();
+        let mut accelerometers: Vec<(String, Point3<f64>)> = Vec::new();
         for a in elements(self.root, MRSIM, "accelerometer") {
             let link = r.attr(a, "link")?;
             if !self.links.contains_key(link) {
                 return Err(r.err(describe(a), format!("names the unknown link `{link}`")));
             }
             let p = self.in_payload(link, pose(r.vec3_attr(a, "xyz", Some([0.0; 3]))?, [0.0; 3]));
-            accelerometers.push((r.attr(a, "name")?.to_string(), p.translation.vector.into()));
+            accelerometers
+                .push((r.attr(a, "name")?.to_string(), Point3::from(p.translation.vector)));
         }
         Ok(accelerometers)
     }
