@@ -25,6 +25,8 @@ Minv = np.linalg.inv(M)
 unzip = extract(fmu, tempfile.mkdtemp())
 md = read_model_description(unzip)
 vr = {v.name: v.valueReference for v in md.modelVariables}
+# The Skyhook value of the FMU's control_mode enumeration, by its item name.
+skyhook = next(int(i.value) for t in md.typeDefinitions for i in t.items if i.name == "skyhook")
 ins = [vr[n] for n in ["stroke_m", "stroke_velocity_mps", "stroke_acceleration_mps2", "upper_velocity_z_mps",
                        "upper_displacement_z_m", "force_command_n", "temperature_c"]]
 force_vr = [vr["damper_force_n"]]
@@ -33,7 +35,7 @@ for i in range(len(qs)):
     s = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier="MRDamperLeg", instanceName=f"leg{i}")
     s.instantiate(loggingOn=False)
     s.setReal([vr["q_star_m"]], [float(qs[i])])
-    s.setInteger([vr["control_mode"]], [3])
+    s.setInteger([vr["control_mode"]], [skyhook])
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
     s.exitInitializationMode()

@@ -465,7 +465,9 @@ impl Instance {
             let v = real_variable("fmi2GetReal", vr)?;
             *value = match v.causality {
                 Causality::Parameter => self.parameters.real(vr),
-                Causality::Input => *input_field(&mut self.inputs, vr).expect("an input"),
+                Causality::Input => *input_field(&mut self.inputs, vr).ok_or_else(|| {
+                    FmiError::error(format!("fmi2GetReal: `{}` is no input of the leg", v.name))
+                })?,
                 Causality::Output => {
                     let o = match outputs {
                         Some(o) => o,
