@@ -72,12 +72,16 @@ fn skyhook_beats_control_off_on_the_vertical_mode() {
 /// end-stop, spring-deflection or CG-perimeter event of 5.5.3. The limits are reported as events
 /// instead of being clipped silently: the Colored floor as specified (0.70 g per axis, far more
 /// power below 3 Hz than the shake table delivered) drives the same Pyramid beyond the springs'
-/// 5.68 in deflection limit within a minute.
+/// 5.68 in deflection limit within a minute; its recording logs the events and marks them.
 #[test]
 fn limits_are_reported_as_events() {
     let default = run(&["--duration", "60"], "default.json");
     assert_eq!(default["events"].as_array().unwrap().len(), 0, "{}", default["events"]);
-    let long = run(&["--duration", "60", "--in-process", "--kind", "colored"], "long.json");
+    let rrd = scratch("cli_run", "long.rrd");
+    let long = run(
+        &["--duration", "60", "--in-process", "--kind", "colored", "--rrd", rrd.to_str().unwrap()],
+        "long.json",
+    );
     let events = long["events"].as_array().unwrap();
     assert!(
         events.iter().any(|e| e["kind"].as_str().unwrap().contains("spring deflection")),
@@ -87,6 +91,16 @@ fn limits_are_reported_as_events() {
         let t = e["time_s"].as_f64().unwrap();
         assert!(t > 0.0 && t <= 60.0 && e["element"].is_string(), "{e}");
     }
+    // The recording logs each event on sim_time and marks where it happened.
+    let text = run_tool(
+        Command::new(python())
+            .arg(root().join("tests/python/read_rrd.py"))
+            .arg("run")
+            .arg(&rrd)
+            .arg(scratch("cli_run", "long.json")),
+        "read_rrd.py run",
+    );
+    assert!(text.contains(&format!("ok: {} limit events logged", events.len())), "{text}");
 }
 
 /// A TOML scenario sets the options by name and the command line overrides it; an unknown key
@@ -259,4 +273,49 @@ fn compare_runs_every_case_on_one_floor() {
     let together =
         cases.iter().find(|c| c["config"] == "trapezoid" && c["control"] == "skyhook").unwrap();
     assert_eq!(alone["metrics"], together["metrics"]);
+}
+
+/// What a user sees: both recordings opened in the Rerun web viewer of our rerun-sdk, in headless
+/// Chromium with software rendering (`scripts/screenshot`), and pictured: the 3D views are drawn
+/// (at least 4 % of their pixels differ from the background gradient, against about 1 % for an
+/// empty view). Skipped, saying so, only where Chromium is not installed.
+#[test]
+fn recordings_are_pictured_in_the_web_viewer() {
+    if Command::new("sh")
+        .args(["-c", "command -v chromium"])
+        .output()
+        .is_ok_and(|o| !o.status.success())
+    {
+        eprintln!(
+            "SKIPPED: Chromium is not installed (scripts/system-packages --screenshot installs it)"
+        );
+        return;
+    }
+    let run_rrd = scratch("cli_run", "pictured_run.rrd");
+    run(&["--duration", "3", "--rrd", run_rrd.to_str().unwrap()], "pictured.json");
+    let modes_rrd = scratch("cli_run", "pictured_modes.rrd");
+    let out = mrsim(&["modes", "--config", "pyramid", "--rrd", modes_rrd.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    // The 3D region of each blueprint: the scene left of the plots, the grid of modes.
+    for (rrd, region) in
+        [(&run_rrd, ["0", "0.58", "0.06", "0.84"]), (&modes_rrd, ["0", "1", "0.06", "0.84"])]
+    {
+        let png = rrd.with_extension("png");
+        run_tool(
+            Command::new(root().join("scripts/screenshot"))
+                .arg(rrd)
+                .arg(&png)
+                .env("MRSIM_VENV", python().parent().unwrap().parent().unwrap()),
+            "scripts/screenshot",
+        );
+        let text = run_tool(
+            Command::new(python())
+                .arg(root().join("tests/python/screenshot_check.py"))
+                .arg(&png)
+                .args(region)
+                .arg("0.04"),
+            "screenshot_check.py",
+        );
+        assert!(text.contains("ok: the 3D views are drawn"), "{}: {text}", png.display());
+    }
 }

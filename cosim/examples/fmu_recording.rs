@@ -36,6 +36,7 @@ fn main() -> Result<()> {
         "| metric | value |\n|---|---|\n| m1 [g] | {:.3} |\n| m8 [g] | {:.3} |\n| m10 [in] | {:.2} |\n",
         m[0], m[7], m[9]
     );
+    recorder.log_spectra(&outcome.record.spectra(floor.dt, &outcome.mode_frequencies))?;
     let written = recorder.finish(&table)?;
     println!(
         "{}: {} steps through {} legs of {}; m8 {:.3} g, {} limit events",

@@ -92,8 +92,11 @@ pub trait Observer {
         Ok(())
     }
 
-    /// A working limit crossed for the first time (5.5.3, 5.2.1.1), as it happens.
-    fn event(&mut self, _event: &Event) {}
+    /// A working limit crossed for the first time (5.5.3, 5.2.1.1), as it happens; an error
+    /// ends the run with it.
+    fn event(&mut self, _event: &Event) -> Result<()> {
+        Ok(())
+    }
 }
 
 /// The observer that ignores everything.

@@ -8,7 +8,8 @@ use models::signals::FloorRecord;
 use models::suspension::Suspension;
 use models::suspension::limits::{Event, LimitMonitor, LimitSample};
 
-/// Logs every `every`-th state of a run into a Rerun recording ([`viewer::RunRecorder`]).
+/// Logs every `every`-th state of a run, and each limit event, into a Rerun recording
+/// ([`viewer::RunRecorder`]).
 ///
 /// ```no_run
 /// use cosim::observers::Recording;
@@ -44,6 +45,10 @@ impl Observer for Recording<'_> {
 
     fn frame(&mut self, frame: &viewer::Frame) -> Result<()> {
         Ok(self.recorder.log_frame(frame)?)
+    }
+
+    fn event(&mut self, event: &Event) -> Result<()> {
+        Ok(self.recorder.log_event(event.time_s, &event.element, &event.kind)?)
     }
 }
 

@@ -56,6 +56,9 @@ pub struct RunOutcome {
     /// The gain diagonal of centralized Skyhook (4.111) when the run used it: x, y, z [N s/m],
     /// φ, θ, ψ [N m s/rad].
     pub central_gains: Option<[f64; 6]>,
+    /// The top corner's and the floor's series the metrics were computed from (one sample per
+    /// step), e.g. for their spectra ([`CornerRecord::spectra`]).
+    pub record: CornerRecord,
 }
 
 /// Each damper's zero-field static force at q* at `temperature_c`, which the springs' preload
@@ -95,11 +98,19 @@ pub fn layout(sus: &Suspension) -> Result<viewer::RunLayout> {
     }
     let floor_z = sus.dampers.iter().map(|d| d.floor_point[2]).fold(f64::INFINITY, f64::min);
     let weight = sus.payload.mass_kg * models::units::G;
+    let ends = sus
+        .dampers
+        .iter()
+        .map(|d| d.floor_point.coords)
+        .chain(sus.springs.iter().map(|s| s.free_end()));
+    let footprint_half_m =
+        ends.fold([0.0f64; 2], |h, p| [h[0].max(p.x.abs()), h[1].max(p.y.abs())]);
     Ok(viewer::RunLayout {
         name: sus.name.clone(),
         cabinet_size_m: sus.payload_size_m,
         cabinet_box_center_m: sus.payload_box_center_m,
         floor_z_m: if floor_z.is_finite() { floor_z } else { 0.0 },
+        footprint_half_m,
         legs: sus.dampers.iter().map(|d| d.name.clone()).collect(),
         springs: sus.springs.len(),
         max_force_n: (weight / sus.dampers.len().max(1) as f64).max(1.0),
@@ -363,7 +374,7 @@ pub(crate) fn run(
     let what = || "the co-simulation".to_string();
     let record = drive(&mut system, floor, steps, &what, &mut timings, |k, s| {
         for event in limits.check(s.plant.as_ref(), floor) {
-            observer.event(event);
+            observer.event(event)?;
         }
         if every > 0 && (k + 1) % every == 0 {
             observer.frame(&s.frame(&s.corner().0))?;
@@ -381,6 +392,7 @@ pub(crate) fn run(
         events: limits.into_events(),
         timings,
         central_gains: system.central.as_ref().map(|law| law.gains),
+        record,
     })
 }
 

@@ -110,6 +110,26 @@ fn bands(f: &ModeFrequencies, o: &MetricOptions) -> [(f64, &'static [usize]); 7]
     ]
 }
 
+/// The frequency ranges [Hz] of m1–m7 (table 5.1): each band `o.band_hz` wide about its centre.
+pub fn metric_bands(f: &ModeFrequencies, o: &MetricOptions) -> [(f64, f64); 7] {
+    let half = 0.5 * o.band_hz;
+    bands(f, o).map(|(centre, _)| (centre - half, centre + half))
+}
+
+/// The m̂1–m̂7 areas of a rigid mount [Hz] (6.4): √T = 1 over each band of each axis, so a band
+/// `o.band_hz` wide gives that much per axis, combined over the band's axes by f (√Σ x²).
+pub fn rigid_m_hat_area(o: &MetricOptions) -> [f64; 7] {
+    let f = ModeFrequencies {
+        rocking1_x: 1.0,
+        rocking1_y: 1.0,
+        rocking2_x: 1.0,
+        rocking2_y: 1.0,
+        vertical: 1.0,
+        yaw: 1.0,
+    };
+    bands(&f, o).map(|(_, axes)| o.band_hz * (axes.len() as f64).sqrt())
+}
+
 /// Combines band values of several axes by f of table 5.1: √Σ x².
 fn combine(spectra: &[Spectrum; 3], axes: &[usize], lo: f64, hi: f64, normalize: f64) -> f64 {
     axes.iter().map(|&a| band_rms(&spectra[a], lo, hi).powi(2) / normalize).sum::<f64>().sqrt()

@@ -183,7 +183,8 @@ fn write_recording(path: &Path, sus: &Suspension, report: &ModesReport) -> Resul
         cg_m: sus.payload.cg_m.into(),
         legs: sus.dampers.iter().map(|d| (d.floor_point.into(), d.body_point.into())).collect(),
         springs: sus.springs.iter().map(|s| (s.free_end().into(), s.body_point.into())).collect(),
-        amplitude_m: 0.15,
+        // The largest corner motion drawn at a tenth of the cabinet's largest dimension.
+        amplitude_m: 0.1 * sus.payload_size_m.iter().copied().fold(0.0, f64::max),
         frames_per_cycle: 48,
     };
     let shapes: Vec<viewer::ModeShape> = report

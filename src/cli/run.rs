@@ -223,6 +223,13 @@ impl Observer for RunObserver<'_> {
         }
         Ok(())
     }
+
+    fn event(&mut self, e: &models::suspension::limits::Event) -> cosim::Result<()> {
+        if let Some(r) = self.recorder.as_mut() {
+            r.log_event(e.time_s, &e.element, &e.kind)?;
+        }
+        Ok(())
+    }
 }
 
 /// What the printed summary and the JSON say about a finished run besides its outcome.
@@ -359,11 +366,26 @@ fn write_partial_json(
 fn finish_outputs(
     recorder: Option<viewer::RunRecorder>,
     outcome: &RunOutcome,
+    dt: f64,
     json_partial: Option<(PathBuf, &Path)>,
 ) -> Result<()> {
     if let Some(r) = recorder {
         let frames = r.frames();
-        match r.finish(&metrics_table::markdown(&outcome.metrics, &outcome.events)) {
+        let spectra = outcome.record.spectra(dt, &outcome.mode_frequencies);
+        // A rigid mount passes each band's floor motion whole (6.4).
+        let rigid_hz = models::metrics::rigid_m_hat_area(&Default::default());
+        let logged = r.log_spectra(&spectra).and_then(|()| match outcome.metrics.m_hat_area {
+            Some(areas) => r.log_radar(&areas, &rigid_hz),
+            None => Ok(()),
+        });
+        let finished = match logged {
+            Ok(()) => r.finish(&metrics_table::markdown(&outcome.metrics, &outcome.events)),
+            Err(e) => {
+                r.abandon();
+                Err(e)
+            }
+        };
+        match finished {
             Ok(path) => say!(
                 "  recording: {} ({frames} frames; open with `rerun {}`)",
                 path.display(),
@@ -448,5 +470,5 @@ pub fn run(a: &RunArgs) -> Result<()> {
         }
         None => None,
     };
-    finish_outputs(recorder, &outcome, json_partial)
+    finish_outputs(recorder, &outcome, dt, json_partial)
 }

@@ -47,7 +47,8 @@ def blueprint_views(reader):
         fail(f"expected one blueprint store, found {len(bps)}")
     views = {}
     panel = None
-    for path, batches in chunks_by_entity(reader, bps[0]).items():
+    entities = chunks_by_entity(reader, bps[0])
+    for path, batches in entities.items():
         cls = column(batches, "ViewBlueprint:class_identifier")
         if cls:
             views[path] = (cls[0][0] if isinstance(cls[0], list) else cls[0],
@@ -56,6 +57,27 @@ def blueprint_views(reader):
         if path == "/time_panel":
             panel = batches
     return views, panel
+
+
+def eyes(reader):
+    """Each 3D view's camera: {view path: (position, look target)}."""
+    out = {}
+    for path, batches in chunks_by_entity(reader, reader.blueprints()[0]).items():
+        if path.endswith("/EyeControls3D"):
+            pos = column(batches, "EyeControls3D:position")
+            target = column(batches, "EyeControls3D:look_target")
+            if pos and target:
+                out[path.rsplit("/", 1)[0]] = (np.array(flat(pos[0])), np.array(flat(target[0])))
+    return out
+
+
+def frames_box(eye, center, half):
+    """Whether the camera sees the whole box of `half` sizes at `center`: it looks at the box and
+    stands far enough that the box's bounding sphere fits a 50° field of view."""
+    pos, target = eye
+    radius = float(np.linalg.norm(half))
+    return (np.linalg.norm(target - center) < 0.5 * radius
+            and np.linalg.norm(pos - target) >= radius / np.sin(np.radians(25)))
 
 
 def flat(v):
@@ -85,7 +107,35 @@ def check_run(rrd, json_path):
     strips = column(ents["/world/legs"], "LineStrips3D:strips")
     if len(strips[0]) != len(legs):
         fail(f"{len(strips[0])} leg lines for {len(legs)} legs")
-    print(f"ok: entities ({len(legs)} legs)")
+    for part in ["cylinders", "rods"]:
+        lengths = column(ents.get(f"/world/legs/{part}", []), "Capsules3D:lengths")
+        if not lengths or len(lengths[0]) != len(legs) or min(lengths[0]) <= 0.0:
+            fail(f"the legs' {part} are not drawn as {len(legs)} capsules")
+    labels = column(ents.get("/world/legs/labels", []), "Points3D:labels")
+    if not labels or sorted(flat(labels[0]) if len(legs) == 1 else labels[0]) != legs:
+        fail(f"leg labels {labels[:1]} are not one per leg")
+    print(f"ok: entities ({len(legs)} legs as cylinder and rod capsules, one label each)")
+    events = run["events"]
+    logged = column(ents.get("/events", []), "TextLog:text")
+    if len(logged) != len(events):
+        fail(f"{len(logged)} events in the recording's log, {len(events)} in the JSON")
+    for e in events:
+        if f"/world/events/{e['element']}" not in ents:
+            fail(f"no marker for the event of {e['element']}")
+    print(f"ok: {len(events)} limit events logged on sim_time, each with a marker")
+    for src in ["top_corner", "floor"]:
+        for a in "xyz":
+            strips = column(ents.get(f"/spectra/{src}/{a}", []), "LineStrips2D:strips")
+            if not strips or len(flat(strips[0])) < 50:
+                fail(f"no PSD curve of the {src} {a} acceleration")
+    bands = column(ents.get("/spectra/bands", []), "Boxes2D:labels")
+    if not bands or [str(b) for b in bands[0]] != [f"m{k}" for k in range(1, 8)]:
+        fail(f"the PSD plot does not mark the bands of m1–m7: {bands[:1]}")
+    print("ok: top-corner and floor PSDs per axis with the bands of m1–m7")
+    radar = column(ents.get("/radar/labels", []), "Points2D:labels")
+    if not radar or len(radar[0]) != 7 or not all(str(l).startswith(f"m̂{k + 1} ") for k, l in enumerate(radar[0])):
+        fail(f"the m̂ radar does not label its seven bands: {radar[:1]}")
+    print("ok: the m̂ radar relative to a rigid mount")
 
     traj = run["trajectory"]
     cab = ents["/world/cabinet"]
@@ -128,6 +178,13 @@ def check_run(rrd, json_path):
     if panel is None or "sim_time" not in str(column(panel, "TimePanelBlueprint:timeline")):
         fail("the blueprint's time panel is not on sim_time")
     print(f"ok: blueprint with views {classes}")
+    box = ents["/world/cabinet/box"]
+    center = np.array(flat(column(box, "Boxes3D:centers")[0]))
+    half = np.array(flat(column(box, "Boxes3D:half_sizes")[0]))
+    scene_eyes = list(eyes(reader).values())
+    if len(scene_eyes) != 1 or not frames_box(scene_eyes[0], center, half):
+        fail(f"the 3D view's camera {scene_eyes} does not frame the cabinet {center} ± {half}")
+    print("ok: the 3D view's camera frames the cabinet")
 
 
 def check_modes(rrd, n):
@@ -164,6 +221,14 @@ def check_modes(rrd, n):
             not column(panel, "TimePanelBlueprint:loop_mode"):
         fail("the phase timeline does not loop")
     print(f"ok: {n} 3D views titled with frequency and ε, looping phase timeline")
+    cams = eyes(reader)
+    for path, (_, name, origin) in views.items():
+        box = ents[f"{flat(origin)}/undeformed"]
+        center = np.array(flat(column(box, "Boxes3D:centers")[0]))
+        half = np.array(flat(column(box, "Boxes3D:half_sizes")[0]))
+        if path not in cams or not frames_box(cams[path], center, half):
+            fail(f"{name}: the camera {cams.get(path)} does not frame the cabinet {center} ± {half}")
+    print("ok: every mode view's camera frames the whole cabinet")
 
 
 if __name__ == "__main__":

@@ -13,6 +13,7 @@
 //!     cabinet_size_m: [1.0, 0.7, 2.1],
 //!     cabinet_box_center_m: [0.0, 0.0, 1.05],
 //!     floor_z_m: -0.37,
+//!     footprint_half_m: [0.8, 0.6],
 //!     legs: vec!["leg1".into()],
 //!     springs: 1,
 //!     max_force_n: 2000.0,
@@ -25,12 +26,15 @@
 //! # Ok(()) }
 //! ```
 
+mod blueprint;
 mod color;
 mod modes;
 mod run;
+mod spectra;
 
 pub use modes::{ModeShape, ModesLayout, mode_entity, record_modes};
 pub use run::{Frame, LegFrame, RunLayout, RunRecorder, SpringFrame};
+pub use spectra::Spectra;
 
 /// Entity paths of the recordings, the contract the tests and users rely on.
 pub mod paths {
@@ -42,8 +46,16 @@ pub mod paths {
     pub const CABINET: &str = "world/cabinet";
     /// The cabinet's box, child of [`CABINET`].
     pub const CABINET_BOX: &str = "world/cabinet/box";
-    /// Damper legs as line strips (one per leg, labelled), coloured by coil current.
+    /// Damper legs' axes as line strips (one per leg), coloured by coil current.
     pub const LEGS: &str = "world/legs";
+    /// Damper cylinders as capsules from the floor pivots, coloured by coil current.
+    pub const CYLINDERS: &str = "world/legs/cylinders";
+    /// Damper rods as capsules from the cabinet pins.
+    pub const RODS: &str = "world/legs/rods";
+    /// One label per leg, at its cabinet pin.
+    pub const LEG_LABELS: &str = "world/legs/labels";
+    /// Where each limit event happened: one marker per element, from the event's time on.
+    pub const EVENT_MARKS: &str = "world/events";
     /// Coil springs as line strips (one per spring), coloured by force.
     pub const SPRINGS: &str = "world/springs";
     /// Damper force arrows at the cabinet pins, one per leg.
@@ -60,6 +72,12 @@ pub mod paths {
     pub const CURRENT: &str = "plots/current";
     /// The metrics as a markdown document.
     pub const METRICS: &str = "metrics";
+    /// The limit events (5.5.3) as text-log entries on [`SIM_TIME`].
+    pub const EVENTS: &str = "events";
+    /// The top-corner and floor PSDs with the metric bands, a plot in a 2D view.
+    pub const SPECTRA: &str = "spectra";
+    /// The radar of m̂1–m̂7 relative to a rigid mount, a plot in a 2D view.
+    pub const RADAR: &str = "radar";
     /// Mode-shape animations, one child per mode.
     pub const MODES: &str = "modes";
     /// Timeline of simulation time [s].
@@ -94,7 +112,7 @@ pub enum ViewerError {
 pub(crate) fn open(
     path: &std::path::Path,
     app: &'static str,
-    blueprint: re_sdk::blueprint::Blueprint,
+    layout: &blueprint::Layout,
 ) -> Result<(re_sdk::RecordingStream, std::path::PathBuf), ViewerError> {
     let shown = path.display().to_string();
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
@@ -106,8 +124,9 @@ pub(crate) fn open(
     let partial = std::path::PathBuf::from(partial);
     let rec = re_sdk::RecordingStreamBuilder::new(app)
         .enabled(true)
-        .with_blueprint(blueprint)
         .save(&partial)
+        .map_err(|e| ViewerError::Rerun { path: shown.clone(), message: e.to_string() })?;
+    blueprint::send(&rec, app, layout)
         .map_err(|e| ViewerError::Rerun { path: shown, message: e.to_string() })?;
     rec.set_log_time_enabled(false);
     Ok((rec, partial))

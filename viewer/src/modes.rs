@@ -3,11 +3,11 @@
 //! all views driven by one looping `phase` timeline, each titled with the mode's name,
 //! frequency and effectiveness ε (6.4).
 
+use crate::blueprint::{Eye, Layout, Node, TimePanel, View};
 use crate::{ViewerError, commit, open, paths, rerun_err};
-use re_sdk::blueprint::components::{LoopMode, PlayState};
-use re_sdk::blueprint::{Blueprint, ContainerLike, Grid, Spatial3DView, TimePanel};
 use re_sdk::{RecordingStream, RecordingStreamError};
 use re_sdk_types::archetypes::{Boxes3D, LineStrips3D, Transform3D, ViewCoordinates};
+use re_sdk_types::blueprint::components::ContainerKind;
 use re_sdk_types::components::FillMode;
 use re_sdk_types::datatypes::Quaternion;
 use std::path::{Path, PathBuf};
@@ -80,31 +80,60 @@ pub fn mode_entity(k: usize) -> String {
     format!("{}/mode{}", paths::MODES, k + 1)
 }
 
-fn title(m: &ModeShape) -> String {
-    format!("{} — {:.2} Hz, ε = {:.2}", m.name, m.frequency_hz, m.effectiveness)
+/// A mode view's title: the mode, its frequency and ε, and the scale it is drawn at.
+fn title(m: &ModeShape, layout: &ModesLayout) -> String {
+    format!(
+        "{} — {:.2} Hz, ε = {:.2} (corner motion drawn at {:.0} cm)",
+        m.name,
+        m.frequency_hz,
+        m.effectiveness,
+        100.0 * layout.amplitude_m
+    )
 }
 
-/// The blueprint of the modes: one 3D view per mode in a grid, all played on the looping
-/// `phase` timeline.
-fn modes_blueprint(layout: &ModesLayout, modes: &[ModeShape]) -> Blueprint {
+/// The blueprint of the modes: one 3D view per mode in a grid, each with a camera that frames
+/// the whole cabinet and its legs, all played on the looping `phase` timeline.
+fn modes_blueprint(layout: &ModesLayout, modes: &[ModeShape]) -> Layout {
     let columns = (modes.len() as f64).sqrt().ceil().max(1.0) as u32;
-    let views: Vec<ContainerLike> = modes
+    let (center, size) = extent(layout);
+    let eye = Eye::framing(center, size);
+    let views = modes
         .iter()
         .enumerate()
         .map(|(k, m)| {
-            Spatial3DView::new(title(m)).with_origin(format!("/{}", mode_entity(k))).into()
+            Node::View(
+                View::new("3D", title(m, layout), format!("/{}", mode_entity(k))).with_eye(eye),
+            )
         })
         .collect();
-    Blueprint::new(Grid::new(views).with_grid_columns(columns))
-        .with_auto_layout(false)
-        .with_auto_views(false)
-        .with_time_panel(
-            TimePanel::new()
-                .with_timeline(paths::PHASE)
-                .with_fps(layout.frames_per_cycle as f64)
-                .with_play_state(PlayState::Playing)
-                .with_loop_mode(LoopMode::All),
-        )
+    Layout {
+        root: Node::Container {
+            kind: ContainerKind::Grid,
+            children: views,
+            column_shares: None,
+            row_shares: None,
+            grid_columns: Some(columns),
+        },
+        time_panel: TimePanel {
+            timeline: paths::PHASE,
+            looping: true,
+            fps: Some(layout.frames_per_cycle as f64),
+        },
+    }
+}
+
+/// Centre and size of the box that holds the cabinet and every leg and spring end at rest [m].
+fn extent(layout: &ModesLayout) -> ([f64; 3], [f64; 3]) {
+    let (c, s) = (layout.cabinet_box_center_m, layout.cabinet_size_m);
+    let mut lo: [f64; 3] = std::array::from_fn(|i| c[i] - s[i] / 2.0);
+    let mut hi: [f64; 3] = std::array::from_fn(|i| c[i] + s[i] / 2.0);
+    let ends = layout.legs.iter().chain(&layout.springs).flat_map(|(a, b)| [*a, *b]);
+    for p in ends {
+        for i in 0..3 {
+            (lo[i], hi[i]) = (lo[i].min(p[i]), hi[i].max(p[i]));
+        }
+    }
+    (std::array::from_fn(|i| 0.5 * (lo[i] + hi[i])), std::array::from_fn(|i| hi[i] - lo[i]))
 }
 
 /// The eight corners of the cabinet box relative to the CG [m].
@@ -142,7 +171,7 @@ fn log_mode_static(
         format!("{root}/cabinet/box"),
         &Boxes3D::from_centers_and_half_sizes([center], [half])
             .with_colors([[255u8, 140, 30, 255]])
-            .with_labels([title(m)]),
+            .with_labels([m.name.clone()]),
     )
     .map_err(err)?;
     Ok(())
@@ -215,7 +244,7 @@ pub fn record_modes(
     modes: &[ModeShape],
 ) -> Result<PathBuf, ViewerError> {
     let path = path.as_ref().to_path_buf();
-    let (rec, partial) = open(&path, "mrsim-modes", modes_blueprint(layout, modes))?;
+    let (rec, partial) = open(&path, "mrsim-modes", &modes_blueprint(layout, modes))?;
     let err = rerun_err(&path);
     let half = layout.cabinet_size_m.map(|s| (s / 2.0) as f32);
     let center = layout.cabinet_box_center_m.map(|c| c as f32);

@@ -3,18 +3,17 @@
 //! series (top-corner accelerations, strokes, forces, currents) and the metrics as markdown,
 //! all on the `sim_time` timeline, with a default blueprint that arranges them.
 
+use crate::blueprint::{Eye, Layout, Node, TimePanel, View};
 use crate::{ViewerError, color, commit, open, paths, rerun_err};
-use re_sdk::blueprint::{
-    Blueprint, Horizontal, Spatial3DView, TextDocumentView, TimePanel, TimeSeriesView, Vertical,
-};
 use re_sdk::log::TimeColumn;
 use re_sdk::{RecordingStream, RecordingStreamError};
 use re_sdk_types::SerializationResult;
 use re_sdk_types::archetypes::{
-    Arrows3D, Boxes3D, LineStrips3D, Scalars, SeriesLines, TextDocument, Transform3D,
-    ViewCoordinates,
+    Arrows3D, Boxes3D, Capsules3D, LineStrips3D, Points3D, Scalars, SeriesLines, TextDocument,
+    TextLog, Transform3D, ViewCoordinates,
 };
-use re_sdk_types::components::FillMode;
+use re_sdk_types::blueprint::components::ContainerKind;
+use re_sdk_types::components::{FillMode, TextLogLevel};
 use re_sdk_types::datatypes::Quaternion;
 use std::path::{Path, PathBuf};
 
@@ -29,6 +28,9 @@ pub struct RunLayout {
     pub cabinet_box_center_m: [f64; 3],
     /// Height of the floor surface in world coordinates at rest [m].
     pub floor_z_m: f64,
+    /// Half extents (x, y) of the footprint on the floor — leg pivots and spring free ends —
+    /// about the cabinet frame's origin [m].
+    pub footprint_half_m: [f64; 2],
     /// Leg names.
     pub legs: Vec<String>,
     /// Number of springs.
@@ -105,37 +107,78 @@ fn f32s(v: [f64; 3]) -> [f32; 3] {
     v.map(|x| x as f32)
 }
 
-/// The default blueprint of a run: the 3D scene beside the time series and the metrics.
-fn blueprint(name: &str) -> Blueprint {
-    Blueprint::new(
-        Horizontal::new([
-            Spatial3DView::new(format!("{name}: suspension"))
-                .with_origin(format!("/{}", paths::WORLD))
-                .into(),
-            Vertical::new([
-                TimeSeriesView::new("Top-corner acceleration [m/s²]")
-                    .with_origin(format!("/{}", paths::ACCEL))
-                    .into(),
-                TimeSeriesView::new("Damper stroke from mid-stroke [m]")
-                    .with_origin(format!("/{}", paths::STROKE))
-                    .into(),
-                TimeSeriesView::new("Damper force [N]")
-                    .with_origin(format!("/{}", paths::FORCE))
-                    .into(),
-                TimeSeriesView::new("Coil current [A]")
-                    .with_origin(format!("/{}", paths::CURRENT))
-                    .into(),
-                TextDocumentView::new("Metrics (table 5.1)")
-                    .with_origin(format!("/{}", paths::METRICS))
-                    .into(),
-            ])
-            .into(),
-        ])
-        .with_column_shares([3.0f32, 2.0]),
-    )
-    .with_auto_layout(false)
-    .with_auto_views(false)
-    .with_time_panel(TimePanel::new().with_timeline(paths::SIM_TIME))
+/// The distance between two points [m].
+fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
+
+/// Centre and size of the box that holds the cabinet, the legs and the floor slab at rest [m].
+fn scene_extent(layout: &RunLayout) -> ([f64; 3], [f64; 3]) {
+    let (c, s) = (layout.cabinet_box_center_m, layout.cabinet_size_m);
+    let top = c[2] + s[2] / 2.0;
+    let half = [
+        (s[0] / 2.0).max(layout.footprint_half_m[0]),
+        (s[1] / 2.0).max(layout.footprint_half_m[1]),
+    ];
+    let center = [c[0], c[1], 0.5 * (layout.floor_z_m + top)];
+    (center, [2.0 * half[0], 2.0 * half[1], top - layout.floor_z_m])
+}
+
+/// The default blueprint of a run: the 3D scene, its camera framing cabinet and legs, beside the
+/// time series, the limit events and the metrics.
+fn blueprint(layout: &RunLayout) -> Layout {
+    let (center, size) = scene_extent(layout);
+    let scene =
+        View::new("3D", format!("{}: suspension", layout.name), format!("/{}", paths::WORLD))
+            .with_eye(Eye::framing(center, size));
+    let view = |class, title: &str, origin: &str| {
+        Node::View(View::new(class, title, format!("/{origin}")))
+    };
+    let psd = View::new(
+        "2D",
+        "PSD [(m/s²)²/Hz] over 0.2–20 Hz: x red, y green, z blue; top corner thick, floor thin; bands of m1–m7",
+        format!("/{}", paths::SPECTRA),
+    );
+    let radar = View::new(
+        "2D",
+        "m̂ per band (6.4) relative to a rigid mount (grey circle)",
+        format!("/{}", paths::RADAR),
+    );
+    let plots = Node::Container {
+        kind: ContainerKind::Horizontal,
+        children: vec![Node::View(psd), Node::View(radar)],
+        column_shares: Some(vec![3.0, 1.0]),
+        row_shares: None,
+        grid_columns: None,
+    };
+    let left = Node::Container {
+        kind: ContainerKind::Vertical,
+        children: vec![Node::View(scene), plots],
+        column_shares: None,
+        row_shares: Some(vec![2.0, 1.0]),
+        grid_columns: None,
+    };
+    let side = Node::container(
+        ContainerKind::Vertical,
+        vec![
+            view("TimeSeries", "Top-corner acceleration [m/s²]", paths::ACCEL),
+            view("TimeSeries", "Damper stroke from mid-stroke [m]", paths::STROKE),
+            view("TimeSeries", "Damper force [N]", paths::FORCE),
+            view("TimeSeries", "Coil current [A]", paths::CURRENT),
+            view("TextLog", "Limit events (5.5.3)", paths::EVENTS),
+            view("TextDocument", "Metrics (table 5.1)", paths::METRICS),
+        ],
+    );
+    Layout {
+        root: Node::Container {
+            kind: ContainerKind::Horizontal,
+            children: vec![left, side],
+            column_shares: Some(vec![3.0, 2.0]),
+            row_shares: None,
+            grid_columns: None,
+        },
+        time_panel: TimePanel { timeline: paths::SIM_TIME, looping: false, fps: None },
+    }
 }
 
 /// Logs the static parts of the 3D scene: axes, cabinet box, floor slab, line widths and labels
@@ -154,25 +197,38 @@ fn log_static_scene(
             .with_labels([layout.name.clone()]),
     )
     .map_err(err)?;
-    let slab = (layout.cabinet_size_m[0].max(layout.cabinet_size_m[1]) * 1.5) as f32;
+    // The slab covers the footprint with a margin, never less than the cabinet's plan.
+    let slab: [f32; 2] = std::array::from_fn(|k| {
+        (layout.footprint_half_m[k].max(layout.cabinet_size_m[k] / 2.0) + 0.25) as f32
+    });
     rec.log_static(
         format!("{}/slab", paths::FLOOR),
         &Boxes3D::from_centers_and_half_sizes(
             [[0.0f32, 0.0, layout.floor_z_m as f32 - 0.025]],
-            [[slab, slab, 0.025]],
+            [[slab[0], slab[1], 0.025]],
         )
         .with_colors([[90u8, 90, 90, 255]])
         .with_fill_mode(FillMode::Solid),
     )
     .map_err(err)?;
+    rec.log_static(paths::LEGS, &LineStrips3D::update_fields().with_radii([0.006f32]))
+        .map_err(err)?;
+    rec.log_static(paths::CYLINDERS, &Capsules3D::update_fields().with_radii([CYLINDER_RADIUS_M]))
+        .map_err(err)?;
     rec.log_static(
-        paths::LEGS,
-        &LineStrips3D::update_fields()
-            .with_radii([0.012f32])
-            .with_labels(layout.legs.iter().cloned()),
+        paths::RODS,
+        &Capsules3D::update_fields()
+            .with_radii([ROD_RADIUS_M])
+            .with_colors([[200u8, 200, 205, 255]]),
     )
     .map_err(err)?;
-    rec.log_static(paths::SPRINGS, &LineStrips3D::update_fields().with_radii([0.02f32]))
+    rec.log_static(
+        paths::LEG_LABELS,
+        &Points3D::update_fields().with_radii([0.01f32]).with_labels(layout.legs.iter().cloned()),
+    )
+    .map_err(err)?;
+    // Thick enough to read as the 5.68 in coil (5.5.3), coloured by force.
+    rec.log_static(paths::SPRINGS, &LineStrips3D::update_fields().with_radii([0.05f32]))
         .map_err(err)?;
     rec.log_static(
         paths::TRAIL,
@@ -228,6 +284,13 @@ pub struct RunRecorder {
     cabinet: (Vec<[f32; 3]>, Vec<[f32; 4]>),
     floor: Vec<[f32; 3]>,
     legs: (Vec<[[f32; 3]; 2]>, Vec<[u8; 4]>),
+    /// Each leg's length at rest (from the first frame) [m].
+    leg_rest_m: Vec<f64>,
+    cylinders: Vec<Capsule>,
+    rods: Vec<Capsule>,
+    pins: Vec<[f32; 3]>,
+    /// Elements that have an event marker already.
+    marked: Vec<String>,
     force_arrows: Vec<[f32; 3]>,
     force_origins: Vec<[f32; 3]>,
     force_colors: Vec<[u8; 4]>,
@@ -243,13 +306,34 @@ pub struct RunRecorder {
 /// Frames of trail kept (1 s at the default 100 frames per second).
 const TRAIL_FRAMES: usize = 100;
 
+/// Radius of a damper's cylinder as drawn [m].
+const CYLINDER_RADIUS_M: f32 = 0.035;
+/// Radius of a damper's rod as drawn [m].
+const ROD_RADIUS_M: f32 = 0.015;
+/// Length of the cylinder and of the rod as fractions of the leg's length at rest: they
+/// overlap, and the overlap grows as the damper compresses.
+const BARREL_FRACTION: f64 = 0.6;
+
+/// One capsule as Rerun places it: its length along +Z, its start, and the rotation taking +Z
+/// onto its axis (quaternion x, y, z, w).
+type Capsule = (f32, [f32; 3], [f32; 4]);
+
+/// The capsule of `length` from `start` along the unit vector `u`.
+fn capsule(start: [f64; 3], u: [f64; 3], length: f64) -> Capsule {
+    // The shortest rotation from +Z to u: axis z × u, half-angle form.
+    let q = [-u[1], u[0], 0.0, 1.0 + u[2]];
+    let n = (q[0] * q[0] + q[1] * q[1] + q[3] * q[3]).sqrt();
+    let q = if n < 1e-9 { [1.0, 0.0, 0.0, 0.0] } else { q.map(|c| c / n) };
+    (length as f32, f32s(start), q.map(|c| c as f32))
+}
+
 impl RunRecorder {
     /// Creates the recording at `path` (written as `path.partial` until [`RunRecorder::finish`])
     /// and logs the static parts: axes, floor slab, cabinet box, line widths, labels, series
     /// styles.
     pub fn create(path: impl AsRef<Path>, layout: &RunLayout) -> Result<Self, ViewerError> {
         let path = path.as_ref().to_path_buf();
-        let (rec, partial) = open(&path, "mrsim", blueprint(&layout.name))?;
+        let (rec, partial) = open(&path, "mrsim", &blueprint(layout))?;
         let err = rerun_err(&path);
         log_static_scene(&rec, &err, layout)?;
         log_series_styles(&rec, &err, layout)?;
@@ -264,6 +348,11 @@ impl RunRecorder {
             cabinet: Default::default(),
             floor: Vec::new(),
             legs: Default::default(),
+            leg_rest_m: Vec::new(),
+            cylinders: Vec::new(),
+            rods: Vec::new(),
+            pins: Vec::new(),
+            marked: Vec::new(),
             force_arrows: Vec::new(),
             force_origins: Vec::new(),
             force_colors: Vec::new(),
@@ -296,12 +385,21 @@ impl RunRecorder {
         self.cabinet.0.push(f32s(f.cabinet_translation_m));
         self.cabinet.1.push(f.cabinet_quaternion_xyzw.map(|x| x as f32));
         self.floor.push(f32s(f.floor_offset_m));
-        for leg in &f.legs {
+        if self.leg_rest_m.is_empty() {
+            self.leg_rest_m = f.legs.iter().map(|leg| distance(leg.pivot_m, leg.pin_m)).collect();
+        }
+        for (i, leg) in f.legs.iter().enumerate() {
             self.legs.0.push([f32s(leg.pivot_m), f32s(leg.pin_m)]);
             self.legs.1.push(color::current(leg.current_a, l.max_current_a));
             // 0.25 m of arrow per max_force of push on the cabinet, along the leg.
             let d: [f64; 3] = std::array::from_fn(|k| leg.pin_m[k] - leg.pivot_m[k]);
-            let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt().max(1e-12);
+            let n = distance(leg.pivot_m, leg.pin_m).max(1e-12);
+            let u = d.map(|c| c / n);
+            let barrel = BARREL_FRACTION * self.leg_rest_m[i];
+            self.cylinders.push(capsule(leg.pivot_m, u, barrel));
+            let rod_start: [f64; 3] = std::array::from_fn(|k| leg.pin_m[k] - u[k] * barrel);
+            self.rods.push(capsule(rod_start, u, barrel));
+            self.pins.push(f32s(leg.pin_m));
             let scale = 0.25 * leg.force_n / l.max_force_n.max(1e-9) / n;
             self.force_arrows.push(f32s(d.map(|c| c * scale)));
             self.force_origins.push(f32s(leg.pin_m));
@@ -363,6 +461,76 @@ impl RunRecorder {
         result
     }
 
+    /// Sends the legs' columns: axes, cylinders, rods and labels.
+    fn send_legs(&self, time: &TimeColumn, frames: usize) -> Result<(), ViewerError> {
+        let per_frame = || std::iter::repeat_n(self.layout.legs.len(), frames);
+        self.send(
+            time,
+            paths::LEGS,
+            LineStrips3D::new(self.legs.0.iter().copied())
+                .with_colors(self.legs.1.iter().copied())
+                .columns(per_frame()),
+        )?;
+        let capsules = |c: &[Capsule]| {
+            Capsules3D::update_fields()
+                .with_lengths(c.iter().map(|c| c.0))
+                .with_translations(c.iter().map(|c| c.1))
+                .with_quaternions(c.iter().map(|c| Quaternion::from_xyzw(c.2)))
+        };
+        let cylinders = capsules(&self.cylinders).with_colors(self.legs.1.iter().copied());
+        self.send(time, paths::CYLINDERS, cylinders.columns(per_frame()))?;
+        self.send(time, paths::RODS, capsules(&self.rods).columns(per_frame()))?;
+        let labels = Points3D::update_fields().with_positions(self.pins.iter().copied());
+        self.send(time, paths::LEG_LABELS, labels.columns(per_frame()))
+    }
+
+    /// Logs a limit event at `time_s`: a warning in the events log, and a marker where it
+    /// happened — the leg's pin, the spring's seat, or the cabinet's centre — in the frame last
+    /// logged (the first event of an element only; later ones go to the log alone).
+    pub fn log_event(&mut self, time_s: f64, element: &str, kind: &str) -> Result<(), ViewerError> {
+        let err = rerun_err(&self.path);
+        self.rec.set_duration_secs(paths::SIM_TIME, time_s.max(0.0));
+        let text = TextLog::new(format!("{element}: {kind}")).with_level(TextLogLevel::WARN);
+        self.rec.log(paths::EVENTS, &text).map_err(&err)?;
+        if self.marked.iter().any(|m| m == element) {
+            return Ok(());
+        }
+        let Some(at) = self.element_position(element) else { return Ok(()) };
+        self.marked.push(element.to_string());
+        let mark = Points3D::new([at])
+            .with_radii([0.06f32])
+            .with_colors([[235u8, 30, 30, 255]])
+            .with_labels([format!("{element} ({time_s:.2} s)")]);
+        self.rec.log(format!("{}/{element}", paths::EVENT_MARKS), &mark).map_err(&err)
+    }
+
+    /// Logs the run's spectra: the top-corner and floor PSDs per axis with the bands of m1–m7.
+    pub fn log_spectra(&self, spectra: &crate::Spectra) -> Result<(), ViewerError> {
+        crate::spectra::log_spectra(&self.rec, &rerun_err(&self.path), spectra)
+    }
+
+    /// Logs the radar of the pseudo-transmissibility areas m̂1–m̂7 (6.4) [Hz], relative to a
+    /// rigid mount's areas `rigid_hz`.
+    pub fn log_radar(&self, areas_hz: &[f64; 7], rigid_hz: &[f64; 7]) -> Result<(), ViewerError> {
+        crate::spectra::log_radar(&self.rec, &rerun_err(&self.path), areas_hz, rigid_hz)
+    }
+
+    /// Where `element` (a leg, `springN`, or `cabinet`) is in the frame last logged.
+    fn element_position(&self, element: &str) -> Option<[f32; 3]> {
+        let (legs, springs) = (self.layout.legs.len(), self.layout.springs);
+        if let Some(i) = self.layout.legs.iter().position(|l| l == element) {
+            let start = self.pins.len().checked_sub(legs)?;
+            return self.pins.get(start + i).copied();
+        }
+        if let Some(j) = element.strip_prefix("spring").and_then(|n| n.parse::<usize>().ok()) {
+            let start = self.springs.0.len().checked_sub(springs)?;
+            return self.springs.0.get(start + j.checked_sub(1)?).map(|s| s[1]);
+        }
+        let origin = self.cabinet.0.last()?;
+        let c = self.layout.cabinet_box_center_m;
+        Some(std::array::from_fn(|k| origin[k] + c[k] as f32))
+    }
+
     fn finish_inner(self, metrics_markdown: &str) -> Result<PathBuf, ViewerError> {
         let frames = self.times.len();
         let time = TimeColumn::new_duration_secs(paths::SIM_TIME, self.times.iter().copied());
@@ -383,13 +551,7 @@ impl RunRecorder {
                 .with_many_translation(self.floor.iter().copied())
                 .columns_of_unit_batches(),
         )?;
-        self.send(
-            &time,
-            paths::LEGS,
-            LineStrips3D::new(self.legs.0.iter().copied())
-                .with_colors(self.legs.1.iter().copied())
-                .columns(per_frame(legs)),
-        )?;
+        self.send_legs(&time, frames)?;
         self.send(
             &time,
             paths::FORCES,
