@@ -111,8 +111,17 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let scene = time_scene_cosim(&experiment, fmu_path, dir)?;
     let fmpy_s_per_s = time_fmpy_cosim(&python, &experiment, fmu_path, dir)?;
     let reference_rtf = time_reference_model(&experiment)?;
-    let figures =
-        Figures { step, seat_sweep, seat_scipy, reference_rtf, cosim_rtf, fmpy_s_per_s, scene };
+    let drake_step_s = time_drake_scene(&python, &experiment)?;
+    let figures = Figures {
+        step,
+        seat_sweep,
+        seat_scipy,
+        reference_rtf,
+        cosim_rtf,
+        fmpy_s_per_s,
+        scene,
+        drake_step_s,
+    };
     let json = figures.json();
     figures.print();
     if let Some(path) = &a.json {
@@ -347,6 +356,24 @@ fn time_fmpy_cosim(python: &Path, e: &Experiment, fmu_path: &Path, dir: &Path) -
     )
 }
 
+/// Seconds per step of Drake's MultibodyPlant on the experiment's URDF (`benches/drake_scene.py`,
+/// the 60 s at 1 ms of the scene), its strokes sprung with the dampers' zero-field stiffness.
+fn time_drake_scene(python: &Path, e: &Experiment) -> Result<f64> {
+    let urdf = Path::new(env!("CARGO_MANIFEST_DIR")).join("urdf/pyramid.urdf");
+    let stiffness = e.scenario.suspension.dampers[0].k_d0.to_string();
+    python_figure(
+        python,
+        &[
+            "benches/drake_scene.py".as_ref(),
+            urdf.as_os_str(),
+            "60".as_ref(),
+            "0.001".as_ref(),
+            stiffness.as_ref(),
+        ],
+        "Drake scene benchmark (scripts/bench installs drake)",
+    )
+}
+
 /// The reference model's real-time factor on the experiment.
 fn time_reference_model(e: &Experiment) -> Result<f64> {
     // 1 (reference model only): the default 60 s experiment's real-time factor, on the floor
@@ -366,6 +393,8 @@ struct Figures {
     cosim_rtf: [f64; 2],
     fmpy_s_per_s: f64,
     scene: SceneFigures,
+    /// Drake's seconds per step on the same URDF at the same step.
+    drake_step_s: f64,
 }
 
 impl Figures {
@@ -378,7 +407,11 @@ impl Figures {
             (self.reference_rtf, self.cosim_rtf, self.fmpy_s_per_s);
         let SceneFigures { rtf: scene_rtf, timings: tm, finish_s, total_s: scene_total_s } =
             self.scene;
+        let scene_step_s = tm.plant_step_s / 60_000.0;
         json!({
+            "scene_step_us": 1e6 * scene_step_s,
+            "drake_scene_step_us": 1e6 * self.drake_step_s,
+            "drake_scene_step_ratio": self.drake_step_s / scene_step_s,
             "fmu_step_cycle_ns": fmu_ns,
             "inprocess_step_cycle_ns": in_process_ns,
             "fmpy_step_cycle_ns": fmpy_ns,
@@ -454,6 +487,12 @@ impl Figures {
             pct(tm.sensors_s),
             pct(tm.recording_s),
             pct(finish_s)
+        );
+        let scene_step_us = 1e6 * tm.plant_step_s / 60_000.0;
+        say!(
+            "  scene step against Drake (same URDF)   {scene_step_us:>12.1} µs   (Drake {:.1} µs, {:.1}× ours)",
+            1e6 * self.drake_step_s,
+            1e6 * self.drake_step_s / scene_step_us
         );
         say!("  co-simulation, reference plant, 4 FMUs {:>11.0}× real time", rtf[0]);
         say!("  co-simulation, reference plant, in process {:>7.0}× real time", rtf[1]);
