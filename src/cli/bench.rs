@@ -36,6 +36,9 @@ pub struct BenchArgs {
     /// FMU steps timed from Rust.
     #[arg(long, default_value_t = 200_000)]
     pub steps: usize,
+    /// Draw the cost against the number of legs as a log-log plot (SVG).
+    #[arg(long, value_name = "PATH.svg")]
+    pub scaling_svg: Option<PathBuf>,
 }
 
 fn leg_inputs(k: usize, h: f64) -> LegInputs {
@@ -112,6 +115,11 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let fmpy_s_per_s = time_fmpy_cosim(&python, &experiment, fmu_path, dir)?;
     let reference_rtf = time_reference_model(&experiment)?;
     let drake_step_s = time_drake_scene(&python, &experiment)?;
+    let scaling = super::bench_scaling::measure(&python, dir)?;
+    if let Some(path) = &a.scaling_svg {
+        super::ensure_svg(path)?;
+        super::bench_scaling::plot(&scaling, path)?;
+    }
     let figures = Figures {
         step,
         seat_sweep,
@@ -121,6 +129,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         fmpy_s_per_s,
         scene,
         drake_step_s,
+        scaling,
     };
     let json = figures.json();
     figures.print();
@@ -395,6 +404,8 @@ struct Figures {
     scene: SceneFigures,
     /// Drake's seconds per step on the same URDF at the same step.
     drake_step_s: f64,
+    /// The cost against the number of legs.
+    scaling: super::bench_scaling::Scaling,
 }
 
 impl Figures {
@@ -412,6 +423,7 @@ impl Figures {
             "scene_step_us": 1e6 * scene_step_s,
             "drake_scene_step_us": 1e6 * self.drake_step_s,
             "drake_scene_step_ratio": self.drake_step_s / scene_step_s,
+            "scaling": self.scaling,
             "fmu_step_cycle_ns": fmu_ns,
             "inprocess_step_cycle_ns": in_process_ns,
             "fmpy_step_cycle_ns": fmpy_ns,
@@ -487,6 +499,20 @@ impl Figures {
             pct(tm.sensors_s),
             pct(tm.recording_s),
             pct(finish_s)
+        );
+        for r in &self.scaling.rows {
+            say!(
+                "  {:>2} legs ({:<11}) cost per simulated s   scene {:.4} s, reference {:.4} s",
+                r.legs,
+                r.config,
+                r.scene_s_per_s,
+                r.reference_s_per_s
+            );
+        }
+        say!(
+            "    cost ∝ legs^k: scene k = {:.2}, reference k = {:.2}",
+            self.scaling.scene_exponent,
+            self.scaling.reference_exponent
         );
         let scene_step_us = 1e6 * tm.plant_step_s / 60_000.0;
         say!(

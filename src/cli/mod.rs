@@ -1,6 +1,7 @@
 //! Command-line parsing and dispatch.
 
 mod bench;
+mod bench_scaling;
 mod compare;
 mod damper;
 pub mod disturbance;
