@@ -305,6 +305,8 @@ fn recordings_are_pictured_in_the_web_viewer() {
             Command::new(root().join("scripts/screenshot"))
                 .arg(rrd)
                 .arg(&png)
+                // A loaded CI machine renders slowly: allow four minutes per picture.
+                .args(["--timeout", "240"])
                 .env("MRSIM_VENV", python().parent().unwrap().parent().unwrap()),
             "scripts/screenshot",
         );

@@ -3,7 +3,7 @@
 //! given (any FMI 2.0 Co-Simulation FMU that declares the leg interface: `mrsim fmu --out` makes
 //! ours), every 10th state logged into a `.rrd`, the metrics table closing the recording.
 //!
-//! Run with `cargo run -p mrsim-cosim --example fmu_recording -- FMU OUT.rrd [SECONDS]`
+//! Run with `cargo run --example fmu_recording -- FMU OUT.rrd [SECONDS]`
 //! (default 5 s), then `rerun OUT.rrd`.
 
 use anyhow::{Context, Result};

@@ -2,7 +2,7 @@
 //! as the shake table delivered it, on both plants, with the legs in process, reporting progress
 //! to an observer and printing the metrics of table 5.1.
 //!
-//! Run with `cargo run -p mrsim-cosim --example pyramid_cosim [SECONDS]` (default 10 s).
+//! Run with `cargo run --example pyramid_cosim [SECONDS]` (default 10 s).
 
 use anyhow::Result;
 use cosim::plant::Engine;

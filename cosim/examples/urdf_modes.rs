@@ -1,7 +1,7 @@
 //! Modal analysis of a configuration URDF (6.2.1): the six modes at zero current, their damping
 //! ratios and effectiveness factors (6.4), and the mean effectiveness (6.5).
 //!
-//! Run with `cargo run -p mrsim-cosim --example urdf_modes [NAME|PATH]` (default `pyramid`).
+//! Run with `cargo run --example urdf_modes [NAME|PATH]` (default `pyramid`).
 
 use anyhow::{Context, Result};
 

@@ -1,7 +1,7 @@
 //! The co-simulation as a value, built in Rapier's builder style: a [`Scenario`] says what is
 //! simulated (configuration, payload, temperatures, control law), the builder says how (plant,
-//! legs, floor, step), and [`CoSim::run`] steps it, handing progress and recorded frames to an
-//! [`Observer`].
+//! legs, floor, step), and [`CoSim::run`] steps it, handing progress, recorded frames and limit
+//! events to an [`Observer`].
 //!
 //! A [`Scenario`] has no study-only options (force scaling, damper or gain overrides), so a
 //! co-simulation cannot be asked for them: they belong to [`crate::study::Case`], a different

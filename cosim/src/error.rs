@@ -61,8 +61,8 @@ pub enum CoSimError {
     /// matrix, a mode of table 5.1 missing.
     #[error("{0}")]
     Configuration(String),
-    /// Options that do not make a co-simulation (no floor, a duration the floor does not cover,
-    /// a study option on a co-simulation).
+    /// Options that do not make a co-simulation (no floor, a floor record too short or without a
+    /// positive sample period, a non-positive duration or one the floor does not cover).
     #[error("{0}")]
     Options(String),
     /// The simulation produced a non-finite state.

@@ -2,7 +2,7 @@
 //! FMU loaded with the `fmi` crate exactly as any FMI importer would ([`FmuLeg`]), or — only to
 //! cross-check the FMU — by calling the library in process ([`InProcessLeg`]).
 
-pub use crate::fmu_leg::{DamperFmu, LegParameters};
+pub use crate::fmu_leg::{DamperFmu, FmuLeg, LegParameters};
 
 use crate::error::Result;
 use models::leg::{DamperLeg, LegInputs, LegOutputs};

@@ -27,7 +27,7 @@
 //!
 //! Modules: [`builder`] (the [`CoSim`] builder, [`Scenario`], [`Observer`]), [`run`] (the step
 //! loop), [`plant`] (the Rapier scene and the reference plant behind one trait), [`legs`] (a leg
-//! as an FMU through the `fmi` crate or in process), [`observers`] (a run's Rerun recording),
+//! as an FMU through the `fmi` crate or in process), [`observers`] (a run's Rerun recording, the limit watch), [`error`] ([`CoSimError`]),
 //! [`study`] (the chapter 6 studies on the
 //! reference model) and [`configurations`] (the built-in URDFs and damper data sets).
 

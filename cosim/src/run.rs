@@ -35,9 +35,10 @@ pub struct Timings {
     pub plant_step_s: f64,
     /// The damper legs: setting inputs, reading outputs and stepping (FMU calls or in process).
     pub legs_s: f64,
-    /// Reading the sensors, the centralized law, limit checks and the metric series.
+    /// Reading the sensors, the centralized law and the metric series.
     pub sensors_s: f64,
-    /// Building and logging the recorded frames.
+    /// The observer's share after each step: limit checks, events, building and logging frames,
+    /// progress.
     pub recording_s: f64,
     /// The whole loop.
     pub total_s: f64,

@@ -1,5 +1,5 @@
-//! The two non-SI units the dissertation prints, as SI constants: everything inside is SI, and
-//! these convert only at the display edge (tables in g and inches).
+//! Standard gravity and the inch, in SI: gravity in the physics (every weight), and the two units
+//! the dissertation's tables print (g, inches), which the code converts only at the display edge.
 
 /// Standard gravity g [m/s²]: the g of tables 5.1–5.4 and of every weight.
 pub const G: f64 = 9.80665;

@@ -9,8 +9,8 @@
 //! - Sensors ([`LegReading`], [`Scene::point_acceleration`], [`Scene::velocity`]) for the leg
 //!   controllers (4.58), centralized control (4.89) and the metrics of table 5.1; actuators: an
 //!   axial force per damper, equal and opposite at its two ends ([`Scene::step`]).
-//! - Events instead of clipping: end stops and the limits of 5.5.3
-//!   ([`models::suspension::limits`]).
+//! - Limits as readings instead of clipping: [`Scene::limit_sample`] fills the end-stop and 5.5.3
+//!   readings that `models::suspension::limits::LimitMonitor` turns into events.
 //! - [`Scene::linearize`]: the engine's own linearization, whose modes are compared with the
 //!   reference model's.
 //!

@@ -21,10 +21,12 @@ use std::time::Instant;
 /// Options of `mrsim bench`.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Example:\n  ./scripts/bench        (installs SciPy and fmpy into .venv, then runs `mrsim bench --json out/bench.json`)\n\n\
+    after_help = "Example:\n  ./scripts/bench        (installs SciPy, fmpy and Drake into .venv, then runs\n                          `mrsim bench --json out/bench.json --scaling-svg out/bench_scaling.svg`)\n\n\
 The default experiment is timed as `mrsim run` makes it (Rapier scene, 4 FMUs, .rrd written),\n\
 with the loop's breakdown; the fmpy-driven co-simulation, whose plant is a NumPy small-angle\n\
-model, is compared with ours on the reference plant (like with like)."
+model, is compared with ours on the reference plant (like with like); our scene's step against\n\
+Drake's MultibodyPlant on the same URDF (benches/drake_scene.py); and the cost per simulated\n\
+second against the number of legs (4, 6 and synthetic 8, 12, 16), scene and reference plant."
 )]
 pub struct BenchArgs {
     /// Write every figure as JSON (keys name their unit).

@@ -22,10 +22,12 @@ Engine: the Rapier scene built from the URDF (default) or the small-angle refere
 chapter 4 (--engine reference). Legs: our MRDamperLeg FMU packaged on the fly, any FMU with the\n\
 documented variables (--damper-fmu), or the library in process (--in-process, to cross-check the\n\
 FMU: the two give identical results).\n\
-Recording: a Rerun .rrd with its default blueprint (3D scene, time series, metrics), frames at\n\
---record-hz on the sim_time timeline; open it with `rerun out/run.rrd`.\n\
+Recording: a Rerun .rrd with its default blueprint (3D scene with a framing camera, PSDs and the\n\
+m-hat radar, time series, limit events, metrics), frames at --record-hz on the sim_time timeline;\n\
+open it with `rerun out/run.rrd`.\n\
 JSON: {\"scenario\", \"metrics\" (SI), \"metrics_display\" (g, in), \"metrics_hat_area_hz\" (m̂ of 6.4, areas [Hz]), \"metrics_hat_band_rms\" (= \"metrics_hat\"), \"events\",\n\
-\"wall_time_s\", \"sim_time_s\", \"engine\", \"rrd\", \"trajectory\" (the recorded cabinet poses)}.\n\
+\"wall_time_s\", \"timings\", \"sim_time_s\", \"mode_frequencies_hz\", \"engine\", \"rrd\", \"trajectory\" (the recorded cabinet poses),\n\
+\"central_gains\"}.\n\
 Outputs are written only when the run succeeds; a failed run leaves none of them behind."
 )]
 pub struct RunArgs {

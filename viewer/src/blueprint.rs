@@ -52,7 +52,7 @@ impl Eye {
 /// A view of the layout.
 #[derive(Debug, Clone)]
 pub(crate) struct View {
-    /// The view class: "3D", "TimeSeries", "TextDocument", "TextLog".
+    /// The view class: "3D", "2D", "TimeSeries", "TextDocument", "TextLog".
     pub class: &'static str,
     /// The title.
     pub name: String,

@@ -1,7 +1,8 @@
 //! Mode shapes as animations: each mode in its own 3D view of a grid, the cabinet (with its
 //! springs and dampers) oscillating in the mode's shape over a translucent undeformed cabinet,
 //! all views driven by one looping `phase` timeline, each titled with the mode's name,
-//! frequency and effectiveness ε (6.4).
+//! frequency, effectiveness ε (6.4) and the scale it is drawn at, each view's camera framing the
+//! cabinet and its legs.
 
 use crate::blueprint::{Eye, Layout, Node, TimePanel, View};
 use crate::{ViewerError, commit, open, paths, rerun_err};

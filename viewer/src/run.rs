@@ -1,7 +1,9 @@
-//! The recording of one co-simulation run: the 3D scene (floor, cabinet box, springs and dampers
-//! as lines coloured by force and current, damper force arrows, the top-corner trail), time
-//! series (top-corner accelerations, strokes, forces, currents) and the metrics as markdown,
-//! all on the `sim_time` timeline, with a default blueprint that arranges them.
+//! The recording of one co-simulation run: the 3D scene (floor slab, cabinet box, dampers as
+//! cylinder and rod capsules and axis lines coloured by current, springs coloured by force, leg
+//! labels, damper force arrows, the top-corner trail), limit events as a text log and 3D markers,
+//! time series (top-corner accelerations, strokes, forces, currents), all on the `sim_time`
+//! timeline; static PSD and m̂-radar plots and the metrics as markdown; and a default blueprint,
+//! with a camera that frames cabinet and legs, that arranges them.
 
 use crate::blueprint::{Eye, Layout, Node, TimePanel, View};
 use crate::{ViewerError, color, commit, open, paths, rerun_err};
@@ -86,7 +88,8 @@ pub struct Frame {
     pub springs: Vec<SpringFrame>,
     /// Top corner position [m], world.
     pub corner_m: [f64; 3],
-    /// Top corner absolute acceleration [m/s²], world.
+    /// Top corner absolute acceleration [m/s²] along the cabinet's body-fixed axes (the table 5.1
+    /// accelerometer).
     pub corner_accel_mps2: [f64; 3],
 }
 

@@ -4,8 +4,9 @@
 //!
 //! Points are given in the payload (cabinet) link frame at static equilibrium, whose axes are the
 //! global axes there (so `T_BO = I` in 4.10); the model works relative to the CG. The generalized
-//! displacement is x̄ = [x, y, z, φ, θ, ψ] (4.1). A [`Suspension`] is read from the URDF files in
-//! `urdf/` by [`Suspension::from_urdf`].
+//! displacement is x̄ = [x, y, z, φ, θ, ψ] (4.1). The URDF files in `urdf/` are read as a
+//! [`SuspensionSpec`] by [`SuspensionSpec::from_urdf`] and resolved into a [`Suspension`] by
+//! [`SuspensionSpec::resolve`].
 
 pub mod limits;
 mod modes;
