@@ -117,13 +117,14 @@ impl Plant for ReferencePlant {
     }
 
     fn limit_sample(&self, floor: &dyn FloorMotion, out: &mut LimitSample) {
+        // The floor is read once for every leg and spring (this runs after every step).
+        let f = self.floor_pose(floor);
+        let w = f.translation.vector.into();
         out.stroke_from_mid_m.clear();
         out.stroke_from_mid_m.extend(
-            (0..self.sus.dampers.len()).map(|i| {
-                self.plant.leg_inputs(i, floor, 0.0).stroke_m - self.sus.dampers[i].q_star_m
-            }),
+            self.sus.dampers.iter().enumerate().map(|(i, d)| self.plant.stroke(i, &w) - d.q_star_m),
         );
-        let (f, c) = (self.floor_pose(floor), self.pose());
+        let c = self.pose();
         out.spring_compression_m.clear();
         out.spring_compression_m.extend(self.springs.iter().map(|s| s.compression(&f, &c)));
         let cg_rel = self.point_displacement(&self.sus.cg()) - f.translation.vector;

@@ -62,28 +62,25 @@ pub struct RunOutcome {
     pub record: CornerRecord,
 }
 
-/// Each damper's zero-field static force at q* at `temperature_c`, which the springs' preload
-/// balances.
-pub fn rest_forces(sus: &Suspension, temperature_c: f64) -> Result<Vec<f64>> {
+/// Each damper's zero-field static force at q* at the temperature `sus` was resolved at, which
+/// the springs' preload balances.
+pub fn rest_forces(sus: &Suspension) -> Vec<f64> {
     sus.dampers
         .iter()
-        .map(|d| {
-            Ok(models::damper::LumpedDamper::new(d.dataset.model_at(temperature_c)?, d.q_star_m)
-                .rest_force(0.0))
-        })
+        .map(|d| models::damper::LumpedDamper::new(d.model, d.q_star_m).rest_force(0.0))
         .collect()
 }
 
 /// The reference plant of `scenario` (for the benchmark's export of its matrices).
 pub fn plant_for(scenario: &Scenario) -> Result<RigidPlant> {
     let sus = &scenario.suspension;
-    RigidPlant::new(sus, rest_forces(sus, scenario.temperature_c)?, false).ok_or_else(singular_mass)
+    RigidPlant::new(sus, rest_forces(sus), false).ok_or_else(singular_mass)
 }
 
 /// The plant of `scenario` on `engine`.
 pub fn make_plant(engine: Engine, scenario: &Scenario) -> Result<Box<dyn Plant>> {
     let sus = &scenario.suspension;
-    let rest = rest_forces(sus, scenario.temperature_c)?;
+    let rest = rest_forces(sus);
     Ok(match engine {
         Engine::Scene => Box::new(ScenePlant::new(sus, &rest)?),
         Engine::Reference => Box::new(ReferencePlant::new(sus, rest)?),
@@ -134,14 +131,15 @@ pub(crate) trait Stepper {
 
 /// The one step loop under every co-simulation and study: advance, record the top corner for
 /// table 5.1 against the floor, stop on divergence (`what` names the simulation), then hand the
-/// step to `after` (frames, progress). Its own wall time goes to `timings`.
+/// step to `after` (frames, progress) with the corner's acceleration. Its own wall time goes to
+/// `timings`.
 pub(crate) fn drive<S: Stepper>(
     system: &mut S,
     floor: &FloorRecord,
     steps: usize,
     what: &dyn Fn() -> String,
     timings: &mut Timings,
-    mut after: impl FnMut(usize, &S) -> Result<()>,
+    mut after: impl FnMut(usize, &S, &Vector3<f64>) -> Result<()>,
 ) -> Result<CornerRecord> {
     let mut record = CornerRecord::new(steps);
     for k in 0..steps {
@@ -156,7 +154,7 @@ pub(crate) fn drive<S: Stepper>(
         }
         let recorded = Instant::now();
         timings.sensors_s += (recorded - clock).as_secs_f64();
-        after(k, system)?;
+        after(k, system, &a)?;
         timings.recording_s += recorded.elapsed().as_secs_f64();
     }
     Ok(record)
@@ -373,12 +371,12 @@ pub(crate) fn run(
     }
     timings.recording_s += started.elapsed().as_secs_f64();
     let what = || "the co-simulation".to_string();
-    let record = drive(&mut system, floor, steps, &what, &mut timings, |k, s| {
+    let record = drive(&mut system, floor, steps, &what, &mut timings, |k, s, a| {
         for event in limits.check(s.plant.as_ref(), floor) {
             observer.event(event)?;
         }
         if every > 0 && (k + 1) % every == 0 {
-            observer.frame(&s.frame(&s.corner().0))?;
+            observer.frame(&s.frame(a))?;
         }
         observer.progress(k, steps);
         Ok(())

@@ -186,7 +186,7 @@ pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result
     let steps = (settings.duration_s / settings.dt).round() as usize;
     let what = || format!("{}: the simulation", case.label);
     let mut timings = Timings::default();
-    let record = drive(&mut system, floor, steps, &what, &mut timings, |_, _| Ok(()))?;
+    let record = drive(&mut system, floor, steps, &what, &mut timings, |_, _, _| Ok(()))?;
     let metrics = record.metrics(settings.dt, &freqs);
     Ok(CaseResult {
         label: case.label.clone(),

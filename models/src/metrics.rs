@@ -97,17 +97,21 @@ fn peak(x: &[f64]) -> f64 {
     x.iter().fold(0.0, |m, v| m.max(v.abs()))
 }
 
+/// The axes each of m1–m7 combines by f (table 5.1): x, y, x, y, z, (x, y), (x, y, z).
+const BAND_AXES: [&[usize]; 7] = [&[0], &[1], &[0], &[1], &[2], &[0, 1], &[0, 1, 2]];
+
 /// Band centres and axes of m1–m7: (centre, axes combined by f).
 fn bands(f: &ModeFrequencies, o: &MetricOptions) -> [(f64, &'static [usize]); 7] {
-    [
-        (f.rocking1_x, &[0]),
-        (f.rocking1_y, &[1]),
-        (f.rocking2_x, &[0]),
-        (f.rocking2_y, &[1]),
-        (f.vertical, &[2]),
-        (f.yaw, &[0, 1]),
-        (o.high_frequency_hz, &[0, 1, 2]),
-    ]
+    let centres = [
+        f.rocking1_x,
+        f.rocking1_y,
+        f.rocking2_x,
+        f.rocking2_y,
+        f.vertical,
+        f.yaw,
+        o.high_frequency_hz,
+    ];
+    std::array::from_fn(|k| (centres[k], BAND_AXES[k]))
 }
 
 /// The frequency ranges [Hz] of m1–m7 (table 5.1): each band `o.band_hz` wide about its centre.
@@ -119,15 +123,7 @@ pub fn metric_bands(f: &ModeFrequencies, o: &MetricOptions) -> [(f64, f64); 7] {
 /// The m̂1–m̂7 areas of a rigid mount [Hz] (6.4): √T = 1 over each band of each axis, so a band
 /// `o.band_hz` wide gives that much per axis, combined over the band's axes by f (√Σ x²).
 pub fn rigid_m_hat_area(o: &MetricOptions) -> [f64; 7] {
-    let f = ModeFrequencies {
-        rocking1_x: 1.0,
-        rocking1_y: 1.0,
-        rocking2_x: 1.0,
-        rocking2_y: 1.0,
-        vertical: 1.0,
-        yaw: 1.0,
-    };
-    bands(&f, o).map(|(_, axes)| o.band_hz * (axes.len() as f64).sqrt())
+    BAND_AXES.map(|axes| o.band_hz * (axes.len() as f64).sqrt())
 }
 
 /// Combines band values of several axes by f of table 5.1: √Σ x².

@@ -46,7 +46,7 @@ pub struct BenchArgs {
 fn leg_inputs(k: usize, h: f64) -> LegInputs {
     let t = k as f64 * h;
     LegInputs {
-        stroke_m: -0.0762 + 0.006 * (12.6 * t).sin(),
+        stroke_m: models::leg::defaults::Q_STAR_M + 0.006 * (12.6 * t).sin(),
         stroke_velocity_mps: 0.075 * (12.6 * t).cos(),
         upper_velocity_z_mps: 0.06 * (21.4 * t).cos(),
         temperature_c: 25.0,
@@ -172,14 +172,7 @@ fn time_step_cycles(
     let mut fmu_leg =
         fmu.instantiate("bench", &LegParameters { control_mode: Some(3), ..Default::default() })?;
     let fmu_ns = time_leg(&mut fmu_leg, steps)?;
-    let config = LegConfig {
-        dataset: DamperDataSet::builtin("gse")?,
-        q_star_m: -0.0762,
-        mode: ControlMode::Skyhook(Skyhook::default()),
-        phi_max_a: 2.5,
-        coil_lag_s: 0.025,
-        characterization_temperature_c: 50.0,
-    };
+    let config = LegConfig::with_defaults(ControlMode::Skyhook(Skyhook::default()))?;
     let mut in_process = InProcessLeg::new(DamperLeg::new(config)?);
     let in_process_ns = time_leg(&mut in_process, steps)?;
     let fmpy_steps = 20_000.to_string();

@@ -391,20 +391,27 @@ impl Suspension {
         dataset: &crate::damper::DamperDataSet,
         temperature_c: f64,
     ) -> Result<Self, crate::damper::DataSetError> {
-        let mut s = self.clone();
-        for d in &mut s.dampers {
-            let spec = DamperSpec { dataset: dataset.name.clone(), ..d.spec() };
-            *d = spec.resolve(dataset.clone(), temperature_c)?;
-        }
-        Ok(s)
+        self.re_resolved(temperature_c, |d| {
+            (DamperSpec { dataset: dataset.name.clone(), ..d.spec() }, dataset.clone())
+        })
     }
 
     /// The same suspension with each damper's model at `temperature_c`, from the data set it
     /// owns.
     pub fn at_temperature(&self, temperature_c: f64) -> Result<Self, crate::damper::DataSetError> {
+        self.re_resolved(temperature_c, |d| (d.spec(), d.dataset.clone()))
+    }
+
+    /// Every damper resolved again at `temperature_c` from the spec and data set `source` gives.
+    fn re_resolved(
+        &self,
+        temperature_c: f64,
+        source: impl Fn(&DamperLink) -> (DamperSpec, crate::damper::DamperDataSet),
+    ) -> Result<Self, crate::damper::DataSetError> {
         let mut s = self.clone();
         for d in &mut s.dampers {
-            *d = d.spec().resolve(d.dataset.clone(), temperature_c)?;
+            let (spec, dataset) = source(d);
+            *d = spec.resolve(dataset, temperature_c)?;
         }
         Ok(s)
     }

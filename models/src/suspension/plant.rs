@@ -103,6 +103,11 @@ impl RigidPlant {
         self.v.into()
     }
 
+    /// Damper `i`'s stroke q (4.23) with the floor displaced by `w`.
+    pub fn stroke(&self, i: usize, w: &[f64; 3]) -> f64 {
+        self.q_star[i] + (self.lambda[i] * (self.x - Self::lift(w)))[0]
+    }
+
     /// What leg `i`'s sensors read now (4.58, small angles), at `temperature_c`.
     pub fn leg_inputs(&self, i: usize, floor: &dyn FloorMotion, temperature_c: f64) -> LegInputs {
         let (w, wd, wdd) = floor.at(self.time);
@@ -111,7 +116,7 @@ impl RigidPlant {
         let (vt, vr) = (self.v.fixed_rows::<3>(0), self.v.fixed_rows::<3>(3));
         let p = &self.points[i];
         LegInputs {
-            stroke_m: self.q_star[i] + (l * (self.x - Self::lift(&w)))[0],
+            stroke_m: self.stroke(i, &w),
             stroke_velocity_mps: (l * (self.v - Self::lift(&wd)))[0],
             stroke_acceleration_mps2: (l * (self.a - Self::lift(&wdd)))[0],
             upper_velocity_z_mps: (vt + vr.cross(p))[2],

@@ -131,8 +131,7 @@ fn modes(v: &mut Values) -> Result<()> {
         for (k, m) in gravity.iter().take(6).enumerate() {
             v.set(format!("modes_g.{c}.{k}.f"), m.frequency_hz);
         }
-        let scene =
-            scene::Scene::new(&sus, &rest_forces(&sus, 25.0)?, scene::SceneOptions::default())?;
+        let scene = scene::Scene::new(&sus, &rest_forces(&sus), scene::SceneOptions::default())?;
         let a = scene.linearize().state_matrix().context("singular scene mass matrix")?;
         for (k, m) in sus.modes_of(&a).iter().take(6).enumerate() {
             v.set(format!("scene_modes.{c}.{k}.f"), m.frequency_hz);
