@@ -53,6 +53,7 @@ fn config(mode: i32) -> LegConfig {
         phi_max_a: 2.5,
         coil_lag_s: 0.025,
         characterization_temperature_c: 50.0,
+        scatter: models::damper::DamperScatter::NOMINAL,
     }
 }
 

@@ -170,6 +170,12 @@ fn leg_units(scenario: &Scenario, fmu: Option<&DamperFmu>) -> Result<Vec<Box<dyn
     for d in &sus.dampers {
         let set = &d.dataset;
         units.push(match fmu {
+            Some(_) if !d.scatter.is_nominal() => {
+                return Err(CoSimError::Options(format!(
+                    "{}: a scattered damper runs only in process (the leg FMU has no scatter parameters)",
+                    d.name
+                )));
+            }
             Some(f) => {
                 let params = LegParameters {
                     reals: vec![
@@ -190,6 +196,7 @@ fn leg_units(scenario: &Scenario, fmu: Option<&DamperFmu>) -> Result<Vec<Box<dyn
                 phi_max_a: set.phi_max_a,
                 coil_lag_s: set.coil_lag_s,
                 characterization_temperature_c: scenario.characterization_c,
+                scatter: d.scatter,
             })?)),
         });
     }

@@ -399,6 +399,7 @@ impl Instance {
             phi_max_a: p.real(vr::PHI_MAX),
             coil_lag_s: p.real(vr::COIL_LAG),
             characterization_temperature_c: p.real(vr::CHARACTERIZATION_TEMPERATURE),
+            scatter: models::damper::DamperScatter::NOMINAL,
         };
         DamperLeg::new(config).map_err(|e| FmiError::error(e.to_string()))
     }

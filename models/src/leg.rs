@@ -137,6 +137,8 @@ pub struct LegConfig {
     pub coil_lag_s: f64,
     /// Temperature at which the controller's damper model was characterized [°C] (3.5.3).
     pub characterization_temperature_c: f64,
+    /// The damper's departure from its data set; the controller's model stays nominal.
+    pub scatter: crate::damper::DamperScatter,
 }
 
 impl LegConfig {
@@ -149,6 +151,7 @@ impl LegConfig {
             phi_max_a: defaults::PHI_MAX_A,
             coil_lag_s: defaults::COIL_LAG_S,
             characterization_temperature_c: defaults::CHARACTERIZATION_TEMPERATURE_C,
+            scatter: crate::damper::DamperScatter::NOMINAL,
         })
     }
 }
@@ -285,7 +288,8 @@ impl DamperLeg {
         let model = match self.plant_cache.get() {
             Some((t, m)) if t == temperature_c => m,
             _ => {
-                let m = self.config.dataset.model_at(temperature_c)?;
+                let m =
+                    self.config.dataset.model_at(temperature_c)?.scattered(&self.config.scatter);
                 self.plant_cache.set(Some((temperature_c, m)));
                 m
             }

@@ -95,6 +95,7 @@ impl Rig {
             phi_max_a,
             coil_lag_s: dataset.coil_lag_s,
             characterization_temperature_c: characterization_c,
+            scatter: crate::damper::DamperScatter::NOMINAL,
         })?;
         if let RigDrive::Constant(c) = drive {
             let settled = LegState { current_a: c, current_cmd_a: c, ..leg.state() };

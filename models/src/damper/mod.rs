@@ -99,6 +99,42 @@ impl CurrentQuadratic {
         }
         LumpedParameters::from_array(a)
     }
+
+    /// The model of a damper whose every lumped parameter departs from this one's by the
+    /// factors of `scatter`, at every current: `p(φ)` becomes `s_p · p(φ)` in (4.52).
+    pub fn scattered(&self, scatter: &DamperScatter) -> Self {
+        let mut coefficients = self.coefficients;
+        for (c, s) in coefficients.iter_mut().zip(scatter.factors) {
+            c.iter_mut().for_each(|v| *v *= s);
+        }
+        Self { coefficients }
+    }
+}
+
+/// One damper's departure from its data set (damper-to-damper scatter): a factor on each lumped
+/// parameter of (2.16) in the order of [`LumpedParameters::to_array`] (f0, k_d, c_po, m_f, f_y,
+/// λ1, λ2), the same at every current and temperature. A data set describes a nominal damper;
+/// its controller keeps the nominal model while the damper itself is scattered.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct DamperScatter {
+    /// The factors, 1 for the nominal damper.
+    pub factors: [f64; 7],
+}
+
+impl DamperScatter {
+    /// The nominal damper: every factor 1.
+    pub const NOMINAL: Self = Self { factors: [1.0; 7] };
+
+    /// Whether every factor is 1.
+    pub fn is_nominal(&self) -> bool {
+        self.factors == [1.0; 7]
+    }
+}
+
+impl Default for DamperScatter {
+    fn default() -> Self {
+        Self::NOMINAL
+    }
 }
 
 /// Stroke kinematics of one damper: `q` from full extension (negative in compression), [m, m/s, m/s²].

@@ -59,6 +59,16 @@ pub enum RecordError {
 }
 
 impl FloorRecord {
+    /// The same motion with displacement, velocity and acceleration multiplied by `factor`.
+    pub fn scaled(mut self, factor: f64) -> Self {
+        if factor != 1.0 {
+            for axis in self.disp.iter_mut().chain(self.vel.iter_mut()).chain(self.acc.iter_mut()) {
+                axis.iter_mut().for_each(|v| *v *= factor);
+            }
+        }
+        self
+    }
+
     /// Number of samples.
     pub fn len(&self) -> usize {
         self.acc[0].len()

@@ -127,6 +127,9 @@ pub struct DamperLink {
     pub cylinder: LegLink,
     /// The leg's rod link, from the URDF.
     pub rod: LegLink,
+    /// The damper's departure from its data set; [`DamperLink::model`] and the zero-field
+    /// parameters include it.
+    pub scatter: crate::damper::DamperScatter,
 }
 
 impl DamperSpec {
@@ -153,11 +156,25 @@ impl DamperSpec {
             model,
             cylinder: self.cylinder,
             rod: self.rod,
+            scatter: crate::damper::DamperScatter::NOMINAL,
         })
     }
 }
 
 impl DamperLink {
+    /// The same damper departing from its data set by `scatter` (replacing any earlier
+    /// scatter): its model and zero-field parameters (4.33) scaled.
+    pub fn with_scatter(mut self, scatter: crate::damper::DamperScatter) -> Self {
+        let nominal = self.model.scattered(&crate::damper::DamperScatter {
+            factors: self.scatter.factors.map(|f| 1.0 / f),
+        });
+        self.model = nominal.scattered(&scatter);
+        let p = self.model.at(0.0);
+        (self.k_d0, self.c_po0, self.m_f0) = (p.k_d, p.c_po, p.m_f.max(0.0));
+        self.scatter = scatter;
+        self
+    }
+
     /// The damper as its configuration gives it.
     pub fn spec(&self) -> DamperSpec {
         DamperSpec {
@@ -396,6 +413,17 @@ impl Suspension {
         })
     }
 
+    /// The same suspension with each damper departing from its data set by the scatter of the
+    /// same index (damper-to-damper scatter); `scatter` must have one entry per damper.
+    pub fn with_damper_scatter(&self, scatter: &[crate::damper::DamperScatter]) -> Self {
+        assert_eq!(scatter.len(), self.dampers.len(), "one scatter per damper");
+        let mut s = self.clone();
+        for (d, sc) in s.dampers.iter_mut().zip(scatter) {
+            *d = d.clone().with_scatter(*sc);
+        }
+        s
+    }
+
     /// The same suspension with each damper's model at `temperature_c`, from the data set it
     /// owns.
     pub fn at_temperature(&self, temperature_c: f64) -> Result<Self, crate::damper::DataSetError> {
@@ -411,7 +439,7 @@ impl Suspension {
         let mut s = self.clone();
         for d in &mut s.dampers {
             let (spec, dataset) = source(d);
-            *d = spec.resolve(dataset, temperature_c)?;
+            *d = spec.resolve(dataset, temperature_c)?.with_scatter(d.scatter);
         }
         Ok(s)
     }
