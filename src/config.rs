@@ -18,7 +18,7 @@ pub struct PayloadArgs {
     pub cg_fraction: Option<f64>,
     /// Inertia diagonal about the CG "Ixx,Iyy,Izz" [kg m²]; needed with --mass or --cg-fraction
     /// unless the variant is one of the dissertation's (544 kg at 1/3 or 1/2, 272 kg at 1/3).
-    #[arg(long, value_name = "IXX,IYY,IZZ", value_delimiter = ',', num_args = 3)]
+    #[arg(long, value_name = "IXX,IYY,IZZ", value_delimiter = ',')]
     pub inertia: Option<Vec<f64>>,
 }
 
@@ -36,8 +36,11 @@ impl PayloadArgs {
             (0.0..=1.0).contains(&fraction),
             "--cg-fraction must be between 0 and 1, got {fraction}"
         );
-        let inertia = match &self.inertia {
-            Some(i) => [i[0], i[1], i[2]],
+        let inertia = match self.inertia.as_deref() {
+            Some(&[xx, yy, zz]) => [xx, yy, zz],
+            Some(other) => {
+                bail!("--inertia takes three values Ixx,Iyy,Izz [kg m²], got {}", other.len())
+            }
             None => match dissertation_inertia(mass, fraction) {
                 Some(i) => i,
                 None => bail!(

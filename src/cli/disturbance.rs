@@ -83,14 +83,10 @@ impl FloorArgs {
             "--scale must be a positive factor, got {}",
             self.scale
         );
-        let (mut rec, spec, name) = self.load_unscaled()?;
+        let (rec, spec, name) = self.load_unscaled()?;
         if self.scale != 1.0 {
-            for axis in rec.disp.iter_mut().chain(rec.vel.iter_mut()).chain(rec.acc.iter_mut()) {
-                axis.iter_mut().for_each(|v| *v *= self.scale);
-            }
             // The target spectrum describes the unscaled floor; a scaled one has none.
-            let _ = spec;
-            return Ok((rec, None, format!("{name} ×{}", self.scale)));
+            return Ok((rec.scaled(self.scale), None, format!("{name} ×{}", self.scale)));
         }
         Ok((rec, spec, name))
     }
