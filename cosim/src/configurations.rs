@@ -76,3 +76,20 @@ pub fn dissertation_inertia(mass_kg: f64, cg_fraction: f64) -> Option<[f64; 3]> 
     .find(|(m, f, _)| close(*m, mass_kg) && (f - cg_fraction).abs() < 1e-3)
     .map(|(_, _, i)| i)
 }
+
+/// The payload inertia about the CG [kg m²] for any mass [kg] and CG height fraction: the
+/// dissertation's value for its variants ([`dissertation_inertia`]), otherwise
+/// reconstructed: the plane in (mass, CG fraction) through its three variants (5.5.2, 6.4.1,
+/// 6.4.2), so a sweep's payloads vary their inertia as the dissertation's do. Valid near the
+/// variants; `mrsim sweep` refuses plans where it is not positive.
+pub fn payload_inertia(mass_kg: f64, cg_fraction: f64) -> [f64; 3] {
+    if let Some(i) = dissertation_inertia(mass_kg, cg_fraction) {
+        return i;
+    }
+    let (base, raised, light) = ([200.0, 214.0, 68.0], [311.0, 325.0, 68.0], [162.0, 176.0, 51.0]);
+    std::array::from_fn(|k| {
+        let per_fraction = (raised[k] - base[k]) / (0.5 - 1.0 / 3.0);
+        let per_kg = (base[k] - light[k]) / (544.0 - 272.0);
+        base[k] + per_kg * (mass_kg - 544.0) + per_fraction * (cg_fraction - 1.0 / 3.0)
+    })
+}

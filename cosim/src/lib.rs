@@ -40,6 +40,7 @@ pub mod observers;
 pub mod plant;
 pub mod run;
 pub mod study;
+pub mod sweep;
 
 pub use builder::{CoSim, CoSimBuilder, Observer, Scenario};
 pub use error::{CoSimError, Result};

@@ -1,0 +1,308 @@
+//! One case of a sweep run through the library engine, and its row of the result table.
+
+use super::design::CaseSpec;
+use super::factor::{self, FactorName, Value};
+use super::plan::Plan;
+use crate::builder::{CoSim, Scenario};
+use crate::error::{CoSimError, Result};
+use crate::run::Legs;
+use models::signals::{FloorRecord, synthesize};
+use std::path::Path;
+use std::time::Instant;
+
+/// The type of a column of the result table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ColumnType {
+    /// Unsigned integer.
+    U64,
+    /// Number.
+    F64,
+    /// Text.
+    Text,
+    /// Flag.
+    Bool,
+}
+
+/// One cell of the result table.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Cell {
+    /// Unsigned integer.
+    U64(u64),
+    /// Number (NaN where there is none, e.g. no event).
+    F64(f64),
+    /// Text.
+    Text(String),
+    /// Flag.
+    Bool(bool),
+}
+
+/// The metric columns: m1–m9 [m/s²], m10 [m] (table 5.1, SI), then m̂1–m̂7 as 6.4's areas [Hz].
+pub const METRIC_COLUMNS: [&str; 17] = [
+    "m1_mps2",
+    "m2_mps2",
+    "m3_mps2",
+    "m4_mps2",
+    "m5_mps2",
+    "m6_mps2",
+    "m7_mps2",
+    "m8_mps2",
+    "m9_mps2",
+    "m10_m",
+    "m_hat1_hz",
+    "m_hat2_hz",
+    "m_hat3_hz",
+    "m_hat4_hz",
+    "m_hat5_hz",
+    "m_hat6_hz",
+    "m_hat7_hz",
+];
+
+/// One row of the result table: the case, every factor's value as run, the metrics, the limit
+/// events and the wall time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseRow {
+    /// Case index.
+    pub case_index: u64,
+    /// Case seed.
+    pub case_seed: u64,
+    /// Every factor's value as run (canonical order); mass and CG fraction resolved.
+    pub factors: Vec<Cell>,
+    /// The payload inertia diagonal about the CG [kg m²] as run.
+    pub inertia_kg_m2: [f64; 3],
+    /// m1–m10 in SI, then m̂1–m̂7 [Hz] (NaN when failed or unknown).
+    pub metrics: [f64; 17],
+    /// Number of working limits crossed.
+    pub event_count: u64,
+    /// Time of the first crossing [s] (NaN: none).
+    pub first_event_time_s: f64,
+    /// Whether any working limit was crossed (5.5.3).
+    pub left_working_range: bool,
+    /// Why the case failed (empty: it did not).
+    pub error: String,
+    /// Wall time of the case [s] (the only column that differs between identical runs).
+    pub wall_time_s: f64,
+}
+
+impl CaseRow {
+    /// The table's columns: name and type, in order.
+    pub fn columns() -> Vec<(String, ColumnType)> {
+        let mut c =
+            vec![("case_index".into(), ColumnType::U64), ("case_seed".into(), ColumnType::U64)];
+        for f in FactorName::ALL {
+            let t = match f {
+                FactorName::FloorSeed => ColumnType::U64,
+                _ if factor_is_text(f) => ColumnType::Text,
+                _ => ColumnType::F64,
+            };
+            c.push((f.key().into(), t));
+        }
+        for k in ["inertia_xx_kg_m2", "inertia_yy_kg_m2", "inertia_zz_kg_m2"] {
+            c.push((k.into(), ColumnType::F64));
+        }
+        c.extend(METRIC_COLUMNS.iter().map(|m| (m.to_string(), ColumnType::F64)));
+        c.push(("event_count".into(), ColumnType::U64));
+        c.push(("first_event_time_s".into(), ColumnType::F64));
+        c.push(("left_working_range".into(), ColumnType::Bool));
+        c.push(("error".into(), ColumnType::Text));
+        c.push(("wall_time_s".into(), ColumnType::F64));
+        c
+    }
+
+    /// The row's cells in the order of [`CaseRow::columns`].
+    pub fn cells(&self) -> Vec<Cell> {
+        let mut c = vec![Cell::U64(self.case_index), Cell::U64(self.case_seed)];
+        c.extend(self.factors.iter().cloned());
+        c.extend(self.inertia_kg_m2.iter().map(|v| Cell::F64(*v)));
+        c.extend(self.metrics.iter().map(|v| Cell::F64(*v)));
+        c.push(Cell::U64(self.event_count));
+        c.push(Cell::F64(self.first_event_time_s));
+        c.push(Cell::Bool(self.left_working_range));
+        c.push(Cell::Text(self.error.clone()));
+        c.push(Cell::F64(self.wall_time_s));
+        c
+    }
+
+    /// The row from cells in the order of [`CaseRow::columns`].
+    pub fn from_cells(cells: &[Cell]) -> std::result::Result<Self, String> {
+        let n_factors = FactorName::ALL.len();
+        if cells.len() != Self::columns().len() {
+            return Err(format!("{} cells, expected {}", cells.len(), Self::columns().len()));
+        }
+        let u = |i: usize| match &cells[i] {
+            Cell::U64(v) => Ok(*v),
+            other => Err(format!("column {i}: expected an integer, got {other:?}")),
+        };
+        let f = |i: usize| match &cells[i] {
+            Cell::F64(v) => Ok(*v),
+            other => Err(format!("column {i}: expected a number, got {other:?}")),
+        };
+        let base = 2 + n_factors;
+        let metrics_at = base + 3;
+        let tail = metrics_at + METRIC_COLUMNS.len();
+        Ok(Self {
+            case_index: u(0)?,
+            case_seed: u(1)?,
+            factors: cells[2..base].to_vec(),
+            inertia_kg_m2: [f(base)?, f(base + 1)?, f(base + 2)?],
+            metrics: std::array::from_fn(|k| f(metrics_at + k).unwrap_or(f64::NAN)),
+            event_count: u(tail)?,
+            first_event_time_s: f(tail + 1)?,
+            left_working_range: matches!(cells[tail + 2], Cell::Bool(true)),
+            error: match &cells[tail + 3] {
+                Cell::Text(s) => s.clone(),
+                _ => String::new(),
+            },
+            wall_time_s: f(tail + 4)?,
+        })
+    }
+
+    /// The factor `name` as text (for grouping).
+    pub fn text(&self, name: FactorName) -> String {
+        match &self.factors[name as usize] {
+            Cell::Text(s) => s.clone(),
+            Cell::F64(v) => v.to_string(),
+            Cell::U64(v) => v.to_string(),
+            Cell::Bool(b) => b.to_string(),
+        }
+    }
+}
+
+fn factor_is_text(f: FactorName) -> bool {
+    matches!(
+        f,
+        FactorName::Config
+            | FactorName::Control
+            | FactorName::Engine
+            | FactorName::Legs
+            | FactorName::FloorKind
+    )
+}
+
+/// Where a case's FMU legs come from.
+#[derive(Debug, Clone, Copy)]
+pub struct CaseLegs<'a> {
+    /// The leg FMU for cases whose `legs` factor is `fmu`.
+    pub fmu: Option<&'a Path>,
+}
+
+fn text(v: &Value) -> &str {
+    match v {
+        Value::Text(s) => s,
+        _ => unreachable!("text factors take names"),
+    }
+}
+
+fn number(v: &Value) -> Option<f64> {
+    match v {
+        Value::Number(x) => Some(*x),
+        _ => None,
+    }
+}
+
+/// A case ready to run: what it simulates, its floor and steps, and the factors as run.
+struct Prepared {
+    scenario: Scenario,
+    floor: FloorRecord,
+    steps: usize,
+    factors: Vec<Cell>,
+    inertia: [f64; 3],
+}
+
+/// The case's scenario, floor and steps, and the factor cells as run.
+fn prepare(plan: &Plan, case: &CaseSpec) -> Result<Prepared> {
+    let v = |n: FactorName| case.value(n);
+    let num = |n: FactorName| number(v(n)).expect("a numeric factor");
+    let config = text(v(FactorName::Config));
+    let control = factor::control(text(v(FactorName::Control))).expect("checked by the plan");
+    let temperature = num(FactorName::TemperatureC);
+    let mut sus = crate::configurations::suspension(config, temperature)?;
+    let file_fraction = sus.payload.cg_m[2] / sus.payload_size_m[2];
+    let mass = number(v(FactorName::MassKg)).unwrap_or(sus.payload.mass_kg);
+    let fraction = number(v(FactorName::CgFraction)).unwrap_or(file_fraction);
+    let varied =
+        number(v(FactorName::MassKg)).is_some() || number(v(FactorName::CgFraction)).is_some();
+    let inertia = if varied {
+        let i = plan
+            .inertia_kg_m2
+            .unwrap_or_else(|| crate::configurations::payload_inertia(mass, fraction));
+        sus = sus.with_payload(mass, fraction * sus.payload_size_m[2], i);
+        i
+    } else {
+        let i = sus.payload.inertia_kg_m2;
+        [i[0][0], i[1][1], i[2][2]]
+    };
+    if plan.scatter_rsd.iter().any(|s| *s > 0.0) {
+        sus = sus.with_damper_scatter(&plan.damper_scatter(case.index, sus.dampers.len()));
+    }
+    let scenario = Scenario::from_suspension(sus, control, temperature)
+        .with_characterization(num(FactorName::CharacterizationC));
+    let floor_seed = match v(FactorName::FloorSeed) {
+        Value::Seed(s) => *s,
+        _ => case.seed,
+    };
+    let (duration, dt) = (num(FactorName::DurationS), num(FactorName::DtS));
+    let kind = factor::floor(text(v(FactorName::FloorKind))).expect("checked by the plan");
+    let floor =
+        synthesize(&kind.spectrum(), duration, dt, floor_seed).scaled(num(FactorName::FloorScale));
+    let steps = (duration / dt).round() as usize;
+    let cells = FactorName::ALL
+        .iter()
+        .map(|n| match (n, v(*n)) {
+            (FactorName::MassKg, _) => Cell::F64(mass),
+            (FactorName::CgFraction, _) => Cell::F64(fraction),
+            (FactorName::FloorSeed, _) => Cell::U64(floor_seed),
+            (_, Value::Text(s)) => Cell::Text(s.clone()),
+            (_, other) => Cell::F64(number(other).expect("a numeric factor")),
+        })
+        .collect();
+    Ok(Prepared { scenario, floor, steps, factors: cells, inertia })
+}
+
+/// Runs case `case` of `plan` through the library engine: the same co-simulation as `mrsim
+/// run` with these options. A failed co-simulation is a row with its error, not a failed
+/// sweep; a case that cannot be set up at all is an error.
+pub fn run_case(plan: &Plan, case: &CaseSpec, legs: CaseLegs<'_>) -> Result<CaseRow> {
+    let start = Instant::now();
+    let Prepared { scenario, floor, steps, factors, inertia } = prepare(plan, case)?;
+    let engine = factor::engine(text(case.value(FactorName::Engine))).expect("checked by the plan");
+    let leg_units = match text(case.value(FactorName::Legs)) {
+        "fmu" => Legs::Fmu(legs.fmu.ok_or_else(|| {
+            CoSimError::Options("the plan asks for FMU legs but no leg FMU was given".into())
+        })?),
+        _ => Legs::InProcess,
+    };
+    let dt = floor.dt;
+    let outcome = CoSim::builder(&scenario)
+        .legs(leg_units)
+        .plant(engine)
+        .floor(&floor)
+        .duration(steps as f64 * dt)
+        .build()?
+        .run(&mut ());
+    let mut row = CaseRow {
+        case_index: case.index as u64,
+        case_seed: case.seed,
+        factors,
+        inertia_kg_m2: inertia,
+        metrics: [f64::NAN; 17],
+        event_count: 0,
+        first_event_time_s: f64::NAN,
+        left_working_range: false,
+        error: String::new(),
+        wall_time_s: 0.0,
+    };
+    match outcome {
+        Ok(o) => {
+            row.metrics[..10].copy_from_slice(&o.metrics.m);
+            if let Some(h) = o.metrics.m_hat_area {
+                row.metrics[10..].copy_from_slice(&h);
+            }
+            row.event_count = o.events.len() as u64;
+            row.first_event_time_s = o.events.iter().map(|e| e.time_s).fold(f64::NAN, f64::min);
+            row.left_working_range = !o.events.is_empty();
+        }
+        Err(e) => row.error = e.to_string(),
+    }
+    row.wall_time_s = start.elapsed().as_secs_f64();
+    Ok(row)
+}

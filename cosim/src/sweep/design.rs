@@ -1,0 +1,131 @@
+//! The cases of a plan: its design turned into one value per factor per case, and each case's
+//! seed. Everything derives from the plan seed and the case index, so any case can be drawn
+//! again alone.
+
+use super::factor::{FactorName, Value};
+use super::plan::{Design, Plan, SCATTER_TRUNCATION_SD};
+use models::damper::DamperScatter;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// The random stream the design's samples are drawn from (each case's own stream is its index).
+const DESIGN_STREAM: u64 = u64::MAX;
+
+/// One case of a plan: its index, its seed and one value per factor (canonical order).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseSpec {
+    /// Index in the plan, from 0.
+    pub index: usize,
+    /// The case seed, from the plan seed and the index.
+    pub seed: u64,
+    /// One value per [`FactorName::ALL`].
+    pub values: Vec<Value>,
+}
+
+impl CaseSpec {
+    /// The value of `name`.
+    pub fn value(&self, name: FactorName) -> &Value {
+        &self.values[name as usize]
+    }
+}
+
+impl Plan {
+    /// The number of cases: the product of the factors' levels, or `samples`.
+    pub fn case_count(&self) -> Result<usize, String> {
+        match self.design {
+            Design::Factorial => self.factors.iter().try_fold(1usize, |n, f| {
+                n.checked_mul(f.levels())
+                    .ok_or_else(|| "the factorial plan has too many cases".to_string())
+            }),
+            _ => Ok(self.samples),
+        }
+    }
+
+    /// Every case of the plan, in index order.
+    pub fn cases(&self) -> Result<Vec<CaseSpec>, String> {
+        let n = self.case_count()?;
+        let values: Vec<Vec<Value>> = match self.design {
+            Design::Factorial => (0..n).map(|i| self.factorial_values(i)).collect(),
+            Design::LatinHypercube => self.sampled_values(n, true),
+            Design::Random => self.sampled_values(n, false),
+        };
+        Ok(values
+            .into_iter()
+            .enumerate()
+            .map(|(index, values)| CaseSpec { index, seed: self.case_seed(index), values })
+            .collect())
+    }
+
+    /// The seed of case `index`: the first draw of its own stream of the plan-seeded ChaCha8
+    /// generator.
+    pub fn case_seed(&self, index: usize) -> u64 {
+        self.case_stream(index).random::<u64>()
+    }
+
+    fn case_stream(&self, index: usize) -> ChaCha8Rng {
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        rng.set_stream(index as u64);
+        rng
+    }
+
+    /// Case `i` of the factorial design: the first factor varies slowest.
+    fn factorial_values(&self, mut i: usize) -> Vec<Value> {
+        let mut values = vec![Value::CaseSeed; self.factors.len()];
+        for (k, f) in self.factors.iter().enumerate().rev() {
+            let n = f.levels();
+            values[k] = f.level(i % n);
+            i /= n;
+        }
+        values
+    }
+
+    /// `n` cases of a sampled design: per factor, a Latin hypercube column (a random
+    /// permutation of the `n` strata, a uniform draw inside each) or independent uniforms,
+    /// mapped through the factor's spread.
+    fn sampled_values(&self, n: usize, latin: bool) -> Vec<Vec<Value>> {
+        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        rng.set_stream(DESIGN_STREAM);
+        let columns: Vec<Vec<Value>> = self
+            .factors
+            .iter()
+            .map(|f| {
+                if !f.varies() {
+                    return vec![f.level(0); n];
+                }
+                let u: Vec<f64> = if latin {
+                    let mut strata: Vec<usize> = (0..n).collect();
+                    // Fisher–Yates with the design stream.
+                    for i in (1..n).rev() {
+                        strata.swap(i, rng.random_range(0..=i));
+                    }
+                    strata.iter().map(|s| (*s as f64 + rng.random::<f64>()) / n as f64).collect()
+                } else {
+                    (0..n).map(|_| rng.random::<f64>()).collect()
+                };
+                u.into_iter().map(|u| f.at_probability(u)).collect()
+            })
+            .collect();
+        (0..n).map(|i| columns.iter().map(|c| c[i].clone()).collect()).collect()
+    }
+
+    /// The scatter of each of `dampers` dampers of case `index`: per damper and lumped
+    /// parameter a factor 1 + rsd·z, z standard normal truncated at ±3, drawn from the case's
+    /// stream after its seed.
+    pub fn damper_scatter(&self, index: usize, dampers: usize) -> Vec<DamperScatter> {
+        let mut rng = self.case_stream(index);
+        let _seed: u64 = rng.random();
+        (0..dampers)
+            .map(|_| DamperScatter {
+                factors: std::array::from_fn(|k| {
+                    let u: f64 = rng.random();
+                    let rsd = self.scatter_rsd[k];
+                    if rsd == 0.0 {
+                        return 1.0;
+                    }
+                    let t = SCATTER_TRUNCATION_SD;
+                    1.0 + rsd * super::factor::truncated_normal(0.0, 1.0, -t, t, u)
+                }),
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,89 @@
+//! What a sweep's table says per control law and configuration: the distribution of the
+//! overall RMS m8 and the peak relative displacement m10, and how often the suspension left
+//! its working range.
+
+use super::case::CaseRow;
+use super::factor::FactorName;
+use serde::Serialize;
+
+/// Median and 5th/95th percentiles of one metric over a group's cases.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Percentiles {
+    /// 5th percentile.
+    pub p5: f64,
+    /// Median.
+    pub median: f64,
+    /// 95th percentile.
+    pub p95: f64,
+}
+
+/// The summary of one (control law, configuration) group.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GroupSummary {
+    /// Control law.
+    pub control: String,
+    /// Configuration.
+    pub config: String,
+    /// Cases in the group.
+    pub cases: usize,
+    /// Cases whose co-simulation failed (not in the distributions).
+    pub failed: usize,
+    /// m8, overall RMS acceleration at the top corner [m/s²].
+    pub m8_mps2: Option<Percentiles>,
+    /// m10, peak displacement of the top corner relative to the floor [m].
+    pub m10_m: Option<Percentiles>,
+    /// Share of the cases that crossed a working limit (5.5.3).
+    pub probability_left_working_range: f64,
+}
+
+/// The `q`-quantile (0–1) of sorted `x` by linear interpolation between order statistics
+/// (NumPy's default, "linear").
+pub fn quantile(sorted: &[f64], q: f64) -> f64 {
+    let h = q * (sorted.len() - 1) as f64;
+    let (lo, hi) = (h.floor() as usize, h.ceil() as usize);
+    sorted[lo] + (h - lo as f64) * (sorted[hi] - sorted[lo])
+}
+
+fn spread(mut x: Vec<f64>) -> Option<Percentiles> {
+    if x.is_empty() {
+        return None;
+    }
+    x.sort_by(f64::total_cmp);
+    Some(Percentiles { p5: quantile(&x, 0.05), median: quantile(&x, 0.5), p95: quantile(&x, 0.95) })
+}
+
+/// The groups of `rows` by control law and configuration, in order of first appearance.
+pub fn summarize(rows: &[CaseRow]) -> Vec<GroupSummary> {
+    let mut keys: Vec<(String, String)> = Vec::new();
+    for r in rows {
+        let k = (r.text(FactorName::Control), r.text(FactorName::Config));
+        if !keys.contains(&k) {
+            keys.push(k);
+        }
+    }
+    keys.into_iter()
+        .map(|(control, config)| {
+            let group: Vec<&CaseRow> = rows
+                .iter()
+                .filter(|r| {
+                    r.text(FactorName::Control) == control && r.text(FactorName::Config) == config
+                })
+                .collect();
+            let ok: Vec<&&CaseRow> = group.iter().filter(|r| r.error.is_empty()).collect();
+            let left = ok.iter().filter(|r| r.left_working_range).count();
+            GroupSummary {
+                cases: group.len(),
+                failed: group.len() - ok.len(),
+                m8_mps2: spread(ok.iter().map(|r| r.metrics[7]).collect()),
+                m10_m: spread(ok.iter().map(|r| r.metrics[9]).collect()),
+                probability_left_working_range: if ok.is_empty() {
+                    f64::NAN
+                } else {
+                    left as f64 / ok.len() as f64
+                },
+                control,
+                config,
+            }
+        })
+        .collect()
+}
