@@ -16,6 +16,7 @@ mod config;
 mod floor;
 mod metrics_table;
 mod plot;
+mod sweep_table;
 
 use clap::{CommandFactory, FromArgMatches};
 use std::process::ExitCode;

@@ -169,3 +169,50 @@ pub fn radar(path: &Path, caption: &str, labels: &[&str], sets: &[(&str, Vec<f64
     root.present().map_err(|e| err(&e))?;
     Ok(())
 }
+
+/// Box plots of a sweep: m8 [g] above, m10 [in] below, one box (quartiles, whiskers at 1.5 IQR)
+/// per control law and configuration of `groups`, over the cases of `rows` that ran.
+pub fn boxplots(
+    path: &Path,
+    rows: &[cosim::sweep::CaseRow],
+    groups: &[cosim::sweep::GroupSummary],
+) -> Result<()> {
+    use cosim::sweep::FactorName;
+    let err = |e: &dyn std::fmt::Display| anyhow!("cannot draw {}: {e}", path.display());
+    let labels: Vec<String> =
+        groups.iter().map(|g| format!("{} {}", g.control, g.config)).collect();
+    let values = |g: &cosim::sweep::GroupSummary, column: usize, unit: f64| -> Vec<f64> {
+        rows.iter()
+            .filter(|r| r.error.is_empty())
+            .filter(|r| {
+                r.text(FactorName::Control) == g.control && r.text(FactorName::Config) == g.config
+            })
+            .map(|r| r.metrics[column] / unit)
+            .collect()
+    };
+    let root = SVGBackend::new(path, (180 + 140 * labels.len() as u32, 760)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let panels = root.split_evenly((2, 1));
+    let metrics = [
+        (7, models::units::G, "m8, overall RMS [g]"),
+        (9, models::units::INCH_M, "m10, peak relative displacement [in]"),
+    ];
+    for (area, (column, unit, caption)) in panels.iter().zip(metrics) {
+        let sets: Vec<Vec<f64>> = groups.iter().map(|g| values(g, column, unit)).collect();
+        let top = sets.iter().flatten().fold(0.0f64, |m, v| m.max(*v)).max(1e-9) as f32;
+        let mut chart = ChartBuilder::on(area)
+            .caption(caption, ("sans-serif", 20))
+            .margin(14)
+            .x_label_area_size(36)
+            .y_label_area_size(64)
+            .build_cartesian_2d(labels[..].into_segmented(), 0.0f32..1.1 * top)
+            .map_err(|e| err(&e))?;
+        chart.configure_mesh().disable_x_mesh().draw().map_err(|e| err(&e))?;
+        let boxes = labels.iter().zip(&sets).filter(|(_, v)| !v.is_empty()).map(|(label, v)| {
+            Boxplot::new_vertical(SegmentValue::CenterOf(label), &Quartiles::new(v)).width(30)
+        });
+        chart.draw_series(boxes).map_err(|e| err(&e))?;
+    }
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}

@@ -13,6 +13,7 @@ mod report;
 mod run;
 pub mod seat;
 mod study;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 
@@ -60,6 +61,10 @@ enum Command {
     /// Every configuration under every control law on one disturbance, as co-simulations side
     /// by side (table 6.2's shape) with radar plots; parallel over the cores.
     Compare(compare::CompareArgs),
+    /// A robustness sweep over a plan's factors (payload, temperatures, floor realizations,
+    /// damper scatter, …): one co-simulation per case, parallel, resumable and shardable; the
+    /// table as Parquet, its summary as JSON and box plots.
+    Sweep(sweep::SweepArgs),
     /// Regenerate docs/validation.md from the studies: the dissertation's tables beside ours,
     /// with every difference explained (`--check` compares instead of writing).
     Report(report::ReportArgs),
@@ -85,6 +90,7 @@ pub fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
         Command::Bench(args) => bench::run(&args),
         Command::Compare(args) => compare::run(&args),
         Command::Report(args) => report::run(&args),
+        Command::Sweep(args) => sweep::run(&args),
     }
 }
 

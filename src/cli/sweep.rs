@@ -1,0 +1,367 @@
+//! `mrsim sweep`: a robustness sweep over a plan's factors, one co-simulation per case through
+//! the library engine (`cosim::sweep`), parallel over the cores, resumable, shardable; the
+//! result table as Parquet, its summary as JSON and box plots.
+
+use crate::cli::fmu::TemporaryFmu;
+use crate::sweep_table::{self as table, Journal, TableOrigin};
+use anyhow::{Context, Result, bail, ensure};
+use clap::{Args, Subcommand};
+use cosim::sweep::{CaseLegs, CaseRow, CaseSpec, FactorName, Plan, Value};
+use std::collections::BTreeSet;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::time::Instant;
+
+/// Options of `mrsim sweep`.
+#[derive(Debug, Args)]
+#[command(
+    args_conflicts_with_subcommands = true,
+    subcommand_negates_reqs = true,
+    after_help = "Example (a 16-case plan, then one case again alone):\n  mrsim sweep docs/sweeps/qualification.toml --out out/sweep\n  mrsim sweep docs/sweeps/qualification.toml --case 7\n\n\
+Plan (TOML): design = \"factorial\" | \"latin-hypercube\" | \"random\", samples = N (sampled designs), seed = S;\n\
+[factors] config, control, engine, legs, mass_kg, cg_fraction, temperature_c, characterization_c,\n\
+floor_kind, floor_seed, floor_scale, duration_s, dt_s, each a value, a list, a range { min, max, levels }\n\
+or (sampled designs) { distribution = \"normal\", mean, sd, min, max }; inertia_kg_m2 = [Ixx, Iyy, Izz];\n\
+[scatter] f0, k_d, c_po, m_f, f_y, lambda1, lambda2: relative standard deviation from damper to damper.\n\
+Outputs in --out: cases.parquet (one row per case: case_index, case_seed, every factor, the inertia,\n\
+m1_mps2 … m9_mps2, m10_m, m_hat1_hz … m_hat7_hz, event_count, first_event_time_s, left_working_range,\n\
+error, wall_time_s), summary.json, boxplots.svg; with --shard I/N, part-I-of-N.parquet instead.\n\
+A killed sweep run again with the same plan and --out skips the cases it finished."
+)]
+pub struct SweepArgs {
+    #[command(subcommand)]
+    command: Option<SweepCommand>,
+    /// The plan file.
+    #[arg(value_name = "PLAN.toml", required = true)]
+    plan: Option<PathBuf>,
+    /// Directory of the result table, its summary and box plots.
+    #[arg(long, value_name = "DIR", default_value = "out/sweep")]
+    out: PathBuf,
+    /// Threads running cases in parallel (0: one per core).
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    threads: usize,
+    /// Run only the I-th of N interleaved slices of the cases (cases I-1, I-1+N, …) into its
+    /// own part file; `mrsim sweep merge` joins the parts.
+    #[arg(long, value_name = "I/N", value_parser = parse_shard, conflicts_with = "case")]
+    shard: Option<(usize, usize)>,
+    /// Run case K alone (from 0) and print its row; nothing in --out is touched.
+    #[arg(long, value_name = "K")]
+    case: Option<usize>,
+    /// With --case: also write the row as JSON.
+    #[arg(long, value_name = "PATH", requires = "case")]
+    json: Option<PathBuf>,
+    /// Check the plan and print its cases' count; run nothing.
+    #[arg(long, conflicts_with_all = ["case", "shard"])]
+    check: bool,
+    /// A damper-leg FMU for the plan's `legs = "fmu"` cases (default: ours, packaged on the fly).
+    #[arg(long, value_name = "PATH.fmu")]
+    damper_fmu: Option<PathBuf>,
+}
+
+#[derive(Debug, Subcommand)]
+enum SweepCommand {
+    /// Join the part files of a sharded sweep into one table, checking that every case of the
+    /// plan is there exactly once; writes cases.parquet, summary.json and boxplots.svg.
+    Merge(MergeArgs),
+}
+
+/// Options of `mrsim sweep merge`.
+#[derive(Debug, Args)]
+struct MergeArgs {
+    /// The part files (`part-I-of-N.parquet`).
+    #[arg(value_name = "PART.parquet", required = true)]
+    parts: Vec<PathBuf>,
+    /// Directory of the merged table, its summary and box plots.
+    #[arg(long, value_name = "DIR", default_value = "out/sweep")]
+    out: PathBuf,
+}
+
+fn parse_shard(s: &str) -> Result<(usize, usize), String> {
+    let (i, n) = s.split_once('/').ok_or("expected I/N, e.g. 2/4")?;
+    let (i, n): (usize, usize) = (
+        i.trim().parse().map_err(|_| format!("`{i}` is not a shard number"))?,
+        n.trim().parse().map_err(|_| format!("`{n}` is not a shard count"))?,
+    );
+    if n == 0 || i == 0 || i > n {
+        return Err(format!("shard {i}/{n}: I must lie between 1 and N"));
+    }
+    Ok((i, n))
+}
+
+/// Reads and checks a plan file; errors name the file and line.
+pub fn load_plan(path: &Path) -> Result<Plan> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read the plan {}", path.display()))?;
+    Plan::parse(&text, &cosim::sweep::configuration_facts)
+        .map_err(|e| anyhow::anyhow!("{}:{}: {}", path.display(), e.line, e.message))
+}
+
+/// Runs `mrsim sweep`.
+pub fn run(a: &SweepArgs) -> Result<()> {
+    if let Some(SweepCommand::Merge(m)) = &a.command {
+        return merge(m);
+    }
+    let plan_path = a.plan.as_ref().expect("clap requires the plan");
+    let plan = load_plan(plan_path)?;
+    let cases = plan.cases().map_err(|e| anyhow::anyhow!("{}: {e}", plan_path.display()))?;
+    ensure!(!cases.is_empty(), "{}: the plan has no cases", plan_path.display());
+    if a.check {
+        let varied: Vec<&str> =
+            plan.factors.iter().filter(|f| f.varies()).map(|f| f.name.key()).collect();
+        say!(
+            "{}: {} cases ({} design), varying {}",
+            plan_path.display(),
+            cases.len(),
+            serde_json::to_value(plan.design)?.as_str().unwrap_or("?"),
+            if varied.is_empty() { "nothing".to_string() } else { varied.join(", ") }
+        );
+        return Ok(());
+    }
+    let packaged = needs_fmu(&cases, a)?;
+    let fmu = a.damper_fmu.as_deref().or(packaged.as_ref().map(|t| t.path.as_path()));
+    let legs = CaseLegs { fmu };
+    if let Some(k) = a.case {
+        return run_one(&plan, &cases, k, legs, a.json.as_deref());
+    }
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("cannot create {}", a.out.display()))?;
+    let (stem, shard_label) = match a.shard {
+        Some((i, n)) => (format!("part-{i}-of-{n}"), format!("{i}/{n}")),
+        None => ("cases".to_string(), "all".to_string()),
+    };
+    let origin =
+        TableOrigin { plan: plan.fingerprint.clone(), plan_cases: cases.len(), shard: shard_label };
+    let table_path = a.out.join(format!("{stem}.parquet"));
+    let journal_path = a.out.join(format!("{stem}.journal.csv"));
+    let mine: Vec<CaseSpec> = match a.shard {
+        Some((i, n)) => cases.into_iter().filter(|c| c.index % n == i - 1).collect(),
+        None => cases,
+    };
+    let mut done = previous_rows(&table_path, &journal_path, &origin)?;
+    let wanted: BTreeSet<u64> = mine.iter().map(|c| c.index as u64).collect();
+    done.retain(|r| wanted.contains(&r.case_index));
+    let finished: BTreeSet<u64> = done.iter().map(|r| r.case_index).collect();
+    let todo: Vec<CaseSpec> =
+        mine.into_iter().filter(|c| !finished.contains(&(c.index as u64))).collect();
+    if !finished.is_empty() {
+        say!("sweep: resuming, {} of {} cases already done", finished.len(), wanted.len());
+    }
+    let start = Instant::now();
+    let fresh = run_journaled(&plan, &todo, legs, a.threads, &journal_path)?;
+    done.extend(fresh);
+    done.sort_by_key(|r| r.case_index);
+    table::write_parquet(&table_path, &done, &origin)?;
+    std::fs::remove_file(&journal_path)
+        .with_context(|| format!("cannot remove {}", journal_path.display()))?;
+    let wall = start.elapsed().as_secs_f64();
+    say!(
+        "sweep: {} cases ({} run now in {wall:.1} s) → {}",
+        done.len(),
+        todo.len(),
+        table_path.display()
+    );
+    if a.shard.is_none() {
+        write_summary(&a.out, &done, &origin)?;
+    }
+    Ok(())
+}
+
+/// Packages our leg FMU when a case asks for FMU legs and no other FMU is given.
+fn needs_fmu(cases: &[CaseSpec], a: &SweepArgs) -> Result<Option<TemporaryFmu>> {
+    let wants = cases.iter().any(|c| *c.value(FactorName::Legs) == Value::Text("fmu".into()));
+    Ok(if wants && a.damper_fmu.is_none() { Some(TemporaryFmu::package()?) } else { None })
+}
+
+/// The rows a previous run of the same plan left: its table and its journal.
+fn previous_rows(table_path: &Path, journal: &Path, origin: &TableOrigin) -> Result<Vec<CaseRow>> {
+    let mut rows = Vec::new();
+    if table_path.exists() {
+        let (old, old_origin) = table::read_parquet(table_path)?;
+        if old_origin.plan != origin.plan || old_origin.shard != origin.shard {
+            bail!(
+                "{} holds the results of another plan or shard (plan {} shard {}, this run plan {} shard {}): \
+                 remove it or give another --out",
+                table_path.display(),
+                old_origin.plan,
+                old_origin.shard,
+                origin.plan,
+                origin.shard
+            );
+        }
+        rows = old;
+    }
+    let have: BTreeSet<u64> = rows.iter().map(|r| r.case_index).collect();
+    rows.extend(
+        table::read_journal(journal)?.into_iter().filter(|r| !have.contains(&r.case_index)),
+    );
+    Ok(rows)
+}
+
+/// Runs `todo` in parallel, appending each finished row to the journal at `path`, under a
+/// progress bar with ETA.
+fn run_journaled(
+    plan: &Plan,
+    todo: &[CaseSpec],
+    legs: CaseLegs<'_>,
+    threads: usize,
+    path: &Path,
+) -> Result<Vec<CaseRow>> {
+    let journal = Mutex::new(Journal::open(path)?);
+    let rows = Mutex::new(Vec::with_capacity(todo.len()));
+    let bar = if std::io::stderr().is_terminal() {
+        indicatif::ProgressBar::new(todo.len() as u64).with_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} cases, ETA {eta}")
+                .expect("a valid template"),
+        )
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    let failure: Mutex<Option<anyhow::Error>> = Mutex::new(None);
+    let finished = |row: CaseRow| -> cosim::Result<()> {
+        let mut j = journal.lock().expect("no thread panics holding the journal");
+        if let Err(e) = j.append(&row) {
+            *failure.lock().expect("not poisoned") = Some(e);
+            return Err(cosim::CoSimError::Options("the journal could not be written".into()));
+        }
+        rows.lock().expect("not poisoned").push(row);
+        bar.inc(1);
+        Ok(())
+    };
+    let outcome = cosim::sweep::run_cases(plan, todo, legs, threads, &finished);
+    bar.finish_and_clear();
+    if let Some(e) = failure.into_inner().expect("not poisoned") {
+        return Err(e);
+    }
+    outcome.context("sweep")?;
+    Ok(rows.into_inner().expect("not poisoned"))
+}
+
+/// `--case K`: the case alone, printed (and written as JSON).
+fn run_one(
+    plan: &Plan,
+    cases: &[CaseSpec],
+    k: usize,
+    legs: CaseLegs<'_>,
+    json: Option<&Path>,
+) -> Result<()> {
+    let case = cases.get(k).with_context(|| {
+        format!(
+            "the plan has {} cases (0 … {}); there is no case {k}",
+            cases.len(),
+            cases.len() - 1
+        )
+    })?;
+    let row = cosim::sweep::run_case(plan, case, legs)?;
+    let value = row_json(&row);
+    say!("{}", serde_json::to_string_pretty(&value)?);
+    if let Some(p) = json {
+        super::write_json(p, &value)?;
+    }
+    Ok(())
+}
+
+/// A row as a JSON object keyed by the table's column names (NaN as null).
+pub fn row_json(row: &CaseRow) -> serde_json::Value {
+    use cosim::sweep::Cell;
+    let mut m = serde_json::Map::new();
+    for ((name, _), cell) in CaseRow::columns().into_iter().zip(row.cells()) {
+        let v = match cell {
+            Cell::U64(v) => serde_json::json!(v),
+            Cell::F64(v) => serde_json::json!(v),
+            Cell::Text(s) => serde_json::json!(s),
+            Cell::Bool(b) => serde_json::json!(b),
+        };
+        m.insert(name, v);
+    }
+    serde_json::Value::Object(m)
+}
+
+/// `mrsim sweep merge`: joins part files, refusing parts of different plans, duplicates and
+/// gaps.
+fn merge(m: &MergeArgs) -> Result<()> {
+    let mut rows: Vec<CaseRow> = Vec::new();
+    let mut origin: Option<TableOrigin> = None;
+    for p in &m.parts {
+        let (part, o) = table::read_parquet(p)?;
+        if let Some(first) = &origin {
+            ensure!(
+                first.plan == o.plan && first.plan_cases == o.plan_cases,
+                "{} belongs to another plan (fingerprint {}) than {} (fingerprint {})",
+                p.display(),
+                o.plan,
+                m.parts[0].display(),
+                first.plan
+            );
+        }
+        origin.get_or_insert(o);
+        rows.extend(part);
+    }
+    let origin = origin.expect("clap requires a part");
+    let mut seen = BTreeSet::new();
+    for r in &rows {
+        ensure!(seen.insert(r.case_index), "case {} appears in more than one part", r.case_index);
+    }
+    let missing: Vec<usize> =
+        (0..origin.plan_cases).filter(|i| !seen.contains(&(*i as u64))).collect();
+    ensure!(
+        missing.is_empty(),
+        "{} of the plan's {} cases are missing from the parts (first: {:?})",
+        missing.len(),
+        origin.plan_cases,
+        &missing[..missing.len().min(10)]
+    );
+    std::fs::create_dir_all(&m.out)
+        .with_context(|| format!("cannot create {}", m.out.display()))?;
+    let origin = TableOrigin { shard: "all".into(), ..origin };
+    let path = m.out.join("cases.parquet");
+    table::write_parquet(&path, &rows, &origin)?;
+    say!("sweep merge: {} parts, {} cases → {}", m.parts.len(), rows.len(), path.display());
+    write_summary(&m.out, &rows, &origin)
+}
+
+/// Writes summary.json and boxplots.svg and prints the summary.
+fn write_summary(out: &Path, rows: &[CaseRow], origin: &TableOrigin) -> Result<()> {
+    let groups = cosim::sweep::summarize(rows);
+    say!(
+        "{:<16} {:<12} {:>6} {:>24} {:>24} {:>10}",
+        "control",
+        "config",
+        "cases",
+        "m8 [g] p5/median/p95",
+        "m10 [in] p5/median/p95",
+        "P(limit)"
+    );
+    for g in &groups {
+        let fmt = |s: Option<cosim::sweep::Percentiles>, unit: f64| match s {
+            Some(s) => format!("{:.3}/{:.3}/{:.3}", s.p5 / unit, s.median / unit, s.p95 / unit),
+            None => "-".into(),
+        };
+        say!(
+            "{:<16} {:<12} {:>6} {:>24} {:>24} {:>10.2}",
+            g.control,
+            g.config,
+            g.cases,
+            fmt(g.m8_mps2, models::units::G),
+            fmt(g.m10_m, models::units::INCH_M),
+            g.probability_left_working_range
+        );
+    }
+    let failed: usize = groups.iter().map(|g| g.failed).sum();
+    let wall: f64 = rows.iter().map(|r| r.wall_time_s).sum();
+    let summary = serde_json::json!({
+        "plan_fingerprint": origin.plan,
+        "cases": rows.len(),
+        "failed_cases": failed,
+        "case_wall_time_s": wall,
+        "groups": groups,
+    });
+    super::write_json(&out.join("summary.json"), &summary)?;
+    crate::plot::boxplots(&out.join("boxplots.svg"), rows, &groups)?;
+    say!(
+        "  summary: {}, box plots: {}",
+        out.join("summary.json").display(),
+        out.join("boxplots.svg").display()
+    );
+    Ok(())
+}

@@ -1,0 +1,242 @@
+//! `mrsim sweep` end to end: one plan gives the identical table alone, sharded and merged, on a
+//! Dask LocalCluster, and after a kill and resume; a case re-run alone equals its row and
+//! `mrsim run` with the same options; bad plans are refused with their line before any case runs.
+
+mod common;
+
+use common::{mrsim, python, read_json, root, run_tool, scratch};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const PLAN: &str = "docs/sweeps/qualification.toml";
+
+/// A fresh, empty scratch directory.
+fn fresh_dir(name: &str) -> PathBuf {
+    let dir = scratch("sweep", name);
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+fn ok(args: &[&str]) -> String {
+    let out = mrsim(args);
+    let text =
+        format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "mrsim {args:?} failed:\n{text}");
+    text
+}
+
+/// Checks with pyarrow that the tables are identical in every column but the wall time.
+fn assert_identical(tables: &[&Path]) {
+    let mut cmd = Command::new(python());
+    cmd.arg(root().join("tests/python/sweep_tables.py")).args(tables);
+    let text = run_tool(&mut cmd, "pyarrow (tests/python/sweep_tables.py)");
+    assert!(text.contains(&format!("identical: 16 rows in {} tables", tables.len())), "{text}");
+}
+
+#[test]
+fn a_plan_gives_the_identical_table_alone_sharded_merged_and_on_a_dask_local_cluster() {
+    let plan = root().join(PLAN);
+    let plan = plan.to_str().unwrap();
+    let alone = fresh_dir("alone");
+    ok(&["sweep", plan, "--out", alone.to_str().unwrap(), "--threads", "2"]);
+    let sharded = fresh_dir("sharded");
+    for i in 1..=4 {
+        ok(&[
+            "sweep",
+            plan,
+            "--shard",
+            &format!("{i}/4"),
+            "--out",
+            sharded.to_str().unwrap(),
+            "--threads",
+            "1",
+        ]);
+    }
+    let parts: Vec<String> = (1..=4)
+        .map(|i| sharded.join(format!("part-{i}-of-4.parquet")).display().to_string())
+        .collect();
+    let mut merge = vec!["sweep", "merge"];
+    merge.extend(parts.iter().map(String::as_str));
+    merge.extend(["--out", sharded.to_str().unwrap()]);
+    ok(&merge);
+    let dask = fresh_dir("dask");
+    let mut cmd = Command::new(python());
+    cmd.arg(root().join("scripts/sweep_dask.py"))
+        .args([plan, "--out", dask.to_str().unwrap(), "--workers", "2", "--shards", "4"])
+        .env("MRSIM", env!("CARGO_BIN_EXE_mrsim"));
+    let text = run_tool(&mut cmd, "the Dask runner (scripts/sweep_dask.py)");
+    assert!(text.contains("4 shards on 2 workers"), "{text}");
+    assert_identical(&[
+        &alone.join("cases.parquet"),
+        &sharded.join("cases.parquet"),
+        &dask.join("cases.parquet"),
+    ]);
+    // The summary is the same whichever way the table was made.
+    let strip = |mut v: serde_json::Value| {
+        v.as_object_mut().unwrap().remove("case_wall_time_s");
+        v
+    };
+    let a = strip(read_json(&alone.join("summary.json")));
+    assert_eq!(a, strip(read_json(&sharded.join("summary.json"))));
+    assert_eq!(a["cases"], 16);
+    assert_eq!(a["groups"].as_array().unwrap().len(), 2, "skyhook and smc on the Pyramid");
+    assert!(
+        std::fs::read_to_string(alone.join("boxplots.svg")).unwrap().contains("m8, overall RMS")
+    );
+}
+
+#[test]
+fn merging_refuses_missing_and_duplicated_cases() {
+    let plan = root().join(PLAN);
+    let dir = fresh_dir("merge-checks");
+    for i in [1, 2] {
+        ok(&[
+            "sweep",
+            plan.to_str().unwrap(),
+            "--shard",
+            &format!("{i}/2"),
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+    }
+    let part = |i: usize| dir.join(format!("part-{i}-of-2.parquet")).display().to_string();
+    let out = mrsim(&["sweep", "merge", &part(1), "--out", dir.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && err.contains("8 of the plan's 16 cases are missing"), "{err}");
+    let out =
+        mrsim(&["sweep", "merge", &part(1), &part(2), &part(1), "--out", dir.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && err.contains("appears in more than one part"), "{err}");
+}
+
+#[test]
+fn a_killed_sweep_resumed_gives_the_same_table() {
+    let plan = root().join(PLAN);
+    let plan = plan.to_str().unwrap();
+    let clean = fresh_dir("resume-clean");
+    ok(&["sweep", plan, "--out", clean.to_str().unwrap()]);
+    let dir = fresh_dir("resume-killed");
+    let journal = dir.join("cases.journal.csv");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_mrsim"))
+        .args(["sweep", plan, "--out", dir.to_str().unwrap(), "--threads", "1"])
+        .spawn()
+        .expect("start mrsim");
+    // Kill it once the journal holds three finished cases (header + 3 lines).
+    let finished_lines = || std::fs::read_to_string(&journal).map_or(0, |t| t.lines().count());
+    while finished_lines() < 4 {
+        assert!(child.try_wait().unwrap().is_none(), "the sweep ended before it could be killed");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(!dir.join("cases.parquet").exists(), "a killed sweep leaves no table");
+    let text = ok(&["sweep", plan, "--out", dir.to_str().unwrap(), "--threads", "1"]);
+    assert!(text.contains("resuming,"), "{text}");
+    assert!(!journal.exists(), "the journal is removed once the table is written");
+    assert_identical(&[&clean.join("cases.parquet"), &dir.join("cases.parquet")]);
+}
+
+#[test]
+fn a_case_run_alone_equals_its_row_and_mrsim_run_with_its_options() {
+    let plan = root().join(PLAN);
+    let plan = plan.to_str().unwrap();
+    let dir = fresh_dir("case");
+    ok(&["sweep", plan, "--out", dir.to_str().unwrap()]);
+    let row_json = dir.join("case5.json");
+    ok(&["sweep", plan, "--case", "5", "--json", row_json.to_str().unwrap()]);
+    let row = read_json(&row_json);
+    let mut cmd = Command::new(python());
+    cmd.arg("-c")
+        .arg(
+            "import json,sys,pyarrow.parquet as pq; r = pq.read_table(sys.argv[1]).to_pylist()[5]; \
+             print(json.dumps({k: None if v != v else v for k, v in r.items()}))",
+        )
+        .arg(dir.join("cases.parquet"));
+    let table_row: serde_json::Value =
+        serde_json::from_str(run_tool(&mut cmd, "pyarrow").trim()).unwrap();
+    for (k, v) in row.as_object().unwrap() {
+        if k != "wall_time_s" {
+            assert_eq!(table_row[k], *v, "column {k}");
+        }
+    }
+    // Two paths, one engine: a plan without scatter run as a case and as `mrsim run`.
+    let single = dir.join("single.toml");
+    std::fs::write(
+        &single,
+        "[factors]\ncontrol = \"smc\"\nmass_kg = 400.0\ntemperature_c = 35.0\nfloor_seed = 3\nduration_s = 5.0\n",
+    )
+    .unwrap();
+    let case = dir.join("single.json");
+    ok(&["sweep", single.to_str().unwrap(), "--case", "0", "--json", case.to_str().unwrap()]);
+    let case = read_json(&case);
+    let inertia: Vec<String> = ["inertia_xx_kg_m2", "inertia_yy_kg_m2", "inertia_zz_kg_m2"]
+        .iter()
+        .map(|k| case[k].to_string())
+        .collect();
+    let run = dir.join("run.json");
+    ok(&[
+        "run",
+        "--control",
+        "smc",
+        "--mass",
+        "400",
+        "--inertia",
+        &inertia.join(","),
+        "--temperature",
+        "35",
+        "--seed",
+        "3",
+        "--duration",
+        "5",
+        "--in-process",
+        "--no-rrd",
+        "--json",
+        run.to_str().unwrap(),
+    ]);
+    let run = read_json(&run);
+    for k in 1..=10 {
+        let column = if k == 10 { "m10_m".to_string() } else { format!("m{k}_mps2") };
+        assert_eq!(case[&column], run["metrics"][format!("m{k}")], "m{k}");
+    }
+}
+
+#[test]
+fn bad_plans_are_refused_naming_the_line_before_any_case_runs() {
+    let cases: &[(&str, &str, &str)] = &[
+        ("seed = 1\n[factors]\nmas_kg = 300.0\n", ":3:", "unknown factor `mas_kg`"),
+        (
+            "[factors]\ncontrol = \"smc\"\nmass_kg = { min = 600.0, max = 400.0, levels = 2 }\n",
+            ":3:",
+            "empty range",
+        ),
+        ("[factors]\ncontrol = []\n", ":2:", "empty list"),
+        ("[factors]\n\nmass_kg = [500.0, -3.0]\n", ":3:", "a mass must be positive"),
+        (
+            "design = \"random\"\nsamples = 4\n[factors]\ntemperature_c = { distribution = \"normal\", mean = 25.0, sd = 5.0 }\n",
+            ":4:",
+            "can produce non-physical values",
+        ),
+        (
+            "design = \"latin-hypercube\"\nsamples = 4\n[factors]\nmass_kg = { distribution = \"normal\", mean = 500.0, sd = 90.0, min = -10.0, max = 900.0 }\n",
+            ":4:",
+            "the distribution can produce values in [-10, 900]",
+        ),
+        ("[factors]\ntemperature_c = [25.0, 400.0]\n", ":2:", "characterized over"),
+        ("[scatter]\nf_y = 0.5\n", ":2:", "can make the parameter zero or negative"),
+        ("[factors]\ncontrol = [\"skyhook\", \"fuzzy\"]\n", ":2:", "unknown value `fuzzy`"),
+        ("colour = \"red\"\n", ":1:", "unknown field `colour`"),
+    ];
+    for (i, (plan, line, message)) in cases.iter().enumerate() {
+        let path = scratch("sweep", &format!("bad{i}.toml"));
+        std::fs::write(&path, plan).unwrap();
+        let out_dir = fresh_dir(&format!("bad{i}-out"));
+        let out = mrsim(&["sweep", path.to_str().unwrap(), "--out", out_dir.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success(), "plan {i} was accepted");
+        assert!(
+            err.contains(&format!("{}{line}", path.display())) && err.contains(message),
+            "plan {i}: {err}"
+        );
+        assert!(!out_dir.exists(), "plan {i}: the sweep wrote output before refusing the plan");
+    }
+}
