@@ -59,37 +59,53 @@ def parse_args(argv):
     return a
 
 
+def check_plan(mrsim, plan):
+    """Fails with the plan's line before any worker starts when the plan is bad."""
+    if not pathlib.Path(plan).is_file():
+        sys.exit(f"error: cannot read the plan {plan}")
+    check = subprocess.run([mrsim, "sweep", plan, "--check"], capture_output=True, text=True)
+    if check.returncode != 0:
+        sys.exit(check.stderr.strip() or f"error: {mrsim} failed")
+
+
+def run(client, plan, out, shards=None, threads=1, retries=2, mrsim=None):
+    """Runs `plan` on the cluster `client` is connected to: `shards` shard tasks (default 4 per
+    worker), each retried up to `retries` times, then merges them into out/cases.parquet.
+    Returns the number of shards and of workers. Usable from any Dask set-up, e.g. a
+    dask-jobqueue SLURMCluster (see the README)."""
+    mrsim = mrsim or default_mrsim()
+    check_plan(mrsim, plan)
+    out = pathlib.Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    workers = len(client.scheduler_info()["workers"])
+    shards = shards or 4 * max(workers, 1)
+    futures = [client.submit(run_shard, mrsim, str(pathlib.Path(plan).resolve()), str(out.resolve()),
+                             i, shards, threads, retries=retries, pure=False,
+                             key=f"mrsim-shard-{i}-of-{shards}")
+               for i in range(1, shards + 1)]
+    client.gather(futures)
+    parts = [str(out / f"part-{i}-of-{shards}.parquet") for i in range(1, shards + 1)]
+    merged = subprocess.run([mrsim, "sweep", "merge", *parts, "--out", str(out)], text=True)
+    if merged.returncode != 0:
+        sys.exit(merged.returncode)
+    return shards, workers
+
+
 def main(argv):
     a = parse_args(argv)
     from dask.distributed import Client, LocalCluster
 
-    if not pathlib.Path(a.plan).is_file():
-        sys.exit(f"error: cannot read the plan {a.plan}")
-    # Check the plan before any worker starts: a bad plan fails here with its line.
-    check = subprocess.run([a.mrsim, "sweep", a.plan, "--check"],
-                           capture_output=True, text=True)
-    if check.returncode != 0:
-        sys.exit(check.stderr.strip() or f"error: {a.mrsim} failed")
-    out = pathlib.Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
+    check_plan(a.mrsim, a.plan)
     start = time.perf_counter()
-    cluster = None if a.scheduler else LocalCluster(n_workers=a.workers, threads_per_worker=1,
-                                                    processes=True, dashboard_address=None)
-    with Client(a.scheduler or cluster) as client:
-        workers = len(client.scheduler_info()["workers"])
-        shards = a.shards or 4 * max(workers, 1)
-        futures = [client.submit(run_shard, a.mrsim, str(pathlib.Path(a.plan).resolve()),
-                                 str(out.resolve()), i, shards, a.threads,
-                                 retries=a.retries, pure=False, key=f"mrsim-shard-{i}-of-{shards}")
-                   for i in range(1, shards + 1)]
-        client.gather(futures)
-    if cluster is not None:
-        cluster.close()
-    parts = [str(out / f"part-{i}-of-{shards}.parquet") for i in range(1, shards + 1)]
-    merged = subprocess.run([a.mrsim, "sweep", "merge", *parts, "--out", str(out)], text=True)
-    if merged.returncode != 0:
-        sys.exit(merged.returncode)
+    if a.scheduler:
+        with Client(a.scheduler) as client:
+            shards, workers = run(client, a.plan, a.out, a.shards, a.threads, a.retries, a.mrsim)
+    else:
+        with LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
+                          dashboard_address=None) as cluster, Client(cluster) as client:
+            shards, workers = run(client, a.plan, a.out, a.shards, a.threads, a.retries, a.mrsim)
     wall = time.perf_counter() - start
+    out = pathlib.Path(a.out)
     print(f"sweep-dask: {shards} shards on {workers} workers in {wall:.1f} s -> {out / 'cases.parquet'}")
     if a.json:
         pathlib.Path(a.json).write_text(json.dumps(

@@ -366,7 +366,16 @@ pub(crate) fn run(
     // gravity (preload) stiffness on both engines.
     let modes = sus.modes_with(true).ok_or_else(singular_mass)?;
     let freqs = ModeFrequencies::from_modes(&modes).ok_or_else(|| {
-        CoSimError::Configuration("the configuration lacks a mode of table 5.1".into())
+        CoSimError::Configuration(if modes.len() < 6 {
+            // A mode whose stiffness the weight's lost lever arm outweighs has no oscillation:
+            // the cabinet would tip over.
+            format!(
+                "the suspension is statically unstable: with the gravity (preload) stiffness only {} of its 6 modes oscillate (the CG is too high for the springs' spread)",
+                modes.len()
+            )
+        } else {
+            "the configuration lacks a mode of table 5.1".into()
+        })
     })?;
     let mut system = couple(scenario, floor, dt, legs, engine)?;
     let mut limits = Limits::new(sus);

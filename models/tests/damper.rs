@@ -278,3 +278,36 @@ fn coil_lag_matches_the_analytic_step_response() {
     let mut instant = CoilLag::new(0.0, 1.0);
     assert_eq!(instant.step(2.0, 1e-3), 2.0);
 }
+
+#[test]
+fn a_scattered_leg_scales_the_dampers_force_terms_while_its_controller_stays_nominal() {
+    use models::control::{ControlMode, Skyhook};
+    use models::damper::DamperScatter;
+    use models::leg::{DamperLeg, LegConfig, LegInputs};
+    let nominal = LegConfig::with_defaults(ControlMode::Skyhook(Skyhook::default())).unwrap();
+    // Only c_po (index 2) departs: +10 %.
+    let mut factors = [1.0; 7];
+    factors[2] = 1.1;
+    let scattered = LegConfig { scatter: DamperScatter { factors }, ..nominal.clone() };
+    let (mut a, mut b) =
+        (DamperLeg::new(nominal.clone()).unwrap(), DamperLeg::new(scattered).unwrap());
+    let u = LegInputs {
+        stroke_m: nominal.q_star_m,
+        stroke_velocity_mps: 0.2,
+        upper_velocity_z_mps: 0.1,
+        temperature_c: 25.0,
+        ..Default::default()
+    };
+    for _ in 0..50 {
+        a.step(&u, 1e-3).unwrap();
+        b.step(&u, 1e-3).unwrap();
+    }
+    let (fa, fb) = (a.outputs(&u).unwrap(), b.outputs(&u).unwrap());
+    assert_eq!(fa.current_cmd_a, fb.current_cmd_a, "the controller's model is nominal");
+    // At q = q* and q̈ = 0 the force of (4.22) differs only by the extra c_po q̇.
+    let model = nominal.dataset.model_at(25.0).unwrap();
+    let c_po = model.at(fa.current_a).c_po;
+    assert!(
+        (fb.force_n - (fa.force_n - 0.1 * c_po * 0.2)).abs() < 1e-9 * fa.force_n.abs().max(1.0)
+    );
+}

@@ -118,6 +118,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let reference_rtf = time_reference_model(&experiment)?;
     let drake_step_s = time_drake_scene(&python, &experiment)?;
     let scaling = super::bench_scaling::measure(&python, dir)?;
+    let sweep = super::bench_sweep::measure(&python, dir)?;
     if let Some(path) = &a.scaling_svg {
         super::ensure_svg(path)?;
         super::bench_scaling::plot(&scaling, path)?;
@@ -132,6 +133,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         scene,
         drake_step_s,
         scaling,
+        sweep,
     };
     let json = figures.json();
     figures.print();
@@ -401,6 +403,8 @@ struct Figures {
     drake_step_s: f64,
     /// The cost against the number of legs.
     scaling: super::bench_scaling::Scaling,
+    /// Sweep throughput, local and on Dask.
+    sweep: super::bench_sweep::SweepFigures,
 }
 
 impl Figures {
@@ -447,6 +451,7 @@ impl Figures {
                 "recording_write_s": finish_s,
             },
             "cores": std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
+            "sweep": self.sweep.json(),
         })
     }
 
@@ -514,6 +519,16 @@ impl Figures {
             "  scene step against Drake (same URDF)   {scene_step_us:>12.1} µs   (Drake {:.1} µs, {:.1}× ours)",
             1e6 * self.drake_step_s,
             1e6 * self.drake_step_s / scene_step_us
+        );
+        let sw = &self.sweep;
+        say!(
+            "  sweep of {} cases: 1 thread {:.1}, 2 threads {:.1} ({:.2}×), Dask 2 workers {:.1} cases/s (+{:.3} s per case)",
+            sw.cases,
+            sw.one_thread,
+            sw.two_threads,
+            sw.two_threads / sw.one_thread,
+            sw.dask,
+            sw.dask_overhead_per_case_s()
         );
         say!("  co-simulation, reference plant, 4 FMUs {:>11.0}× real time", rtf[0]);
         say!("  co-simulation, reference plant, in process {:>7.0}× real time", rtf[1]);

@@ -324,10 +324,11 @@ fn merge(m: &MergeArgs) -> Result<()> {
 fn write_summary(out: &Path, rows: &[CaseRow], origin: &TableOrigin) -> Result<()> {
     let groups = cosim::sweep::summarize(rows);
     say!(
-        "{:<16} {:<12} {:>6} {:>24} {:>24} {:>10}",
+        "{:<16} {:<12} {:>6} {:>7} {:>24} {:>24} {:>9}",
         "control",
         "config",
         "cases",
+        "failed",
         "m8 [g] p5/median/p95",
         "m10 [in] p5/median/p95",
         "P(limit)"
@@ -338,16 +339,20 @@ fn write_summary(out: &Path, rows: &[CaseRow], origin: &TableOrigin) -> Result<(
             None => "-".into(),
         };
         say!(
-            "{:<16} {:<12} {:>6} {:>24} {:>24} {:>10.2}",
+            "{:<16} {:<12} {:>6} {:>7} {:>24} {:>24} {:>9.2}",
             g.control,
             g.config,
             g.cases,
+            g.failed,
             fmt(g.m8_mps2, models::units::G),
             fmt(g.m10_m, models::units::INCH_M),
             g.probability_left_working_range
         );
     }
     let failed: usize = groups.iter().map(|g| g.failed).sum();
+    if let Some(r) = rows.iter().find(|r| !r.error.is_empty()) {
+        say!("  {failed} cases failed; the first, case {}: {}", r.case_index, r.error);
+    }
     let wall: f64 = rows.iter().map(|r| r.wall_time_s).sum();
     let summary = serde_json::json!({
         "plan_fingerprint": origin.plan,

@@ -32,8 +32,10 @@ pub struct GroupSummary {
     pub m8_mps2: Option<Percentiles>,
     /// m10, peak displacement of the top corner relative to the floor [m].
     pub m10_m: Option<Percentiles>,
-    /// Share of the cases that crossed a working limit (5.5.3).
+    /// Share of the cases that ran and crossed a working limit (5.5.3).
     pub probability_left_working_range: f64,
+    /// Share of the cases whose co-simulation failed (e.g. a statically unstable payload).
+    pub probability_failed: f64,
 }
 
 /// The `q`-quantile (0–1) of sorted `x` by linear interpolation between order statistics
@@ -81,6 +83,7 @@ pub fn summarize(rows: &[CaseRow]) -> Vec<GroupSummary> {
                 } else {
                     left as f64 / ok.len() as f64
                 },
+                probability_failed: (group.len() - ok.len()) as f64 / group.len() as f64,
                 control,
                 config,
             }
