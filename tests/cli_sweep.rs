@@ -1,5 +1,5 @@
 //! `mrsim sweep` end to end: one plan gives the identical table alone, sharded and merged, on a
-//! Dask LocalCluster, and after a kill and resume; a case re-run alone equals its row and
+//! Dask LocalCluster (with a shard that fails once and is retried), and after a kill and resume; a case re-run alone equals its row and
 //! `mrsim run` with the same options; bad plans are refused with their line before any case runs.
 
 mod common;
@@ -33,8 +33,28 @@ fn assert_identical(tables: &[&Path]) {
     assert!(text.contains(&format!("identical: 16 rows in {} tables", tables.len())), "{text}");
 }
 
+/// An mrsim whose shard 2/4 fails on its first attempt (a marker file in `dir` remembers it),
+/// so the Dask runner must retry it.
+fn flaky_mrsim(dir: &Path) -> PathBuf {
+    let path = dir.join("flaky-mrsim");
+    let marker = dir.join("failed-once-2-of-4");
+    std::fs::write(
+        &path,
+        format!(
+            "#!/bin/sh\ncase \"$*\" in *'--shard 2/4'*) [ -e '{m}' ] || {{ touch '{m}'; echo 'injected failure' >&2; exit 3; }};; esac\nexec '{bin}' \"$@\"\n",
+            m = marker.display(),
+            bin = env!("CARGO_BIN_EXE_mrsim")
+        ),
+    )
+    .unwrap();
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o755)).unwrap();
+    path
+}
+
 #[test]
-fn a_plan_gives_the_identical_table_alone_sharded_merged_and_on_a_dask_local_cluster() {
+fn a_plan_gives_the_identical_table_alone_sharded_merged_and_on_a_dask_local_cluster_with_a_retry()
+{
     let plan = root().join(PLAN);
     let plan = plan.to_str().unwrap();
     let alone = fresh_dir("alone");
@@ -60,12 +80,25 @@ fn a_plan_gives_the_identical_table_alone_sharded_merged_and_on_a_dask_local_clu
     merge.extend(["--out", sharded.to_str().unwrap()]);
     ok(&merge);
     let dask = fresh_dir("dask");
+    std::fs::create_dir_all(&dask).unwrap();
+    let flaky = flaky_mrsim(&dask);
     let mut cmd = Command::new(python());
     cmd.arg(root().join("scripts/sweep_dask.py"))
-        .args([plan, "--out", dask.to_str().unwrap(), "--workers", "2", "--shards", "4"])
-        .env("MRSIM", env!("CARGO_BIN_EXE_mrsim"));
+        .args([
+            plan,
+            "--out",
+            dask.to_str().unwrap(),
+            "--workers",
+            "2",
+            "--shards",
+            "4",
+            "--retries",
+            "1",
+        ])
+        .env("MRSIM", &flaky);
     let text = run_tool(&mut cmd, "the Dask runner (scripts/sweep_dask.py)");
     assert!(text.contains("4 shards on 2 workers"), "{text}");
+    assert!(dask.join("failed-once-2-of-4").exists(), "shard 2 failed once and was retried");
     assert_identical(&[
         &alone.join("cases.parquet"),
         &sharded.join("cases.parquet"),
@@ -193,10 +226,30 @@ fn a_case_run_alone_equals_its_row_and_mrsim_run_with_its_options() {
         "--json",
         run.to_str().unwrap(),
     ]);
-    let run = read_json(&run);
-    for k in 1..=10 {
-        let column = if k == 10 { "m10_m".to_string() } else { format!("m{k}_mps2") };
-        assert_eq!(case[&column], run["metrics"][format!("m{k}")], "m{k}");
+    // The scenario file the sweep writes for the case runs the same co-simulation.
+    let scenario = dir.join("single-case.toml");
+    ok(&[
+        "sweep",
+        single.to_str().unwrap(),
+        "--case",
+        "0",
+        "--scenario-out",
+        scenario.to_str().unwrap(),
+    ]);
+    let from_file = dir.join("run-from-scenario.json");
+    ok(&[
+        "run",
+        "--scenario",
+        scenario.to_str().unwrap(),
+        "--no-rrd",
+        "--json",
+        from_file.to_str().unwrap(),
+    ]);
+    for run in [read_json(&run), read_json(&from_file)] {
+        for k in 1..=10 {
+            let column = if k == 10 { "m10_m".to_string() } else { format!("m{k}_mps2") };
+            assert_eq!(case[&column], run["metrics"][format!("m{k}")], "m{k}");
+        }
     }
 }
 

@@ -51,6 +51,10 @@ pub struct SweepArgs {
     /// With --case: also write the row as JSON.
     #[arg(long, value_name = "PATH", requires = "case")]
     json: Option<PathBuf>,
+    /// With --case: also write the case as a `mrsim run --scenario` file (plans without damper
+    /// scatter, which a run scenario cannot express).
+    #[arg(long, value_name = "PATH.toml", requires = "case")]
+    scenario_out: Option<PathBuf>,
     /// Check the plan and print its cases' count; run nothing.
     #[arg(long, conflicts_with_all = ["case", "shard"])]
     check: bool,
@@ -122,6 +126,9 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     let fmu = a.damper_fmu.as_deref().or(packaged.as_ref().map(|t| t.path.as_path()));
     let legs = CaseLegs { fmu };
     if let Some(k) = a.case {
+        if let Some(path) = &a.scenario_out {
+            write_run_scenario(plan_path, &plan, &cases, k, path)?;
+        }
         return run_one(&plan, &cases, k, legs, a.json.as_deref());
     }
     std::fs::create_dir_all(&a.out)
@@ -235,6 +242,54 @@ fn run_journaled(
     }
     outcome.context("sweep")?;
     Ok(rows.into_inner().expect("not poisoned"))
+}
+
+/// `--scenario-out`: case `k` as the `mrsim run` scenario file with the same options.
+fn write_run_scenario(
+    plan_path: &Path,
+    plan: &Plan,
+    cases: &[CaseSpec],
+    k: usize,
+    path: &Path,
+) -> Result<()> {
+    ensure!(
+        plan.scatter_rsd.iter().all(|s| *s == 0.0),
+        "--scenario-out: the plan scatters the dampers, which a `mrsim run` scenario cannot express; re-run the case with --case {k}"
+    );
+    let case = cases.get(k).with_context(|| format!("the plan has no case {k}"))?;
+    let row = cosim::sweep::prepare_row(plan, case)?;
+    let text = |n: FactorName| row.text(n);
+    let num = |n: FactorName| match &row.factors[n as usize] {
+        cosim::sweep::Cell::F64(v) => *v,
+        _ => f64::NAN,
+    };
+    let i = row.inertia_kg_m2;
+    let toml_text = format!(
+        "# Case {k} of the sweep plan {} (fingerprint {}): `mrsim run --scenario {}`.\n\
+         config = {:?}\ncontrol = {:?}\nengine = {:?}\nin_process = {}\nkind = {:?}\nseed = {}\n\
+         scale = {:?}\nduration = {:?}\ndt = {:?}\nmass = {:?}\ncg_fraction = {:?}\n\
+         inertia = [{:?}, {:?}, {:?}]\ntemperature = {:?}\nchar_temperature = {:?}\n",
+        plan_path.display(),
+        plan.fingerprint,
+        path.display(),
+        text(FactorName::Config),
+        text(FactorName::Control),
+        text(FactorName::Engine),
+        text(FactorName::Legs) != "fmu",
+        text(FactorName::FloorKind),
+        text(FactorName::FloorSeed),
+        num(FactorName::FloorScale),
+        num(FactorName::DurationS),
+        num(FactorName::DtS),
+        num(FactorName::MassKg),
+        num(FactorName::CgFraction),
+        i[0],
+        i[1],
+        i[2],
+        num(FactorName::TemperatureC),
+        num(FactorName::CharacterizationC),
+    );
+    std::fs::write(path, toml_text).with_context(|| format!("cannot write {}", path.display()))
 }
 
 /// `--case K`: the case alone, printed (and written as JSON).

@@ -258,12 +258,38 @@ fn prepare(plan: &Plan, case: &CaseSpec) -> Result<Prepared> {
     Ok(Prepared { scenario, floor, steps, factors: cells, inertia })
 }
 
+impl CaseRow {
+    /// The row of a case that has not run (or failed): its factors, no metrics, no events.
+    fn unrun(case: &CaseSpec, factors: Vec<Cell>, inertia_kg_m2: [f64; 3]) -> Self {
+        Self {
+            case_index: case.index as u64,
+            case_seed: case.seed,
+            factors,
+            inertia_kg_m2,
+            metrics: [f64::NAN; 17],
+            event_count: 0,
+            first_event_time_s: f64::NAN,
+            left_working_range: false,
+            error: String::new(),
+            wall_time_s: 0.0,
+        }
+    }
+}
+
+/// Case `case` of `plan` as it would run, without running it: its factors as run (mass and
+/// CG resolved against the configuration) and its inertia; no metrics.
+pub fn prepare_row(plan: &Plan, case: &CaseSpec) -> Result<CaseRow> {
+    let p = prepare(plan, case)?;
+    Ok(CaseRow::unrun(case, p.factors, p.inertia))
+}
+
 /// Runs case `case` of `plan` through the library engine: the same co-simulation as `mrsim
 /// run` with these options. A failed co-simulation is a row with its error, not a failed
 /// sweep; a case that cannot be set up at all is an error.
 pub fn run_case(plan: &Plan, case: &CaseSpec, legs: CaseLegs<'_>) -> Result<CaseRow> {
     let start = Instant::now();
     let Prepared { scenario, floor, steps, factors, inertia } = prepare(plan, case)?;
+    let mut row = CaseRow::unrun(case, factors, inertia);
     let engine = factor::engine(text(case.value(FactorName::Engine))).expect("checked by the plan");
     let leg_units = match text(case.value(FactorName::Legs)) {
         "fmu" => Legs::Fmu(legs.fmu.ok_or_else(|| {
@@ -279,18 +305,6 @@ pub fn run_case(plan: &Plan, case: &CaseSpec, legs: CaseLegs<'_>) -> Result<Case
         .duration(steps as f64 * dt)
         .build()?
         .run(&mut ());
-    let mut row = CaseRow {
-        case_index: case.index as u64,
-        case_seed: case.seed,
-        factors,
-        inertia_kg_m2: inertia,
-        metrics: [f64::NAN; 17],
-        event_count: 0,
-        first_event_time_s: f64::NAN,
-        left_working_range: false,
-        error: String::new(),
-        wall_time_s: 0.0,
-    };
     match outcome {
         Ok(o) => {
             row.metrics[..10].copy_from_slice(&o.metrics.m);

@@ -57,9 +57,9 @@ impl Plan {
     }
 
     /// The seed of case `index`: the first draw of its own stream of the plan-seeded ChaCha8
-    /// generator.
+    /// generator, kept to 63 bits so that it is a valid TOML (and int64) integer.
     pub fn case_seed(&self, index: usize) -> u64 {
-        self.case_stream(index).random::<u64>()
+        self.case_stream(index).random::<u64>() >> 1
     }
 
     fn case_stream(&self, index: usize) -> ChaCha8Rng {

@@ -22,7 +22,7 @@ mod factor;
 mod plan;
 mod summary;
 
-pub use case::{CaseLegs, CaseRow, Cell, ColumnType, METRIC_COLUMNS, run_case};
+pub use case::{CaseLegs, CaseRow, Cell, ColumnType, METRIC_COLUMNS, prepare_row, run_case};
 pub use design::CaseSpec;
 pub use factor::{Factor, FactorName, NumberSpread, SeedSpread, Spread, Value};
 pub use plan::{ConfigurationFacts, Design, Plan, PlanError, SCATTER_NAMES};
