@@ -77,6 +77,7 @@ def run(client, plan, out, shards=None, threads=1, retries=2, mrsim=None):
     check_plan(mrsim, plan)
     out = pathlib.Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    client.wait_for_workers(1)
     workers = len(client.scheduler_info()["workers"])
     shards = shards or 4 * max(workers, 1)
     futures = [client.submit(run_shard, mrsim, str(pathlib.Path(plan).resolve()), str(out.resolve()),

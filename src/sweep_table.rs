@@ -154,29 +154,56 @@ fn cell(c: &dyn Array, i: usize) -> Result<Cell> {
     bail!("a column of unexpected type {:?}", c.data_type())
 }
 
-/// The journal of a running sweep: one CSV line per finished case, flushed as it is written.
+/// The journal of a running sweep: an identity line (plan fingerprint, shard, cases), the
+/// header, then one CSV line per finished case, flushed as it is written.
 pub struct Journal {
     file: std::fs::File,
 }
 
+/// The journal's first line for `origin`.
+fn identity(origin: &TableOrigin) -> String {
+    format!(
+        "# mrsim sweep journal: plan {} shard {} cases {}\n",
+        origin.plan, origin.shard, origin.plan_cases
+    )
+}
+
+/// The complete lines of the journal at `path` (None if there is none), checked to belong to
+/// `origin`; a journal a kill left empty counts as none.
+fn journal_lines(path: &Path, origin: &TableOrigin) -> Result<Option<Vec<String>>> {
+    let text = match std::fs::read_to_string(path) {
+        Ok(t) => t,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
+    };
+    let lines: Vec<String> =
+        text.split_inclusive('\n').filter(|l| l.ends_with('\n')).map(str::to_string).collect();
+    match lines.first() {
+        None => Ok(None),
+        Some(first) if *first == identity(origin) => Ok(Some(lines)),
+        Some(first) => bail!(
+            "{} is the journal of another plan or shard ({}), not of this run ({}): remove it or give another --out",
+            path.display(),
+            first.trim_end(),
+            identity(origin).trim_end()
+        ),
+    }
+}
+
 impl Journal {
-    /// Opens `path` for appending; a new journal starts with the header, and an existing one
-    /// loses a last line that a killed run left unfinished.
-    pub fn open(path: &Path) -> Result<Self> {
-        let text = match std::fs::read_to_string(path) {
-            Ok(t) => Some(t),
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => None,
-            Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
-        };
+    /// Opens the journal at `path` for appending: a new one starts with its identity and the
+    /// header; an existing one must belong to `origin` and loses a last line that a killed run
+    /// left unfinished.
+    pub fn open(path: &Path, origin: &TableOrigin) -> Result<Self> {
         let header = CaseRow::columns().iter().map(|c| c.0.clone()).collect::<Vec<_>>().join(",");
-        let kept = match &text {
-            Some(t) => complete_lines(t).join(""),
-            None => format!("{header}\n"),
+        let kept = match journal_lines(path, origin)? {
+            Some(lines) if lines.len() >= 2 => lines.concat(),
+            _ => format!("{}{header}\n", identity(origin)),
         };
-        if text.as_deref() != Some(kept.as_str()) {
-            std::fs::write(path, &kept)
-                .with_context(|| format!("cannot write {}", path.display()))?;
-        }
+        let partial = path.with_extension("csv.partial");
+        std::fs::write(&partial, &kept)
+            .and_then(|()| std::fs::rename(&partial, path))
+            .with_context(|| format!("cannot write {}", path.display()))?;
         let file = std::fs::OpenOptions::new()
             .append(true)
             .open(path)
@@ -194,43 +221,36 @@ impl Journal {
     }
 }
 
-/// The lines of `text` that end in a newline.
-fn complete_lines(text: &str) -> Vec<&str> {
-    text.split_inclusive('\n').filter(|l| l.ends_with('\n')).collect()
-}
-
 fn journal_text(c: &Cell) -> String {
     match c {
         Cell::U64(v) => v.to_string(),
         Cell::F64(v) => v.to_string(),
-        Cell::Text(s) => s.replace('\n', " "),
+        Cell::Text(s) => s.clone(),
         Cell::Bool(b) => b.to_string(),
     }
 }
 
-/// The rows of the journal at `path` (none if it does not exist), without an unfinished last
-/// line.
-pub fn read_journal(path: &Path) -> Result<Vec<CaseRow>> {
-    let text = match std::fs::read_to_string(path) {
-        Ok(t) => t,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
-        Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
-    };
-    let complete = complete_lines(&text).join("");
-    let mut reader = csv::ReaderBuilder::new().has_headers(true).from_reader(complete.as_bytes());
+/// The rows of the journal of `origin` at `path` (none if it does not exist), without an
+/// unfinished last line, each case once.
+pub fn read_journal(path: &Path, origin: &TableOrigin) -> Result<Vec<CaseRow>> {
+    let Some(lines) = journal_lines(path, origin)? else { return Ok(Vec::new()) };
+    let body = lines[1..].concat();
+    let mut reader = csv::ReaderBuilder::new().has_headers(true).from_reader(body.as_bytes());
     let types: Vec<ColumnType> = CaseRow::columns().iter().map(|c| c.1).collect();
-    let mut rows = Vec::new();
+    let mut rows: Vec<CaseRow> = Vec::new();
     for (n, record) in reader.records().enumerate() {
-        let record = record.with_context(|| format!("{}: line {}", path.display(), n + 2))?;
+        let record = record.with_context(|| format!("{}: line {}", path.display(), n + 3))?;
         let cells = record
             .iter()
             .zip(&types)
             .map(|(s, t)| parse_cell(s, *t))
             .collect::<Option<Vec<_>>>()
-            .with_context(|| format!("{}: line {} is not a case row", path.display(), n + 2))?;
-        rows.push(
-            CaseRow::from_cells(&cells).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?,
-        );
+            .with_context(|| format!("{}: line {} is not a case row", path.display(), n + 3))?;
+        let row =
+            CaseRow::from_cells(&cells).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+        if !rows.iter().any(|r| r.case_index == row.case_index) {
+            rows.push(row);
+        }
     }
     Ok(rows)
 }

@@ -143,6 +143,28 @@ fn merging_refuses_missing_and_duplicated_cases() {
 }
 
 #[test]
+fn a_journal_or_table_of_another_plan_is_refused_not_resumed() {
+    let plan = root().join(PLAN);
+    let dir = fresh_dir("foreign-journal");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("cases.journal.csv"),
+        "# mrsim sweep journal: plan 0123456789abcdef shard all cases 16\n",
+    )
+    .unwrap();
+    let out = mrsim(&["sweep", plan.to_str().unwrap(), "--out", dir.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && err.contains("is the journal of another plan"), "{err}");
+    let other = fresh_dir("foreign-table");
+    let small = other.with_extension("toml");
+    std::fs::write(&small, "[factors]\nduration_s = 2.0\n").unwrap();
+    ok(&["sweep", small.to_str().unwrap(), "--out", other.to_str().unwrap()]);
+    let out = mrsim(&["sweep", plan.to_str().unwrap(), "--out", other.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && err.contains("holds the results of another plan"), "{err}");
+}
+
+#[test]
 fn a_killed_sweep_resumed_gives_the_same_table() {
     let plan = root().join(PLAN);
     let plan = plan.to_str().unwrap();
@@ -170,7 +192,7 @@ fn a_killed_sweep_resumed_gives_the_same_table() {
 }
 
 #[test]
-fn a_case_run_alone_equals_its_row_and_mrsim_run_with_its_options() {
+fn a_case_run_alone_equals_its_row() {
     let plan = root().join(PLAN);
     let plan = plan.to_str().unwrap();
     let dir = fresh_dir("case");
@@ -192,7 +214,13 @@ fn a_case_run_alone_equals_its_row_and_mrsim_run_with_its_options() {
             assert_eq!(table_row[k], *v, "column {k}");
         }
     }
+}
+
+#[test]
+fn a_case_equals_mrsim_run_given_its_options_and_given_its_scenario_file() {
     // Two paths, one engine: a plan without scatter run as a case and as `mrsim run`.
+    let dir = fresh_dir("case-as-run");
+    std::fs::create_dir_all(&dir).unwrap();
     let single = dir.join("single.toml");
     std::fs::write(
         &single,
@@ -278,6 +306,13 @@ fn bad_plans_are_refused_naming_the_line_before_any_case_runs() {
         ("[scatter]\nf_y = 0.5\n", ":2:", "can make the parameter zero or negative"),
         ("[factors]\ncontrol = [\"skyhook\", \"fuzzy\"]\n", ":2:", "unknown value `fuzzy`"),
         ("colour = \"red\"\n", ":1:", "unknown field `colour`"),
+        ("[factors]\nmass_kg = [500.0, nan]\n", ":2:", "expected a finite number"),
+        ("design = \"random\"\n[factors]\ncontrol = \"smc\"\n", ":1:", "needs `samples = N`"),
+        (
+            "[factors]\nlegs = [\"fmu\", \"in-process\"]\n[scatter]\nf_y = 0.05\n",
+            ":2:",
+            "runs only in process",
+        ),
     ];
     for (i, (plan, line, message)) in cases.iter().enumerate() {
         let path = scratch("sweep", &format!("bad{i}.toml"));

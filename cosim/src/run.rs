@@ -320,7 +320,13 @@ fn couple<'a>(
     let sus = &scenario.suspension;
     let units = leg_units(scenario, fmu.as_ref())?;
     let central = if scenario.control == Control::CentralSkyhook {
-        Some(CentralizedSkyhook::for_suspension(sus, Skyhook::default().gain_n_s_per_m)?)
+        // The law is sized on the dampers its designer knows: the data sets' nominal ones.
+        let nominal = if sus.dampers.iter().all(|d| d.scatter.is_nominal()) {
+            sus.clone()
+        } else {
+            sus.nominal_at(scenario.temperature_c)?
+        };
+        Some(CentralizedSkyhook::for_suspension(&nominal, Skyhook::default().gain_n_s_per_m)?)
     } else {
         None
     };

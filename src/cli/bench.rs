@@ -520,16 +520,7 @@ impl Figures {
             1e6 * self.drake_step_s,
             1e6 * self.drake_step_s / scene_step_us
         );
-        let sw = &self.sweep;
-        say!(
-            "  sweep of {} cases: 1 thread {:.1}, 2 threads {:.1} ({:.2}×), Dask 2 workers {:.1} cases/s (+{:.3} s per case)",
-            sw.cases,
-            sw.one_thread,
-            sw.two_threads,
-            sw.two_threads / sw.one_thread,
-            sw.dask,
-            sw.dask_overhead_per_case_s()
-        );
+        self.sweep.print();
         say!("  co-simulation, reference plant, 4 FMUs {:>11.0}× real time", rtf[0]);
         say!("  co-simulation, reference plant, in process {:>7.0}× real time", rtf[1]);
         say!(

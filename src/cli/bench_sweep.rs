@@ -31,6 +31,19 @@ impl SweepFigures {
         (1.0 / self.dask - 1.0 / self.two_threads).max(0.0)
     }
 
+    /// Prints the figures as a line of `mrsim bench`.
+    pub fn print(&self) {
+        say!(
+            "  sweep of {} cases: 1 thread {:.1}, 2 threads {:.1} ({:.2}×), Dask 2 workers {:.1} cases/s (+{:.3} s per case)",
+            self.cases,
+            self.one_thread,
+            self.two_threads,
+            self.two_threads / self.one_thread,
+            self.dask,
+            self.dask_overhead_per_case_s()
+        );
+    }
+
     /// The figures as JSON (keys name their unit).
     pub fn json(&self) -> serde_json::Value {
         json!({
@@ -67,6 +80,7 @@ pub fn measure(python: &Path, dir: &Path) -> Result<SweepFigures> {
     let one = local("1")?;
     let two = local("2")?;
     let out = dir.join("sweep-dask");
+    let _ = std::fs::remove_dir_all(&out);
     let mut cmd = Command::new(python);
     cmd.args(["scripts/sweep_dask.py", PLAN, "--workers", "2", "--shards", "4", "--out"])
         .arg(&out)

@@ -127,7 +127,9 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     let legs = CaseLegs { fmu };
     if let Some(k) = a.case {
         if let Some(path) = &a.scenario_out {
-            write_run_scenario(plan_path, &plan, &cases, k, path)?;
+            let src =
+                ScenarioSource { plan_path, plan: &plan, damper_fmu: a.damper_fmu.as_deref() };
+            write_run_scenario(&src, &cases, k, path)?;
         }
         return run_one(&plan, &cases, k, legs, a.json.as_deref());
     }
@@ -155,7 +157,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         say!("sweep: resuming, {} of {} cases already done", finished.len(), wanted.len());
     }
     let start = Instant::now();
-    let fresh = run_journaled(&plan, &todo, legs, a.threads, &journal_path)?;
+    let fresh = run_journaled(&plan, &todo, legs, a.threads, &journal_path, &origin)?;
     done.extend(fresh);
     done.sort_by_key(|r| r.case_index);
     table::write_parquet(&table_path, &done, &origin)?;
@@ -200,7 +202,7 @@ fn previous_rows(table_path: &Path, journal: &Path, origin: &TableOrigin) -> Res
     }
     let have: BTreeSet<u64> = rows.iter().map(|r| r.case_index).collect();
     rows.extend(
-        table::read_journal(journal)?.into_iter().filter(|r| !have.contains(&r.case_index)),
+        table::read_journal(journal, origin)?.into_iter().filter(|r| !have.contains(&r.case_index)),
     );
     Ok(rows)
 }
@@ -213,8 +215,9 @@ fn run_journaled(
     legs: CaseLegs<'_>,
     threads: usize,
     path: &Path,
+    origin: &TableOrigin,
 ) -> Result<Vec<CaseRow>> {
-    let journal = Mutex::new(Journal::open(path)?);
+    let journal = Mutex::new(Journal::open(path, origin)?);
     let rows = Mutex::new(Vec::with_capacity(todo.len()));
     let bar = if std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(todo.len() as u64).with_style(
@@ -244,14 +247,23 @@ fn run_journaled(
     Ok(rows.into_inner().expect("not poisoned"))
 }
 
-/// `--scenario-out`: case `k` as the `mrsim run` scenario file with the same options.
+/// What `--scenario-out` writes a case from.
+struct ScenarioSource<'a> {
+    plan_path: &'a Path,
+    plan: &'a Plan,
+    damper_fmu: Option<&'a Path>,
+}
+
+/// `--scenario-out`: case `k` as the `mrsim run` scenario file with the same options (the
+/// payload keys only where the case overrides the configuration's payload, so that the run
+/// resolves the same payload to the bit).
 fn write_run_scenario(
-    plan_path: &Path,
-    plan: &Plan,
+    src: &ScenarioSource<'_>,
     cases: &[CaseSpec],
     k: usize,
     path: &Path,
 ) -> Result<()> {
+    let plan = src.plan;
     ensure!(
         plan.scatter_rsd.iter().all(|s| *s == 0.0),
         "--scenario-out: the plan scatters the dampers, which a `mrsim run` scenario cannot express; re-run the case with --case {k}"
@@ -263,33 +275,41 @@ fn write_run_scenario(
         cosim::sweep::Cell::F64(v) => *v,
         _ => f64::NAN,
     };
-    let i = row.inertia_kg_m2;
-    let toml_text = format!(
-        "# Case {k} of the sweep plan {} (fingerprint {}): `mrsim run --scenario {}`.\n\
-         config = {:?}\ncontrol = {:?}\nengine = {:?}\nin_process = {}\nkind = {:?}\nseed = {}\n\
-         scale = {:?}\nduration = {:?}\ndt = {:?}\nmass = {:?}\ncg_fraction = {:?}\n\
-         inertia = [{:?}, {:?}, {:?}]\ntemperature = {:?}\nchar_temperature = {:?}\n",
-        plan_path.display(),
-        plan.fingerprint,
-        path.display(),
-        text(FactorName::Config),
-        text(FactorName::Control),
-        text(FactorName::Engine),
-        text(FactorName::Legs) != "fmu",
-        text(FactorName::FloorKind),
-        text(FactorName::FloorSeed),
-        num(FactorName::FloorScale),
-        num(FactorName::DurationS),
-        num(FactorName::DtS),
-        num(FactorName::MassKg),
-        num(FactorName::CgFraction),
-        i[0],
-        i[1],
-        i[2],
-        num(FactorName::TemperatureC),
-        num(FactorName::CharacterizationC),
-    );
-    std::fs::write(path, toml_text).with_context(|| format!("cannot write {}", path.display()))
+    let fmu_legs = text(FactorName::Legs) == "fmu";
+    let mut lines = vec![
+        format!(
+            "# Case {k} of the sweep plan {} (fingerprint {}): `mrsim run --scenario {}`.",
+            src.plan_path.display(),
+            plan.fingerprint,
+            path.display()
+        ),
+        format!("config = {:?}", text(FactorName::Config)),
+        format!("control = {:?}", text(FactorName::Control)),
+        format!("engine = {:?}", text(FactorName::Engine)),
+        format!("in_process = {}", !fmu_legs),
+        format!("kind = {:?}", text(FactorName::FloorKind)),
+        format!("seed = {}", text(FactorName::FloorSeed)),
+        format!("scale = {:?}", num(FactorName::FloorScale)),
+        format!("duration = {:?}", num(FactorName::DurationS)),
+        format!("dt = {:?}", num(FactorName::DtS)),
+        format!("temperature = {:?}", num(FactorName::TemperatureC)),
+        format!("char_temperature = {:?}", num(FactorName::CharacterizationC)),
+    ];
+    if let (true, Some(f)) = (fmu_legs, src.damper_fmu) {
+        lines.push(format!("damper_fmu = {:?}", f.display().to_string()));
+    }
+    let overrides = |n: FactorName| *case.value(n) != Value::FromConfiguration;
+    if overrides(FactorName::MassKg)
+        || overrides(FactorName::CgFraction)
+        || plan.inertia_kg_m2.is_some()
+    {
+        let i = row.inertia_kg_m2;
+        lines.push(format!("mass = {:?}", num(FactorName::MassKg)));
+        lines.push(format!("cg_fraction = {:?}", num(FactorName::CgFraction)));
+        lines.push(format!("inertia = [{:?}, {:?}, {:?}]", i[0], i[1], i[2]));
+    }
+    std::fs::write(path, lines.join("\n") + "\n")
+        .with_context(|| format!("cannot write {}", path.display()))
 }
 
 /// `--case K`: the case alone, printed (and written as JSON).
@@ -353,6 +373,8 @@ fn merge(m: &MergeArgs) -> Result<()> {
         rows.extend(part);
     }
     let origin = origin.expect("clap requires a part");
+    // The summary and plots follow case order, whatever the order of the parts.
+    rows.sort_by_key(|r| r.case_index);
     let mut seen = BTreeSet::new();
     for r in &rows {
         ensure!(seen.insert(r.case_index), "case {} appears in more than one part", r.case_index);

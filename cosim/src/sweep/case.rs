@@ -219,8 +219,9 @@ fn prepare(plan: &Plan, case: &CaseSpec) -> Result<Prepared> {
     let file_fraction = sus.payload.cg_m[2] / sus.payload_size_m[2];
     let mass = number(v(FactorName::MassKg)).unwrap_or(sus.payload.mass_kg);
     let fraction = number(v(FactorName::CgFraction)).unwrap_or(file_fraction);
-    let varied =
-        number(v(FactorName::MassKg)).is_some() || number(v(FactorName::CgFraction)).is_some();
+    let varied = number(v(FactorName::MassKg)).is_some()
+        || number(v(FactorName::CgFraction)).is_some()
+        || plan.inertia_kg_m2.is_some();
     let inertia = if varied {
         let i = plan
             .inertia_kg_m2
@@ -256,6 +257,18 @@ fn prepare(plan: &Plan, case: &CaseSpec) -> Result<Prepared> {
         })
         .collect();
     Ok(Prepared { scenario, floor, steps, factors: cells, inertia })
+}
+
+/// `e` with its sources, on one line (a table cell).
+fn error_chain(e: &dyn std::error::Error) -> String {
+    let mut text = e.to_string();
+    let mut source = e.source();
+    while let Some(s) = source {
+        text.push_str(": ");
+        text.push_str(&s.to_string());
+        source = s.source();
+    }
+    text.replace('\n', " ")
 }
 
 impl CaseRow {
@@ -315,7 +328,16 @@ pub fn run_case(plan: &Plan, case: &CaseSpec, legs: CaseLegs<'_>) -> Result<Case
             row.first_event_time_s = o.events.iter().map(|e| e.time_s).fold(f64::NAN, f64::min);
             row.left_working_range = !o.events.is_empty();
         }
-        Err(e) => row.error = e.to_string(),
+        // The tool failing (an FMU that does not load, a file that cannot be read) is no
+        // result of the case: it fails the sweep, and a rerun (or Dask's retry) resumes it.
+        Err(
+            e @ (CoSimError::Fmu(_)
+            | CoSimError::Read { .. }
+            | CoSimError::Options(_)
+            | CoSimError::Observer(_)
+            | CoSimError::Viewer(_)),
+        ) => return Err(e),
+        Err(e) => row.error = error_chain(&e),
     }
     row.wall_time_s = start.elapsed().as_secs_f64();
     Ok(row)

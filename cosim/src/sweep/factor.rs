@@ -370,7 +370,8 @@ fn text_of(v: &toml::Value) -> Result<String, String> {
 
 fn number_of(v: &toml::Value) -> Result<f64, String> {
     match v {
-        toml::Value::Float(f) => Ok(*f),
+        toml::Value::Float(f) if f.is_finite() => Ok(*f),
+        toml::Value::Float(f) => Err(format!("expected a finite number, got {f}")),
         toml::Value::Integer(i) => Ok(*i as f64),
         other => Err(format!("expected a number, got {other}")),
     }
@@ -487,8 +488,8 @@ impl NumberSpread {
 
 /// Checks that the payload inertia rule ([`crate::configurations::payload_inertia`]) stays
 /// positive over the plan's masses and CG heights, whenever either varies from the
-/// configuration's.
-pub fn check_inertia_rule(factors: &[Factor], config_mass_kg: &[f64]) -> Result<(), String> {
+/// configurations' own `(mass [kg], CG fraction)`.
+pub fn check_inertia_rule(factors: &[Factor], configurations: &[(f64, f64)]) -> Result<(), String> {
     let bounds = |name: FactorName| match &factors[name as usize].spread {
         Spread::Number(n) => n.bounds(),
         _ => None,
@@ -497,13 +498,13 @@ pub fn check_inertia_rule(factors: &[Factor], config_mass_kg: &[f64]) -> Result<
     if mass.is_none() && cg.is_none() {
         return Ok(());
     }
-    let masses = match mass {
+    let masses: Vec<f64> = match mass {
         Some((a, b)) => vec![a, b],
-        None => config_mass_kg.to_vec(),
+        None => configurations.iter().map(|c| c.0).collect(),
     };
-    let fractions = match cg {
+    let fractions: Vec<f64> = match cg {
         Some((a, b)) => vec![a, b],
-        None => vec![1.0 / 3.0],
+        None => configurations.iter().map(|c| c.1).collect(),
     };
     for m in &masses {
         for f in &fractions {

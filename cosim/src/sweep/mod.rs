@@ -41,7 +41,11 @@ pub fn configuration_facts(name: &str) -> std::result::Result<ConfigurationFacts
             let (lo, hi) = d.dataset.temperature_range();
             (r.0.max(lo), r.1.min(hi))
         });
-    Ok(ConfigurationFacts { temperature_range_c, mass_kg: sus.payload.mass_kg })
+    Ok(ConfigurationFacts {
+        temperature_range_c,
+        mass_kg: sus.payload.mass_kg,
+        cg_fraction: sus.payload.cg_m[2] / sus.payload_size_m[2],
+    })
 }
 
 /// Runs `cases` of `plan` on `threads` threads (0: one per core), handing each row to

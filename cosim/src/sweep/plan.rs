@@ -29,12 +29,16 @@ pub struct PlanError {
     pub message: String,
 }
 
-/// The relative standard deviation of each lumped parameter of (2.16) from damper to damper,
-/// in the order f0, k_d, c_po, m_f, f_y, λ1, λ2 (0: no scatter).
+/// The `[scatter]` keys: the lumped parameters of (2.16) in [`models::damper::DamperScatter`]
+/// order (f0, k_d, c_po, m_f, f_y, λ1, λ2).
 pub const SCATTER_NAMES: [&str; 7] = ["f0", "k_d", "c_po", "m_f", "f_y", "lambda1", "lambda2"];
 
 /// The scatter is a normal factor truncated at this many standard deviations.
 pub const SCATTER_TRUNCATION_SD: f64 = 3.0;
+
+/// The most cases a plan may have (a larger design is almost certainly a mistake in `levels`
+/// or `samples`, and its case list would not fit in memory).
+pub const MAX_CASES: usize = 10_000_000;
 
 /// What a plan needs to know of a configuration it names.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -43,6 +47,8 @@ pub struct ConfigurationFacts {
     pub temperature_range_c: (f64, f64),
     /// The configuration's payload mass [kg].
     pub mass_kg: f64,
+    /// The configuration's CG height as a fraction of the cabinet height.
+    pub cg_fraction: f64,
 }
 
 /// A checked sweep plan.
@@ -116,7 +122,7 @@ impl Plan {
                 }
             },
         };
-        let samples = check_samples(&raw, design, &err)?;
+        let samples = check_samples(text, &raw, design, &err)?;
         let seed = match &raw.seed {
             None => 1,
             Some(s) => u64::try_from(*s.get_ref()).map_err(|_| {
@@ -140,6 +146,7 @@ impl Plan {
             given.insert(name, (factor, value.span()));
         }
         let scatter_rsd = parse_scatter(&raw, &err)?;
+        check_fmu_scatter(&given, &scatter_rsd, &err)?;
         let inertia_kg_m2 = match &raw.inertia_kg_m2 {
             None => None,
             Some(i) if i.get_ref().iter().all(|v| v.is_finite() && *v > 0.0) => Some(*i.get_ref()),
@@ -154,6 +161,7 @@ impl Plan {
             })
             .collect::<Vec<_>>();
         check_physical(&factors, &given, inertia_kg_m2, configuration, &err)?;
+        check_case_count(&factors, &given, design, &err)?;
         Ok(Self {
             design,
             samples,
@@ -173,6 +181,7 @@ impl Plan {
 
 /// The number of cases of a sampled design (0 for a factorial one, which must not give it).
 fn check_samples(
+    text: &str,
     raw: &RawPlan,
     design: Design,
     err: &dyn Fn(std::ops::Range<usize>, String) -> PlanError,
@@ -184,13 +193,60 @@ fn check_samples(
                 .into(),
         )),
         (None, Design::Factorial) => Ok(0),
+        (Some(s), _) if *s.get_ref() as u64 > MAX_CASES as u64 => Err(err(
+            s.span(),
+            format!("samples = {} is more than the {MAX_CASES} cases a plan may have", s.get_ref()),
+        )),
         (Some(s), _) if *s.get_ref() >= 1 => Ok(*s.get_ref() as usize),
         (Some(s), _) => Err(err(s.span(), format!("samples must be at least 1, got {}", s.get_ref()))),
         (None, _) => Err(PlanError {
-            line: 1,
+            line: raw.design.as_ref().map_or(1, |d| line_of(text, d.span().start)),
             message: "a sampled design needs `samples = N`".into(),
         }),
     }
+}
+
+/// A factorial plan's cases must not exceed [`MAX_CASES`]; the error names the factor with the
+/// most levels.
+fn check_case_count(
+    factors: &[Factor],
+    given: &BTreeMap<FactorName, (Factor, std::ops::Range<usize>)>,
+    design: Design,
+    err: &dyn Fn(std::ops::Range<usize>, String) -> PlanError,
+) -> Result<(), PlanError> {
+    if design != Design::Factorial {
+        return Ok(());
+    }
+    let n = factors.iter().try_fold(1usize, |n, f| n.checked_mul(f.levels()));
+    if n.is_some_and(|n| n <= MAX_CASES) {
+        return Ok(());
+    }
+    let widest = factors.iter().max_by_key(|f| f.levels()).expect("13 factors");
+    let span = given.get(&widest.name).map_or(0..0, |(_, s)| s.clone());
+    Err(err(
+        span,
+        format!("the factorial plan has more than the {MAX_CASES} cases a plan may have"),
+    ))
+}
+
+/// FMU legs take no scatter: a plan must not ask for both.
+fn check_fmu_scatter(
+    given: &BTreeMap<FactorName, (Factor, std::ops::Range<usize>)>,
+    scatter_rsd: &[f64; 7],
+    err: &dyn Fn(std::ops::Range<usize>, String) -> PlanError,
+) -> Result<(), PlanError> {
+    if let Some((legs, span)) = given.get(&FactorName::Legs)
+        && scatter_rsd.iter().any(|s| *s > 0.0)
+        && legs.texts().iter().any(|l| l == "fmu")
+    {
+        return Err(err(
+        span.clone(),
+        "legs: a scattered damper runs only in process (the leg FMU has no scatter parameters); \
+         drop \"fmu\" or the [scatter] table"
+            .into(),
+        ));
+    }
+    Ok(())
 }
 
 /// The scatter table: a relative standard deviation per lumped parameter, each small enough
@@ -239,12 +295,12 @@ fn check_physical(
 ) -> Result<(), PlanError> {
     let span_of = |name: FactorName| given.get(&name).map_or(0..0, |(_, s)| s.clone());
     let mut temperature_range = (f64::NEG_INFINITY, f64::INFINITY);
-    let mut masses = Vec::new();
+    let mut payloads = Vec::new();
     for c in factors[FactorName::Config as usize].texts() {
         let facts = configuration(&c).map_err(|m| err(span_of(FactorName::Config), m))?;
         let (lo, hi) = facts.temperature_range_c;
         temperature_range = (temperature_range.0.max(lo), temperature_range.1.min(hi));
-        masses.push(facts.mass_kg);
+        payloads.push((facts.mass_kg, facts.cg_fraction));
     }
     for f in factors {
         let name = f.name;
@@ -274,7 +330,7 @@ fn check_physical(
             true => span_of(FactorName::MassKg),
             false => span_of(FactorName::CgFraction),
         };
-        super::factor::check_inertia_rule(factors, &masses).map_err(|m| err(span, m))?;
+        super::factor::check_inertia_rule(factors, &payloads).map_err(|m| err(span, m))?;
     }
     Ok(())
 }

@@ -39,8 +39,11 @@ pub struct GroupSummary {
 }
 
 /// The `q`-quantile (0–1) of sorted `x` by linear interpolation between order statistics
-/// (NumPy's default, "linear").
+/// (NumPy's default, "linear"); NaN for no values.
 pub fn quantile(sorted: &[f64], q: f64) -> f64 {
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
     let h = q * (sorted.len() - 1) as f64;
     let (lo, hi) = (h.floor() as usize, h.ceil() as usize);
     sorted[lo] + (h - lo as f64) * (sorted[hi] - sorted[lo])

@@ -163,7 +163,8 @@ impl DamperSpec {
 
 impl DamperLink {
     /// The same damper departing from its data set by `scatter` (replacing any earlier
-    /// scatter): its model and zero-field parameters (4.33) scaled.
+    /// scatter): its model and zero-field parameters (4.33) scaled. Exact for a nominal damper;
+    /// an earlier scatter is divided out, to rounding (resolve afresh for an exact nominal).
     pub fn with_scatter(mut self, scatter: crate::damper::DamperScatter) -> Self {
         let nominal = self.model.scattered(&crate::damper::DamperScatter {
             factors: self.scatter.factors.map(|f| 1.0 / f),
@@ -413,8 +414,21 @@ impl Suspension {
         })
     }
 
+    /// The same suspension with its dampers as their data sets describe them (no scatter),
+    /// resolved afresh at `temperature_c`.
+    pub fn nominal_at(&self, temperature_c: f64) -> Result<Self, crate::damper::DataSetError> {
+        let mut s = self.clone();
+        for d in &mut s.dampers {
+            *d = d.spec().resolve(d.dataset.clone(), temperature_c)?;
+        }
+        Ok(s)
+    }
+
     /// The same suspension with each damper departing from its data set by the scatter of the
-    /// same index (damper-to-damper scatter); `scatter` must have one entry per damper.
+    /// same index (damper-to-damper scatter), applied to nominal dampers.
+    ///
+    /// # Panics
+    /// If `scatter` does not have one entry per damper.
     pub fn with_damper_scatter(&self, scatter: &[crate::damper::DamperScatter]) -> Self {
         assert_eq!(scatter.len(), self.dampers.len(), "one scatter per damper");
         let mut s = self.clone();
