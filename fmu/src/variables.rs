@@ -244,10 +244,18 @@ pub fn table() -> &'static [Variable] {
 
 /// The variable with value reference `vr`, if any.
 pub fn by_vr(vr: u32) -> Option<&'static Variable> {
-    static INDEX: std::sync::OnceLock<std::collections::HashMap<u32, usize>> =
-        std::sync::OnceLock::new();
-    let index = INDEX.get_or_init(|| table().iter().enumerate().map(|(i, v)| (v.vr, i)).collect());
-    index.get(&vr).map(|&i| &table()[i])
+    // Looked up for every value of every get and set on every step: the value references are
+    // small, so a table indexed by them (no hashing) keeps the FMU's call overhead down.
+    static INDEX: std::sync::OnceLock<Vec<Option<usize>>> = std::sync::OnceLock::new();
+    let index = INDEX.get_or_init(|| {
+        let len = table().iter().map(|v| v.vr as usize + 1).max().unwrap_or(0);
+        let mut index = vec![None; len];
+        for (i, v) in table().iter().enumerate() {
+            index[v.vr as usize] = Some(i);
+        }
+        index
+    });
+    index.get(vr as usize).copied().flatten().map(|i| &table()[i])
 }
 
 /// A copy of the variable table.

@@ -131,11 +131,13 @@ impl RigidPlant {
         let t0 = self.time;
         let (x, v) = (self.x, self.v);
         let w = |t: f64| floor.at(t).0;
+        // The floor at the midpoint serves both midpoint stages.
+        let w_mid = w(t0 + 0.5 * h);
         let k1 = (v, self.accel(&x, forces, &w(t0)));
         let k2v = v + k1.1 * (0.5 * h);
-        let k2 = (k2v, self.accel(&(x + k1.0 * (0.5 * h)), forces, &w(t0 + 0.5 * h)));
+        let k2 = (k2v, self.accel(&(x + k1.0 * (0.5 * h)), forces, &w_mid));
         let k3v = v + k2.1 * (0.5 * h);
-        let k3 = (k3v, self.accel(&(x + k2.0 * (0.5 * h)), forces, &w(t0 + 0.5 * h)));
+        let k3 = (k3v, self.accel(&(x + k2.0 * (0.5 * h)), forces, &w_mid));
         let k4v = v + k3.1 * h;
         let k4 = (k4v, self.accel(&(x + k3.0 * h), forces, &w(t0 + h)));
         self.x = x + (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * (h / 6.0);
