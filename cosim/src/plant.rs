@@ -44,6 +44,17 @@ pub trait Plant {
     fn start_on(&mut self, floor: &dyn FloorMotion);
     /// Leg `i`'s sensor readings.
     fn leg_inputs(&self, i: usize, floor: &dyn FloorMotion, temperature_c: f64) -> LegInputs;
+    /// Every leg's inputs into `out` (`legs` of them), as [`Plant::leg_inputs`] gives them.
+    fn all_leg_inputs(
+        &self,
+        legs: usize,
+        floor: &dyn FloorMotion,
+        temperature_c: f64,
+        out: &mut Vec<LegInputs>,
+    ) {
+        out.clear();
+        out.extend((0..legs).map(|i| self.leg_inputs(i, floor, temperature_c)));
+    }
     /// Generalized velocity [v_CG; ω] (4.89).
     fn velocity(&self) -> [f64; 6];
     /// Advances by `h` with the damper forces held.
@@ -105,6 +116,16 @@ impl Plant for ReferencePlant {
 
     fn leg_inputs(&self, i: usize, floor: &dyn FloorMotion, temperature_c: f64) -> LegInputs {
         self.plant.leg_inputs(i, floor, temperature_c)
+    }
+
+    fn all_leg_inputs(
+        &self,
+        _legs: usize,
+        floor: &dyn FloorMotion,
+        temperature_c: f64,
+        out: &mut Vec<LegInputs>,
+    ) {
+        self.plant.all_leg_inputs(floor, temperature_c, out);
     }
 
     fn velocity(&self) -> [f64; 6] {

@@ -233,9 +233,7 @@ impl Stepper for Coupled<'_> {
         };
         let t = self.plant.time();
         let (plant, floor, temperature_c) = (&self.plant, self.floor, self.temperature_c);
-        self.inputs.clear();
-        self.inputs
-            .extend((0..self.units.len()).map(|i| plant.leg_inputs(i, floor, temperature_c)));
+        plant.all_leg_inputs(self.units.len(), floor, temperature_c, &mut self.inputs);
         if let Some(law) = &self.central {
             let s = CentralSignals {
                 velocity: self.plant.velocity(),

@@ -110,7 +110,29 @@ impl RigidPlant {
 
     /// What leg `i`'s sensors read now (4.58, small angles), at `temperature_c`.
     pub fn leg_inputs(&self, i: usize, floor: &dyn FloorMotion, temperature_c: f64) -> LegInputs {
-        let (w, wd, wdd) = floor.at(self.time);
+        self.leg_inputs_on(i, &floor.at(self.time), temperature_c)
+    }
+
+    /// Every leg's inputs into `out`, the floor read once.
+    pub fn all_leg_inputs(
+        &self,
+        floor: &dyn FloorMotion,
+        temperature_c: f64,
+        out: &mut Vec<LegInputs>,
+    ) {
+        let sample = floor.at(self.time);
+        out.clear();
+        out.extend((0..self.lambda.len()).map(|i| self.leg_inputs_on(i, &sample, temperature_c)));
+    }
+
+    /// Leg `i`'s inputs with the floor at (displacement, velocity, acceleration) `sample`.
+    fn leg_inputs_on(
+        &self,
+        i: usize,
+        sample: &([f64; 3], [f64; 3], [f64; 3]),
+        temperature_c: f64,
+    ) -> LegInputs {
+        let (w, wd, wdd) = *sample;
         let l = &self.lambda[i];
         let (xt, xr) = (self.x.fixed_rows::<3>(0), self.x.fixed_rows::<3>(3));
         let (vt, vr) = (self.v.fixed_rows::<3>(0), self.v.fixed_rows::<3>(3));
