@@ -282,6 +282,58 @@ fn a_case_equals_mrsim_run_given_its_options_and_given_its_scenario_file() {
 }
 
 #[test]
+fn a_case_on_a_measured_floor_record_equals_mrsim_run_with_that_record() {
+    let dir = fresh_dir("record");
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("launch.csv");
+    ok(&[
+        "disturbance",
+        "--kind",
+        "launch",
+        "--duration",
+        "4",
+        "--seed",
+        "4",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    let plan = dir.join("record.toml");
+    std::fs::write(
+        &plan,
+        format!(
+            "[factors]\ncontrol = [\"skyhook\", \"smc\"]\nfloor_record = {:?}\nfloor_scale = 0.5\n",
+            csv.display().to_string()
+        ),
+    )
+    .unwrap();
+    let case = dir.join("case1.json");
+    ok(&["sweep", plan.to_str().unwrap(), "--case", "1", "--json", case.to_str().unwrap()]);
+    let case = read_json(&case);
+    assert_eq!(case["control"], "smc");
+    let run = dir.join("run.json");
+    ok(&[
+        "run",
+        "--record",
+        csv.to_str().unwrap(),
+        "--scale",
+        "0.5",
+        "--control",
+        "smc",
+        "--in-process",
+        "--no-rrd",
+        "--json",
+        run.to_str().unwrap(),
+    ]);
+    let run = read_json(&run);
+    // The record sets the duration, as with `mrsim run --record`.
+    assert_eq!(case["duration_s"], run["scenario"]["duration_s"]);
+    for k in 1..=10 {
+        let column = if k == 10 { "m10_m".to_string() } else { format!("m{k}_mps2") };
+        assert_eq!(case[&column], run["metrics"][format!("m{k}")], "m{k}");
+    }
+}
+
+#[test]
 fn bad_plans_are_refused_naming_the_line_before_any_case_runs() {
     let cases: &[(&str, &str, &str)] = &[
         ("seed = 1\n[factors]\nmas_kg = 300.0\n", ":3:", "unknown factor `mas_kg`"),
@@ -307,6 +359,11 @@ fn bad_plans_are_refused_naming_the_line_before_any_case_runs() {
         ("[factors]\ncontrol = [\"skyhook\", \"fuzzy\"]\n", ":2:", "unknown value `fuzzy`"),
         ("colour = \"red\"\n", ":1:", "unknown field `colour`"),
         ("[factors]\nmass_kg = [500.0, nan]\n", ":2:", "expected a finite number"),
+        (
+            "[factors]\ncontrol = \"smc\"\nfloor_record = \"/no/such/floor.csv\"\n",
+            ":3:",
+            "there is no floor record file",
+        ),
         ("design = \"random\"\n[factors]\ncontrol = \"smc\"\n", ":1:", "needs `samples = N`"),
         (
             "[factors]\nlegs = [\"fmu\", \"in-process\"]\n[scatter]\nf_y = 0.05\n",

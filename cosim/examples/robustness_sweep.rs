@@ -7,7 +7,7 @@
 
 use anyhow::Result;
 use cosim::sweep::{
-    CaseLegs, CaseRow, FactorName, Plan, configuration_facts, run_cases, summarize,
+    CaseResources, CaseRow, FactorName, Plan, configuration_facts, run_cases, summarize,
 };
 use std::sync::Mutex;
 
@@ -33,7 +33,7 @@ f_y = 0.05
     let plan = Plan::parse(&plan_text, &configuration_facts)?;
     let cases = plan.cases().map_err(anyhow::Error::msg)?;
     let rows = Mutex::new(Vec::new());
-    run_cases(&plan, &cases, CaseLegs { fmu: None }, 2, &|row: CaseRow| {
+    run_cases(&plan, &cases, CaseResources::default(), 2, &|row: CaseRow| {
         rows.lock().expect("no panic while holding the rows").push(row);
         Ok(())
     })?;

@@ -6,7 +6,7 @@ use crate::cli::fmu::TemporaryFmu;
 use crate::sweep_table::{self as table, Journal, TableOrigin};
 use anyhow::{Context, Result, bail, ensure};
 use clap::{Args, Subcommand};
-use cosim::sweep::{CaseLegs, CaseRow, CaseSpec, FactorName, Plan, Value};
+use cosim::sweep::{CaseResources, CaseRow, CaseSpec, FactorName, Plan, Value};
 use std::collections::BTreeSet;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -21,7 +21,7 @@ use std::time::Instant;
     after_help = "Example (a 16-case plan, then one case again alone):\n  mrsim sweep docs/sweeps/qualification.toml --out out/sweep\n  mrsim sweep docs/sweeps/qualification.toml --case 7\n\n\
 Plan (TOML): design = \"factorial\" | \"latin-hypercube\" | \"random\", samples = N (sampled designs), seed = S;\n\
 [factors] config, control, engine, legs, mass_kg, cg_fraction, temperature_c, characterization_c,\n\
-floor_kind, floor_seed, floor_scale, duration_s, dt_s, each a value, a list, a range { min, max, levels }\n\
+floor_kind, floor_record (a measured floor CSV), floor_seed, floor_scale, duration_s, dt_s, each a value, a list, a range { min, max, levels }\n\
 or (sampled designs) { distribution = \"normal\", mean, sd, min, max }; inertia_kg_m2 = [Ixx, Iyy, Izz];\n\
 [scatter] f0, k_d, c_po, m_f, f_y, lambda1, lambda2: relative standard deviation from damper to damper.\n\
 Outputs in --out: cases.parquet (one row per case: case_index, case_seed, every factor, the inertia,\n\
@@ -110,26 +110,19 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     let plan = load_plan(plan_path)?;
     let cases = plan.cases().map_err(|e| anyhow::anyhow!("{}: {e}", plan_path.display()))?;
     ensure!(!cases.is_empty(), "{}: the plan has no cases", plan_path.display());
+    let records = FloorRecords::load(&cases)?;
     if a.check {
-        let varied: Vec<&str> =
-            plan.factors.iter().filter(|f| f.varies()).map(|f| f.name.key()).collect();
-        say!(
-            "{}: {} cases ({} design), varying {}",
-            plan_path.display(),
-            cases.len(),
-            serde_json::to_value(plan.design)?.as_str().unwrap_or("?"),
-            if varied.is_empty() { "nothing".to_string() } else { varied.join(", ") }
-        );
-        return Ok(());
+        return print_check(plan_path, &plan, cases.len());
     }
     let packaged = needs_fmu(&cases, a)?;
     let fmu = a.damper_fmu.as_deref().or(packaged.as_ref().map(|t| t.path.as_path()));
-    let legs = CaseLegs { fmu };
+    let reader = |path: &Path, dt: f64| records.get(path, dt);
+    let legs = CaseResources { fmu, floor_reader: Some(&reader) };
     if let Some(k) = a.case {
         if let Some(path) = &a.scenario_out {
             let src =
                 ScenarioSource { plan_path, plan: &plan, damper_fmu: a.damper_fmu.as_deref() };
-            write_run_scenario(&src, &cases, k, path)?;
+            write_run_scenario(&src, &cases, k, path, legs)?;
         }
         return run_one(&plan, &cases, k, legs, a.json.as_deref());
     }
@@ -176,6 +169,57 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     Ok(())
 }
 
+/// `--check`: the plan's cases and what varies.
+fn print_check(plan_path: &Path, plan: &Plan, cases: usize) -> Result<()> {
+    let varied: Vec<&str> =
+        plan.factors.iter().filter(|f| f.varies()).map(|f| f.name.key()).collect();
+    say!(
+        "{}: {cases} cases ({} design), varying {}",
+        plan_path.display(),
+        serde_json::to_value(plan.design)?.as_str().unwrap_or("?"),
+        if varied.is_empty() { "nothing".to_string() } else { varied.join(", ") }
+    );
+    Ok(())
+}
+
+/// The measured floor records the plan names, read once per record and sample period before
+/// any case runs (a malformed file fails the sweep before it starts).
+struct FloorRecords {
+    records: std::collections::HashMap<(PathBuf, u64), models::signals::FloorRecord>,
+}
+
+impl FloorRecords {
+    fn load(cases: &[CaseSpec]) -> Result<Self> {
+        let mut records = std::collections::HashMap::new();
+        for c in cases {
+            let (Value::Text(path), Value::Number(dt)) =
+                (c.value(FactorName::FloorRecord), c.value(FactorName::DtS))
+            else {
+                continue;
+            };
+            let key = (PathBuf::from(path), dt.to_bits());
+            if path.is_empty() || records.contains_key(&key) {
+                continue;
+            }
+            let record = crate::floor::read(&key.0, *dt, None, 0.1)
+                .with_context(|| format!("floor_record {path}"))?;
+            records.insert(key, record);
+        }
+        Ok(Self { records })
+    }
+
+    fn get(
+        &self,
+        path: &Path,
+        dt: f64,
+    ) -> std::result::Result<models::signals::FloorRecord, String> {
+        self.records
+            .get(&(path.to_path_buf(), dt.to_bits()))
+            .cloned()
+            .ok_or_else(|| format!("floor record {} at {dt} s was not read", path.display()))
+    }
+}
+
 /// Packages our leg FMU when a case asks for FMU legs and no other FMU is given.
 fn needs_fmu(cases: &[CaseSpec], a: &SweepArgs) -> Result<Option<TemporaryFmu>> {
     let wants = cases.iter().any(|c| *c.value(FactorName::Legs) == Value::Text("fmu".into()));
@@ -212,7 +256,7 @@ fn previous_rows(table_path: &Path, journal: &Path, origin: &TableOrigin) -> Res
 fn run_journaled(
     plan: &Plan,
     todo: &[CaseSpec],
-    legs: CaseLegs<'_>,
+    legs: CaseResources<'_>,
     threads: usize,
     path: &Path,
     origin: &TableOrigin,
@@ -262,6 +306,7 @@ fn write_run_scenario(
     cases: &[CaseSpec],
     k: usize,
     path: &Path,
+    resources: CaseResources<'_>,
 ) -> Result<()> {
     let plan = src.plan;
     ensure!(
@@ -269,7 +314,7 @@ fn write_run_scenario(
         "--scenario-out: the plan scatters the dampers, which a `mrsim run` scenario cannot express; re-run the case with --case {k}"
     );
     let case = cases.get(k).with_context(|| format!("the plan has no case {k}"))?;
-    let row = cosim::sweep::prepare_row(plan, case)?;
+    let row = cosim::sweep::prepare_row(plan, case, resources)?;
     let text = |n: FactorName| row.text(n);
     let num = |n: FactorName| match &row.factors[n as usize] {
         cosim::sweep::Cell::F64(v) => *v,
@@ -287,14 +332,19 @@ fn write_run_scenario(
         format!("control = {:?}", text(FactorName::Control)),
         format!("engine = {:?}", text(FactorName::Engine)),
         format!("in_process = {}", !fmu_legs),
-        format!("kind = {:?}", text(FactorName::FloorKind)),
-        format!("seed = {}", text(FactorName::FloorSeed)),
         format!("scale = {:?}", num(FactorName::FloorScale)),
-        format!("duration = {:?}", num(FactorName::DurationS)),
         format!("dt = {:?}", num(FactorName::DtS)),
         format!("temperature = {:?}", num(FactorName::TemperatureC)),
         format!("char_temperature = {:?}", num(FactorName::CharacterizationC)),
     ];
+    match text(FactorName::FloorRecord).as_str() {
+        "" => lines.extend([
+            format!("kind = {:?}", text(FactorName::FloorKind)),
+            format!("seed = {}", text(FactorName::FloorSeed)),
+            format!("duration = {:?}", num(FactorName::DurationS)),
+        ]),
+        record => lines.push(format!("record = {record:?}")),
+    }
     if let (true, Some(f)) = (fmu_legs, src.damper_fmu) {
         lines.push(format!("damper_fmu = {:?}", f.display().to_string()));
     }
@@ -317,7 +367,7 @@ fn run_one(
     plan: &Plan,
     cases: &[CaseSpec],
     k: usize,
-    legs: CaseLegs<'_>,
+    legs: CaseResources<'_>,
     json: Option<&Path>,
 ) -> Result<()> {
     let case = cases.get(k).with_context(|| {

@@ -175,14 +175,21 @@ fn factor_is_text(f: FactorName) -> bool {
             | FactorName::Engine
             | FactorName::Legs
             | FactorName::FloorKind
+            | FactorName::FloorRecord
     )
 }
 
-/// Where a case's FMU legs come from.
-#[derive(Debug, Clone, Copy)]
-pub struct CaseLegs<'a> {
+/// Reads a measured floor record at a sample period [s] (the command line's CSV reader).
+pub type FloorReader<'a> =
+    dyn Fn(&Path, f64) -> std::result::Result<FloorRecord, String> + Sync + 'a;
+
+/// What a case may need from outside the plan: the leg FMU and a reader of floor records.
+#[derive(Clone, Copy, Default)]
+pub struct CaseResources<'a> {
     /// The leg FMU for cases whose `legs` factor is `fmu`.
     pub fmu: Option<&'a Path>,
+    /// The reader for cases with a `floor_record`.
+    pub floor_reader: Option<&'a FloorReader<'a>>,
 }
 
 fn text(v: &Value) -> &str {
@@ -209,7 +216,7 @@ struct Prepared {
 }
 
 /// The case's scenario, floor and steps, and the factor cells as run.
-fn prepare(plan: &Plan, case: &CaseSpec) -> Result<Prepared> {
+fn prepare(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result<Prepared> {
     let v = |n: FactorName| case.value(n);
     let num = |n: FactorName| number(v(n)).expect("a numeric factor");
     let config = text(v(FactorName::Config));
@@ -241,10 +248,20 @@ fn prepare(plan: &Plan, case: &CaseSpec) -> Result<Prepared> {
         Value::Seed(s) => *s,
         _ => case.seed,
     };
-    let (duration, dt) = (num(FactorName::DurationS), num(FactorName::DtS));
-    let kind = factor::floor(text(v(FactorName::FloorKind))).expect("checked by the plan");
-    let floor =
-        synthesize(&kind.spectrum(), duration, dt, floor_seed).scaled(num(FactorName::FloorScale));
+    let dt = num(FactorName::DtS);
+    let record = text(v(FactorName::FloorRecord));
+    let floor = if record.is_empty() {
+        let kind = factor::floor(text(v(FactorName::FloorKind))).expect("checked by the plan");
+        synthesize(&kind.spectrum(), num(FactorName::DurationS), dt, floor_seed)
+    } else {
+        let read = resources.floor_reader.ok_or_else(|| {
+            CoSimError::Options("the plan names a floor record but no reader was given".into())
+        })?;
+        read(Path::new(record), dt).map_err(CoSimError::Options)?
+    }
+    .scaled(num(FactorName::FloorScale));
+    // A record lasts what it lasts (as with `mrsim run --record`).
+    let duration = if record.is_empty() { num(FactorName::DurationS) } else { floor.duration() };
     let steps = (duration / dt).round() as usize;
     let cells = FactorName::ALL
         .iter()
@@ -252,6 +269,7 @@ fn prepare(plan: &Plan, case: &CaseSpec) -> Result<Prepared> {
             (FactorName::MassKg, _) => Cell::F64(mass),
             (FactorName::CgFraction, _) => Cell::F64(fraction),
             (FactorName::FloorSeed, _) => Cell::U64(floor_seed),
+            (FactorName::DurationS, _) => Cell::F64(duration),
             (_, Value::Text(s)) => Cell::Text(s.clone()),
             (_, other) => Cell::F64(number(other).expect("a numeric factor")),
         })
@@ -291,21 +309,21 @@ impl CaseRow {
 
 /// Case `case` of `plan` as it would run, without running it: its factors as run (mass and
 /// CG resolved against the configuration) and its inertia; no metrics.
-pub fn prepare_row(plan: &Plan, case: &CaseSpec) -> Result<CaseRow> {
-    let p = prepare(plan, case)?;
+pub fn prepare_row(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result<CaseRow> {
+    let p = prepare(plan, case, resources)?;
     Ok(CaseRow::unrun(case, p.factors, p.inertia))
 }
 
 /// Runs case `case` of `plan` through the library engine: the same co-simulation as `mrsim
 /// run` with these options. A failed co-simulation is a row with its error, not a failed
 /// sweep; a case that cannot be set up at all is an error.
-pub fn run_case(plan: &Plan, case: &CaseSpec, legs: CaseLegs<'_>) -> Result<CaseRow> {
+pub fn run_case(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result<CaseRow> {
     let start = Instant::now();
-    let Prepared { scenario, floor, steps, factors, inertia } = prepare(plan, case)?;
+    let Prepared { scenario, floor, steps, factors, inertia } = prepare(plan, case, resources)?;
     let mut row = CaseRow::unrun(case, factors, inertia);
     let engine = factor::engine(text(case.value(FactorName::Engine))).expect("checked by the plan");
     let leg_units = match text(case.value(FactorName::Legs)) {
-        "fmu" => Legs::Fmu(legs.fmu.ok_or_else(|| {
+        "fmu" => Legs::Fmu(resources.fmu.ok_or_else(|| {
             CoSimError::Options("the plan asks for FMU legs but no leg FMU was given".into())
         })?),
         _ => Legs::InProcess,

@@ -29,6 +29,9 @@ pub enum FactorName {
     CharacterizationC,
     /// Built-in floor disturbance.
     FloorKind,
+    /// A measured floor record (CSV, as `mrsim run --record` reads it) instead of a synthesized
+    /// floor; empty: none. The run lasts the record.
+    FloorRecord,
     /// Seed of the floor's random phases (default: the case seed).
     FloorSeed,
     /// Floor amplitude factor.
@@ -41,7 +44,7 @@ pub enum FactorName {
 
 impl FactorName {
     /// Every factor in canonical order.
-    pub const ALL: [FactorName; 13] = [
+    pub const ALL: [FactorName; 14] = [
         Self::Config,
         Self::Control,
         Self::Engine,
@@ -51,6 +54,7 @@ impl FactorName {
         Self::TemperatureC,
         Self::CharacterizationC,
         Self::FloorKind,
+        Self::FloorRecord,
         Self::FloorSeed,
         Self::FloorScale,
         Self::DurationS,
@@ -69,6 +73,7 @@ impl FactorName {
             Self::TemperatureC => "temperature_c",
             Self::CharacterizationC => "characterization_c",
             Self::FloorKind => "floor_kind",
+            Self::FloorRecord => "floor_record",
             Self::FloorSeed => "floor_seed",
             Self::FloorScale => "floor_scale",
             Self::DurationS => "duration_s",
@@ -82,7 +87,15 @@ impl FactorName {
     }
 
     fn is_text(self) -> bool {
-        matches!(self, Self::Config | Self::Control | Self::Engine | Self::Legs | Self::FloorKind)
+        matches!(
+            self,
+            Self::Config
+                | Self::Control
+                | Self::Engine
+                | Self::Legs
+                | Self::FloorKind
+                | Self::FloorRecord
+        )
     }
 
     /// The physical range of a numeric factor (temperatures: the data sets' range, checked by
@@ -117,6 +130,10 @@ impl FactorName {
             Self::Engine => &["scene", "reference"],
             Self::Legs => &["in-process", "fmu"],
             Self::FloorKind => &FLOORS.map(|c| c.0),
+            Self::FloorRecord if v.is_empty() || std::path::Path::new(v).is_file() => {
+                return Ok(());
+            }
+            Self::FloorRecord => return Err(format!("there is no floor record file `{v}`")),
             _ => return Ok(()),
         };
         if known.contains(&v) {
@@ -255,6 +272,7 @@ impl Factor {
                 number(models::leg::defaults::CHARACTERIZATION_TEMPERATURE_C)
             }
             FactorName::FloorKind => text("colored-delivered"),
+            FactorName::FloorRecord => text(""),
             FactorName::FloorSeed => Spread::Seed(SeedSpread::Case),
             FactorName::FloorScale => number(1.0),
             FactorName::DurationS => number(60.0),

@@ -4,13 +4,13 @@
 //! index so that any case, alone, in any shard or on any worker, gives the identical row.
 //!
 //! ```no_run
-//! use cosim::sweep::{Plan, CaseLegs, run_case};
+//! use cosim::sweep::{Plan, CaseResources, run_case};
 //! let plan = Plan::parse(
 //!     "[factors]\ncontrol = [\"skyhook\", \"smc\"]\nduration_s = 5.0\n",
 //!     &cosim::sweep::configuration_facts,
 //! )?;
 //! for case in plan.cases()? {
-//!     let row = run_case(&plan, &case, CaseLegs { fmu: None })?;
+//!     let row = run_case(&plan, &case, CaseResources::default())?;
 //!     println!("case {}: m8 = {} m/s²", row.case_index, row.metrics[7]);
 //! }
 //! # Ok::<(), Box<dyn std::error::Error>>(())
@@ -22,7 +22,9 @@ mod factor;
 mod plan;
 mod summary;
 
-pub use case::{CaseLegs, CaseRow, Cell, ColumnType, METRIC_COLUMNS, prepare_row, run_case};
+pub use case::{
+    CaseResources, CaseRow, Cell, ColumnType, FloorReader, METRIC_COLUMNS, prepare_row, run_case,
+};
 pub use design::CaseSpec;
 pub use factor::{Factor, FactorName, NumberSpread, SeedSpread, Spread, Value};
 pub use plan::{ConfigurationFacts, Design, Plan, PlanError, SCATTER_NAMES};
@@ -54,7 +56,7 @@ pub fn configuration_facts(name: &str) -> std::result::Result<ConfigurationFacts
 pub fn run_cases(
     plan: &Plan,
     cases: &[CaseSpec],
-    legs: CaseLegs<'_>,
+    legs: CaseResources<'_>,
     threads: usize,
     finished: &(dyn Fn(CaseRow) -> Result<()> + Sync),
 ) -> Result<()> {
