@@ -177,16 +177,14 @@ pub fn boxplots(
     rows: &[cosim::sweep::CaseRow],
     groups: &[cosim::sweep::GroupSummary],
 ) -> Result<()> {
-    use cosim::sweep::FactorName;
     let err = |e: &dyn std::fmt::Display| anyhow!("cannot draw {}: {e}", path.display());
     let labels: Vec<String> =
         groups.iter().map(|g| format!("{} {}", g.control, g.config)).collect();
     let values = |g: &cosim::sweep::GroupSummary, column: usize, unit: f64| -> Vec<f64> {
-        rows.iter()
+        g.rows
+            .iter()
+            .map(|&i| &rows[i])
             .filter(|r| r.error.is_empty())
-            .filter(|r| {
-                r.text(FactorName::Control) == g.control && r.text(FactorName::Config) == g.config
-            })
             .map(|r| r.metrics[column] / unit)
             .collect()
     };

@@ -31,7 +31,7 @@ f_y = 0.05
 "#
     );
     let plan = Plan::parse(&plan_text, &configuration_facts)?;
-    let cases = plan.cases().map_err(anyhow::Error::msg)?;
+    let cases = plan.cases();
     let rows = Mutex::new(Vec::new());
     run_cases(&plan, &cases, CaseResources::default(), 2, &|row: CaseRow| {
         rows.lock().expect("no panic while holding the rows").push(row);
@@ -44,8 +44,8 @@ f_y = 0.05
             "case {:>2}: {:<8} {:>5.0} kg {:>5.1} °C  m8 {:.3} g  m10 {:.2} in{}",
             r.case_index,
             r.text(FactorName::Control),
-            r.text(FactorName::MassKg).parse::<f64>().unwrap_or(f64::NAN),
-            r.text(FactorName::TemperatureC).parse::<f64>().unwrap_or(f64::NAN),
+            r.number(FactorName::MassKg),
+            r.number(FactorName::TemperatureC),
             r.metrics[7] / models::units::G,
             r.metrics[9] / models::units::INCH_M,
             if r.error.is_empty() { String::new() } else { format!("  failed: {}", r.error) }

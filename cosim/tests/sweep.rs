@@ -20,7 +20,7 @@ fn a_factorial_plan_runs_every_combination_with_the_first_factor_slowest() {
     let p = plan(
         "[factors]\ncontrol = [\"skyhook\", \"smc\"]\nmass_kg = { min = 400.0, max = 600.0, levels = 3 }\nfloor_seed = [1, 2]\n",
     );
-    let cases = p.cases().unwrap();
+    let cases = p.cases();
     assert_eq!(cases.len(), 2 * 3 * 2);
     let key = |i: usize| {
         let c = &cases[i];
@@ -46,7 +46,7 @@ fn a_latin_hypercube_puts_one_sample_in_each_stratum_of_every_factor() {
     let p = plan(&format!(
         "design = \"latin-hypercube\"\nsamples = {n}\nseed = 9\n[factors]\nmass_kg = {{ min = 400.0, max = 600.0 }}\ntemperature_c = {{ min = 10.0, max = 50.0 }}\n"
     ));
-    let cases = p.cases().unwrap();
+    let cases = p.cases();
     for (name, lo, hi) in
         [(FactorName::MassKg, 400.0, 600.0), (FactorName::TemperatureC, 10.0, 50.0)]
     {
@@ -65,8 +65,7 @@ fn a_truncated_normal_stays_in_its_bounds_with_the_moments_of_its_distribution()
     let p = plan(
         "design = \"latin-hypercube\"\nsamples = 2000\n[factors]\ntemperature_c = { distribution = \"normal\", mean = 25.0, sd = 5.0, min = 0.0, max = 50.0 }\n",
     );
-    let t: Vec<f64> =
-        p.cases().unwrap().iter().map(|c| number(c.value(FactorName::TemperatureC))).collect();
+    let t: Vec<f64> = p.cases().iter().map(|c| number(c.value(FactorName::TemperatureC))).collect();
     assert!(t.iter().all(|v| (0.0..=50.0).contains(v)));
     let mean = t.iter().sum::<f64>() / t.len() as f64;
     let sd = (t.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (t.len() - 1) as f64).sqrt();
@@ -85,7 +84,7 @@ fn case_seeds_derive_from_the_plan_seed_and_the_index_only() {
     unique.sort();
     unique.dedup();
     assert_eq!(unique.len(), seeds.len(), "distinct seeds");
-    assert_eq!(a.cases().unwrap(), b.cases().unwrap(), "the same plan gives the same cases");
+    assert_eq!(a.cases(), b.cases(), "the same plan gives the same cases");
     let other = plan(&text.replace("seed = 4", "seed = 5"));
     assert_ne!(other.case_seed(0), a.case_seed(0));
 }

@@ -69,7 +69,7 @@ fn timed(cmd: &mut Command, what: &str) -> Result<f64> {
 pub fn measure(python: &Path, dir: &Path) -> Result<SweepFigures> {
     let mrsim = std::env::current_exe().context("locating the mrsim binary")?;
     let plan = crate::cli::sweep::load_plan(Path::new(PLAN))?;
-    let cases = plan.cases().map_err(anyhow::Error::msg)?.len();
+    let cases = plan.case_count();
     let local = |threads: &str| -> Result<f64> {
         let out = dir.join(format!("sweep-{threads}"));
         let _ = std::fs::remove_dir_all(&out);

@@ -108,7 +108,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     }
     let plan_path = a.plan.as_ref().expect("clap requires the plan");
     let plan = load_plan(plan_path)?;
-    let cases = plan.cases().map_err(|e| anyhow::anyhow!("{}: {e}", plan_path.display()))?;
+    let cases = plan.cases();
     ensure!(!cases.is_empty(), "{}: the plan has no cases", plan_path.display());
     let records = FloorRecords::load(&cases)?;
     if a.check {

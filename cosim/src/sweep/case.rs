@@ -91,7 +91,7 @@ impl CaseRow {
         for f in FactorName::ALL {
             let t = match f {
                 FactorName::FloorSeed => ColumnType::U64,
-                _ if factor_is_text(f) => ColumnType::Text,
+                _ if f.is_text() => ColumnType::Text,
                 _ => ColumnType::F64,
             };
             c.push((f.key().into(), t));
@@ -156,6 +156,15 @@ impl CaseRow {
         })
     }
 
+    /// The numeric factor `name` as run (NaN for a text factor).
+    pub fn number(&self, name: FactorName) -> f64 {
+        match &self.factors[name as usize] {
+            Cell::F64(v) => *v,
+            Cell::U64(v) => *v as f64,
+            _ => f64::NAN,
+        }
+    }
+
     /// The factor `name` as text (for grouping).
     pub fn text(&self, name: FactorName) -> String {
         match &self.factors[name as usize] {
@@ -165,18 +174,6 @@ impl CaseRow {
             Cell::Bool(b) => b.to_string(),
         }
     }
-}
-
-fn factor_is_text(f: FactorName) -> bool {
-    matches!(
-        f,
-        FactorName::Config
-            | FactorName::Control
-            | FactorName::Engine
-            | FactorName::Legs
-            | FactorName::FloorKind
-            | FactorName::FloorRecord
-    )
 }
 
 /// Reads a measured floor record at a sample period [s] (the command line's CSV reader).

@@ -11,6 +11,11 @@ use rand_chacha::ChaCha8Rng;
 /// The random stream the design's samples are drawn from (each case's own stream is its index).
 const DESIGN_STREAM: u64 = u64::MAX;
 
+/// The number of combinations of `factors`' levels, if it fits in a `usize`.
+pub(super) fn factorial_count(factors: &[super::factor::Factor]) -> Option<usize> {
+    factors.iter().try_fold(1usize, |n, f| n.checked_mul(f.levels()))
+}
+
 /// One case of a plan: its index, its seed and one value per factor (canonical order).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CaseSpec {
@@ -30,30 +35,30 @@ impl CaseSpec {
 }
 
 impl Plan {
-    /// The number of cases: the product of the factors' levels, or `samples`.
-    pub fn case_count(&self) -> Result<usize, String> {
+    /// The number of cases: the product of the factors' levels, or `samples` (at most
+    /// [`super::plan::MAX_CASES`], checked by [`Plan::parse`]).
+    pub fn case_count(&self) -> usize {
         match self.design {
-            Design::Factorial => self.factors.iter().try_fold(1usize, |n, f| {
-                n.checked_mul(f.levels())
-                    .ok_or_else(|| "the factorial plan has too many cases".to_string())
-            }),
-            _ => Ok(self.samples),
+            Design::Factorial => {
+                factorial_count(&self.factors).expect("Plan::parse caps the case count")
+            }
+            _ => self.samples,
         }
     }
 
     /// Every case of the plan, in index order.
-    pub fn cases(&self) -> Result<Vec<CaseSpec>, String> {
-        let n = self.case_count()?;
+    pub fn cases(&self) -> Vec<CaseSpec> {
+        let n = self.case_count();
         let values: Vec<Vec<Value>> = match self.design {
             Design::Factorial => (0..n).map(|i| self.factorial_values(i)).collect(),
             Design::LatinHypercube => self.sampled_values(n, true),
             Design::Random => self.sampled_values(n, false),
         };
-        Ok(values
+        values
             .into_iter()
             .enumerate()
             .map(|(index, values)| CaseSpec { index, seed: self.case_seed(index), values })
-            .collect())
+            .collect()
     }
 
     /// The seed of case `index`: the first draw of its own stream of the plan-seeded ChaCha8

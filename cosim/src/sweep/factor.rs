@@ -86,7 +86,8 @@ impl FactorName {
         Self::ALL.into_iter().find(|f| f.key() == key)
     }
 
-    fn is_text(self) -> bool {
+    /// Whether the factor takes names (its table column is text).
+    pub fn is_text(self) -> bool {
         matches!(
             self,
             Self::Config

@@ -9,7 +9,7 @@
 //!     "[factors]\ncontrol = [\"skyhook\", \"smc\"]\nduration_s = 5.0\n",
 //!     &cosim::sweep::configuration_facts,
 //! )?;
-//! for case in plan.cases()? {
+//! for case in plan.cases() {
 //!     let row = run_case(&plan, &case, CaseResources::default())?;
 //!     println!("case {}: m8 = {} m/s²", row.case_index, row.metrics[7]);
 //! }

@@ -217,8 +217,7 @@ fn check_case_count(
     if design != Design::Factorial {
         return Ok(());
     }
-    let n = factors.iter().try_fold(1usize, |n, f| n.checked_mul(f.levels()));
-    if n.is_some_and(|n| n <= MAX_CASES) {
+    if super::design::factorial_count(factors).is_some_and(|n| n <= MAX_CASES) {
         return Ok(());
     }
     let widest = factors.iter().max_by_key(|f| f.levels()).expect("13 factors");

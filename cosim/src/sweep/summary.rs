@@ -36,6 +36,9 @@ pub struct GroupSummary {
     pub probability_left_working_range: f64,
     /// Share of the cases whose co-simulation failed (e.g. a statically unstable payload).
     pub probability_failed: f64,
+    /// The group's rows: indices into the rows summarized.
+    #[serde(skip)]
+    pub rows: Vec<usize>,
 }
 
 /// The `q`-quantile (0–1) of sorted `x` by linear interpolation between order statistics
@@ -59,37 +62,39 @@ fn spread(mut x: Vec<f64>) -> Option<Percentiles> {
 
 /// The groups of `rows` by control law and configuration, in order of first appearance.
 pub fn summarize(rows: &[CaseRow]) -> Vec<GroupSummary> {
-    let mut keys: Vec<(String, String)> = Vec::new();
-    for r in rows {
-        let k = (r.text(FactorName::Control), r.text(FactorName::Config));
-        if !keys.contains(&k) {
-            keys.push(k);
+    let mut groups: Vec<((String, String), Vec<usize>)> = Vec::new();
+    for (i, r) in rows.iter().enumerate() {
+        let key = (r.text(FactorName::Control), r.text(FactorName::Config));
+        match groups.iter_mut().find(|(k, _)| *k == key) {
+            Some((_, members)) => members.push(i),
+            None => groups.push((key, vec![i])),
         }
     }
-    keys.into_iter()
-        .map(|(control, config)| {
-            let group: Vec<&CaseRow> = rows
-                .iter()
-                .filter(|r| {
-                    r.text(FactorName::Control) == control && r.text(FactorName::Config) == config
-                })
-                .collect();
-            let ok: Vec<&&CaseRow> = group.iter().filter(|r| r.error.is_empty()).collect();
-            let left = ok.iter().filter(|r| r.left_working_range).count();
-            GroupSummary {
-                cases: group.len(),
-                failed: group.len() - ok.len(),
-                m8_mps2: spread(ok.iter().map(|r| r.metrics[7]).collect()),
-                m10_m: spread(ok.iter().map(|r| r.metrics[9]).collect()),
-                probability_left_working_range: if ok.is_empty() {
-                    f64::NAN
-                } else {
-                    left as f64 / ok.len() as f64
-                },
-                probability_failed: (group.len() - ok.len()) as f64 / group.len() as f64,
-                control,
-                config,
-            }
-        })
+    groups
+        .into_iter()
+        .map(|((control, config), members)| group(rows, control, config, members))
         .collect()
+}
+
+/// The summary of the rows `members` of one control law and configuration.
+fn group(rows: &[CaseRow], control: String, config: String, members: Vec<usize>) -> GroupSummary {
+    let ran: Vec<&CaseRow> =
+        members.iter().map(|&i| &rows[i]).filter(|r| r.error.is_empty()).collect();
+    let left = ran.iter().filter(|r| r.left_working_range).count();
+    let failed = members.len() - ran.len();
+    GroupSummary {
+        cases: members.len(),
+        failed,
+        m8_mps2: spread(ran.iter().map(|r| r.metrics[7]).collect()),
+        m10_m: spread(ran.iter().map(|r| r.metrics[9]).collect()),
+        probability_left_working_range: if ran.is_empty() {
+            f64::NAN
+        } else {
+            left as f64 / ran.len() as f64
+        },
+        probability_failed: failed as f64 / members.len() as f64,
+        control,
+        config,
+        rows: members,
+    }
 }
