@@ -162,7 +162,8 @@ pub fn run_case(case: &Case, settings: &Settings, floor: &FloorRecord) -> Result
     for d in &sus.dampers {
         // The case's damper override is already each damper's data set (`adapt`).
         let set = &d.dataset;
-        let plant = LumpedDamper::new(set.model_at(case.temperature_c)?, d.q_star_m);
+        // The suspension is resolved at the case's temperature: its model is the plant's.
+        let plant = LumpedDamper::new(d.model, d.q_star_m);
         let model = LumpedDamper::new(set.model_at(case.characterization_c)?, d.q_star_m);
         plants.push(plant);
         legs.push(LegController::new(mode, model, set.phi_max_a));

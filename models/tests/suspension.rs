@@ -29,7 +29,6 @@ fn damper(body_point: [f64; 3], floor_point: [f64; 3], k_d0: f64, c_po0: f64) ->
         c_po0,
         m_f0: 0.0,
         model: models::damper::CurrentQuadratic { coefficients },
-        coil_lag_s: 0.025,
         cylinder: Default::default(),
         rod: Default::default(),
         scatter: Default::default(),

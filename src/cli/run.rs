@@ -192,11 +192,11 @@ struct Pose {
     time_s: f64,
 }
 
-/// What `mrsim run` watches a co-simulation with: the progress bar, the recording and the JSON
-/// trajectory.
+/// What `mrsim run` watches a co-simulation with: the progress bar, the recording (the
+/// library's [`cosim::observers::Recording`]) and the JSON trajectory.
 struct RunObserver<'a> {
     bar: &'a indicatif::ProgressBar,
-    recorder: Option<&'a mut viewer::RunRecorder>,
+    recording: Option<cosim::observers::Recording<'a>>,
     trajectory: Option<&'a mut Vec<Pose>>,
     every: usize,
 }
@@ -220,17 +220,17 @@ impl Observer for RunObserver<'_> {
                 time_s: f.time_s,
             });
         }
-        if let Some(r) = self.recorder.as_mut() {
-            r.log_frame(f)?;
+        match self.recording.as_mut() {
+            Some(r) => r.frame(f),
+            None => Ok(()),
         }
-        Ok(())
     }
 
     fn event(&mut self, e: &models::suspension::limits::Event) -> cosim::Result<()> {
-        if let Some(r) = self.recorder.as_mut() {
-            r.log_event(e.time_s, &e.element, &e.kind)?;
+        match self.recording.as_mut() {
+            Some(r) => r.event(e),
+            None => Ok(()),
         }
-        Ok(())
     }
 }
 
@@ -288,7 +288,8 @@ fn run_watched(
     every: usize,
     label: &str,
 ) -> Result<RunOutcome> {
-    let mut observer = RunObserver { bar, recorder: recorder.as_mut(), trajectory, every };
+    let recording = recorder.as_mut().map(|r| cosim::observers::Recording::new(r, every));
+    let mut observer = RunObserver { bar, recording, trajectory, every };
     let outcome = sim.run(&mut observer).with_context(|| format!("co-simulation of {label}"));
     match outcome {
         Ok(o) => Ok(o),

@@ -121,8 +121,6 @@ pub struct DamperLink {
     /// The damper's current-quadratic model (4.52) at the suspension's temperature; the
     /// controllability analysis (6.2) needs its first-order coefficients (4.35).
     pub model: crate::damper::CurrentQuadratic,
-    /// Coil lag τ [s] of the data set (4.42).
-    pub coil_lag_s: f64,
     /// The leg's cylinder link (with its universal joint's cross lumped in), from the URDF.
     pub cylinder: LegLink,
     /// The leg's rod link, from the URDF.
@@ -145,7 +143,6 @@ impl DamperSpec {
         Ok(DamperLink {
             name: self.name.clone(),
             dataset_source: self.dataset.clone(),
-            coil_lag_s: dataset.coil_lag_s,
             dataset,
             q_star_m: self.q_star_m,
             body_point: self.body_point,
@@ -379,7 +376,8 @@ impl Suspension {
         a.view_mut((6, 6), (6, 6)).copy_from(&(-mu_inv * c));
         let mut b = DMatrix::zeros(12 + n, n);
         for (i, d) in self.dampers.iter().enumerate() {
-            let tau = if d.coil_lag_s > 0.0 { d.coil_lag_s } else { f64::INFINITY };
+            let tau = d.dataset.coil_lag_s;
+            let tau = if tau > 0.0 { tau } else { f64::INFINITY };
             a[(12 + i, 12 + i)] = -1.0 / tau;
             b[(12 + i, i)] = 1.0 / tau;
         }

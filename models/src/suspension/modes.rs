@@ -212,7 +212,8 @@ impl Suspension {
             let s = p1.f0 - p1.c_po * q_dot - p1.f_y * (q_dot * p0.lambda2).tanh();
             let beta = mu_inv * lam.transpose() * s;
             a.view_mut((6, 12 + i), (6, 1)).copy_from(&beta);
-            let tau = if d.coil_lag_s > 0.0 { d.coil_lag_s } else { 0.025 };
+            let tau = d.dataset.coil_lag_s;
+            let tau = if tau > 0.0 { tau } else { 0.025 };
             a[(12 + i, 12 + i)] = -1.0 / tau;
             b[(12 + i, i)] = 1.0 / tau;
         }

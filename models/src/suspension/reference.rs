@@ -127,7 +127,7 @@ impl ReferenceSimulation {
         let lambda: Vec<_> = sus.dampers.iter().map(|d| d.lambda(&cg)).collect();
         let points = sus.dampers.iter().map(|d| d.body_point.coords - cg).collect();
         let static_force = plants.iter().map(|p| p.rest_force(0.0)).collect();
-        let lags = sus.dampers.iter().map(|d| CoilLag::new(d.coil_lag_s, 0.0)).collect();
+        let lags = sus.dampers.iter().map(|d| CoilLag::new(d.dataset.coil_lag_s, 0.0)).collect();
         let mut stiffness = sus.spring_stiffness();
         if geometric {
             stiffness += sus.geometric_stiffness();
