@@ -165,7 +165,7 @@ pub(crate) fn drive<S: Stepper>(
 fn leg_units(scenario: &Scenario, fmu: Option<&DamperFmu>) -> Result<Vec<Box<dyn LegUnit>>> {
     let sus = &scenario.suspension;
     let mode = scenario.control.leg_mode();
-    let mode_value = fmu::variables::control_mode_value(&mode);
+    let mode_value = models::control::mode_value::control_mode_value(&mode);
     let mut units: Vec<Box<dyn LegUnit>> = Vec::new();
     for d in &sus.dampers {
         let set = &d.dataset;

@@ -2,6 +2,7 @@
 //! [`models::leg::DamperLeg`]. Every misuse is an [`FmiError`] naming the problem.
 
 use crate::variables::{self, Causality, ControlModeValue, Kind, SMC_BOUNDS, Variable, vr};
+use fmi_export::{Interface, Slave};
 use models::control::{ControlMode, Skyhook, SlidingMode, SlidingModeBounds};
 use models::damper::DamperDataSet;
 use models::leg::{DamperLeg, LegConfig, LegInputs, LegOutputs, LegState};
@@ -9,128 +10,7 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-/// Severity of a failed call.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Severity {
-    /// fmi2Discard.
-    Discard,
-    /// fmi2Error.
-    Error,
-}
-
-/// A failed call: its severity and the logged reason.
-#[derive(Debug, Clone, PartialEq)]
-pub struct FmiError {
-    /// fmi2Discard or fmi2Error.
-    pub severity: Severity,
-    /// What went wrong, naming the variable or call.
-    pub message: String,
-}
-
-impl FmiError {
-    /// An fmi2Error.
-    pub fn error(message: impl Into<String>) -> Self {
-        Self { severity: Severity::Error, message: message.into() }
-    }
-}
-
-/// Decodes a `file:` URI of fmuResourceLocation into a path.
-pub fn resource_path(uri: &str) -> Result<PathBuf, FmiError> {
-    let rest = uri
-        .strip_prefix("file://localhost")
-        .or_else(|| uri.strip_prefix("file://"))
-        .or_else(|| uri.strip_prefix("file:"))
-        .ok_or_else(|| {
-            FmiError::error(format!("fmuResourceLocation `{uri}` is not a file: URI"))
-        })?;
-    let mut bytes = Vec::with_capacity(rest.len());
-    let raw = rest.as_bytes();
-    let mut i = 0;
-    while i < raw.len() {
-        if raw[i] == b'%' && i + 2 < raw.len() {
-            let hex = std::str::from_utf8(&raw[i + 1..i + 3])
-                .ok()
-                .and_then(|h| u8::from_str_radix(h, 16).ok());
-            match hex {
-                Some(b) => {
-                    bytes.push(b);
-                    i += 3;
-                    continue;
-                }
-                None => {
-                    return Err(FmiError::error(format!(
-                        "fmuResourceLocation `{uri}` has a bad %-escape"
-                    )));
-                }
-            }
-        }
-        bytes.push(raw[i]);
-        i += 1;
-    }
-    let path = String::from_utf8(bytes)
-        .map_err(|_| FmiError::error(format!("fmuResourceLocation `{uri}` is not UTF-8")))?;
-    Ok(PathBuf::from(path))
-}
-
-/// The FMI 2.0 Co-Simulation states (2.2.7, figure 7) this FMU distinguishes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Phase {
-    /// After fmi2Instantiate or fmi2Reset.
-    Instantiated,
-    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
-    Initialization,
-    /// Ready for fmi2DoStep.
-    StepComplete,
-    /// After fmi2Terminate.
-    Terminated,
-    /// After a call returned fmi2Error (FMI 2.0, 2.1.3): only the get functions, fmi2SetFMUstate,
-    /// fmi2Reset and fmi2FreeInstance remain.
-    Error,
-}
-
-/// The FMI calls whose phase the instance checks.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Call {
-    /// fmi2SetupExperiment.
-    SetupExperiment,
-    /// fmi2EnterInitializationMode.
-    EnterInitializationMode,
-    /// fmi2ExitInitializationMode.
-    ExitInitializationMode,
-    /// fmi2Set… of a parameter.
-    SetParameter,
-    /// fmi2SetReal of an input.
-    SetInput,
-    /// fmi2GetReal, fmi2GetInteger, fmi2GetString.
-    Get,
-    /// fmi2DoStep.
-    DoStep,
-    /// fmi2Terminate.
-    Terminate,
-    /// fmi2GetFMUstate.
-    GetFmuState,
-    /// fmi2SetFMUstate.
-    SetFmuState,
-}
-
-impl Call {
-    /// The phases each call is allowed in: the one table of the state machine (FMI 2.0, 4.2.4;
-    /// Reference-FMUs' masks). fmi2Reset, fmi2FreeInstance and the state (de)serialization
-    /// calls are allowed in every phase.
-    pub const fn allowed(self) -> &'static [Phase] {
-        use Phase::*;
-        match self {
-            Call::SetupExperiment | Call::EnterInitializationMode => &[Instantiated],
-            Call::ExitInitializationMode => &[Initialization],
-            Call::SetParameter => &[Instantiated, Initialization],
-            Call::SetInput => &[Instantiated, Initialization, StepComplete],
-            Call::Get => &[Initialization, StepComplete, Terminated, Error],
-            Call::DoStep | Call::Terminate => &[StepComplete],
-            Call::GetFmuState => &[Instantiated, Initialization, StepComplete, Terminated],
-            Call::SetFmuState => &[Instantiated, Initialization, StepComplete, Terminated, Error],
-        }
-    }
-}
+pub use fmi_export::{Call, FmiError, Phase, Severity, resource_path};
 
 /// What each phase owns: the leg exists from the end of initialization on, and during
 /// initialization only as a cache for outputs read there.
@@ -198,9 +78,9 @@ impl Parameters {
                 Kind::Real { start: Some(s), .. } => {
                     p.reals.insert(v.vr, s);
                 }
-                Kind::ControlMode { start } => p.control_mode = start,
+                Kind::Enumeration { start, .. } => p.control_mode = start,
                 Kind::String { start } => p.dataset = start.into(),
-                Kind::Real { start: None, .. } => {}
+                Kind::Real { start: None, .. } | Kind::Integer { .. } => {}
             }
         }
         p
@@ -337,16 +217,7 @@ impl Instance {
 
     /// Checks that `call` is allowed in the current phase; `what` names it in the error.
     fn require(&self, call: Call, what: impl FnOnce() -> String) -> Result<(), FmiError> {
-        let allowed = call.allowed();
-        if allowed.contains(&self.phase()) {
-            Ok(())
-        } else {
-            Err(FmiError::error(format!(
-                "{} is not allowed in state {:?} (allowed: {allowed:?})",
-                what(),
-                self.phase()
-            )))
-        }
+        call.require(self.phase(), what)
     }
 
     /// Moves the instance to its error phase: a call returned fmi2Error (FMI 2.0, 2.1.3).
@@ -545,19 +416,7 @@ impl Instance {
     /// fmi2DoStep.
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
         self.require(Call::DoStep, || "fmi2DoStep".into())?;
-        if !(t.is_finite() && h.is_finite() && h > 0.0) {
-            return Err(FmiError::error(format!(
-                "fmi2DoStep: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite and the step positive"
-            )));
-        }
-        // FMI 2.0: a step starts where the last one ended (importers accumulate their clock in
-        // their own arithmetic, hence the round-off allowance).
-        let now = self.time;
-        if (t - now).abs() > 1e-9 * (1.0 + now.abs()) {
-            return Err(FmiError::error(format!(
-                "fmi2DoStep: currentCommunicationPoint = {t} s is not the instance's time {now} s (a step must start where the last one ended)"
-            )));
-        }
+        fmi_export::lifecycle::check_step(self.time, t, h)?;
         let State::StepComplete { leg } = &mut self.state else {
             unreachable!("fmi2DoStep is allowed in StepComplete only")
         };
@@ -639,6 +498,72 @@ impl Snapshot {
         serde_json::from_slice(bytes).map_err(|e| {
             FmiError::error(format!("fmi2DeSerializeFMUstate: not a state of this FMU: {e}"))
         })
+    }
+}
+
+/// The C API's view of an instance: each call forwards to the method of the same name.
+impl Slave for Instance {
+    type Snapshot = Snapshot;
+
+    fn interface() -> &'static Interface {
+        variables::interface()
+    }
+    fn instantiate(name: String, resources: Option<PathBuf>) -> Self {
+        Self::new(name, resources)
+    }
+    fn fail(&mut self) {
+        Instance::fail(self)
+    }
+    fn setup_experiment(&mut self, start_time: f64) -> Result<(), FmiError> {
+        Instance::setup_experiment(self, start_time)
+    }
+    fn enter_initialization(&mut self) -> Result<(), FmiError> {
+        Instance::enter_initialization(self)
+    }
+    fn exit_initialization(&mut self) -> Result<(), FmiError> {
+        Instance::exit_initialization(self)
+    }
+    fn terminate(&mut self) -> Result<(), FmiError> {
+        Instance::terminate(self)
+    }
+    fn reset(&mut self) {
+        Instance::reset(self)
+    }
+    fn time(&self) -> f64 {
+        Instance::time(self)
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
+        Instance::do_step(self, t, h)
+    }
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
+        Instance::get_reals(self, vrs, values)
+    }
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), FmiError> {
+        Instance::set_real(self, vr, value)
+    }
+    fn get_integer(&self, vr: u32) -> Result<i32, FmiError> {
+        Instance::get_integer(self, vr)
+    }
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError> {
+        Instance::set_integer(self, vr, value)
+    }
+    fn get_string(&self, vr: u32) -> Result<&str, FmiError> {
+        Instance::get_string(self, vr)
+    }
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), FmiError> {
+        Instance::set_string(self, vr, value)
+    }
+    fn snapshot(&self) -> Result<Snapshot, FmiError> {
+        Instance::snapshot(self)
+    }
+    fn restore(&mut self, s: &Snapshot) -> Result<(), FmiError> {
+        Instance::restore(self, s)
+    }
+    fn serialize(s: &Snapshot) -> Vec<u8> {
+        s.to_bytes()
+    }
+    fn deserialize(bytes: &[u8]) -> Result<Snapshot, FmiError> {
+        Snapshot::from_bytes(bytes)
     }
 }
 

@@ -1,165 +1,19 @@
 //! The FMU's variable table — the one list from which the code, `modelDescription.xml`, the GUID
 //! and the documentation are all derived.
 
-use models::control::{ControlMode, Skyhook, SlidingMode, SlidingModeBounds};
-use quick_xml::Writer;
-use quick_xml::events::{BytesDecl, Event};
-use std::io;
+use fmi_export::description::{Enumeration, Interface, Unit, html_escape};
+pub use models::control::mode_value::{
+    CONTROL_MODES, ControlModeValue, control_mode_value, default_control_mode,
+};
+use models::control::{SlidingMode, SlidingModeBounds};
 
 /// The FMI model identifier: the binary is `binaries/linux64/MRDamperLeg.so`.
 pub const MODEL_IDENTIFIER: &str = "MRDamperLeg";
 
-/// Causality of a variable (FMI 2.0, 2.2.7).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    /// Set by the importer every step.
-    Input,
-    /// Computed by the FMU.
-    Output,
-    /// Fixed before initialization ends.
-    Parameter,
-}
-
-/// Type and start value of a variable.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Kind {
-    /// A real with its unit and start value (None for calculated outputs).
-    Real {
-        /// Unit name from the unit definitions.
-        unit: &'static str,
-        /// Start value.
-        start: Option<f64>,
-    },
-    /// The control-mode enumeration.
-    ControlMode {
-        /// Start value.
-        start: i32,
-    },
-    /// A string.
-    String {
-        /// Start value.
-        start: &'static str,
-    },
-}
-
-/// One scalar variable.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Variable {
-    /// Name.
-    pub name: &'static str,
-    /// Value reference (unique within its type).
-    pub vr: u32,
-    /// Causality.
-    pub causality: Causality,
-    /// Type, unit and start.
-    pub kind: Kind,
-    /// Description, with the dissertation equation where one applies.
-    pub description: &'static str,
-}
-
-/// The `control_mode` enumeration of the FMU: one value per leg control law.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[repr(i32)]
-pub enum ControlModeValue {
-    /// Control Off: 0 A (5.4).
-    Off = 1,
-    /// Passive On: φ_max.
-    PassiveOn = 2,
-    /// Decentralized Skyhook (4.64–4.65).
-    Skyhook = 3,
-    /// Decentralized Sliding Mode (4.79, 4.88).
-    SlidingMode = 4,
-    /// Force commanded by the master (centralized control, 4.110).
-    ForceCommand = 5,
-}
-
-impl ControlModeValue {
-    /// Every value, in enumeration order.
-    pub const ALL: [Self; 5] =
-        [Self::Off, Self::PassiveOn, Self::Skyhook, Self::SlidingMode, Self::ForceCommand];
-
-    /// The enumeration item's name in the model description.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Off => "off",
-            Self::PassiveOn => "passive_on",
-            Self::Skyhook => "skyhook",
-            Self::SlidingMode => "sliding_mode",
-            Self::ForceCommand => "force_command",
-        }
-    }
-
-    /// The enumeration item's description in the model description.
-    pub const fn description(self) -> &'static str {
-        match self {
-            Self::Off => "Control Off: 0 A (5.4)",
-            Self::PassiveOn => "Passive On: phi_max",
-            Self::Skyhook => "decentralized Skyhook (4.64-4.65)",
-            Self::SlidingMode => "decentralized Sliding Mode (4.79, 4.88)",
-            Self::ForceCommand => "force commanded by the master (centralized control, 4.110)",
-        }
-    }
-
-    /// "1=off, 2=passive_on, …" for error messages.
-    pub fn list() -> String {
-        Self::ALL
-            .iter()
-            .map(|m| format!("{}={}", *m as i32, m.name()))
-            .collect::<Vec<_>>()
-            .join(", ")
-    }
-}
-
-impl TryFrom<i32> for ControlModeValue {
-    type Error = i32;
-
-    /// The enumeration item of `value`, or `value` back when it is none.
-    fn try_from(value: i32) -> Result<Self, i32> {
-        Self::ALL.into_iter().find(|m| *m as i32 == value).ok_or(value)
-    }
-}
-
-impl From<&ControlMode> for ControlModeValue {
-    fn from(mode: &ControlMode) -> Self {
-        match mode {
-            ControlMode::Off => Self::Off,
-            ControlMode::PassiveOn => Self::PassiveOn,
-            ControlMode::Skyhook(_) => Self::Skyhook,
-            ControlMode::SlidingMode(_) => Self::SlidingMode,
-            ControlMode::ForceCommand => Self::ForceCommand,
-        }
-    }
-}
-
-/// The control modes of the `control_mode` enumeration: (name, value, description), from
-/// [`ControlModeValue`].
-pub const CONTROL_MODES: [(&str, i32, &str); 5] = {
-    const fn row(m: ControlModeValue) -> (&'static str, i32, &'static str) {
-        (m.name(), m as i32, m.description())
-    }
-    let all = ControlModeValue::ALL;
-    [row(all[0]), row(all[1]), row(all[2]), row(all[3]), row(all[4])]
-};
-
-/// The leg control law of the `control_mode` enumeration value `value` with the gains at their
-/// default values (5.4); `None` for a value outside the enumeration.
-pub fn default_control_mode(value: i32) -> Option<ControlMode> {
-    Some(match ControlModeValue::try_from(value).ok()? {
-        ControlModeValue::Off => ControlMode::Off,
-        ControlModeValue::PassiveOn => ControlMode::PassiveOn,
-        ControlModeValue::Skyhook => ControlMode::Skyhook(Skyhook::default()),
-        ControlModeValue::SlidingMode => ControlMode::SlidingMode(SlidingMode::default()),
-        ControlModeValue::ForceCommand => ControlMode::ForceCommand,
-    })
-}
-
-/// The `control_mode` enumeration value of a leg control law.
-pub fn control_mode_value(mode: &ControlMode) -> i32 {
-    ControlModeValue::from(mode) as i32
-}
+pub use fmi_export::{Causality, Kind, Variable};
 
 /// Unit definitions: name and SI base-unit exponents (kg, m, s, A, K, rad) plus offset.
-pub const UNITS: [(&str, [i32; 6], f64); 13] = [
+pub const UNITS: [Unit; 13] = [
     ("N", [1, 1, -2, 0, 0, 0], 0.0),
     ("m", [0, 1, 0, 0, 0, 0], 0.0),
     ("m/s", [0, 1, -1, 0, 0, 0], 0.0),
@@ -225,37 +79,44 @@ pub const SMC_BOUNDS: [(&str, &str, BoundField); 15] = [
 ];
 
 fn real(
-    name: &'static str,
+    name: &str,
     vr: u32,
     causality: Causality,
     unit: &'static str,
     start: Option<f64>,
-    description: &'static str,
+    description: &str,
 ) -> Variable {
-    Variable { name, vr, causality, kind: Kind::Real { unit, start }, description }
+    Variable::real(name, vr, causality, unit, start, description)
 }
 
-/// The variable table, built once. Start values come from the library's defaults (5.4, 4.73,
+/// The `ControlMode` enumeration type, from [`CONTROL_MODES`].
+const ENUMERATIONS: [Enumeration; 1] = [Enumeration { name: "ControlMode", items: &CONTROL_MODES }];
+
+/// The FMU's interface, built once. Start values come from the library's defaults (5.4, 4.73,
 /// 3.5.3).
+pub fn interface() -> &'static Interface {
+    static INTERFACE: std::sync::OnceLock<Interface> = std::sync::OnceLock::new();
+    INTERFACE.get_or_init(|| {
+        Interface::new(
+            MODEL_IDENTIFIER,
+            "MR damper (lumped model 2.16/4.22, current-quadratic 4.52, temperature tables) with its decentralized leg controller and coil lag (4.42), after Semi-Active Six Degree of Freedom Vibration Control",
+            concat!("mrsim-fmu ", env!("CARGO_PKG_VERSION")),
+            &UNITS,
+            &ENUMERATIONS,
+            [0.0, 1.0, 0.001],
+            build(),
+        )
+    })
+}
+
+/// The variable table.
 pub fn table() -> &'static [Variable] {
-    static TABLE: std::sync::OnceLock<Vec<Variable>> = std::sync::OnceLock::new();
-    TABLE.get_or_init(build)
+    &interface().variables
 }
 
 /// The variable with value reference `vr`, if any.
 pub fn by_vr(vr: u32) -> Option<&'static Variable> {
-    // Looked up for every value of every get and set on every step: the value references are
-    // small, so a table indexed by them (no hashing) keeps the FMU's call overhead down.
-    static INDEX: std::sync::OnceLock<Vec<Option<usize>>> = std::sync::OnceLock::new();
-    let index = INDEX.get_or_init(|| {
-        let len = table().iter().map(|v| v.vr as usize + 1).max().unwrap_or(0);
-        let mut index = vec![None; len];
-        for (i, v) in table().iter().enumerate() {
-            index[v.vr as usize] = Some(i);
-        }
-        index
-    });
-    index.get(vr as usize).copied().flatten().map(|i| &table()[i])
+    interface().by_vr(vr)
 }
 
 /// A copy of the variable table.
@@ -461,272 +322,42 @@ fn output_variables() -> Vec<Variable> {
             "desired force of the control law over the last step",
         ),
         Variable {
-            name: "control_mode",
+            name: "control_mode".into(),
             vr: vr::CONTROL_MODE,
             causality: Parameter,
-            kind: Kind::ControlMode { start: ControlModeValue::Skyhook as i32 },
-            description: "control law",
+            kind: Kind::Enumeration {
+                declared_type: "ControlMode",
+                start: ControlModeValue::Skyhook as i32,
+            },
+            description: "control law".into(),
         },
         Variable {
-            name: "dataset",
+            name: "dataset".into(),
             vr: vr::DATASET,
             causality: Parameter,
             kind: Kind::String { start: defaults::DATASET },
-            description: "damper data set: a file name under resources/ (gse, efv or NAME.toml) or an absolute path",
+            description: "damper data set: a file name under resources/ (gse, efv or NAME.toml) or an absolute path".into(),
         },
     ]
 }
 
-/// The GUID: a name-based (SHA-1, version 5) UUID of the canonical text of the variable table,
-/// so that any change of the interface changes it.
+/// The GUID, derived from the interface (any change of it changes the GUID).
 pub fn guid() -> String {
-    let mut canonical = String::from(MODEL_IDENTIFIER);
-    for v in variables() {
-        canonical.push_str(&format!("|{}:{}:{:?}:{:?}", v.name, v.vr, v.causality, v.kind));
-    }
-    for (n, value, _) in CONTROL_MODES {
-        canonical.push_str(&format!("|mode {n}={value}"));
-    }
-    let namespace = uuid::Uuid::NAMESPACE_URL;
-    format!("{{{}}}", uuid::Uuid::new_v5(&namespace, canonical.as_bytes()))
+    interface().guid()
 }
 
-fn fmt_real(x: f64) -> String {
-    format!("{x:?}")
-}
-
-/// `modelDescription.xml`, written from [`variables`].
+/// `modelDescription.xml`, written from the interface.
 pub fn model_description() -> String {
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    write_model_description(&mut w).expect("writing to memory cannot fail");
-    String::from_utf8(w.into_inner()).expect("quick-xml writes UTF-8")
-}
-
-/// Writes `modelDescription.xml` into `w`: the root element, then one section after another.
-fn write_model_description(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let vars = variables();
-    let guid = guid();
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    w.create_element("fmiModelDescription")
-        .with_attributes([
-            ("fmiVersion", "2.0"),
-            ("modelName", MODEL_IDENTIFIER),
-            ("guid", guid.as_str()),
-            ("description", "MR damper (lumped model 2.16/4.22, current-quadratic 4.52, temperature tables) with its decentralized leg controller and coil lag (4.42), after Semi-Active Six Degree of Freedom Vibration Control"),
-            ("generationTool", concat!("mrsim-fmu ", env!("CARGO_PKG_VERSION"))),
-            ("variableNamingConvention", "flat"),
-            ("numberOfEventIndicators", "0"),
-        ])
-        .write_inner_content(|w| {
-            write_co_simulation(w)?;
-            write_unit_definitions(w)?;
-            write_type_definitions(w)?;
-            write_log_categories(w)?;
-            write_default_experiment(w)?;
-            write_model_variables(w, &vars)?;
-            write_model_structure(w, &vars)?;
-            Ok(())
-        })?;
-    Ok(())
-}
-
-/// The `CoSimulation` element: the model identifier and the capability flags.
-fn write_co_simulation(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    w.create_element("CoSimulation")
-        .with_attributes([
-            ("modelIdentifier", MODEL_IDENTIFIER),
-            ("canHandleVariableCommunicationStepSize", "true"),
-            ("canInterpolateInputs", "false"),
-            ("canBeInstantiatedOnlyOncePerProcess", "false"),
-            ("canNotUseMemoryManagementFunctions", "true"),
-            ("canGetAndSetFMUstate", "true"),
-            ("canSerializeFMUstate", "true"),
-            ("providesDirectionalDerivative", "false"),
-        ])
-        .write_empty()?;
-    Ok(())
-}
-
-/// The `UnitDefinitions` element, from [`UNITS`].
-fn write_unit_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    w.create_element("UnitDefinitions").write_inner_content(|w| {
-        for (name, exps, offset) in UNITS {
-            let names = ["kg", "m", "s", "A", "K", "rad"];
-            let vals: Vec<(String, String)> = names
-                .iter()
-                .zip(exps)
-                .filter(|(_, e)| *e != 0)
-                .map(|(n, e)| (n.to_string(), e.to_string()))
-                .chain((offset != 0.0).then(|| ("offset".to_string(), fmt_real(offset))))
-                .collect();
-            w.create_element("Unit").with_attribute(("name", name)).write_inner_content(|w| {
-                w.create_element("BaseUnit")
-                    .with_attributes(vals.iter().map(|(a, b)| (a.as_str(), b.as_str())))
-                    .write_empty()?;
-                Ok(())
-            })?;
-        }
-        Ok(())
-    })?;
-    Ok(())
-}
-
-/// The `TypeDefinitions` element: the `ControlMode` enumeration, from [`CONTROL_MODES`].
-fn write_type_definitions(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    w.create_element("TypeDefinitions").write_inner_content(|w| {
-        w.create_element("SimpleType")
-            .with_attribute(("name", "ControlMode"))
-            .write_inner_content(|w| {
-                w.create_element("Enumeration").write_inner_content(|w| {
-                    for (name, value, desc) in CONTROL_MODES {
-                        let value = value.to_string();
-                        w.create_element("Item")
-                            .with_attributes([
-                                ("name", name),
-                                ("value", value.as_str()),
-                                ("description", desc),
-                            ])
-                            .write_empty()?;
-                    }
-                    Ok(())
-                })?;
-                Ok(())
-            })?;
-        Ok(())
-    })?;
-    Ok(())
-}
-
-/// The `LogCategories` element, from [`LOG_CATEGORIES`].
-fn write_log_categories(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    w.create_element("LogCategories").write_inner_content(|w| {
-        for (name, desc) in LOG_CATEGORIES {
-            w.create_element("Category")
-                .with_attributes([("name", name), ("description", desc)])
-                .write_empty()?;
-        }
-        Ok(())
-    })?;
-    Ok(())
-}
-
-/// The `DefaultExperiment` element.
-fn write_default_experiment(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    w.create_element("DefaultExperiment")
-        .with_attributes([("startTime", "0.0"), ("stopTime", "1.0"), ("stepSize", "0.001")])
-        .write_empty()?;
-    Ok(())
-}
-
-/// The `ModelVariables` element: one `ScalarVariable` per entry of `vars`.
-fn write_model_variables(w: &mut Writer<Vec<u8>>, vars: &[Variable]) -> io::Result<()> {
-    w.create_element("ModelVariables").write_inner_content(|w| {
-        for v in vars {
-            write_scalar_variable(w, v)?;
-        }
-        Ok(())
-    })?;
-    Ok(())
-}
-
-/// One `ScalarVariable` element with its causality, variability and initial attributes.
-fn write_scalar_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
-    let (causality, variability, initial) = match (v.causality, &v.kind) {
-        (Causality::Input, _) => ("input", "continuous", None),
-        (Causality::Output, _) => ("output", "continuous", Some("calculated")),
-        (Causality::Parameter, _) => ("parameter", "fixed", Some("exact")),
-    };
-    let vr = v.vr.to_string();
-    let mut attrs = vec![
-        ("name", v.name),
-        ("valueReference", vr.as_str()),
-        ("description", v.description),
-        ("causality", causality),
-        ("variability", variability),
-    ];
-    if let Some(i) = initial {
-        attrs.push(("initial", i));
-    }
-    w.create_element("ScalarVariable")
-        .with_attributes(attrs)
-        .write_inner_content(|w| write_variable_type(w, &v.kind))?;
-    Ok(())
-}
-
-/// The type element of a `ScalarVariable` (`Real`, `Enumeration` or `String`) with its start.
-fn write_variable_type(w: &mut Writer<Vec<u8>>, kind: &Kind) -> io::Result<()> {
-    match kind {
-        Kind::Real { unit, start } => {
-            let s = start.map(fmt_real);
-            let mut a = Vec::new();
-            if !unit.is_empty() {
-                a.push(("unit", *unit));
-            }
-            if let Some(s) = &s {
-                a.push(("start", s.as_str()));
-            }
-            w.create_element("Real").with_attributes(a).write_empty()?;
-        }
-        Kind::ControlMode { start } => {
-            let s = start.to_string();
-            w.create_element("Enumeration")
-                .with_attributes([("declaredType", "ControlMode"), ("start", s.as_str())])
-                .write_empty()?;
-        }
-        Kind::String { start } => {
-            w.create_element("String").with_attribute(("start", *start)).write_empty()?;
-        }
-    }
-    Ok(())
-}
-
-/// The `ModelStructure` element: every output as an output and as an initial unknown, by its
-/// 1-based index in `vars`.
-fn write_model_structure(w: &mut Writer<Vec<u8>>, vars: &[Variable]) -> io::Result<()> {
-    let outputs: Vec<String> = vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, _)| (i + 1).to_string())
-        .collect();
-    w.create_element("ModelStructure").write_inner_content(|w| {
-        for tag in ["Outputs", "InitialUnknowns"] {
-            w.create_element(tag).write_inner_content(|w| {
-                for index in &outputs {
-                    w.create_element("Unknown")
-                        .with_attribute(("index", index.as_str()))
-                        .write_empty()?;
-                }
-                Ok(())
-            })?;
-        }
-        Ok(())
-    })?;
-    Ok(())
+    interface().model_description()
 }
 
 /// Log categories (FMI 2.0, 2.2.4).
-pub const LOG_CATEGORIES: [(&str, &str); 3] = [
-    ("logStatusError", "calls that return fmi2Error, with the reason"),
-    ("logStatusWarning", "calls that return fmi2Warning"),
-    ("logAll", "every call"),
-];
+pub use fmi_export::description::LOG_CATEGORIES;
 
 /// `documentation/index.html`: the variable table and the model equations.
 pub fn documentation_html() -> String {
-    let esc = |s: &str| s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
-    let mut rows = String::new();
-    for v in variables() {
-        let (ty, unit, start) = match &v.kind {
-            Kind::Real { unit, start } => ("Real", *unit, start.map(fmt_real).unwrap_or_default()),
-            Kind::ControlMode { start } => ("Enumeration ControlMode", "", start.to_string()),
-            Kind::String { start } => ("String", "", start.to_string()),
-        };
-        rows.push_str(&format!(
-            "<tr><td><code>{}</code></td><td>{}</td><td>{:?}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            v.name, v.vr, v.causality, ty, unit, esc(&start), esc(v.description)
-        ));
-    }
+    let esc = html_escape;
+    let rows = interface().html_rows();
     let modes: String = CONTROL_MODES
         .iter()
         .map(|(n, v, d)| format!("<li><code>{n}</code> = {v}: {}</li>", esc(d)))

@@ -11,6 +11,7 @@
 
 mod centralized;
 mod leg;
+pub mod mode_value;
 pub mod sensors;
 mod skyhook;
 mod sliding_mode;

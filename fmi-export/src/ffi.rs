@@ -1,4 +1,5 @@
-//! The FMI 2.0 C API. Every entry point checks its pointers, runs the safe [`Instance`] code
+//! The FMI 2.0 C API over any [`Slave`]: the functions [`crate::export_fmi2!`] exports under
+//! their C names. Every entry point checks its pointers, runs the safe [`Slave`] code
 //! inside `catch_unwind` so that no panic crosses the boundary, and reports each failure through
 //! the importer's logger with the reason.
 //!
@@ -8,19 +9,20 @@
 //! elements. Null pointers are detected and rejected; other invalid pointers cannot be.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
-use crate::instance::{FmiError, Instance, Severity, Snapshot, resource_path};
-use crate::variables::{LOG_CATEGORIES, guid};
-use fmi_sys::fmi2::*;
+use crate::error::{FmiError, Severity, resource_path};
+use crate::slave::Slave;
+pub use fmi_sys::fmi2 as sys;
 use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use sys::*;
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
 /// An instance with what the importer handed us.
-struct Component {
-    inst: Instance,
+struct Component<M: Slave> {
+    inst: M,
     logger: fmi2CallbackLogger,
     env: fmi2ComponentEnvironment,
     logging_on: bool,
@@ -29,10 +31,10 @@ struct Component {
     name: CString,
     /// The FMU states this instance issued and has not freed: only these are accepted back
     /// (FMI 2.0; a foreign pointer would otherwise be read as a snapshot).
-    states: Vec<*mut Snapshot>,
+    states: Vec<*mut M::Snapshot>,
 }
 
-impl Drop for Component {
+impl<M: Slave> Drop for Component<M> {
     fn drop(&mut self) {
         for state in self.states.drain(..) {
             // SAFETY: every pointer in `states` came from Box::into_raw in this file and is
@@ -62,10 +64,10 @@ fn log_raw(
     unsafe { log(env, name.as_ptr(), status, cat.as_ptr(), fmt.as_ptr(), msg.as_ptr()) };
 }
 
-impl Component {
+impl<M: Slave> Component<M> {
     /// `state` as one of this instance's snapshots, or an error if it did not issue it.
-    fn issued(&self, state: fmi2FMUstate) -> Result<*mut Snapshot, FmiError> {
-        let ptr = state as *mut Snapshot;
+    fn issued(&self, state: fmi2FMUstate) -> Result<*mut M::Snapshot, FmiError> {
+        let ptr = state as *mut M::Snapshot;
         if state.is_null() {
             return Err(FmiError::error("FMUstate is a null pointer"));
         }
@@ -78,14 +80,14 @@ impl Component {
     }
 
     /// Registers a new snapshot and returns it as an FMU state.
-    fn issue(&mut self, snap: Snapshot) -> fmi2FMUstate {
+    fn issue(&mut self, snap: M::Snapshot) -> fmi2FMUstate {
         let ptr = Box::into_raw(Box::new(snap));
         self.states.push(ptr);
         ptr as fmi2FMUstate
     }
 
     /// Frees one of this instance's snapshots.
-    fn free_state(&mut self, ptr: *mut Snapshot) {
+    fn free_state(&mut self, ptr: *mut M::Snapshot) {
         self.states.retain(|p| *p != ptr);
         // SAFETY: `ptr` passed `issued` (it is a live box from `issue`) and has just been
         // removed from the registry, so it is dropped exactly once.
@@ -114,17 +116,17 @@ fn status_of(e: &FmiError) -> fmi2Status {
 }
 
 /// Runs `f` on the component behind `c`, turning errors and panics into a logged status.
-unsafe fn with(
+unsafe fn with<M: Slave>(
     c: fmi2Component,
     call: &str,
-    f: impl FnOnce(&mut Component) -> Result<fmi2Status, FmiError>,
+    f: impl FnOnce(&mut Component<M>) -> Result<fmi2Status, FmiError>,
 ) -> fmi2Status {
     if c.is_null() {
         return ERROR;
     }
     // SAFETY: `c` is non-null and, by the FMI 2.0 contract, a live component from fmi2Instantiate
     // that the importer uses from one thread at a time.
-    let comp = unsafe { &mut *(c as *mut Component) };
+    let comp = unsafe { &mut *(c as *mut Component<M>) };
     match catch_unwind(AssertUnwindSafe(|| f(comp))) {
         Ok(Ok(status)) => {
             // Formatted only when someone listens: this path runs on every call of every step.
@@ -191,20 +193,17 @@ unsafe fn c_str<'a>(p: fmi2String, what: &str) -> Result<&'a str, FmiError> {
 }
 
 /// fmi2GetTypesPlatform.
-#[unsafe(no_mangle)]
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+pub fn fmi2GetTypesPlatform<M: Slave>() -> *const c_char {
     c"default".as_ptr()
 }
 
 /// fmi2GetVersion.
-#[unsafe(no_mangle)]
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
+pub fn fmi2GetVersion<M: Slave>() -> *const c_char {
     c"2.0".as_ptr()
 }
 
 /// fmi2Instantiate: a Co-Simulation instance, after checking the type and the GUID.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Instantiate(
+pub unsafe fn fmi2Instantiate<M: Slave>(
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     fmu_guid: fmi2String,
@@ -247,14 +246,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if fmu_type != fmi2Type_fmi2CoSimulation {
             return fail("this FMU supports Co-Simulation only, not Model Exchange".into());
         }
+        let guid = M::interface().guid();
         // SAFETY: a pointer the importer passes as an FMI 2.0 string argument; `c_str` rejects
         // null.
         match unsafe { c_str(fmu_guid, "fmuGUID") } {
-            Ok(g) if g == guid() => {}
+            Ok(g) if g == guid => {}
             Ok(g) => {
                 return fail(format!(
                     "GUID {g} does not match this binary's {}; the modelDescription.xml belongs to another build",
-                    guid()
+                    guid
                 ));
             }
             Err(e) => return fail(e.message),
@@ -268,8 +268,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
             },
             _ => None,
         };
-        let comp = Box::new(Component {
-            inst: Instance::new(name, resources),
+        let comp = Box::new(Component::<M> {
+            inst: M::instantiate(name, resources),
             logger,
             env,
             logging_on: logging_on != 0,
@@ -284,18 +284,16 @@ pub unsafe extern "C" fn fmi2Instantiate(
 }
 
 /// fmi2FreeInstance.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+pub unsafe fn fmi2FreeInstance<M: Slave>(c: fmi2Component) {
     if !c.is_null() {
         // SAFETY: `c` is non-null and the component fmi2Instantiate made with Box::into_raw; FMI
         // 2.0 forbids any use after fmi2FreeInstance, so it is dropped once.
-        let _ = catch_unwind(|| drop(unsafe { Box::from_raw(c as *mut Component) }));
+        let _ = catch_unwind(|| drop(unsafe { Box::from_raw(c as *mut Component<M>) }));
     }
 }
 
 /// fmi2SetDebugLogging.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
+pub unsafe fn fmi2SetDebugLogging<M: Slave>(
     c: fmi2Component,
     logging_on: fmi2Boolean,
     n: usize,
@@ -305,11 +303,11 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2SetDebugLogging", |comp| {
+        with::<M>(c, "fmi2SetDebugLogging", |comp| {
             let mut names = Vec::new();
             for &p in slice(categories, n, "categories")? {
                 let name = c_str(p, "category")?;
-                if !LOG_CATEGORIES.iter().any(|(n, _)| *n == name) {
+                if !M::interface().log_categories.iter().any(|(n, _)| *n == name) {
                     return Err(FmiError::error(format!("unknown log category `{name}`")));
                 }
                 names.push(name.to_string());
@@ -322,8 +320,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 }
 
 /// fmi2SetupExperiment.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetupExperiment(
+pub unsafe fn fmi2SetupExperiment<M: Slave>(
     c: fmi2Component,
     _tolerance_defined: fmi2Boolean,
     _tolerance: fmi2Real,
@@ -334,48 +331,50 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
-    unsafe { with(c, "fmi2SetupExperiment", |comp| comp.inst.setup_experiment(start).map(|_| OK)) }
+    unsafe {
+        with::<M>(c, "fmi2SetupExperiment", |comp| comp.inst.setup_experiment(start).map(|_| OK))
+    }
 }
 
 /// fmi2EnterInitializationMode.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2EnterInitializationMode<M: Slave>(c: fmi2Component) -> fmi2Status {
     // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2EnterInitializationMode", |comp| comp.inst.enter_initialization().map(|_| OK))
+        with::<M>(c, "fmi2EnterInitializationMode", |comp| {
+            comp.inst.enter_initialization().map(|_| OK)
+        })
     }
 }
 
 /// fmi2ExitInitializationMode.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2ExitInitializationMode<M: Slave>(c: fmi2Component) -> fmi2Status {
     // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2ExitInitializationMode", |comp| comp.inst.exit_initialization().map(|_| OK))
+        with::<M>(c, "fmi2ExitInitializationMode", |comp| {
+            comp.inst.exit_initialization().map(|_| OK)
+        })
     }
 }
 
 /// fmi2Terminate.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2Terminate<M: Slave>(c: fmi2Component) -> fmi2Status {
     // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
-    unsafe { with(c, "fmi2Terminate", |comp| comp.inst.terminate().map(|_| OK)) }
+    unsafe { with::<M>(c, "fmi2Terminate", |comp| comp.inst.terminate().map(|_| OK)) }
 }
 
 /// fmi2Reset.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2Reset<M: Slave>(c: fmi2Component) -> fmi2Status {
     // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2Reset", |comp| {
+        with::<M>(c, "fmi2Reset", |comp| {
             comp.inst.reset();
             Ok(OK)
         })
@@ -383,8 +382,7 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 }
 
 /// fmi2GetReal.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetReal(
+pub unsafe fn fmi2GetReal<M: Slave>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
@@ -394,7 +392,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2GetReal", |comp| {
+        with::<M>(c, "fmi2GetReal", |comp| {
             let (vr, value) = (slice(vr, n, "vr")?, slice_mut(value, n, "value")?);
             comp.inst.get_reals(vr, value)?;
             Ok(OK)
@@ -403,8 +401,7 @@ pub unsafe extern "C" fn fmi2GetReal(
 }
 
 /// fmi2SetReal.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetReal(
+pub unsafe fn fmi2SetReal<M: Slave>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
@@ -414,7 +411,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2SetReal", |comp| {
+        with::<M>(c, "fmi2SetReal", |comp| {
             for (r, v) in slice(vr, n, "vr")?.iter().zip(slice(value, n, "value")?) {
                 comp.inst.set_real(*r, *v)?;
             }
@@ -424,8 +421,7 @@ pub unsafe extern "C" fn fmi2SetReal(
 }
 
 /// fmi2GetInteger (the control-mode enumeration).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetInteger(
+pub unsafe fn fmi2GetInteger<M: Slave>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
@@ -435,7 +431,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2GetInteger", |comp| {
+        with::<M>(c, "fmi2GetInteger", |comp| {
             let (vr, value) = (slice(vr, n, "vr")?, slice_mut(value, n, "value")?);
             for (r, v) in vr.iter().zip(value.iter_mut()) {
                 *v = comp.inst.get_integer(*r)?;
@@ -446,8 +442,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
 }
 
 /// fmi2SetInteger (the control-mode enumeration).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetInteger(
+pub unsafe fn fmi2SetInteger<M: Slave>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
@@ -457,7 +452,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2SetInteger", |comp| {
+        with::<M>(c, "fmi2SetInteger", |comp| {
             for (r, v) in slice(vr, n, "vr")?.iter().zip(slice(value, n, "value")?) {
                 comp.inst.set_integer(*r, *v)?;
             }
@@ -467,8 +462,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
 }
 
 /// fmi2GetBoolean: the FMU has no Boolean variables.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBoolean(
+pub unsafe fn fmi2GetBoolean<M: Slave>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     n: usize,
@@ -478,15 +472,14 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2GetBoolean", |_| {
+        with::<M>(c, "fmi2GetBoolean", |_| {
             if n == 0 { Ok(OK) } else { Err(FmiError::error("this FMU has no Boolean variables")) }
         })
     }
 }
 
 /// fmi2SetBoolean: the FMU has no Boolean variables.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetBoolean(
+pub unsafe fn fmi2SetBoolean<M: Slave>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     n: usize,
@@ -496,15 +489,14 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2SetBoolean", |_| {
+        with::<M>(c, "fmi2SetBoolean", |_| {
             if n == 0 { Ok(OK) } else { Err(FmiError::error("this FMU has no Boolean variables")) }
         })
     }
 }
 
 /// fmi2GetString (the data set); the strings stay valid until the next call.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(
+pub unsafe fn fmi2GetString<M: Slave>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
@@ -514,7 +506,7 @@ pub unsafe extern "C" fn fmi2GetString(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2GetString", |comp| {
+        with::<M>(c, "fmi2GetString", |comp| {
             let (vr, value) = (slice(vr, n, "vr")?, slice_mut(value, n, "value")?);
             comp.strings.clear();
             for r in vr {
@@ -531,8 +523,7 @@ pub unsafe extern "C" fn fmi2GetString(
 }
 
 /// fmi2SetString (the data set).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(
+pub unsafe fn fmi2SetString<M: Slave>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
@@ -542,7 +533,7 @@ pub unsafe extern "C" fn fmi2SetString(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2SetString", |comp| {
+        with::<M>(c, "fmi2SetString", |comp| {
             for (r, v) in slice(vr, n, "vr")?.iter().zip(slice(value, n, "value")?) {
                 comp.inst.set_string(*r, c_str(*v, "value")?)?;
             }
@@ -552,13 +543,12 @@ pub unsafe extern "C" fn fmi2SetString(
 }
 
 /// fmi2GetFMUstate: a snapshot, new or overwriting `*state`.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe fn fmi2GetFMUstate<M: Slave>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2GetFMUstate", |comp| {
+        with::<M>(c, "fmi2GetFMUstate", |comp| {
             if state.is_null() {
                 return Err(FmiError::error("FMUstate is a null pointer"));
             }
@@ -574,13 +564,12 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUst
 }
 
 /// fmi2SetFMUstate.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+pub unsafe fn fmi2SetFMUstate<M: Slave>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2SetFMUstate", |comp| {
+        with::<M>(c, "fmi2SetFMUstate", |comp| {
             let snap = comp.issued(state)?;
             comp.inst.restore(&*snap).map(|_| OK)
         })
@@ -588,16 +577,12 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) 
 }
 
 /// fmi2FreeFMUstate.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(
-    c: fmi2Component,
-    state: *mut fmi2FMUstate,
-) -> fmi2Status {
+pub unsafe fn fmi2FreeFMUstate<M: Slave>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2FreeFMUstate", |comp| {
+        with::<M>(c, "fmi2FreeFMUstate", |comp| {
             if !state.is_null() && !(*state).is_null() {
                 let snap = comp.issued(*state)?;
                 comp.free_state(snap);
@@ -609,8 +594,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 }
 
 /// fmi2SerializedFMUstateSize.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+pub unsafe fn fmi2SerializedFMUstateSize<M: Slave>(
     c: fmi2Component,
     state: fmi2FMUstate,
     size: *mut usize,
@@ -619,19 +603,18 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2SerializedFMUstateSize", |comp| {
+        with::<M>(c, "fmi2SerializedFMUstateSize", |comp| {
             if size.is_null() {
                 return Err(FmiError::error("size is a null pointer"));
             }
-            *size = (*comp.issued(state)?).to_bytes().len();
+            *size = M::serialize(&*comp.issued(state)?).len();
             Ok(OK)
         })
     }
 }
 
 /// fmi2SerializeFMUstate.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
+pub unsafe fn fmi2SerializeFMUstate<M: Slave>(
     c: fmi2Component,
     state: fmi2FMUstate,
     out: *mut fmi2Byte,
@@ -641,8 +624,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2SerializeFMUstate", |comp| {
-            let bytes = (*comp.issued(state)?).to_bytes();
+        with::<M>(c, "fmi2SerializeFMUstate", |comp| {
+            let bytes = M::serialize(&*comp.issued(state)?);
             if size < bytes.len() {
                 return Err(FmiError::error(format!(
                     "buffer of {size} bytes is smaller than the state's {}",
@@ -657,8 +640,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 }
 
 /// fmi2DeSerializeFMUstate.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+pub unsafe fn fmi2DeSerializeFMUstate<M: Slave>(
     c: fmi2Component,
     data: *const fmi2Byte,
     size: usize,
@@ -668,11 +650,11 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2DeSerializeFMUstate", |comp| {
+        with::<M>(c, "fmi2DeSerializeFMUstate", |comp| {
             if state.is_null() {
                 return Err(FmiError::error("FMUstate is a null pointer"));
             }
-            let snap = Snapshot::from_bytes(slice(data as *const u8, size, "serializedState")?)?;
+            let snap = M::deserialize(slice(data as *const u8, size, "serializedState")?)?;
             if !(*state).is_null() {
                 let old = comp.issued(*state)?;
                 comp.free_state(old);
@@ -684,8 +666,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 }
 
 /// fmi2DoStep.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DoStep(
+pub unsafe fn fmi2DoStep<M: Slave>(
     c: fmi2Component,
     t: fmi2Real,
     h: fmi2Real,
@@ -694,25 +675,23 @@ pub unsafe extern "C" fn fmi2DoStep(
     // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
-    unsafe { with(c, "fmi2DoStep", |comp| comp.inst.do_step(t, h).map(|_| OK)) }
+    unsafe { with::<M>(c, "fmi2DoStep", |comp| comp.inst.do_step(t, h).map(|_| OK)) }
 }
 
 /// fmi2CancelStep: steps complete synchronously, so there is nothing to cancel.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+pub unsafe fn fmi2CancelStep<M: Slave>(c: fmi2Component) -> fmi2Status {
     // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2CancelStep", |_| {
+        with::<M>(c, "fmi2CancelStep", |_| {
             Err(FmiError::error("not supported: fmi2DoStep never returns fmi2Pending"))
         })
     }
 }
 
 /// fmi2GetStatus: no asynchronous step is ever pending.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(
+pub unsafe fn fmi2GetStatus<M: Slave>(
     c: fmi2Component,
     _kind: fmi2StatusKind,
     _value: *mut fmi2Status,
@@ -721,7 +700,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2GetStatus", |_| {
+        with::<M>(c, "fmi2GetStatus", |_| {
             Err(FmiError {
                 severity: Severity::Discard,
                 message: "no status is available: steps never return fmi2Pending".into(),
@@ -731,8 +710,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
 }
 
 /// fmi2GetRealStatus: fmi2LastSuccessfulTime.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealStatus(
+pub unsafe fn fmi2GetRealStatus<M: Slave>(
     c: fmi2Component,
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
@@ -741,7 +719,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2GetRealStatus", |comp| {
+        with::<M>(c, "fmi2GetRealStatus", |comp| {
             if kind != fmi2StatusKind_fmi2LastSuccessfulTime || value.is_null() {
                 return Err(FmiError {
                     severity: Severity::Discard,
@@ -755,8 +733,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
 }
 
 /// fmi2GetIntegerStatus: none available.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
+pub unsafe fn fmi2GetIntegerStatus<M: Slave>(
     c: fmi2Component,
     _kind: fmi2StatusKind,
     _value: *mut fmi2Integer,
@@ -765,7 +742,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2GetIntegerStatus", |_| {
+        with::<M>(c, "fmi2GetIntegerStatus", |_| {
             Err(FmiError {
                 severity: Severity::Discard,
                 message: "no Integer status is available".into(),
@@ -775,8 +752,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 }
 
 /// fmi2GetBooleanStatus: fmi2Terminated is always false.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
+pub unsafe fn fmi2GetBooleanStatus<M: Slave>(
     c: fmi2Component,
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
@@ -785,7 +761,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2GetBooleanStatus", |_| {
+        with::<M>(c, "fmi2GetBooleanStatus", |_| {
             if kind != fmi2StatusKind_fmi2Terminated || value.is_null() {
                 return Err(FmiError {
                     severity: Severity::Discard,
@@ -799,8 +775,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 }
 
 /// fmi2GetStringStatus: none available.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(
+pub unsafe fn fmi2GetStringStatus<M: Slave>(
     c: fmi2Component,
     _kind: fmi2StatusKind,
     _value: *mut fmi2String,
@@ -809,7 +784,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
     // checked before use inside.
     unsafe {
-        with(c, "fmi2GetStringStatus", |_| {
+        with::<M>(c, "fmi2GetStringStatus", |_| {
             Err(FmiError {
                 severity: Severity::Discard,
                 message: "no String status is available".into(),
@@ -818,46 +793,9 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     }
 }
 
-macro_rules! unsupported {
-    ($name:ident ( $($arg:ident : $ty:ty),* ), $why:expr) => {
-        #[doc = concat!("`", stringify!($name), "`: not supported (", $why, "); returns fmi2Error.")]
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name(c: fmi2Component $(, $arg: $ty)*) -> fmi2Status {
-            $( let _ = $arg; )*
-            // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and
-            // the importer has not freed (FMI 2.0); `with` rejects null, and the pointer
-            // arguments are checked before use inside.
-            unsafe { with(c, stringify!($name), |_| Err(FmiError::error(concat!("not supported: ", $why)))) }
-        }
-    };
-}
-
-unsupported!(fmi2GetDirectionalDerivative(a: *const fmi2ValueReference, b: usize, d: *const fmi2ValueReference, e: usize, f: *const fmi2Real, g: *mut fmi2Real), "providesDirectionalDerivative is false");
-unsupported!(fmi2SetRealInputDerivatives(a: *const fmi2ValueReference, b: usize, d: *const fmi2Integer, e: *const fmi2Real), "canInterpolateInputs is false");
-unsupported!(fmi2GetRealOutputDerivatives(a: *const fmi2ValueReference, b: usize, d: *const fmi2Integer, e: *mut fmi2Real), "MaxOutputDerivativeOrder is 0");
-unsupported!(fmi2EnterEventMode(), "a Co-Simulation FMU has no Model Exchange interface");
-unsupported!(fmi2NewDiscreteStates(a: *mut fmi2EventInfo), "a Co-Simulation FMU has no Model Exchange interface");
-unsupported!(fmi2EnterContinuousTimeMode(), "a Co-Simulation FMU has no Model Exchange interface");
-unsupported!(fmi2CompletedIntegratorStep(a: fmi2Boolean, b: *mut fmi2Boolean, d: *mut fmi2Boolean), "a Co-Simulation FMU has no Model Exchange interface");
-unsupported!(fmi2SetTime(a: fmi2Real), "a Co-Simulation FMU has no Model Exchange interface");
-unsupported!(fmi2SetContinuousStates(a: *const fmi2Real, b: usize), "a Co-Simulation FMU has no Model Exchange interface");
-unsupported!(fmi2GetDerivatives(a: *mut fmi2Real, b: usize), "a Co-Simulation FMU has no Model Exchange interface");
-unsupported!(fmi2GetEventIndicators(a: *mut fmi2Real, b: usize), "a Co-Simulation FMU has no Model Exchange interface");
-unsupported!(fmi2GetContinuousStates(a: *mut fmi2Real, b: usize), "a Co-Simulation FMU has no Model Exchange interface");
-unsupported!(fmi2GetNominalsOfContinuousStates(a: *mut fmi2Real, b: usize), "a Co-Simulation FMU has no Model Exchange interface");
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A call on a null component is an error, never a crash.
-    #[test]
-    fn null_component_is_an_error() {
-        // SAFETY: a null component is what the test passes; every entry point rejects it.
-        assert_eq!(unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 0) }, ERROR);
-        // SAFETY: as above.
-        assert_eq!(unsafe { fmi2EnterInitializationMode(std::ptr::null_mut()) }, ERROR);
-        // SAFETY: as above; freeing null is a no-op.
-        unsafe { fmi2FreeInstance(std::ptr::null_mut()) };
-    }
+/// An entry point this FMU does not support (`why`): fmi2Error with the reason logged.
+pub unsafe fn unsupported<M: Slave>(c: fmi2Component, call: &str, why: &str) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null.
+    unsafe { with::<M>(c, call, |_| Err(FmiError::error(format!("not supported: {why}")))) }
 }
