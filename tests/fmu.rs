@@ -138,19 +138,11 @@ fn fmpy_simulation_equals_the_library_in_every_mode() {
     }
 }
 
-/// OSP's libcosim (libcosimpy) loads and steps the FMU; its last outputs equal the library's.
+/// OSP's libcosim (libcosimpy) loads and steps the FMU in the control law it set; its last
+/// outputs equal the library's in that law (libcosim sets the `control_mode` Integer: it ignores
+/// FMI Enumerations, which `control_mode` therefore is not).
 #[test]
 fn libcosim_steps_the_fmu() {
-    let out = scratch().join("libcosim.json");
-    run_python(
-        &[
-            root().join("tests/python/fmu_libcosim.py").as_os_str(),
-            fmu_path().as_os_str(),
-            out.as_os_str(),
-        ],
-        "libcosim",
-    );
-    let v: serde_json::Value = common::read_json(&out);
     let u = LegInputs {
         stroke_m: -0.07,
         stroke_velocity_mps: 0.12,
@@ -160,18 +152,39 @@ fn libcosim_steps_the_fmu() {
         force_command_n: 0.0,
         temperature_c: 40.0,
     };
-    let mut leg = DamperLeg::new(config(3)).unwrap();
-    for _ in 0..100 {
-        leg.step(&u, 1e-3).unwrap();
+    let mut currents = Vec::new();
+    for mode in [1, 2, 3] {
+        let out = scratch().join(format!("libcosim-{mode}.json"));
+        run_python(
+            &[
+                root().join("tests/python/fmu_libcosim.py").as_os_str(),
+                fmu_path().as_os_str(),
+                out.as_os_str(),
+                std::ffi::OsStr::new(&mode.to_string()),
+            ],
+            "libcosim",
+        );
+        let v: serde_json::Value = common::read_json(&out);
+        let mut leg = DamperLeg::new(config(mode)).unwrap();
+        for _ in 0..100 {
+            leg.step(&u, 1e-3).unwrap();
+        }
+        let want = outputs_array(&leg.outputs(&u).unwrap());
+        let got: Vec<f64> =
+            v["outputs"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+        for (g, w) in got.iter().zip(want) {
+            // libcosim passes the step as integer nanoseconds converted back to seconds.
+            assert!(
+                (g - w).abs() <= 1e-9 * w.abs().max(1e-6),
+                "mode {mode}: libcosim {got:?} vs library {want:?}"
+            );
+        }
+        currents.push(want[2]);
     }
-    let want = outputs_array(&leg.outputs(&u).unwrap());
-    let got: Vec<f64> =
-        v["outputs"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
-    for (g, w) in got.iter().zip(want) {
-        // libcosim passes the step as integer nanoseconds converted back to seconds.
-        assert!((g - w).abs() <= 1e-9 * w.abs().max(1e-6), "libcosim {got:?} vs library {want:?}");
-    }
-    assert!(want[2] > 0.1, "Skyhook must have raised the current");
+    // The laws differ, so the mode did reach the FMU: Off holds 0 A, Passive On φ_max, Skyhook
+    // something raised.
+    assert_eq!(currents[0], 0.0, "{currents:?}");
+    assert!(currents[1] > currents[2] && currents[2] > 0.1, "{currents:?}");
 }
 
 /// Every misuse returns an error and the importer's process survives; instances are independent;

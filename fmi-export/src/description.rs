@@ -26,10 +26,12 @@ pub enum Kind {
         /// Start value.
         start: Option<f64>,
     },
-    /// An integer (None for calculated outputs).
+    /// An integer (None for calculated outputs), with its allowed range if it has one.
     Integer {
         /// Start value.
         start: Option<i32>,
+        /// Smallest and largest allowed value (`min`, `max`).
+        range: Option<(i32, i32)>,
     },
     /// An item of one of the interface's enumerations.
     Enumeration {
@@ -192,7 +194,7 @@ impl Interface {
                 Kind::Real { unit, start } => {
                     ("Real".to_string(), *unit, start.map(fmt_real).unwrap_or_default())
                 }
-                Kind::Integer { start } => {
+                Kind::Integer { start, .. } => {
                     ("Integer".into(), "", start.map(|s| s.to_string()).unwrap_or_default())
                 }
                 Kind::Enumeration { declared_type, start } => {
@@ -424,9 +426,16 @@ fn write_variable_type(w: &mut Writer<Vec<u8>>, kind: &Kind) -> io::Result<()> {
             }
             w.create_element("Real").with_attributes(a).write_empty()?;
         }
-        Kind::Integer { start } => {
-            let s = start.map(|s| s.to_string());
-            let a: Vec<(&str, &str)> = s.iter().map(|s| ("start", s.as_str())).collect();
+        Kind::Integer { start, range } => {
+            let bounds = range.map(|(lo, hi)| [lo.to_string(), hi.to_string()]);
+            let start = start.map(|s| s.to_string());
+            let mut a: Vec<(&str, &str)> = Vec::new();
+            if let Some([lo, hi]) = &bounds {
+                a.extend([("min", lo.as_str()), ("max", hi.as_str())]);
+            }
+            if let Some(s) = &start {
+                a.push(("start", s.as_str()));
+            }
             w.create_element("Integer").with_attributes(a).write_empty()?;
         }
         Kind::Enumeration { declared_type, start } => {

@@ -78,9 +78,11 @@ impl Parameters {
                 Kind::Real { start: Some(s), .. } => {
                     p.reals.insert(v.vr, s);
                 }
-                Kind::Enumeration { start, .. } => p.control_mode = start,
+                Kind::Integer { start: Some(start), .. } => p.control_mode = start,
                 Kind::String { start } => p.dataset = start.into(),
-                Kind::Real { start: None, .. } | Kind::Integer { .. } => {}
+                Kind::Real { start: None, .. }
+                | Kind::Integer { start: None, .. }
+                | Kind::Enumeration { .. } => {}
             }
         }
         p
@@ -359,7 +361,7 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2SetInteger (the control-mode enumeration).
+    /// fmi2SetInteger (the control mode).
     pub fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError> {
         if vr != vr::CONTROL_MODE {
             return Err(FmiError::error(format!(

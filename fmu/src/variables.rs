@@ -1,7 +1,7 @@
 //! The FMU's variable table — the one list from which the code, `modelDescription.xml`, the GUID
 //! and the documentation are all derived.
 
-use fmi_export::description::{Enumeration, Interface, Unit, html_escape};
+use fmi_export::description::{Interface, Unit, html_escape};
 pub use models::control::mode_value::{
     CONTROL_MODES, ControlModeValue, control_mode_value, default_control_mode,
 };
@@ -89,9 +89,6 @@ fn real(
     Variable::real(name, vr, causality, unit, start, description)
 }
 
-/// The `ControlMode` enumeration type, from [`CONTROL_MODES`].
-const ENUMERATIONS: [Enumeration; 1] = [Enumeration { name: "ControlMode", items: &CONTROL_MODES }];
-
 /// The FMU's interface, built once. Start values come from the library's defaults (5.4, 4.73,
 /// 3.5.3).
 pub fn interface() -> &'static Interface {
@@ -102,7 +99,7 @@ pub fn interface() -> &'static Interface {
             "MR damper (lumped model 2.16/4.22, current-quadratic 4.52, temperature tables) with its decentralized leg controller and coil lag (4.42), after Semi-Active Six Degree of Freedom Vibration Control",
             concat!("mrsim-fmu ", env!("CARGO_PKG_VERSION")),
             &UNITS,
-            &ENUMERATIONS,
+            &[],
             [0.0, 1.0, 0.001],
             build(),
         )
@@ -124,7 +121,7 @@ pub fn variables() -> Vec<Variable> {
     table().to_vec()
 }
 
-/// The variable table: inputs, parameters, Sliding Mode bounds, outputs, enumeration, string.
+/// The variable table: inputs, parameters, Sliding Mode bounds, outputs, control mode, string.
 fn build() -> Vec<Variable> {
     let mut v = input_variables();
     v.extend(controller_parameters());
@@ -283,7 +280,7 @@ fn smc_bound_parameters() -> Vec<Variable> {
     v
 }
 
-/// The outputs, the control-mode enumeration and the data-set string.
+/// The outputs, the control mode (an Integer) and the data-set string.
 fn output_variables() -> Vec<Variable> {
     use Causality::*;
     use models::leg::defaults;
@@ -321,15 +318,17 @@ fn output_variables() -> Vec<Variable> {
             None,
             "desired force of the control law over the last step",
         ),
+        // An Integer rather than an FMI Enumeration: libcosim drops Enumeration variables (it
+        // could neither set the law nor read it), while every importer handles an Integer.
         Variable {
             name: "control_mode".into(),
             vr: vr::CONTROL_MODE,
             causality: Parameter,
-            kind: Kind::Enumeration {
-                declared_type: "ControlMode",
-                start: ControlModeValue::Skyhook as i32,
+            kind: Kind::Integer {
+                start: Some(ControlModeValue::Skyhook as i32),
+                range: Some((ControlModeValue::Off as i32, ControlModeValue::ForceCommand as i32)),
             },
-            description: "control law".into(),
+            description: format!("control law: {}", ControlModeValue::list()),
         },
         Variable {
             name: "dataset".into(),
