@@ -71,6 +71,9 @@ pub trait Plant {
     fn limit_sample(&self, floor: &dyn FloorMotion, out: &mut LimitSample);
     /// Body positions for the recording.
     fn geometry(&self, floor: &dyn FloorMotion) -> Geometry;
+    /// The cabinet frame's pose (identity at equilibrium): [`Geometry::cabinet`] without the
+    /// rest of the geometry.
+    fn cabinet_pose(&self, floor: &dyn FloorMotion) -> Isometry3<f64>;
 }
 
 /// The reference plant with the suspension it was built from.
@@ -164,6 +167,10 @@ impl Plant for ReferencePlant {
         self.plant.point_displacement(&(p - self.sus.cg()))
     }
 
+    fn cabinet_pose(&self, _floor: &dyn FloorMotion) -> Isometry3<f64> {
+        self.pose()
+    }
+
     fn geometry(&self, floor: &dyn FloorMotion) -> Geometry {
         let (f, pose) = (self.floor_pose(floor), self.pose());
         Geometry {
@@ -245,6 +252,10 @@ impl Plant for ScenePlant {
 
     fn limit_sample(&self, _floor: &dyn FloorMotion, out: &mut LimitSample) {
         self.scene.limit_sample(out)
+    }
+
+    fn cabinet_pose(&self, _floor: &dyn FloorMotion) -> Isometry3<f64> {
+        self.scene.cabinet_pose()
     }
 
     fn geometry(&self, _floor: &dyn FloorMotion) -> Geometry {

@@ -33,21 +33,18 @@ pub struct FmuArgs {
     pub check: Option<PathBuf>,
 }
 
-/// Our FMU packaged into a private temporary folder for one run, removed when dropped.
-pub struct TemporaryFmu {
+/// A private temporary folder for one command's scratch files, removed when dropped.
+pub struct Scratch {
     dir: PathBuf,
-    /// The packaged archive.
-    pub path: PathBuf,
 }
 
-impl TemporaryFmu {
-    /// Packages the FMU next to the running executable's library.
-    pub fn package() -> Result<Self> {
-        // A fresh folder of our own: `create_dir` fails on one that already exists (planted or
-        // another run's), and the counter keeps two packagings in one process apart.
+impl Scratch {
+    /// A fresh folder of our own: `create_dir` fails on one that already exists (planted or
+    /// another run's), and the counter keeps two in one process apart.
+    pub fn new() -> Result<Self> {
         static COUNT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
         let mut attempt = 0;
-        let dir = loop {
+        loop {
             let n = COUNT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             let nanos = std::time::SystemTime::now()
                 .duration_since(std::time::UNIX_EPOCH)
@@ -55,7 +52,7 @@ impl TemporaryFmu {
             let dir =
                 std::env::temp_dir().join(format!("mrsim-run-{}-{n}-{nanos}", std::process::id()));
             match std::fs::create_dir(&dir) {
-                Ok(()) => break dir,
+                Ok(()) => return Ok(Self { dir }),
                 Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && attempt < 100 => {
                     attempt += 1;
                 }
@@ -63,40 +60,90 @@ impl TemporaryFmu {
                     return Err(e).with_context(|| format!("cannot create {}", dir.display()));
                 }
             }
-        };
-        let path = dir.join("MRDamperLeg.fmu");
-        let me = Self { dir, path };
-        package_with(&me.path, &default_binary()?, zip::CompressionMethod::Stored)?;
-        Ok(me)
+        }
     }
 
-    /// The temporary folder holding the archive, removed with it: a place for other scratch
-    /// files of the same command.
+    /// The folder.
     pub fn dir(&self) -> &Path {
         &self.dir
     }
 }
 
-impl Drop for TemporaryFmu {
+impl Drop for Scratch {
     fn drop(&mut self) {
         let _ = std::fs::remove_dir_all(&self.dir);
     }
 }
 
+/// Our FMU packaged into a private temporary folder for one run, removed when dropped.
+pub struct TemporaryFmu {
+    scratch: Scratch,
+    /// The packaged archive.
+    pub path: PathBuf,
+}
+
+impl TemporaryFmu {
+    /// Packages the FMU next to the running executable's library.
+    pub fn package() -> Result<Self> {
+        let scratch = Scratch::new()?;
+        let path = scratch.dir().join("MRDamperLeg.fmu");
+        package_with(&path, &default_binary()?, zip::CompressionMethod::Stored)?;
+        Ok(Self { scratch, path })
+    }
+
+    /// The temporary folder holding the archive, removed with it: a place for other scratch
+    /// files of the same command.
+    pub fn dir(&self) -> &Path {
+        self.scratch.dir()
+    }
+}
+
 /// Our FMU's shared library, next to the running executable.
 pub fn default_binary() -> Result<PathBuf> {
+    library_next_to_exe("libmrdamperleg.so", "mrsim-fmu")
+}
+
+/// The shared library `file` of crate `package`, next to the running executable.
+pub fn library_next_to_exe(file: &str, package: &str) -> Result<PathBuf> {
     let exe = std::env::current_exe().context("cannot locate the mrsim executable")?;
     let dir = exe.parent().context("the mrsim executable has no folder")?;
-    for candidate in [dir.join("libmrdamperleg.so"), dir.join("../libmrdamperleg.so")] {
+    for candidate in [dir.join(file), dir.join("..").join(file)] {
         if candidate.exists() {
             return Ok(candidate);
         }
     }
     bail!(
-        "the FMU library libmrdamperleg.so is not next to {}: build it with `cargo build -p mrsim-fmu` \
+        "the FMU library {file} is not next to {}: build it with `cargo build -p {package}` \
          (same profile as mrsim) or give --binary PATH",
         exe.display()
     )
+}
+
+/// What an FMU archive holds besides its binary.
+pub struct FmuContents {
+    /// The model identifier (the binary's name in the archive).
+    pub identifier: &'static str,
+    /// `modelDescription.xml`.
+    pub model_description: String,
+    /// `documentation/index.html`.
+    pub documentation: String,
+    /// Files under `resources/`: name and content.
+    pub resources: Vec<(String, Vec<u8>)>,
+    /// The GUID.
+    pub guid: String,
+}
+
+/// The leg FMU's archive contents: its description and the damper data sets.
+pub fn leg_contents() -> FmuContents {
+    FmuContents {
+        identifier: MODEL_IDENTIFIER,
+        model_description: variables::model_description(),
+        documentation: variables::documentation_html(),
+        resources: models::damper::DamperDataSet::builtin_sources()
+            .map(|(name, text)| (format!("{name}.toml"), text.as_bytes().to_vec()))
+            .collect(),
+        guid: variables::guid(),
+    }
 }
 
 /// Writes the FMU archive `out` from the shared library `binary`; returns the GUID.
@@ -108,28 +155,47 @@ pub fn package(out: &Path, binary: &Path) -> Result<String> {
 /// their own use are stored uncompressed, since deflating and inflating the 20 MB library took
 /// longer than a whole co-simulation.
 pub fn package_with(out: &Path, binary: &Path, method: zip::CompressionMethod) -> Result<String> {
+    write_fmu(out, binary, &leg_contents(), method)
+}
+
+/// Writes an FMU archive: `contents` and the shared library `binary`; returns the GUID.
+pub fn write_fmu(
+    out: &Path,
+    binary: &Path,
+    contents: &FmuContents,
+    method: zip::CompressionMethod,
+) -> Result<String> {
     let so = std::fs::read(binary)
         .with_context(|| format!("cannot read the FMU library {}", binary.display()))?;
+    let mut files = vec![
+        ("modelDescription.xml".to_string(), contents.model_description.as_bytes()),
+        (format!("binaries/linux64/{}.so", contents.identifier), so.as_slice()),
+        ("documentation/index.html".to_string(), contents.documentation.as_bytes()),
+    ];
+    files.extend(contents.resources.iter().map(|(n, b)| (format!("resources/{n}"), b.as_slice())));
+    write_zip(out, &files, method)?;
+    Ok(contents.guid.clone())
+}
+
+/// Writes the zip archive `out` of `files` (name, content).
+pub fn write_zip(
+    out: &Path,
+    files: &[(String, &[u8])],
+    method: zip::CompressionMethod,
+) -> Result<()> {
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     }
     let file =
         std::fs::File::create(out).with_context(|| format!("cannot write {}", out.display()))?;
     let mut zip = zip::ZipWriter::new(file);
-    let deflate = SimpleFileOptions::default().compression_method(method);
-    let mut add = |name: &str, bytes: &[u8]| -> Result<()> {
-        zip.start_file(name, deflate).with_context(|| format!("cannot add {name}"))?;
+    let options = SimpleFileOptions::default().compression_method(method);
+    for (name, bytes) in files {
+        zip.start_file(name.as_str(), options).with_context(|| format!("cannot add {name}"))?;
         zip.write_all(bytes).with_context(|| format!("cannot add {name}"))?;
-        Ok(())
-    };
-    add("modelDescription.xml", variables::model_description().as_bytes())?;
-    add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &so)?;
-    add("documentation/index.html", variables::documentation_html().as_bytes())?;
-    for (name, text) in models::damper::DamperDataSet::builtin_sources() {
-        add(&format!("resources/{name}.toml"), text.as_bytes())?;
     }
     zip.finish().with_context(|| format!("cannot finish {}", out.display()))?;
-    Ok(variables::guid())
+    Ok(())
 }
 
 /// Drives every control mode of the FMU at `path` and of the library with the same inputs for

@@ -13,6 +13,7 @@ mod modes;
 mod report;
 mod run;
 pub mod seat;
+mod ssp;
 mod study;
 mod sweep;
 
@@ -55,6 +56,10 @@ enum Command {
     Bench(bench::BenchArgs),
     /// Package the MR damper + leg controller as an FMI 2.0 Co-Simulation FMU.
     Fmu(fmu::FmuArgs),
+    /// The whole suspension as an SSP 1.0 archive: the SuspensionPlant FMU, one MRDamperLeg FMU
+    /// per damper, their connections and the experiment's parameter sets, for libcosim, FMPy and
+    /// other SSP tools.
+    Ssp(ssp::SspArgs),
     /// Modal analysis of a suspension configuration: frequencies, mode shapes, controllability
     /// and damper effectiveness (chapter 6), from the reference model or the Rapier scene;
     /// optionally animated in a Rerun recording.
@@ -83,6 +88,7 @@ pub fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
         Command::Damper(args) => damper::run(&args),
         Command::Modes(args) => modes::run(&args),
         Command::Fmu(args) => fmu::run(&args),
+        Command::Ssp(args) => ssp::run(&args),
         Command::Disturbance(args) => disturbance::run(&args),
         Command::Metrics(args) => metrics::run(&args),
         Command::Seat(args) => seat::run(&args),

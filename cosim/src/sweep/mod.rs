@@ -26,7 +26,10 @@ pub use case::{
     CaseResources, CaseRow, Cell, ColumnType, FloorReader, METRIC_COLUMNS, prepare_row, run_case,
 };
 pub use design::CaseSpec;
-pub use factor::{Factor, FactorName, NumberSpread, SeedSpread, Spread, Value};
+pub use factor::{
+    CONTROLS, FLOORS, Factor, FactorName, NumberSpread, SeedSpread, Spread, Value, control, engine,
+    floor,
+};
 pub use plan::{ConfigurationFacts, Design, Plan, PlanError, SCATTER_NAMES};
 pub use summary::{GroupSummary, Percentiles, quantile, summarize};
 

@@ -1,0 +1,318 @@
+//! One SuspensionPlant instance as safe Rust: the FMI 2.0 Co-Simulation state machine around a
+//! [`Simulation`]. Every misuse is an [`FmiError`] naming the problem.
+
+use crate::parameters::Parameters;
+use crate::simulation::Simulation;
+use crate::variables::{self, MAX_LEGS, vr};
+use fmi_export::lifecycle::check_step;
+use fmi_export::{Call, Causality, FmiError, Interface, Kind, Phase, Slave, Variable};
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+/// Everything an FMU state restores: the parameters, the inputs, and every step so far (the
+/// plant is rebuilt and the steps replayed, which reproduces it bit for bit: the Rapier state
+/// itself has no serialization here).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Snapshot {
+    phase: Phase,
+    time: f64,
+    start_time: f64,
+    parameters: Parameters,
+    forces: Vec<f64>,
+    built: bool,
+    steps: Vec<Step>,
+}
+
+/// One communication step taken: its size and the damper forces held over it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Step {
+    h: f64,
+    forces: Vec<f64>,
+}
+
+/// One instance.
+pub struct Instance {
+    name: String,
+    resources: Option<PathBuf>,
+    parameters: Parameters,
+    /// The damper-force inputs of every declared leg.
+    forces: [f64; MAX_LEGS],
+    start_time: f64,
+    time: f64,
+    phase: Phase,
+    /// The plant: from the end of initialization on, and during initialization as a cache for
+    /// outputs read there (dropped whenever a parameter changes).
+    sim: Option<Simulation>,
+    steps: Vec<Step>,
+}
+
+/// The variable of value reference `vr` with the type `want` accepts, or an error naming `call`.
+fn variable(call: &str, vr: u32, want: fn(&Kind) -> bool) -> Result<&'static Variable, FmiError> {
+    variables::interface().by_vr(vr).filter(|v| want(&v.kind)).ok_or_else(|| {
+        FmiError::error(format!("{call}: no variable of its type has value reference {vr}"))
+    })
+}
+
+/// Leg index of the damper-force input `vr`.
+fn leg_of_input(vr: u32) -> usize {
+    ((vr - vr::LEG) / vr::LEG_STRIDE) as usize
+}
+
+impl Instance {
+    /// A new instance; `resources` is the decoded resources folder, if the importer gave one.
+    pub fn new(name: String, resources: Option<PathBuf>) -> Self {
+        Self {
+            name,
+            resources,
+            parameters: Parameters::start(),
+            forces: [0.0; MAX_LEGS],
+            start_time: 0.0,
+            time: 0.0,
+            phase: Phase::Instantiated,
+            sim: None,
+            steps: Vec::new(),
+        }
+    }
+
+    /// The instance name given to fmi2Instantiate.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The current phase.
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    fn require(&self, call: Call, what: impl FnOnce() -> String) -> Result<(), FmiError> {
+        call.require(self.phase, what)
+    }
+
+    /// Checks that a parameter may be set now and drops a plant built from the old values.
+    fn parameter_changes(&mut self, v: &Variable) -> Result<(), FmiError> {
+        self.require(Call::SetParameter, || format!("setting parameter `{}`", v.name))?;
+        self.sim = None;
+        Ok(())
+    }
+
+    /// The plant, built from the parameters during initialization if not yet.
+    fn simulation(&mut self) -> Result<&Simulation, FmiError> {
+        if self.sim.is_none() {
+            if self.phase != Phase::Initialization {
+                return Err(FmiError::error(
+                    "the outputs are not available: initialization did not complete",
+                ));
+            }
+            self.sim = Some(Simulation::new(&self.parameters, self.resources.as_ref())?);
+        }
+        Ok(self.sim.as_ref().expect("built above"))
+    }
+
+    /// The damper forces of the configuration's legs.
+    fn leg_forces(&self) -> Vec<f64> {
+        let n = self.sim.as_ref().map_or(0, Simulation::leg_count);
+        self.forces[..n].to_vec()
+    }
+}
+
+impl Slave for Instance {
+    type Snapshot = Snapshot;
+
+    fn interface() -> &'static Interface {
+        variables::interface()
+    }
+
+    fn instantiate(name: String, resources: Option<PathBuf>) -> Self {
+        Self::new(name, resources)
+    }
+
+    fn fail(&mut self) {
+        self.phase = Phase::Error;
+    }
+
+    fn setup_experiment(&mut self, start_time: f64) -> Result<(), FmiError> {
+        self.require(Call::SetupExperiment, || "fmi2SetupExperiment".into())?;
+        if !start_time.is_finite() {
+            return Err(FmiError::error("fmi2SetupExperiment: startTime is not finite"));
+        }
+        self.start_time = start_time;
+        self.time = start_time;
+        Ok(())
+    }
+
+    fn enter_initialization(&mut self) -> Result<(), FmiError> {
+        self.require(Call::EnterInitializationMode, || "fmi2EnterInitializationMode".into())?;
+        self.phase = Phase::Initialization;
+        Ok(())
+    }
+
+    /// Checks every parameter and builds the plant at equilibrium.
+    fn exit_initialization(&mut self) -> Result<(), FmiError> {
+        self.require(Call::ExitInitializationMode, || "fmi2ExitInitializationMode".into())?;
+        self.simulation()?;
+        self.phase = Phase::StepComplete;
+        Ok(())
+    }
+
+    fn terminate(&mut self) -> Result<(), FmiError> {
+        self.require(Call::Terminate, || "fmi2Terminate".into())?;
+        self.phase = Phase::Terminated;
+        Ok(())
+    }
+
+    fn reset(&mut self) {
+        *self = Self::new(std::mem::take(&mut self.name), self.resources.take());
+    }
+
+    fn time(&self) -> f64 {
+        self.time
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
+        self.require(Call::DoStep, || "fmi2DoStep".into())?;
+        check_step(self.time, t, h)?;
+        let forces = self.leg_forces();
+        let sim = self.sim.as_mut().expect("a plant exists in StepComplete");
+        sim.step(&forces, h)?;
+        self.steps.push(Step { h, forces });
+        self.time = t + h;
+        Ok(())
+    }
+
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
+        self.require(Call::Get, || "fmi2GetReal".into())?;
+        for (&r, value) in vrs.iter().zip(values.iter_mut()) {
+            let v = variable("fmi2GetReal", r, |k| matches!(k, Kind::Real { .. }))?;
+            *value = match v.causality {
+                Causality::Parameter => self.parameters.real(r),
+                Causality::Input => self.forces[leg_of_input(r)],
+                Causality::Output => {
+                    self.simulation()?.real_output(r).expect("every Real output is listed")
+                }
+            };
+        }
+        Ok(())
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), FmiError> {
+        let v = variable("fmi2SetReal", vr, |k| matches!(k, Kind::Real { .. }))?;
+        match v.causality {
+            Causality::Output => {
+                return Err(FmiError::error(format!(
+                    "fmi2SetReal: `{}` is an output and cannot be set",
+                    v.name
+                )));
+            }
+            Causality::Parameter => self.parameter_changes(v)?,
+            Causality::Input => {
+                self.require(Call::SetInput, || format!("setting input `{}`", v.name))?
+            }
+        }
+        if !value.is_finite() {
+            return Err(FmiError::error(format!(
+                "fmi2SetReal: `{}` = {value} is not a finite number",
+                v.name
+            )));
+        }
+        match self.parameters.real_mut(vr) {
+            Some(p) => *p = value,
+            None => self.forces[leg_of_input(vr)] = value,
+        }
+        Ok(())
+    }
+
+    fn get_integer(&self, vr: u32) -> Result<i32, FmiError> {
+        self.require(Call::Get, || "fmi2GetInteger".into())?;
+        let v = variable("fmi2GetInteger", vr, |k| matches!(k, Kind::Integer { .. }))?;
+        if v.causality == Causality::Parameter {
+            return Ok(self.parameters.integer(vr));
+        }
+        let sim = self.sim.as_ref().ok_or_else(|| {
+            FmiError::error(format!("`{}` is not available before initialization ends", v.name))
+        })?;
+        Ok(sim.integer_output(vr).expect("every Integer output is listed"))
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError> {
+        let v = variable("fmi2SetInteger", vr, |k| matches!(k, Kind::Integer { .. }))?;
+        if v.causality != Causality::Parameter {
+            return Err(FmiError::error(format!(
+                "fmi2SetInteger: `{}` is an output and cannot be set",
+                v.name
+            )));
+        }
+        self.parameter_changes(v)?;
+        if let Kind::Integer { range: Some((lo, hi)), .. } = v.kind
+            && !(lo..=hi).contains(&value)
+        {
+            return Err(FmiError::error(format!("`{}` = {value} is outside {lo}..={hi}", v.name)));
+        }
+        *self.parameters.integer_mut(vr).expect("a listed Integer parameter") = value;
+        Ok(())
+    }
+
+    fn get_string(&self, vr: u32) -> Result<&str, FmiError> {
+        self.require(Call::Get, || "fmi2GetString".into())?;
+        variable("fmi2GetString", vr, |k| matches!(k, Kind::String { .. }))?;
+        Ok(self.parameters.string(vr))
+    }
+
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), FmiError> {
+        let v = variable("fmi2SetString", vr, |k| matches!(k, Kind::String { .. }))?;
+        self.parameter_changes(v)?;
+        if value.is_empty() {
+            return Err(FmiError::error(format!("`{}` must not be empty", v.name)));
+        }
+        *self.parameters.string_mut(vr).expect("a listed String parameter") = value.into();
+        Ok(())
+    }
+
+    fn snapshot(&self) -> Result<Snapshot, FmiError> {
+        self.require(Call::GetFmuState, || "fmi2GetFMUstate".into())?;
+        Ok(Snapshot {
+            phase: self.phase,
+            time: self.time,
+            start_time: self.start_time,
+            parameters: self.parameters.clone(),
+            forces: self.forces.to_vec(),
+            built: self.sim.is_some(),
+            steps: self.steps.clone(),
+        })
+    }
+
+    /// Rebuilds the plant from the snapshot's parameters and replays its steps.
+    fn restore(&mut self, s: &Snapshot) -> Result<(), FmiError> {
+        self.require(Call::SetFmuState, || "fmi2SetFMUstate".into())?;
+        let forces: [f64; MAX_LEGS] =
+            s.forces.as_slice().try_into().map_err(|_| {
+                FmiError::error("fmi2SetFMUstate: the state has the wrong leg count")
+            })?;
+        let sim = match s.built {
+            false => None,
+            true => {
+                let mut sim = Simulation::new(&s.parameters, self.resources.as_ref())?;
+                for step in &s.steps {
+                    sim.step(&step.forces, step.h)?;
+                }
+                Some(sim)
+            }
+        };
+        (self.parameters, self.forces, self.sim) = (s.parameters.clone(), forces, sim);
+        (self.phase, self.time, self.start_time) = (s.phase, s.time, s.start_time);
+        self.steps = s.steps.clone();
+        Ok(())
+    }
+
+    fn serialize(s: &Snapshot) -> Vec<u8> {
+        serde_json::to_vec(s).expect("a snapshot always serializes")
+    }
+
+    fn deserialize(bytes: &[u8]) -> Result<Snapshot, FmiError> {
+        serde_json::from_slice(bytes).map_err(|e| {
+            FmiError::error(format!("fmi2DeSerializeFMUstate: not a state of this FMU: {e}"))
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests;

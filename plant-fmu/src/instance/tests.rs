@@ -1,0 +1,110 @@
+//! The plant FMU's state machine, physics at the start, and state restore.
+
+use super::*;
+use models::leg::defaults;
+
+fn resources() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../urdf")
+}
+
+/// An initialized instance on the reference engine (fast) with a short floor.
+fn ready(engine: &str) -> Instance {
+    let mut inst = Instance::new("plant".into(), Some(resources()));
+    inst.setup_experiment(0.0).unwrap();
+    inst.enter_initialization().unwrap();
+    inst.set_string(vr::ENGINE, engine).unwrap();
+    inst.set_real(vr::DURATION, 2.0).unwrap();
+    inst.exit_initialization().unwrap();
+    inst
+}
+
+fn reals(inst: &mut Instance, vrs: &[u32]) -> Vec<f64> {
+    let mut v = vec![0.0; vrs.len()];
+    inst.get_reals(vrs, &mut v).unwrap();
+    v
+}
+
+/// Every leg-signal and body output.
+fn all_outputs() -> Vec<u32> {
+    variables::interface()
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output && matches!(v.kind, Kind::Real { .. }))
+        .map(|v| v.vr)
+        .collect()
+}
+
+/// Statics (4.41 with the springs' preload): the plant starts at equilibrium, so every leg of the
+/// Pyramid reads its static stroke q* with no motion, and the legs beyond the configuration's
+/// four read zero.
+#[test]
+fn the_plant_starts_at_equilibrium() {
+    for engine in ["reference", "scene"] {
+        let mut inst = ready(engine);
+        assert_eq!(inst.get_integer(vr::LEG_COUNT).unwrap(), 4);
+        for n in 1..=MAX_LEGS {
+            let base = variables::leg_force_vr(n);
+            let v = reals(&mut inst, &[base + 1, base + 2, base + 6]);
+            if n <= 4 {
+                assert!((v[0] - defaults::Q_STAR_M).abs() < 1e-6, "{engine} leg {n}: {v:?}");
+                assert!(v[1].abs() < 1e-9, "{engine} leg {n}: {v:?}");
+                assert_eq!(v[2], defaults::TEMPERATURE_C);
+            } else {
+                assert_eq!(v, [0.0; 3], "leg {n}");
+            }
+        }
+    }
+}
+
+/// fmi2GetFMUstate / fmi2SetFMUstate and their serialization: restoring a state taken mid-run and
+/// stepping on with the same forces reproduces the run bit for bit.
+#[test]
+fn a_restored_state_continues_bit_for_bit() {
+    let mut inst = ready("reference");
+    let outputs = all_outputs();
+    let force = |k: usize| 300.0 * (k as f64 * 0.05).sin();
+    let step = |inst: &mut Instance, k: usize| {
+        for n in 1..=4 {
+            inst.set_real(variables::leg_force_vr(n), force(k + n)).unwrap();
+        }
+        inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+    };
+    for k in 0..100 {
+        step(&mut inst, k);
+    }
+    let saved = Instance::deserialize(&Instance::serialize(&inst.snapshot().unwrap())).unwrap();
+    for k in 100..200 {
+        step(&mut inst, k);
+    }
+    let first = reals(&mut inst, &outputs);
+    inst.restore(&saved).unwrap();
+    assert_eq!(inst.time(), 0.1);
+    for k in 100..200 {
+        step(&mut inst, k);
+    }
+    assert_eq!(reals(&mut inst, &outputs), first);
+    assert!(first.iter().any(|v| *v != 0.0));
+}
+
+/// Misuse is an error naming the problem: a parameter after initialization, NaN on an input, a
+/// step past the floor's end, an unknown configuration, an output set.
+#[test]
+fn misuse_is_named() {
+    let mut inst = ready("reference");
+    let e = inst.set_real(vr::MASS, 300.0).unwrap_err();
+    assert!(e.message.contains("not allowed in state StepComplete"), "{}", e.message);
+    let e = inst.set_real(variables::leg_force_vr(1), f64::NAN).unwrap_err();
+    assert!(e.message.contains("leg1_damper_force_n") && e.message.contains("not a finite"));
+    let e = inst.set_real(vr::BODY, 1.0).unwrap_err();
+    assert!(e.message.contains("is an output"), "{}", e.message);
+    let e = inst.do_step(0.0, 2.5).unwrap_err();
+    assert!(e.message.contains("past the floor's end"), "{}", e.message);
+
+    let mut bad = Instance::new("plant".into(), None);
+    bad.setup_experiment(0.0).unwrap();
+    bad.enter_initialization().unwrap();
+    bad.set_string(vr::CONFIG, "tripod").unwrap();
+    let e = bad.exit_initialization().unwrap_err();
+    assert!(e.message.contains("tripod") && e.message.contains("pyramid"), "{}", e.message);
+    assert!(bad.set_integer(vr::FLOOR_SEED, -1).unwrap_err().message.contains("outside"));
+}

@@ -1,0 +1,227 @@
+//! What an initialized SuspensionPlant instance simulates: the plant of a configuration on its
+//! floor, with the outputs of the current communication point.
+
+use crate::parameters::Parameters;
+use crate::variables::{BODY_OUTPUTS, LEG_OUTPUTS, MAX_LEGS, vr};
+use cosim::plant::Plant;
+use cosim::study::Control;
+use cosim::{Scenario, observers::Limits};
+use fmi_export::FmiError;
+use models::leg::LegInputs;
+use models::signals::{FloorRecord, synthesize};
+use nalgebra::Vector3;
+use std::path::{Path, PathBuf};
+
+/// A plant on its floor, and its outputs at the current time.
+pub struct Simulation {
+    plant: Box<dyn Plant>,
+    floor: FloorRecord,
+    /// How long the plant may run [s]: the floor's nominal duration (its last sample lies one
+    /// period before; `mrsim run` steps to the nominal end too).
+    duration_s: f64,
+    temperature_c: f64,
+    /// The top-corner accelerometer in the cabinet frame (table 5.1).
+    corner: Vector3<f64>,
+    limits: Limits,
+    leg_names: Vec<String>,
+    /// End stops, springs, CG perimeter: limits crossed so far.
+    events: [i32; 3],
+    legs: Vec<LegInputs>,
+    body: [f64; BODY_OUTPUTS.len()],
+}
+
+/// The configuration `spec` names: a built-in URDF under `resources/`, or an absolute path.
+fn configuration(spec: &str, resources: Option<&PathBuf>) -> Result<String, FmiError> {
+    if Path::new(spec).is_absolute() {
+        return Ok(spec.to_string());
+    }
+    let builtin = cosim::configurations::BUILTIN.iter().any(|(n, _)| *n == spec);
+    if !builtin {
+        let names: Vec<&str> = cosim::configurations::BUILTIN.iter().map(|(n, _)| *n).collect();
+        return Err(FmiError::error(format!(
+            "config `{spec}` is neither a built-in configuration ({}) nor an absolute URDF path",
+            names.join(", ")
+        )));
+    }
+    // The shipped copy under resources/ when the importer gave the folder (the same text as
+    // the built-in one), else the built-in itself.
+    Ok(match resources.map(|r| r.join(format!("{spec}.urdf"))) {
+        Some(path) if path.exists() => path.display().to_string(),
+        _ => spec.to_string(),
+    })
+}
+
+/// The scenario the parameters describe: the configuration at the temperature, with the payload
+/// override where it differs from the configuration's own.
+fn scenario(p: &Parameters, resources: Option<&PathBuf>) -> Result<Scenario, FmiError> {
+    let spec = configuration(p.string(vr::CONFIG), resources)?;
+    let temperature_c = p.real(vr::TEMPERATURE);
+    let sus = cosim::configurations::suspension(&spec, temperature_c)
+        .map_err(|e| FmiError::error(format!("config `{spec}`: {e}")))?;
+    if sus.dampers.len() > MAX_LEGS {
+        return Err(FmiError::error(format!(
+            "config `{spec}` has {} legs; this FMU takes at most {MAX_LEGS}",
+            sus.dampers.len()
+        )));
+    }
+    let (mass, fraction) = (p.real(vr::MASS), p.real(vr::CG_FRACTION));
+    if !(mass > 0.0 && (0.0..=1.0).contains(&fraction)) {
+        return Err(FmiError::error(format!(
+            "mass_kg = {mass} must be positive and cg_fraction = {fraction} between 0 and 1"
+        )));
+    }
+    let own_fraction = sus.payload.cg_m[2] / sus.payload_size_m[2];
+    // The control law is the legs' business; the plant's scenario only carries the suspension.
+    let scenario = Scenario::from_suspension(sus.clone(), Control::Off, temperature_c);
+    if mass == sus.payload.mass_kg && (fraction - own_fraction).abs() < 1e-12 {
+        return Ok(scenario);
+    }
+    let inertia = cosim::configurations::payload_inertia(mass, fraction);
+    if !inertia.iter().all(|i| *i > 0.0) {
+        return Err(FmiError::error(format!(
+            "no positive inertia follows for {mass} kg with the CG at {fraction} of the height"
+        )));
+    }
+    Ok(scenario.with_payload(mass, fraction, inertia))
+}
+
+/// The floor the parameters describe (as `mrsim disturbance` synthesizes it).
+fn floor(p: &Parameters) -> Result<FloorRecord, FmiError> {
+    let name = p.string(vr::FLOOR_KIND);
+    let kind = cosim::sweep::floor(name).ok_or_else(|| {
+        let names = cosim::sweep::FLOORS.map(|(n, _)| n).join(", ");
+        FmiError::error(format!("floor_kind `{name}` is none of {names}"))
+    })?;
+    let (duration, dt, scale) =
+        (p.real(vr::DURATION), p.real(vr::FLOOR_DT), p.real(vr::FLOOR_SCALE));
+    if !(duration >= 1.0 && dt > 0.0 && dt <= 0.05 && scale > 0.0) {
+        return Err(FmiError::error(format!(
+            "duration_s = {duration} must be at least 1 s, floor_dt_s = {dt} in (0, 0.05] s and floor_scale = {scale} positive"
+        )));
+    }
+    let record = synthesize(&kind.spectrum(), duration, dt, p.integer(vr::FLOOR_SEED) as u64);
+    Ok(if scale == 1.0 { record } else { record.scaled(scale) })
+}
+
+impl Simulation {
+    /// The plant the parameters describe, at equilibrium at the floor's start.
+    pub fn new(p: &Parameters, resources: Option<&PathBuf>) -> Result<Self, FmiError> {
+        let engine = cosim::sweep::engine(p.string(vr::ENGINE)).ok_or_else(|| {
+            FmiError::error(format!(
+                "engine `{}` is neither scene nor reference",
+                p.string(vr::ENGINE)
+            ))
+        })?;
+        let scenario = scenario(p, resources)?;
+        let floor = floor(p)?;
+        let sus = &scenario.suspension;
+        let corner = sus
+            .accelerometers
+            .iter()
+            .find(|(n, _)| n == "top_corner")
+            .ok_or_else(|| FmiError::error("the configuration has no `top_corner` accelerometer"))?
+            .1
+            .coords;
+        let mut plant = cosim::run::make_plant(engine, &scenario)
+            .map_err(|e| FmiError::error(format!("building the {engine:?} plant: {e}")))?;
+        plant.start_on(&floor);
+        let mut sim = Self {
+            plant,
+            floor,
+            duration_s: p.real(vr::DURATION),
+            temperature_c: scenario.temperature_c,
+            corner,
+            limits: Limits::new(sus),
+            leg_names: sus.dampers.iter().map(|d| d.name.clone()).collect(),
+            events: [0; 3],
+            legs: Vec::with_capacity(sus.dampers.len()),
+            body: [0.0; BODY_OUTPUTS.len()],
+        };
+        sim.refresh(false);
+        Ok(sim)
+    }
+
+    /// Legs of the configuration.
+    pub fn leg_count(&self) -> usize {
+        self.leg_names.len()
+    }
+
+    /// Advances by `h` with the damper `forces` (one per leg) held; an error names a step past
+    /// the floor's end or a diverged plant.
+    pub fn step(&mut self, forces: &[f64], h: f64) -> Result<(), FmiError> {
+        let t = self.plant.time();
+        let end = self.duration_s;
+        if t + h > end * (1.0 + 1e-12) + 1e-9 {
+            return Err(FmiError::error(format!(
+                "t + h = {} s is past the floor's end at duration_s = {end} s (raise duration_s)",
+                t + h
+            )));
+        }
+        self.plant
+            .step(forces, &self.floor, h)
+            .map_err(|e| FmiError::error(format!("at t = {t} s: {e}")))?;
+        for event in self.limits.check(self.plant.as_ref(), &self.floor) {
+            let counter = match event.element.as_str() {
+                "cabinet" => 2,
+                e if self.leg_names.iter().any(|n| n == e) => 0,
+                _ => 1,
+            };
+            self.events[counter] += 1;
+        }
+        self.refresh(true);
+        if !self.body.iter().all(|v| v.is_finite()) {
+            return Err(FmiError::error(format!("the plant diverged at t = {t} s")));
+        }
+        Ok(())
+    }
+
+    /// Recomputes the outputs at the plant's time; `stepped`: the plant has taken a step (its
+    /// accelerations exist).
+    fn refresh(&mut self, stepped: bool) {
+        let (plant, floor) = (self.plant.as_ref(), &self.floor);
+        plant.all_leg_inputs(self.leg_names.len(), floor, self.temperature_c, &mut self.legs);
+        let pose = plant.cabinet_pose(floor);
+        let (roll, pitch, yaw) = pose.rotation.euler_angles();
+        let (w, _, wa) = floor.at(plant.time());
+        let acc = if stepped {
+            plant.point_acceleration_in_cabinet(&self.corner)
+        } else {
+            Vector3::zeros()
+        };
+        let rel = plant.point_displacement(&self.corner) - Vector3::from(w);
+        let x = pose.translation.vector;
+        self.body = [
+            x.x, x.y, x.z, roll, pitch, yaw, acc.x, acc.y, acc.z, rel.x, rel.y, rel.z, w[0], w[1],
+            w[2], wa[0], wa[1], wa[2],
+        ];
+    }
+
+    /// The Real output of value reference `vr`, if it is one.
+    pub fn real_output(&self, vr: u32) -> Option<f64> {
+        if let Some(k) = vr.checked_sub(vr::BODY).filter(|k| (*k as usize) < BODY_OUTPUTS.len()) {
+            return Some(self.body[k as usize]);
+        }
+        let offset = vr.checked_sub(vr::LEG)?;
+        let (leg, field) = ((offset / vr::LEG_STRIDE) as usize, offset % vr::LEG_STRIDE);
+        if leg >= MAX_LEGS || field == 0 || field as usize > LEG_OUTPUTS.len() {
+            return None;
+        }
+        let Some(u) = self.legs.get(leg) else { return Some(0.0) };
+        Some(match field {
+            1 => u.stroke_m,
+            2 => u.stroke_velocity_mps,
+            3 => u.stroke_acceleration_mps2,
+            4 => u.upper_velocity_z_mps,
+            5 => u.upper_displacement_z_m,
+            _ => u.temperature_c,
+        })
+    }
+
+    /// The Integer output of value reference `vr`, if it is one.
+    pub fn integer_output(&self, vr: u32) -> Option<i32> {
+        match vr {
+            vr::LEG_COUNT => Some(self.leg_names.len() as i32),
+            _ => vr.checked_sub(vr::EVENTS).and_then(|k| self.events.get(k as usize)).copied(),
+        }
+    }
+}
