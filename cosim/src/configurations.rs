@@ -93,3 +93,35 @@ pub fn payload_inertia(mass_kg: f64, cg_fraction: f64) -> [f64; 3] {
         base[k] + per_kg * (mass_kg - 544.0) + per_fraction * (cg_fraction - 1.0 / 3.0)
     })
 }
+
+/// The scenario of a plant given by parameters, as the SuspensionPlant FMU and `mrsim run
+/// --ssp` read them: `config` (a built-in name or a URDF path) at `temperature_c`, with the
+/// payload `mass_kg` and CG height fraction `cg_fraction` where they differ from the
+/// configuration's own (the inertia then from [`payload_inertia`]). The control law is the
+/// legs' business: the scenario carries Control Off.
+pub fn plant_scenario(
+    config: &str,
+    temperature_c: f64,
+    mass_kg: f64,
+    cg_fraction: f64,
+) -> Result<crate::Scenario> {
+    if !(mass_kg > 0.0 && (0.0..=1.0).contains(&cg_fraction)) {
+        return Err(CoSimError::Options(format!(
+            "mass_kg = {mass_kg} must be positive and cg_fraction = {cg_fraction} between 0 and 1"
+        )));
+    }
+    let sus = suspension(config, temperature_c)?;
+    let own_fraction = sus.payload.cg_m[2] / sus.payload_size_m[2];
+    let same = mass_kg == sus.payload.mass_kg && (cg_fraction - own_fraction).abs() < 1e-12;
+    let scenario = crate::Scenario::from_suspension(sus, crate::study::Control::Off, temperature_c);
+    if same {
+        return Ok(scenario);
+    }
+    let inertia = payload_inertia(mass_kg, cg_fraction);
+    if !inertia.iter().all(|i| *i > 0.0) {
+        return Err(CoSimError::Options(format!(
+            "no positive inertia follows for {mass_kg} kg with the CG at {cg_fraction} of the height"
+        )));
+    }
+    Ok(scenario.with_payload(mass_kg, cg_fraction, inertia))
+}

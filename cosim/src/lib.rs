@@ -39,6 +39,7 @@ pub mod legs;
 pub mod observers;
 pub mod plant;
 pub mod run;
+pub mod ssp;
 pub mod study;
 pub mod sweep;
 

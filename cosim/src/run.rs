@@ -366,21 +366,7 @@ pub(crate) fn run(
     observer: &mut dyn Observer,
 ) -> Result<RunOutcome> {
     let (sus, dt) = (&scenario.suspension, floor.dt);
-    // Table 5.1's bands are centred on the modes of the plant's physics, which includes the
-    // gravity (preload) stiffness on both engines.
-    let modes = sus.modes_with(true).ok_or_else(singular_mass)?;
-    let freqs = ModeFrequencies::from_modes(&modes).ok_or_else(|| {
-        CoSimError::Configuration(if modes.len() < 6 {
-            // A mode whose stiffness the weight's lost lever arm outweighs has no oscillation:
-            // the cabinet would tip over.
-            format!(
-                "the suspension is statically unstable: with the gravity (preload) stiffness only {} of its 6 modes oscillate (the CG is too high for the springs' spread)",
-                modes.len()
-            )
-        } else {
-            "the configuration lacks a mode of table 5.1".into()
-        })
-    })?;
+    let freqs = band_centres(sus)?;
     let mut system = couple(scenario, floor, dt, legs, engine)?;
     let mut limits = Limits::new(sus);
     let mut timings = Timings::default();
@@ -412,6 +398,24 @@ pub(crate) fn run(
         timings,
         central_gains: system.central.as_ref().map(|law| law.gains),
         record,
+    })
+}
+
+/// The centres of table 5.1's bands for `sus`: the modes of the plant's physics, which includes
+/// the gravity (preload) stiffness on both engines.
+pub fn band_centres(sus: &Suspension) -> Result<ModeFrequencies> {
+    let modes = sus.modes_with(true).ok_or_else(singular_mass)?;
+    ModeFrequencies::from_modes(&modes).ok_or_else(|| {
+        CoSimError::Configuration(if modes.len() < 6 {
+            // A mode whose stiffness the weight's lost lever arm outweighs has no oscillation:
+            // the cabinet would tip over.
+            format!(
+                "the suspension is statically unstable: with the gravity (preload) stiffness only {} of its 6 modes oscillate (the CG is too high for the springs' spread)",
+                modes.len()
+            )
+        } else {
+            "the configuration lacks a mode of table 5.1".into()
+        })
     })
 }
 

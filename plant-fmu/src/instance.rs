@@ -46,11 +46,13 @@ pub struct Instance {
     steps: Vec<Step>,
 }
 
-/// The variable of value reference `vr` with the type `want` accepts, or an error naming `call`.
-fn variable(call: &str, vr: u32, want: fn(&Kind) -> bool) -> Result<&'static Variable, FmiError> {
-    variables::interface().by_vr(vr).filter(|v| want(&v.kind)).ok_or_else(|| {
-        FmiError::error(format!("{call}: no variable of its type has value reference {vr}"))
-    })
+/// The variable of value reference `vr` with the type `want` accepts (the C API prefixes the
+/// call's name to the error).
+fn variable(vr: u32, want: fn(&Kind) -> bool) -> Result<&'static Variable, FmiError> {
+    variables::interface()
+        .by_vr(vr)
+        .filter(|v| want(&v.kind))
+        .ok_or_else(|| FmiError::error(format!("no variable of its type has value reference {vr}")))
 }
 
 /// Leg index of the damper-force input `vr`.
@@ -182,7 +184,7 @@ impl Slave for Instance {
     fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
         self.require(Call::Get, || "fmi2GetReal".into())?;
         for (&r, value) in vrs.iter().zip(values.iter_mut()) {
-            let v = variable("fmi2GetReal", r, |k| matches!(k, Kind::Real { .. }))?;
+            let v = variable(r, |k| matches!(k, Kind::Real { .. }))?;
             *value = match v.causality {
                 Causality::Parameter => self.parameters.real(r),
                 Causality::Input => self.forces[leg_of_input(r)],
@@ -195,11 +197,11 @@ impl Slave for Instance {
     }
 
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), FmiError> {
-        let v = variable("fmi2SetReal", vr, |k| matches!(k, Kind::Real { .. }))?;
+        let v = variable(vr, |k| matches!(k, Kind::Real { .. }))?;
         match v.causality {
             Causality::Output => {
                 return Err(FmiError::error(format!(
-                    "fmi2SetReal: `{}` is an output and cannot be set",
+                    "`{}` is an output and cannot be set",
                     v.name
                 )));
             }
@@ -209,10 +211,7 @@ impl Slave for Instance {
             }
         }
         if !value.is_finite() {
-            return Err(FmiError::error(format!(
-                "fmi2SetReal: `{}` = {value} is not a finite number",
-                v.name
-            )));
+            return Err(FmiError::error(format!("`{}` = {value} is not a finite number", v.name)));
         }
         match self.parameters.real_mut(vr) {
             Some(p) => *p = value,
@@ -223,7 +222,7 @@ impl Slave for Instance {
 
     fn get_integer(&self, vr: u32) -> Result<i32, FmiError> {
         self.require(Call::Get, || "fmi2GetInteger".into())?;
-        let v = variable("fmi2GetInteger", vr, |k| matches!(k, Kind::Integer { .. }))?;
+        let v = variable(vr, |k| matches!(k, Kind::Integer { .. }))?;
         if v.causality == Causality::Parameter {
             return Ok(self.parameters.integer(vr));
         }
@@ -234,12 +233,9 @@ impl Slave for Instance {
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError> {
-        let v = variable("fmi2SetInteger", vr, |k| matches!(k, Kind::Integer { .. }))?;
+        let v = variable(vr, |k| matches!(k, Kind::Integer { .. }))?;
         if v.causality != Causality::Parameter {
-            return Err(FmiError::error(format!(
-                "fmi2SetInteger: `{}` is an output and cannot be set",
-                v.name
-            )));
+            return Err(FmiError::error(format!("`{}` is an output and cannot be set", v.name)));
         }
         self.parameter_changes(v)?;
         if let Kind::Integer { range: Some((lo, hi)), .. } = v.kind
@@ -253,12 +249,12 @@ impl Slave for Instance {
 
     fn get_string(&self, vr: u32) -> Result<&str, FmiError> {
         self.require(Call::Get, || "fmi2GetString".into())?;
-        variable("fmi2GetString", vr, |k| matches!(k, Kind::String { .. }))?;
+        variable(vr, |k| matches!(k, Kind::String { .. }))?;
         Ok(self.parameters.string(vr))
     }
 
     fn set_string(&mut self, vr: u32, value: &str) -> Result<(), FmiError> {
-        let v = variable("fmi2SetString", vr, |k| matches!(k, Kind::String { .. }))?;
+        let v = variable(vr, |k| matches!(k, Kind::String { .. }))?;
         self.parameter_changes(v)?;
         if value.is_empty() {
             return Err(FmiError::error(format!("`{}` must not be empty", v.name)));

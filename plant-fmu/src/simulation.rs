@@ -4,7 +4,6 @@
 use crate::parameters::Parameters;
 use crate::variables::{BODY_OUTPUTS, LEG_OUTPUTS, MAX_LEGS, vr};
 use cosim::plant::Plant;
-use cosim::study::Control;
 use cosim::{Scenario, observers::Limits};
 use fmi_export::FmiError;
 use models::leg::LegInputs;
@@ -51,38 +50,23 @@ fn configuration(spec: &str, resources: Option<&PathBuf>) -> Result<String, FmiE
     })
 }
 
-/// The scenario the parameters describe: the configuration at the temperature, with the payload
-/// override where it differs from the configuration's own.
+/// The scenario the parameters describe.
 fn scenario(p: &Parameters, resources: Option<&PathBuf>) -> Result<Scenario, FmiError> {
     let spec = configuration(p.string(vr::CONFIG), resources)?;
-    let temperature_c = p.real(vr::TEMPERATURE);
-    let sus = cosim::configurations::suspension(&spec, temperature_c)
-        .map_err(|e| FmiError::error(format!("config `{spec}`: {e}")))?;
-    if sus.dampers.len() > MAX_LEGS {
+    let scenario = cosim::configurations::plant_scenario(
+        &spec,
+        p.real(vr::TEMPERATURE),
+        p.real(vr::MASS),
+        p.real(vr::CG_FRACTION),
+    )
+    .map_err(|e| FmiError::error(format!("config `{spec}`: {e}")))?;
+    let legs = scenario.suspension.dampers.len();
+    if legs > MAX_LEGS {
         return Err(FmiError::error(format!(
-            "config `{spec}` has {} legs; this FMU takes at most {MAX_LEGS}",
-            sus.dampers.len()
+            "config `{spec}` has {legs} legs; this FMU takes at most {MAX_LEGS}"
         )));
     }
-    let (mass, fraction) = (p.real(vr::MASS), p.real(vr::CG_FRACTION));
-    if !(mass > 0.0 && (0.0..=1.0).contains(&fraction)) {
-        return Err(FmiError::error(format!(
-            "mass_kg = {mass} must be positive and cg_fraction = {fraction} between 0 and 1"
-        )));
-    }
-    let own_fraction = sus.payload.cg_m[2] / sus.payload_size_m[2];
-    // The control law is the legs' business; the plant's scenario only carries the suspension.
-    let scenario = Scenario::from_suspension(sus.clone(), Control::Off, temperature_c);
-    if mass == sus.payload.mass_kg && (fraction - own_fraction).abs() < 1e-12 {
-        return Ok(scenario);
-    }
-    let inertia = cosim::configurations::payload_inertia(mass, fraction);
-    if !inertia.iter().all(|i| *i > 0.0) {
-        return Err(FmiError::error(format!(
-            "no positive inertia follows for {mass} kg with the CG at {fraction} of the height"
-        )));
-    }
-    Ok(scenario.with_payload(mass, fraction, inertia))
+    Ok(scenario)
 }
 
 /// The floor the parameters describe (as `mrsim disturbance` synthesizes it).

@@ -100,7 +100,7 @@ pub const EVENT_OUTPUTS: [(&str, &str); 3] = [
 ];
 
 /// Unit definitions: name and SI base-unit exponents (kg, m, s, A, K, rad) plus offset.
-pub const UNITS: [Unit; 7] = [
+pub const UNITS: [Unit; 8] = [
     ("N", [1, 1, -2, 0, 0, 0], 0.0),
     ("m", [0, 1, 0, 0, 0, 0], 0.0),
     ("m/s", [0, 1, -1, 0, 0, 0], 0.0),
@@ -108,6 +108,7 @@ pub const UNITS: [Unit; 7] = [
     ("degC", [0, 0, 0, 0, 1, 0], 273.15),
     ("s", [0, 0, 1, 0, 0, 0], 0.0),
     ("kg", [1, 0, 0, 0, 0, 0], 0.0),
+    ("rad", [0, 0, 0, 0, 0, 1], 0.0),
 ];
 
 /// Leg `n`'s (from 1) damper-force input.

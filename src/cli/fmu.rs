@@ -17,9 +17,15 @@ resources/. The shared library is the cdylib of the `mrsim-fmu` crate, built by 
 the mrsim executable."
 )]
 pub struct FmuArgs {
-    /// Where to write the .fmu archive.
-    #[arg(long, default_value = "target/fmu/MRDamperLeg.fmu", value_name = "PATH")]
-    pub out: PathBuf,
+    /// Where to write the .fmu archive (default: target/fmu/MRDamperLeg.fmu, or
+    /// target/fmu/SuspensionPlant.fmu with --plant).
+    #[arg(long, value_name = "PATH")]
+    pub out: Option<PathBuf>,
+    /// Package the SuspensionPlant FMU (the cabinet plant, `mrsim ssp`'s other component)
+    /// instead of the leg: modelDescription.xml, binaries/linux64/SuspensionPlant.so (the cdylib
+    /// of `mrsim-plant-fmu-cdylib`), documentation/index.html and the built-in URDFs.
+    #[arg(long, conflicts_with_all = ["verify", "check"])]
+    pub plant: bool,
     /// The FMU shared library to package (default: libmrdamperleg.so next to this executable).
     #[arg(long, value_name = "PATH")]
     pub binary: Option<PathBuf>,
@@ -269,17 +275,33 @@ pub fn run(a: &FmuArgs) -> Result<()> {
         }
         return Ok(());
     }
+    if a.plant {
+        let out = a.out.clone().unwrap_or_else(|| "target/fmu/SuspensionPlant.fmu".into());
+        let binary = match &a.binary {
+            Some(b) => b.clone(),
+            None => library_next_to_exe("libsuspensionplant.so", "mrsim-plant-fmu-cdylib")?,
+        };
+        let contents = crate::cli::ssp::plant_contents();
+        let guid = write_fmu(&out, &binary, &contents, zip::CompressionMethod::Deflated)?;
+        say!(
+            "wrote {} (FMI 2.0 Co-Simulation, model identifier {}, GUID {guid})",
+            out.display(),
+            contents.identifier
+        );
+        return Ok(());
+    }
+    let out = a.out.clone().unwrap_or_else(|| "target/fmu/MRDamperLeg.fmu".into());
     let binary = match &a.binary {
         Some(b) => b.clone(),
         None => default_binary()?,
     };
-    let guid = package(&a.out, &binary)?;
+    let guid = package(&out, &binary)?;
     say!(
         "wrote {} (FMI 2.0 Co-Simulation, model identifier {MODEL_IDENTIFIER}, GUID {guid})",
-        a.out.display()
+        out.display()
     );
     if a.verify {
-        let n = cross_check(&a.out)?;
+        let n = cross_check(&out)?;
         say!(
             "verified through the fmi crate: {n} output values over 5 modes × 2000 steps equal the library bit for bit"
         );

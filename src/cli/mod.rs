@@ -13,7 +13,7 @@ mod modes;
 mod report;
 mod run;
 pub mod seat;
-mod ssp;
+pub mod ssp;
 mod study;
 mod sweep;
 

@@ -68,6 +68,16 @@ pub struct RunArgs {
     /// Frames per simulated second in the recording (decimated from the step).
     #[arg(long, value_name = "HZ", default_value_t = 100.0)]
     pub record_hz: f64,
+    /// Run an SSP archive (as `mrsim ssp` writes it) with our master instead: every FMU of the
+    /// archive through the `fmi` crate, its parameter sets, its step and stop time; the
+    /// connections evaluated in SSD order (plant → legs, then legs → plant), so the default
+    /// archive reproduces `mrsim run`'s metrics bit for bit. No recording.
+    #[arg(long, value_name = "PATH.ssp", conflicts_with_all = [
+        "config", "control", "temperature", "char_temperature", "damper_fmu", "in_process",
+        "engine", "scenario", "kind", "record", "duration", "seed", "dt", "scale", "mass",
+        "cg_fraction", "inertia", "rrd", "record_hz",
+    ])]
+    pub ssp: Option<PathBuf>,
     /// A TOML scenario file setting any of these options by name (`config = "vee"`,
     /// `control = "smc"`, `kind = "launch"`, `duration = 30.0`, `mass = 272.0`, …); options given
     /// on the command line override it.
@@ -411,6 +421,9 @@ fn finish_outputs(
 
 /// Runs `mrsim run`.
 pub fn run(a: &RunArgs) -> Result<()> {
+    if let Some(ssp) = &a.ssp {
+        return run_ssp(a, ssp);
+    }
     // Stale outputs of an earlier run must not survive a failed one looking complete: remove
     // them before anything can fail.
     remove_stale_outputs(a)?;
@@ -474,4 +487,36 @@ pub fn run(a: &RunArgs) -> Result<()> {
         None => None,
     };
     finish_outputs(recorder, &outcome, dt, json_partial)
+}
+
+/// `mrsim run --ssp`: the archive's default experiment with our master, its metrics and JSON.
+fn run_ssp(a: &RunArgs, ssp: &Path) -> Result<()> {
+    if let Some(json) = a.json.as_ref().filter(|p| p.exists()) {
+        std::fs::remove_file(json).with_context(|| format!("cannot replace {}", json.display()))?;
+    }
+    let start = Instant::now();
+    let outcome = cosim::ssp::run_archive(ssp)?;
+    let wall = start.elapsed().as_secs_f64();
+    let duration = outcome.steps as f64 * outcome.step_s;
+    say!(
+        "SSP {}: {} steps of {} s with our master (connections in SSD order)",
+        ssp.display(),
+        outcome.steps,
+        outcome.step_s
+    );
+    say!("  wall time {wall:.2} s ({:.0}× real time)", duration / wall);
+    metrics_table::print(&outcome.metrics);
+    if let Some(path) = &a.json {
+        let v = serde_json::json!({
+            "ssp": ssp,
+            "master": "mrsim: connections in SSD order, then every component steps",
+            "steps": outcome.steps,
+            "step_s": outcome.step_s,
+            "sim_time_s": duration,
+            "wall_time_s": wall,
+            "mode_frequencies_hz": outcome.mode_frequencies,
+        });
+        super::write_json(path, &metrics_table::with_metrics(v, &outcome.metrics))?;
+    }
+    Ok(())
 }

@@ -1,0 +1,510 @@
+//! An SSP 1.0 system as `mrsim ssp` writes it — any FMUs, their parameter sets and connections —
+//! stepped by our master through the `fmi` crate, as any importer would.
+//!
+//! The master evaluates the connections in the order the SSD lists them, each reading its source
+//! output at that moment, and then steps every component over the communication step. With the
+//! plant → legs connections first and the legs → plant ones after (as `mrsim ssp` writes them),
+//! this is the Gauss–Seidel coupling of [`crate::run`]: each leg sees the plant at t, and the
+//! plant steps with the force the leg gives for those inputs (direct feedthrough), so the run
+//! reproduces `mrsim run` bit for bit. libcosim and FMPy instead step every component with the
+//! inputs of the previous communication point (Jacobi), one step of delay on every connection.
+
+use crate::error::{CoSimError, Result};
+use crate::study::CornerRecord;
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::schema::ScalarVariableElement;
+use fmi::traits::FmiImport;
+use nalgebra::Vector3;
+use std::collections::HashMap;
+use std::io::Read;
+use std::path::Path;
+
+/// A parameter value of an SSV.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ParameterValue {
+    /// `ssv:Real`.
+    Real(f64),
+    /// `ssv:Integer`.
+    Integer(i32),
+    /// `ssv:Boolean`.
+    Boolean(bool),
+    /// `ssv:String`.
+    Text(String),
+}
+
+/// One `ssd:Component`: its name, FMU and parameter values.
+#[derive(Debug, Clone)]
+pub struct Component {
+    /// Instance name.
+    pub name: String,
+    /// The FMU's path inside the archive.
+    pub source: String,
+    /// The parameter values its bindings give, in file order.
+    pub parameters: Vec<(String, ParameterValue)>,
+}
+
+/// One `ssd:Connection`: (element, connector) → (element, connector).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Connection {
+    /// Source component and output.
+    pub from: (String, String),
+    /// Target component and input.
+    pub to: (String, String),
+}
+
+/// What `SystemStructure.ssd` and its parameter sets describe.
+#[derive(Debug, Clone)]
+pub struct SystemStructure {
+    /// The system's name.
+    pub name: String,
+    /// The components, in SSD order.
+    pub components: Vec<Component>,
+    /// The connections, in SSD order.
+    pub connections: Vec<Connection>,
+    /// The default experiment's stop time [s].
+    pub stop_time_s: f64,
+    /// The communication step: the OSP `FixedStepAlgorithm` annotation [s].
+    pub step_s: f64,
+}
+
+/// An SSP archive: its system structure, and its files for the FMUs.
+pub struct SspArchive {
+    /// The system.
+    pub system: SystemStructure,
+    files: zip::ZipArchive<std::fs::File>,
+}
+
+fn ssp_error(path: &Path, message: impl std::fmt::Display) -> CoSimError {
+    CoSimError::Options(format!("{}: {message}", path.display()))
+}
+
+/// The attribute `name` of `node`, or an error naming the element.
+fn attribute<'a>(
+    node: roxmltree::Node<'a, '_>,
+    name: &str,
+) -> std::result::Result<&'a str, String> {
+    node.attribute(name)
+        .ok_or_else(|| format!("<{}> has no `{name}` attribute", node.tag_name().name()))
+}
+
+/// The parameters of one `ssv:ParameterSet` document.
+fn parameter_set(text: &str) -> std::result::Result<Vec<(String, ParameterValue)>, String> {
+    let doc = roxmltree::Document::parse(text).map_err(|e| e.to_string())?;
+    let mut out = Vec::new();
+    for p in doc.descendants().filter(|n| n.has_tag_name("Parameter")) {
+        let name = attribute(p, "name")?.to_string();
+        let value = p.children().find(|c| c.is_element()).ok_or("a parameter without a value")?;
+        let text = attribute(value, "value")?;
+        let bad = |e: &dyn std::fmt::Display| format!("parameter `{name}` = `{text}`: {e}");
+        let v = match value.tag_name().name() {
+            "Real" => ParameterValue::Real(text.parse().map_err(|e| bad(&e))?),
+            "Integer" => ParameterValue::Integer(text.parse().map_err(|e| bad(&e))?),
+            "Boolean" => ParameterValue::Boolean(text.parse().map_err(|e| bad(&e))?),
+            "String" => ParameterValue::Text(text.to_string()),
+            other => return Err(format!("parameter `{name}` has the unsupported type {other}")),
+        };
+        out.push((name, v));
+    }
+    Ok(out)
+}
+
+impl SspArchive {
+    /// Reads the archive at `path`: the SSD, each component's parameter sets, the experiment.
+    pub fn open(path: &Path) -> Result<Self> {
+        let file = std::fs::File::open(path).map_err(|e| ssp_error(path, e))?;
+        let mut files = zip::ZipArchive::new(file).map_err(|e| ssp_error(path, e))?;
+        let ssd = read_text(&mut files, "SystemStructure.ssd").map_err(|e| ssp_error(path, e))?;
+        let system = parse(&ssd, &mut files).map_err(|e| ssp_error(path, e))?;
+        Ok(Self { system, files })
+    }
+}
+
+impl SystemStructure {
+    /// The component named `name`.
+    pub fn component(&self, name: &str) -> Option<&Component> {
+        self.components.iter().find(|c| c.name == name)
+    }
+}
+
+/// The system of the SSD text `ssd`, its parameter sets read from `files`.
+fn parse(
+    ssd: &str,
+    files: &mut zip::ZipArchive<std::fs::File>,
+) -> std::result::Result<SystemStructure, String> {
+    {
+        let doc =
+            roxmltree::Document::parse(ssd).map_err(|e| format!("SystemStructure.ssd: {e}"))?;
+        let system = doc
+            .descendants()
+            .find(|n| n.has_tag_name("System"))
+            .ok_or("SystemStructure.ssd has no <ssd:System>")?;
+        let mut components = Vec::new();
+        for c in system.descendants().filter(|n| n.has_tag_name("Component")) {
+            let mut parameters = Vec::new();
+            for b in c.descendants().filter(|n| n.has_tag_name("ParameterBinding")) {
+                let source = attribute(b, "source")?;
+                let text = read_text(files, source)?;
+                parameters.extend(parameter_set(&text).map_err(|e| format!("{source}: {e}"))?);
+            }
+            components.push(Component {
+                name: attribute(c, "name")?.into(),
+                source: attribute(c, "source")?.into(),
+                parameters,
+            });
+        }
+        let connections = system
+            .descendants()
+            .filter(|n| n.has_tag_name("Connection"))
+            .map(|c| {
+                let end = |e: &str, k: &str| -> std::result::Result<_, String> {
+                    Ok((attribute(c, e)?.to_string(), attribute(c, k)?.to_string()))
+                };
+                Ok(Connection {
+                    from: end("startElement", "startConnector")?,
+                    to: end("endElement", "endConnector")?,
+                })
+            })
+            .collect::<std::result::Result<_, String>>()?;
+        let experiment = doc.descendants().find(|n| n.has_tag_name("DefaultExperiment"));
+        let number = |n: Option<roxmltree::Node>, a: &str| -> std::result::Result<f64, String> {
+            let node = n.ok_or(format!("SystemStructure.ssd gives no `{a}`"))?;
+            attribute(node, a)?.parse().map_err(|e| format!("`{a}`: {e}"))
+        };
+        let step = doc.descendants().find(|n| n.has_tag_name("FixedStepAlgorithm"));
+        Ok(SystemStructure {
+            name: attribute(system, "name")?.into(),
+            components,
+            connections,
+            stop_time_s: number(experiment, "stopTime")?,
+            step_s: number(step, "baseStepSize")?,
+        })
+    }
+}
+
+/// The text file `name` of the archive.
+fn read_text(
+    files: &mut zip::ZipArchive<std::fs::File>,
+    name: &str,
+) -> std::result::Result<String, String> {
+    let mut text = String::new();
+    files
+        .by_name(name)
+        .map_err(|e| format!("the archive has no {name}: {e}"))?
+        .read_to_string(&mut text)
+        .map_err(|e| format!("{name}: {e}"))?;
+    Ok(text)
+}
+
+/// A variable's type, as the master reads and writes it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    Text,
+}
+
+/// One component instantiated.
+struct Unit {
+    name: String,
+    inst: InstanceCS,
+    vars: HashMap<String, (u32, VarType)>,
+}
+
+/// A connection resolved to (unit, value reference) at both ends.
+#[derive(Debug, Clone, Copy)]
+struct Link {
+    from: (usize, u32),
+    to: (usize, u32),
+}
+
+/// An SSP system instantiated and initialized, ready to step.
+pub struct SspRun {
+    units: Vec<Unit>,
+    links: Vec<Link>,
+    step_s: f64,
+    time: f64,
+    /// The imported FMUs, by archive path; kept while their instances live.
+    _imports: HashMap<String, Fmi2Import>,
+}
+
+fn fmu_error(message: String) -> CoSimError {
+    CoSimError::Fmu(message)
+}
+
+impl Unit {
+    fn var(&self, name: &str) -> Result<(u32, VarType)> {
+        self.vars
+            .get(name)
+            .copied()
+            .ok_or_else(|| fmu_error(format!("component `{}` has no variable `{name}`", self.name)))
+    }
+
+    /// Sets one parameter value, by the variable's own type.
+    fn set(&mut self, name: &str, value: &ParameterValue) -> Result<()> {
+        let (vr, ty) = self.var(name)?;
+        let who = format!("{}.{name} = {value:?}", self.name);
+        let failed = |e: &dyn std::fmt::Debug| fmu_error(format!("setting {who}: {e:?}"));
+        match (ty, value) {
+            (VarType::Real, ParameterValue::Real(v)) => {
+                Common::set_real(&mut self.inst, &[vr], &[*v]).map_err(|e| failed(&e))?;
+            }
+            (VarType::Integer, ParameterValue::Integer(v)) => {
+                Common::set_integer(&mut self.inst, &[vr], &[*v]).map_err(|e| failed(&e))?;
+            }
+            (VarType::Boolean, ParameterValue::Boolean(v)) => {
+                Common::set_boolean(&mut self.inst, &[vr], &[i32::from(*v)])
+                    .map_err(|e| failed(&e))?;
+            }
+            (VarType::Text, ParameterValue::Text(v)) => {
+                let c = std::ffi::CString::new(v.as_str()).map_err(|e| failed(&e))?;
+                Common::set_string(&mut self.inst, &[vr], &[c]).map_err(|e| failed(&e))?;
+            }
+            _ => return Err(fmu_error(format!("{who}: the value's type is not the variable's"))),
+        }
+        Ok(())
+    }
+}
+
+impl SspArchive {
+    /// The FMU at `source` in the archive, imported.
+    fn import(&mut self, source: &str) -> Result<Fmi2Import> {
+        let mut bytes = Vec::new();
+        self.files
+            .by_name(source)
+            .map_err(|e| fmu_error(format!("the archive has no {source}: {e}")))?
+            .read_to_end(&mut bytes)
+            .map_err(|e| fmu_error(format!("{source}: {e}")))?;
+        fmi::import::new(std::io::Cursor::new(bytes))
+            .map_err(|e| fmu_error(format!("cannot load the FMU {source}: {e}")))
+    }
+
+    /// Instantiates every component, sets its parameters and initializes it, and resolves the
+    /// connections.
+    pub fn instantiate(&mut self) -> Result<SspRun> {
+        let mut imports: HashMap<String, Fmi2Import> = HashMap::new();
+        let mut units = Vec::new();
+        for c in self.system.components.clone() {
+            if !imports.contains_key(&c.source) {
+                let import = self.import(&c.source)?;
+                imports.insert(c.source.clone(), import);
+            }
+            let import = &imports[&c.source];
+            let vars = import
+                .model_description()
+                .model_variables
+                .variables
+                .iter()
+                .map(|v| {
+                    let ty = match v.elem {
+                        ScalarVariableElement::Real(_) => VarType::Real,
+                        ScalarVariableElement::Integer(_) | ScalarVariableElement::Enumeration => {
+                            VarType::Integer
+                        }
+                        ScalarVariableElement::Boolean(_) => VarType::Boolean,
+                        ScalarVariableElement::String => VarType::Text,
+                    };
+                    (v.name.clone(), (v.value_reference, ty))
+                })
+                .collect();
+            let inst = import
+                .instantiate_cs(&c.name, false, false)
+                .map_err(|e| fmu_error(format!("{}: fmi2Instantiate failed: {e}", c.name)))?;
+            let mut unit = Unit { name: c.name.clone(), inst, vars };
+            for (name, value) in &c.parameters {
+                unit.set(name, value)?;
+            }
+            initialize(&mut unit)?;
+            units.push(unit);
+        }
+        let links = self.links(&units)?;
+        Ok(SspRun { units, links, step_s: self.system.step_s, time: 0.0, _imports: imports })
+    }
+
+    /// The connections as (unit, value reference) pairs; only Real connectors are coupled.
+    fn links(&self, units: &[Unit]) -> Result<Vec<Link>> {
+        let end = |(element, connector): &(String, String)| -> Result<(usize, u32)> {
+            let i = units.iter().position(|u| &u.name == element).ok_or_else(|| {
+                fmu_error(format!("a connection names the unknown component `{element}`"))
+            })?;
+            match units[i].var(connector)? {
+                (vr, VarType::Real) => Ok((i, vr)),
+                _ => Err(fmu_error(format!(
+                    "{element}.{connector}: only Real connections are coupled"
+                ))),
+            }
+        };
+        self.system
+            .connections
+            .iter()
+            .map(|c| Ok(Link { from: end(&c.from)?, to: end(&c.to)? }))
+            .collect()
+    }
+}
+
+/// fmi2SetupExperiment at 0 and the initialization mode.
+fn initialize(unit: &mut Unit) -> Result<()> {
+    let name = unit.name.clone();
+    Common::setup_experiment(&mut unit.inst, None, 0.0, None)
+        .map_err(|e| fmu_error(format!("{name}: fmi2SetupExperiment: {e:?}")))?;
+    Common::enter_initialization_mode(&mut unit.inst)
+        .map_err(|e| fmu_error(format!("{name}: fmi2EnterInitializationMode: {e:?}")))?;
+    Common::exit_initialization_mode(&mut unit.inst).map_err(|e| {
+        fmu_error(format!("{name}: fmi2ExitInitializationMode (see the FMU's log above): {e:?}"))
+    })?;
+    Ok(())
+}
+
+/// Value references of Real outputs of one component, read together.
+pub struct Probe {
+    unit: usize,
+    vrs: Vec<u32>,
+}
+
+impl SspRun {
+    /// Time reached [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// The Real variables `names` of the component that has the first of them.
+    pub fn probe(&self, names: &[&str]) -> Result<Probe> {
+        let first = names.first().copied().unwrap_or_default();
+        let unit = self.units.iter().position(|u| u.vars.contains_key(first)).ok_or_else(|| {
+            fmu_error(format!("no component of the system has the variable `{first}`"))
+        })?;
+        let vrs =
+            names.iter().map(|n| self.units[unit].var(n).map(|v| v.0)).collect::<Result<_>>()?;
+        Ok(Probe { unit, vrs })
+    }
+
+    /// Reads `probe`'s values into `out`.
+    pub fn read(&mut self, probe: &Probe, out: &mut [f64]) -> Result<()> {
+        let u = &mut self.units[probe.unit];
+        Common::get_real(&mut u.inst, &probe.vrs, out)
+            .map_err(|e| fmu_error(format!("{}: fmi2GetReal: {e:?}", u.name)))?;
+        Ok(())
+    }
+
+    /// One communication step: every connection in SSD order, each reading its source now;
+    /// then every component steps.
+    pub fn step(&mut self) -> Result<()> {
+        let mut v = [0.0];
+        for link in &self.links {
+            let (from, to) = (link.from, link.to);
+            let src = &mut self.units[from.0];
+            Common::get_real(&mut src.inst, &[from.1], &mut v)
+                .map_err(|e| fmu_error(format!("{}: fmi2GetReal: {e:?}", src.name)))?;
+            let dst = &mut self.units[to.0];
+            Common::set_real(&mut dst.inst, &[to.1], &v)
+                .map_err(|e| fmu_error(format!("{}: fmi2SetReal: {e:?}", dst.name)))?;
+        }
+        let (t, h) = (self.time, self.step_s);
+        for u in &mut self.units {
+            CoSimulation::do_step(&u.inst, t, h, true)
+                .map_err(|e| fmu_error(format!("{}: fmi2DoStep at t = {t}: {e:?}", u.name)))?;
+        }
+        self.time = t + h;
+        Ok(())
+    }
+}
+
+/// The top-corner and floor outputs the SuspensionPlant FMU gives for table 5.1.
+const CORNER: [&str; 9] = [
+    "top_corner_acc_x_mps2",
+    "top_corner_acc_y_mps2",
+    "top_corner_acc_z_mps2",
+    "top_corner_rel_disp_x_m",
+    "top_corner_rel_disp_y_m",
+    "top_corner_rel_disp_z_m",
+    "floor_acc_x_mps2",
+    "floor_acc_y_mps2",
+    "floor_acc_z_mps2",
+];
+
+/// Steps `run` for `steps` steps and records the top corner after each, as [`crate::run`]
+/// records it for the metrics of table 5.1.
+pub fn record_corner(run: &mut SspRun, steps: usize) -> Result<CornerRecord> {
+    let probe = run.probe(&CORNER)?;
+    let mut record = CornerRecord::new(steps);
+    let mut v = [0.0; 9];
+    for k in 0..steps {
+        run.step()?;
+        run.read(&probe, &mut v)?;
+        let a = Vector3::new(v[0], v[1], v[2]);
+        if !a.iter().all(|x| x.is_finite()) {
+            return Err(CoSimError::Diverged { what: "the SSP system".into(), time_s: run.time() });
+        }
+        // The plant gives the displacement relative to the floor already.
+        record.record(k, &a, &Vector3::new(v[3], v[4], v[5]), &[0.0; 3], &[v[6], v[7], v[8]]);
+    }
+    Ok(record)
+}
+
+/// The outcome of running an SSP archive's default experiment.
+pub struct SspOutcome {
+    /// Metrics of table 5.1 at the top corner.
+    pub metrics: models::metrics::Metrics,
+    /// Band centres: the modes of the configuration the plant runs.
+    pub mode_frequencies: models::metrics::ModeFrequencies,
+    /// Communication steps taken.
+    pub steps: usize,
+    /// The communication step [s].
+    pub step_s: f64,
+    /// The top corner's and the floor's series.
+    pub record: CornerRecord,
+}
+
+/// The value of the plant component's parameter `name`, if the parameter sets give one.
+fn plant_parameter<'a>(plant: &'a Component, name: &str) -> Option<&'a ParameterValue> {
+    plant.parameters.iter().rev().find(|(n, _)| n == name).map(|(_, v)| v)
+}
+
+/// The configuration the component `plant` runs (its parameters over the plant FMU's defaults),
+/// whose modes centre table 5.1's bands.
+fn plant_suspension(plant: &Component) -> Result<crate::Scenario> {
+    let real = |name: &str, default: f64| match plant_parameter(plant, name) {
+        Some(ParameterValue::Real(v)) => *v,
+        _ => default,
+    };
+    let config = match plant_parameter(plant, "config") {
+        Some(ParameterValue::Text(c)) => c.as_str(),
+        _ => "pyramid",
+    };
+    crate::configurations::plant_scenario(
+        config,
+        real("temperature_c", models::leg::defaults::TEMPERATURE_C),
+        real("mass_kg", 544.0),
+        real("cg_fraction", 1.0 / 3.0),
+    )
+}
+
+/// Runs the default experiment of the archive at `path` (its stop time at its step) with our
+/// master; the metrics of table 5.1 come from the top-corner outputs, their bands centred on the
+/// modes of the configuration the component named `plant` runs.
+pub fn run_archive(path: &Path) -> Result<SspOutcome> {
+    let mut archive = SspArchive::open(path)?;
+    let system = &archive.system;
+    let plant = system.component("plant").ok_or_else(|| {
+        ssp_error(path, "the system has no component named `plant` (the SuspensionPlant FMU)")
+    })?;
+    let freqs = crate::run::band_centres(&plant_suspension(plant)?.suspension)?;
+    let (step_s, stop) = (system.step_s, system.stop_time_s);
+    if !(step_s > 0.0 && stop >= step_s) {
+        return Err(ssp_error(
+            path,
+            format!("step {step_s} s and stop time {stop} s give no step"),
+        ));
+    }
+    let steps = (stop / step_s).round() as usize;
+    let mut run = archive.instantiate()?;
+    let record = record_corner(&mut run, steps)?;
+    Ok(SspOutcome {
+        metrics: record.metrics(step_s, &freqs),
+        mode_frequencies: freqs,
+        steps,
+        step_s,
+        record,
+    })
+}
