@@ -278,7 +278,13 @@ pub fn write_ssp(a: &SspArgs, scratch: &Path) -> Result<usize> {
     }
     let files: Vec<(String, &[u8])> =
         files.iter().map(|(n, b)| (n.clone(), b.as_slice())).collect();
-    write_zip(&a.out, &files, zip::CompressionMethod::Deflated)?;
+    // Written beside and moved into place, so that a failure leaves no archive looking whole.
+    let mut partial = a.out.clone().into_os_string();
+    partial.push(".partial");
+    let partial = PathBuf::from(partial);
+    write_zip(&partial, &files, zip::CompressionMethod::Deflated)?;
+    std::fs::rename(&partial, &a.out)
+        .with_context(|| format!("cannot move {} into place", partial.display()))?;
     Ok(legs)
 }
 

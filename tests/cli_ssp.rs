@@ -1,0 +1,178 @@
+//! The suspension as an SSP: `mrsim ssp`, the SuspensionPlant FMU, and the archive run by
+//! libcosim, FMPy and our own master against `mrsim run`.
+
+mod common;
+
+use common::{mrsim, python, read_json, root, run_tool, scratch};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+/// Steps of the default experiment: 60 s at 1 ms.
+const STEPS: usize = 60_000;
+
+fn ok(out: &std::process::Output) -> String {
+    let text =
+        format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "{text}");
+    text
+}
+
+/// The default experiment's archive, written once.
+fn default_ssp() -> &'static Path {
+    static SSP: OnceLock<PathBuf> = OnceLock::new();
+    SSP.get_or_init(|| {
+        let out = scratch("ssp", "suspension.ssp");
+        ok(&mrsim(&["ssp", "--out", out.to_str().unwrap()]));
+        out
+    })
+}
+
+/// `mrsim run` on the default experiment (the scene, four leg FMUs, 60 s at 1 ms), once.
+fn default_run() -> &'static serde_json::Value {
+    static RUN: OnceLock<serde_json::Value> = OnceLock::new();
+    RUN.get_or_init(|| {
+        let json = scratch("ssp", "run.json");
+        ok(&mrsim(&["run", "--no-rrd", "--json", json.to_str().unwrap()]));
+        read_json(&json)
+    })
+}
+
+fn ssp_tool(args: &[&str], what: &str) -> String {
+    let script = root().join("tests/python/ssp_run.py");
+    run_tool(Command::new(python()).arg(script).args(args), what)
+}
+
+/// The metrics `mrsim metrics` computes from a tool's response CSV, with the bands centred where
+/// `mrsim run` centred them.
+fn metrics_of(csv: &Path, run: &serde_json::Value) -> serde_json::Value {
+    let freqs: Vec<String> = run["mode_frequencies_hz"]
+        .as_object()
+        .expect("mode frequencies by name")
+        .values()
+        .map(|v| format!("{:?}", v.as_f64().unwrap()))
+        .collect();
+    let json = csv.with_extension("json");
+    ok(&mrsim(&[
+        "metrics",
+        "--response",
+        csv.to_str().unwrap(),
+        "--mode-frequencies",
+        &freqs.join(","),
+        "--json",
+        json.to_str().unwrap(),
+    ]));
+    read_json(&json)
+}
+
+/// m1–m8 of `tool` within 5 % of `mrsim run`'s (the issue's tolerance; the Jacobi masters delay
+/// every connection by one 1 ms step, which the README quantifies).
+fn agrees_with_mrsim_run(tool: &str) {
+    let csv = scratch("ssp", &format!("{tool}.csv"));
+    ssp_tool(
+        &[tool, default_ssp().to_str().unwrap(), csv.to_str().unwrap(), &STEPS.to_string()],
+        tool,
+    );
+    let run = default_run();
+    let theirs = metrics_of(&csv, run);
+    for k in 1..=8 {
+        let key = format!("m{k}");
+        let (want, got) =
+            (run["metrics"][&key].as_f64().unwrap(), theirs["metrics"][&key].as_f64().unwrap());
+        let rel = (got - want).abs() / want.abs();
+        assert!(
+            rel < 0.05,
+            "{tool} {key} = {got} against mrsim run's {want} ({:.1} %)",
+            100.0 * rel
+        );
+    }
+}
+
+/// The archive validates against the SSP 1.0 schemas (FMPy's XSDs through lxml), has one leg
+/// component per damper and seven connections per leg, for a four- and a six-legged
+/// configuration.
+#[test]
+fn the_archive_is_valid_ssp_with_every_leg_connected() {
+    ssp_tool(&["validate", default_ssp().to_str().unwrap()], "SSP validation");
+    let hexapod = scratch("ssp", "hexapod.ssp");
+    ok(&mrsim(&[
+        "ssp",
+        "--config",
+        "hexapod",
+        "--control",
+        "smc",
+        "--out",
+        hexapod.to_str().unwrap(),
+    ]));
+    ssp_tool(&["validate", hexapod.to_str().unwrap()], "SSP validation");
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(&hexapod).unwrap()).unwrap();
+    let mut ssd = String::new();
+    std::io::Read::read_to_string(&mut zip.by_name("SystemStructure.ssd").unwrap(), &mut ssd)
+        .unwrap();
+    assert_eq!(ssd.matches("<ssd:Component ").count(), 7, "plant + 6 legs");
+    assert_eq!(ssd.matches("<ssd:Connection ").count(), 6 * 7);
+    let mut ssv = String::new();
+    std::io::Read::read_to_string(&mut zip.by_name("resources/leg6.ssv").unwrap(), &mut ssv)
+        .unwrap();
+    assert!(ssv.contains(r#"name="control_mode"><ssv:Integer value="4"/>"#), "{ssv}");
+}
+
+/// Centralized Skyhook is refused with the reason, and a bad configuration is named.
+#[test]
+fn the_archive_refuses_what_it_cannot_carry() {
+    let out = scratch("ssp", "refused.ssp");
+    let central = mrsim(&["ssp", "--control", "central-skyhook", "--out", out.to_str().unwrap()]);
+    assert!(!central.status.success());
+    let text = String::from_utf8_lossy(&central.stderr);
+    assert!(text.contains("decentralized laws") && text.contains("Jacobi"), "{text}");
+    let bad = mrsim(&["ssp", "--config", "nowhere.urdf", "--out", out.to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("nowhere.urdf"));
+    assert!(!out.exists(), "a refused archive leaves no file");
+}
+
+/// The SuspensionPlant FMU alone: fmpy's validator, every misuse an fmi2Error with its logged
+/// reason, independent instances, bit-exact state restore and serialization, no leak.
+#[test]
+fn plant_fmu_misuse_suite() {
+    let fmu = scratch("ssp", "SuspensionPlant.fmu");
+    ok(&mrsim(&["fmu", "--plant", "--out", fmu.to_str().unwrap()]));
+    let script = root().join("tests/python/plant_misuse.py");
+    let text = run_tool(Command::new(python()).arg(script).arg(&fmu), "plant misuse suite");
+    assert!(text.contains("all 18 checks passed"), "{text}");
+}
+
+/// libcosim runs the default experiment from the archive (its own parameter sets and step);
+/// its top-corner m1–m8 agree with `mrsim run` within 5 %.
+#[test]
+fn libcosim_runs_the_default_experiment_like_mrsim_run() {
+    agrees_with_mrsim_run("libcosim");
+}
+
+/// FMPy's simulate_ssp runs the default experiment from the archive; its m1–m8 agree with
+/// `mrsim run` within 5 %.
+#[test]
+fn fmpy_runs_the_default_experiment_like_mrsim_run() {
+    agrees_with_mrsim_run("fmpy");
+}
+
+/// Two independent paths that must agree exactly: `mrsim run --ssp` steps the archive's FMUs
+/// (the plant FMU and four leg FMUs) Gauss–Seidel in the SSD's connection order, which is
+/// `mrsim run`'s coupling, so every metric equals `mrsim run`'s bit for bit.
+#[test]
+fn our_master_runs_the_archive_bit_for_bit_like_mrsim_run() {
+    let json = scratch("ssp", "ssp_run.json");
+    ok(&mrsim(&[
+        "run",
+        "--ssp",
+        default_ssp().to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]));
+    let ours = read_json(&json);
+    let run = default_run();
+    assert_eq!(ours["mode_frequencies_hz"], run["mode_frequencies_hz"]);
+    assert_eq!(ours["metrics"], run["metrics"]);
+    assert_eq!(ours["steps"], STEPS);
+    let conflict = mrsim(&["run", "--ssp", default_ssp().to_str().unwrap(), "--config", "vee"]);
+    assert!(!conflict.status.success(), "--ssp with --config must be refused");
+}
