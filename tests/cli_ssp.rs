@@ -38,9 +38,18 @@ fn default_run() -> &'static serde_json::Value {
     })
 }
 
-fn ssp_tool(args: &[&str], what: &str) -> String {
-    let script = root().join("tests/python/ssp_run.py");
-    run_tool(Command::new(python()).arg(script).args(args), what)
+/// Validates the archive at `ssp` against the SSP 1.0 schemas.
+fn validate(ssp: &Path) {
+    let script = root().join("tests/python/ssp_validate.py");
+    let text = run_tool(Command::new(python()).arg(script).arg(ssp), "SSP validation");
+    assert!(text.contains("valid against the SSP 1.0 schemas"), "{text}");
+}
+
+/// The README's script for `tool` (scripts/ssp/TOOL_run.py): runs `steps` steps of `ssp` and
+/// writes the response CSV `out`.
+fn run_in(tool: &str, ssp: &Path, out: &Path, steps: usize) -> String {
+    let script = root().join(format!("scripts/ssp/{tool}_run.py"));
+    run_tool(Command::new(python()).arg(script).arg(ssp).arg(out).arg(steps.to_string()), tool)
 }
 
 /// The metrics `mrsim metrics` computes from a tool's response CSV, with the bands centred where
@@ -69,10 +78,7 @@ fn metrics_of(csv: &Path, run: &serde_json::Value) -> serde_json::Value {
 /// every connection by one 1 ms step, which the README quantifies).
 fn agrees_with_mrsim_run(tool: &str) {
     let csv = scratch("ssp", &format!("{tool}.csv"));
-    ssp_tool(
-        &[tool, default_ssp().to_str().unwrap(), csv.to_str().unwrap(), &STEPS.to_string()],
-        tool,
-    );
+    run_in(tool, default_ssp(), &csv, STEPS);
     let run = default_run();
     let theirs = metrics_of(&csv, run);
     for k in 1..=8 {
@@ -93,7 +99,7 @@ fn agrees_with_mrsim_run(tool: &str) {
 /// configuration.
 #[test]
 fn the_archive_is_valid_ssp_with_every_leg_connected() {
-    ssp_tool(&["validate", default_ssp().to_str().unwrap()], "SSP validation");
+    validate(default_ssp());
     let hexapod = scratch("ssp", "hexapod.ssp");
     ok(&mrsim(&[
         "ssp",
@@ -104,7 +110,7 @@ fn the_archive_is_valid_ssp_with_every_leg_connected() {
         "--out",
         hexapod.to_str().unwrap(),
     ]));
-    ssp_tool(&["validate", hexapod.to_str().unwrap()], "SSP validation");
+    validate(&hexapod);
     let mut zip = zip::ZipArchive::new(std::fs::File::open(&hexapod).unwrap()).unwrap();
     let mut ssd = String::new();
     std::io::Read::read_to_string(&mut zip.by_name("SystemStructure.ssd").unwrap(), &mut ssd)
@@ -175,4 +181,19 @@ fn our_master_runs_the_archive_bit_for_bit_like_mrsim_run() {
     assert_eq!(ours["steps"], STEPS);
     let conflict = mrsim(&["run", "--ssp", default_ssp().to_str().unwrap(), "--config", "vee"]);
     assert!(!conflict.status.success(), "--ssp with --config must be refused");
+}
+
+/// The README's "Run the suspension in another tool" shows the very scripts these tests run.
+#[test]
+fn readme_shows_the_scripts_the_tests_run() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let section = readme
+        .split("## Run the suspension in another tool")
+        .nth(1)
+        .expect("README has the SSP section");
+    for tool in ["libcosim", "fmpy"] {
+        let script =
+            std::fs::read_to_string(root().join(format!("scripts/ssp/{tool}_run.py"))).unwrap();
+        assert!(section.contains(&script), "README's SSP section lacks scripts/ssp/{tool}_run.py verbatim");
+    }
 }
