@@ -194,6 +194,9 @@ fn readme_shows_the_scripts_the_tests_run() {
     for tool in ["libcosim", "fmpy"] {
         let script =
             std::fs::read_to_string(root().join(format!("scripts/ssp/{tool}_run.py"))).unwrap();
-        assert!(section.contains(&script), "README's SSP section lacks scripts/ssp/{tool}_run.py verbatim");
+        assert!(
+            section.contains(&script),
+            "README's SSP section lacks scripts/ssp/{tool}_run.py verbatim"
+        );
     }
 }

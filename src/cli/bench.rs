@@ -119,6 +119,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let drake_step_s = time_drake_scene(&python, &experiment)?;
     let scaling = super::bench_scaling::measure(&python, dir)?;
     let sweep = super::bench_sweep::measure(&python, dir)?;
+    let ssp = super::bench_ssp::measure(&python, dir)?;
     if let Some(path) = &a.scaling_svg {
         super::ensure_svg(path)?;
         super::bench_scaling::plot(&scaling, path)?;
@@ -134,6 +135,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         drake_step_s,
         scaling,
         sweep,
+        ssp,
     };
     let json = figures.json();
     figures.print();
@@ -405,6 +407,8 @@ struct Figures {
     scaling: super::bench_scaling::Scaling,
     /// Sweep throughput, local and on Dask.
     sweep: super::bench_sweep::SweepFigures,
+    /// The SSP archive in libcosim, FMPy and our master against `mrsim run`.
+    ssp: super::bench_ssp::SspFigures,
 }
 
 impl Figures {
@@ -452,6 +456,7 @@ impl Figures {
             },
             "cores": std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
             "sweep": self.sweep.json(),
+            "ssp": self.ssp.json(),
         })
     }
 
@@ -521,6 +526,7 @@ impl Figures {
             1e6 * self.drake_step_s / scene_step_us
         );
         self.sweep.print();
+        self.ssp.print();
         say!("  co-simulation, reference plant, 4 FMUs {:>11.0}× real time", rtf[0]);
         say!("  co-simulation, reference plant, in process {:>7.0}× real time", rtf[1]);
         say!(

@@ -58,7 +58,7 @@ impl SweepFigures {
 }
 
 /// Wall time [s] of `cmd`, which must succeed.
-fn timed(cmd: &mut Command, what: &str) -> Result<f64> {
+pub fn timed(cmd: &mut Command, what: &str) -> Result<f64> {
     let start = Instant::now();
     let out = cmd.output().with_context(|| format!("{what}: cannot start"))?;
     ensure!(out.status.success(), "{what} failed:\n{}", String::from_utf8_lossy(&out.stderr));

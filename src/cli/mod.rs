@@ -2,6 +2,7 @@
 
 mod bench;
 mod bench_scaling;
+mod bench_ssp;
 mod bench_sweep;
 mod compare;
 mod damper;
