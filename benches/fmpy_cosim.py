@@ -25,8 +25,11 @@ Minv = np.linalg.inv(M)
 unzip = extract(fmu, tempfile.mkdtemp())
 md = read_model_description(unzip)
 vr = {v.name: v.valueReference for v in md.modelVariables}
-# The Skyhook value of the FMU's control_mode enumeration, by its item name.
-skyhook = next(int(i.value) for t in md.typeDefinitions for i in t.items if i.name == "skyhook")
+# The Skyhook value of the FMU's control_mode Integer, by its name in the variable's
+# description ("control law: 1=off, 2=passive_on, 3=skyhook, ...").
+mode = next(v for v in md.modelVariables if v.name == "control_mode")
+skyhook = next(int(item.split("=")[0]) for item in mode.description.split(": ", 1)[1].split(", ")
+               if item.split("=")[1] == "skyhook")
 ins = [vr[n] for n in ["stroke_m", "stroke_velocity_mps", "stroke_acceleration_mps2", "upper_velocity_z_mps",
                        "upper_displacement_z_m", "force_command_n", "temperature_c"]]
 force_vr = [vr["damper_force_n"]]

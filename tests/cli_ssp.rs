@@ -200,3 +200,29 @@ fn readme_shows_the_scripts_the_tests_run() {
         );
     }
 }
+
+/// A measured floor record travels inside the archive (in the plant FMU's resources): our master
+/// on `mrsim ssp --record` equals `mrsim run --record` bit for bit, and libcosim, which sets the
+/// plant's String parameters, agrees within 5 %.
+#[test]
+fn a_measured_floor_record_travels_in_the_archive() {
+    let floor = scratch("ssp", "launch_floor.csv");
+    let f = floor.to_str().unwrap();
+    ok(&mrsim(&["disturbance", "--kind", "launch", "--duration", "5", "--seed", "3", "--csv", f]));
+    let ssp = scratch("ssp", "record.ssp");
+    ok(&mrsim(&["ssp", "--record", f, "--out", ssp.to_str().unwrap()]));
+    let (ours, theirs) = (scratch("ssp", "record_ssp.json"), scratch("ssp", "record_run.json"));
+    ok(&mrsim(&["run", "--ssp", ssp.to_str().unwrap(), "--json", ours.to_str().unwrap()]));
+    ok(&mrsim(&["run", "--record", f, "--no-rrd", "--json", theirs.to_str().unwrap()]));
+    let (ours, run) = (read_json(&ours), read_json(&theirs));
+    assert_eq!(ours["metrics"], run["metrics"]);
+    let csv = scratch("ssp", "record_libcosim.csv");
+    run_in("libcosim", &ssp, &csv, ours["steps"].as_u64().unwrap() as usize);
+    let lib = metrics_of(&csv, &run);
+    for k in 1..=8 {
+        let key = format!("m{k}");
+        let (want, got) =
+            (run["metrics"][&key].as_f64().unwrap(), lib["metrics"][&key].as_f64().unwrap());
+        assert!((got - want).abs() < 0.05 * want.abs(), "libcosim {key} = {got}, mrsim run {want}");
+    }
+}

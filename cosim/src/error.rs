@@ -65,6 +65,9 @@ pub enum CoSimError {
     /// positive sample period, a non-positive duration or one the floor does not cover).
     #[error("{0}")]
     Options(String),
+    /// A floor record (CSV) that cannot be read or written, naming the file, row and column.
+    #[error("{0}")]
+    Record(String),
     /// The simulation produced a non-finite state.
     #[error("{what} diverged at t = {time_s} s")]
     Diverged {

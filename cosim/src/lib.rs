@@ -34,6 +34,7 @@
 pub mod builder;
 pub mod configurations;
 pub mod error;
+pub mod floor_csv;
 mod fmu_leg;
 pub mod legs;
 pub mod observers;

@@ -256,7 +256,8 @@ impl Slave for Instance {
     fn set_string(&mut self, vr: u32, value: &str) -> Result<(), FmiError> {
         let v = variable(vr, |k| matches!(k, Kind::String { .. }))?;
         self.parameter_changes(v)?;
-        if value.is_empty() {
+        // Only the record may be empty (no record: synthesize the floor).
+        if value.is_empty() && vr != vr::FLOOR_RECORD {
             return Err(FmiError::error(format!("`{}` must not be empty", v.name)));
         }
         *self.parameters.string_mut(vr).expect("a listed String parameter") = value.into();

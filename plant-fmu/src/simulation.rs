@@ -69,13 +69,10 @@ fn scenario(p: &Parameters, resources: Option<&PathBuf>) -> Result<Scenario, Fmi
     Ok(scenario)
 }
 
-/// The floor the parameters describe (as `mrsim disturbance` synthesizes it).
-fn floor(p: &Parameters) -> Result<FloorRecord, FmiError> {
-    let name = p.string(vr::FLOOR_KIND);
-    let kind = cosim::sweep::floor(name).ok_or_else(|| {
-        let names = cosim::sweep::FLOORS.map(|(n, _)| n).join(", ");
-        FmiError::error(format!("floor_kind `{name}` is none of {names}"))
-    })?;
+/// The floor the parameters describe and how long it lasts [s]: the record `floor_record`
+/// names (read as `mrsim run --record` reads it), else the built-in `floor_kind` synthesized as
+/// `mrsim disturbance` does; scaled by `floor_scale`.
+fn floor(p: &Parameters, resources: Option<&PathBuf>) -> Result<(FloorRecord, f64), FmiError> {
     let (duration, dt, scale) =
         (p.real(vr::DURATION), p.real(vr::FLOOR_DT), p.real(vr::FLOOR_SCALE));
     if !(duration >= 1.0 && dt > 0.0 && dt <= 0.05 && scale > 0.0) {
@@ -83,8 +80,38 @@ fn floor(p: &Parameters) -> Result<FloorRecord, FmiError> {
             "duration_s = {duration} must be at least 1 s, floor_dt_s = {dt} in (0, 0.05] s and floor_scale = {scale} positive"
         )));
     }
-    let record = synthesize(&kind.spectrum(), duration, dt, p.integer(vr::FLOOR_SEED) as u64);
-    Ok(if scale == 1.0 { record } else { record.scaled(scale) })
+    let (record, duration) = match p.string(vr::FLOOR_RECORD) {
+        "" => {
+            let name = p.string(vr::FLOOR_KIND);
+            let kind = cosim::sweep::floor(name).ok_or_else(|| {
+                let names = cosim::sweep::FLOORS.map(|(n, _)| n).join(", ");
+                FmiError::error(format!("floor_kind `{name}` is none of {names}"))
+            })?;
+            let seed = p.integer(vr::FLOOR_SEED) as u64;
+            (synthesize(&kind.spectrum(), duration, dt, seed), duration)
+        }
+        file => {
+            let path = resource(file, resources, "floor_record")?;
+            let record = cosim::floor_csv::read(&path, dt, None, 0.1)
+                .map_err(|e| FmiError::error(format!("floor_record: {e}")))?;
+            let length = record.duration();
+            (record, length)
+        }
+    };
+    Ok((if scale == 1.0 { record } else { record.scaled(scale) }, duration))
+}
+
+/// The file `spec` names: an absolute path, or a file under `resources/`.
+fn resource(spec: &str, resources: Option<&PathBuf>, what: &str) -> Result<PathBuf, FmiError> {
+    if Path::new(spec).is_absolute() {
+        return Ok(PathBuf::from(spec));
+    }
+    let dir = resources.ok_or_else(|| {
+        FmiError::error(format!(
+            "{what} `{spec}`: no fmuResourceLocation was given, so it cannot be read from resources/"
+        ))
+    })?;
+    Ok(dir.join(spec))
 }
 
 impl Simulation {
@@ -97,7 +124,7 @@ impl Simulation {
             ))
         })?;
         let scenario = scenario(p, resources)?;
-        let floor = floor(p)?;
+        let (floor, duration_s) = floor(p, resources)?;
         let sus = &scenario.suspension;
         let corner = sus
             .accelerometers
@@ -112,7 +139,7 @@ impl Simulation {
         let mut sim = Self {
             plant,
             floor,
-            duration_s: p.real(vr::DURATION),
+            duration_s,
             temperature_c: scenario.temperature_c,
             corner,
             limits: Limits::new(sus),

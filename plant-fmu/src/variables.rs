@@ -29,6 +29,7 @@ pub mod vr {
     pub const CONFIG: u32 = 20;
     pub const ENGINE: u32 = 21;
     pub const FLOOR_KIND: u32 = 22;
+    pub const FLOOR_RECORD: u32 = 23;
     pub const LEG_COUNT: u32 = 30;
     /// The three limit-event counters: end stops, springs, CG perimeter.
     pub const EVENTS: u32 = 31;
@@ -205,6 +206,12 @@ fn parameters() -> Vec<Variable> {
                 "built-in floor disturbance ({floors}), as mrsim disturbance --kind"
             ),
         },
+        text(
+            "floor_record",
+            vr::FLOOR_RECORD,
+            "",
+            "a measured floor record instead (CSV whose header names its units, as mrsim run --record reads it, resampled to floor_dt_s): a file under resources/ or an absolute path; empty: synthesize floor_kind. The run then lasts the record",
+        ),
     ]
 }
 

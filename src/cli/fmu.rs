@@ -281,7 +281,7 @@ pub fn run(a: &FmuArgs) -> Result<()> {
             Some(b) => b.clone(),
             None => library_next_to_exe("libsuspensionplant.so", "mrsim-plant-fmu-cdylib")?,
         };
-        let contents = crate::cli::ssp::plant_contents();
+        let contents = crate::cli::ssp::plant_contents(None);
         let guid = write_fmu(&out, &binary, &contents, zip::CompressionMethod::Deflated)?;
         say!(
             "wrote {} (FMI 2.0 Co-Simulation, model identifier {}, GUID {guid})",

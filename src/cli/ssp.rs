@@ -38,6 +38,11 @@ pub struct SspArgs {
     /// Duration of the experiment and of the synthesized floor [s].
     #[arg(long, default_value_t = 60.0, value_name = "S")]
     pub duration: f64,
+    /// A measured floor record (CSV whose header names its units, as `mrsim run --record`
+    /// reads it) instead of a synthesized floor: copied into the plant FMU's resources as
+    /// floor_record.csv; the experiment lasts the record.
+    #[arg(long, value_name = "PATH.csv", conflicts_with_all = ["kind", "seed", "duration"])]
+    pub record: Option<PathBuf>,
     /// Communication step and floor sample period [s].
     #[arg(long, default_value_t = 1e-3, value_name = "S")]
     pub dt: f64,
@@ -58,18 +63,43 @@ pub struct SspArgs {
     pub out: PathBuf,
 }
 
-/// The SuspensionPlant FMU's archive contents: its description and the built-in URDFs.
-pub fn plant_contents() -> FmuContents {
+/// The name a floor record takes in the plant FMU's resources.
+const RECORD_RESOURCE: &str = "floor_record.csv";
+
+/// The SuspensionPlant FMU's archive contents: its description, the built-in URDFs and, when
+/// given, a floor record.
+pub fn plant_contents(record: Option<&[u8]>) -> FmuContents {
+    let mut resources: Vec<(String, Vec<u8>)> = cosim::configurations::BUILTIN
+        .iter()
+        .map(|(name, text)| (format!("{name}.urdf"), text.as_bytes().to_vec()))
+        .collect();
+    resources.extend(record.map(|r| (RECORD_RESOURCE.to_string(), r.to_vec())));
     FmuContents {
         identifier: plant::MODEL_IDENTIFIER,
         model_description: plant::model_description(),
         documentation: plant::documentation_html(),
-        resources: cosim::configurations::BUILTIN
-            .iter()
-            .map(|(name, text)| (format!("{name}.urdf"), text.as_bytes().to_vec()))
-            .collect(),
+        resources,
         guid: plant::guid(),
     }
+}
+
+/// The floor of the archive's plant: a record's bytes (for the plant FMU's resources), or none
+/// (synthesized), and the experiment's duration [s].
+struct ArchiveFloor {
+    record: Option<Vec<u8>>,
+    duration_s: f64,
+}
+
+/// The floor `a` asks for; a record is read here once, so that a bad one fails before any
+/// archive is written.
+fn archive_floor(a: &SspArgs) -> Result<ArchiveFloor> {
+    let Some(path) = &a.record else {
+        return Ok(ArchiveFloor { record: None, duration_s: a.duration });
+    };
+    let record = crate::floor::read(path, a.dt, None, 0.1)?;
+    ensure!(record.duration() >= 1.0, "{}: the record lasts less than 1 s", path.display());
+    let bytes = std::fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
+    Ok(ArchiveFloor { record: Some(bytes), duration_s: record.duration() })
 }
 
 /// `s` escaped for an XML attribute.
@@ -177,7 +207,12 @@ fn system_structure(name: &str, legs: usize, duration: f64, dt: f64) -> String {
 }
 
 /// The plant's parameter set.
-fn plant_parameters(a: &SspArgs, config: &str, scenario: &Scenario) -> String {
+fn plant_parameters(
+    a: &SspArgs,
+    config: &str,
+    scenario: &Scenario,
+    floor: &ArchiveFloor,
+) -> String {
     let sus = &scenario.suspension;
     let kind = clap::ValueEnum::to_possible_value(&a.kind).expect("no kind is hidden");
     let engine = match a.engine {
@@ -190,9 +225,13 @@ fn plant_parameters(a: &SspArgs, config: &str, scenario: &Scenario) -> String {
             ("config", Value::Text(config.into())),
             ("engine", Value::Text(engine.into())),
             ("floor_kind", Value::Text(kind.get_name().into())),
+            (
+                "floor_record",
+                Value::Text(floor.record.as_ref().map_or("", |_| RECORD_RESOURCE).into()),
+            ),
             ("floor_seed", Value::Integer(a.seed.into())),
             ("floor_scale", Value::Real(a.scale)),
-            ("duration_s", Value::Real(a.duration)),
+            ("duration_s", Value::Real(floor.duration_s)),
             ("floor_dt_s", Value::Real(a.dt)),
             ("temperature_c", Value::Real(a.temperature)),
             ("mass_kg", Value::Real(sus.payload.mass_kg)),
@@ -235,8 +274,8 @@ fn config_parameter(config: &str) -> Result<String> {
     Ok(path.display().to_string())
 }
 
-/// Writes the archive; returns the number of legs.
-pub fn write_ssp(a: &SspArgs, scratch: &Path) -> Result<usize> {
+/// Checks what the archive cannot carry.
+fn check(a: &SspArgs) -> Result<()> {
     if a.control == Control::CentralSkyhook {
         bail!(
             "the SSP covers the decentralized laws (off, on, skyhook, smc): centralized Skyhook would need a controller FMU between the plant and the legs, which a Jacobi master (libcosim, FMPy) would delay by a second communication step (see the README)"
@@ -246,35 +285,46 @@ pub fn write_ssp(a: &SspArgs, scratch: &Path) -> Result<usize> {
         a.duration >= 1.0 && a.dt > 0.0 && a.dt <= 0.05,
         "--duration must be at least 1 s and --dt in (0, 0.05] s"
     );
+    Ok(())
+}
+
+/// Both FMUs packaged (uncompressed, the archive deflates them) into `scratch`, read back.
+fn packaged_fmus(scratch: &Path, record: Option<&[u8]>) -> Result<[Vec<u8>; 2]> {
+    let stored = zip::CompressionMethod::Stored;
+    let plant_fmu = scratch.join("SuspensionPlant.fmu");
+    let plant_binary = library_next_to_exe("libsuspensionplant.so", "mrsim-plant-fmu-cdylib")?;
+    write_fmu(&plant_fmu, &plant_binary, &plant_contents(record), stored)?;
+    let leg_fmu = scratch.join("MRDamperLeg.fmu");
+    write_fmu(&leg_fmu, &crate::cli::fmu::default_binary()?, &leg_contents(), stored)?;
+    let read = |p: &Path| std::fs::read(p).with_context(|| format!("cannot read {}", p.display()));
+    Ok([read(&plant_fmu)?, read(&leg_fmu)?])
+}
+
+/// Writes the archive; returns the number of legs and the experiment's duration [s].
+pub fn write_ssp(a: &SspArgs, scratch: &Path) -> Result<(usize, f64)> {
+    check(a)?;
     let config = config_parameter(&a.config)?;
     let scenario = Scenario::new(&config, a.control)?.with_temperature(a.temperature)?;
     let legs = scenario.suspension.dampers.len();
     ensure!(legs <= MAX_LEGS, "{}: {legs} legs, the plant FMU takes at most {MAX_LEGS}", a.config);
-    let stored = zip::CompressionMethod::Stored;
-    let plant_fmu = scratch.join("SuspensionPlant.fmu");
-    write_fmu(
-        &plant_fmu,
-        &library_next_to_exe("libsuspensionplant.so", "mrsim-plant-fmu-cdylib")?,
-        &plant_contents(),
-        stored,
-    )?;
-    let leg_fmu = scratch.join("MRDamperLeg.fmu");
-    write_fmu(&leg_fmu, &crate::cli::fmu::default_binary()?, &leg_contents(), stored)?;
-    let read = |p: &Path| std::fs::read(p).with_context(|| format!("cannot read {}", p.display()));
+    let floor = archive_floor(a)?;
+    let [plant_fmu, leg_fmu] = packaged_fmus(scratch, floor.record.as_deref())?;
+    let name = &scenario.suspension.name;
     let mut files: Vec<(String, Vec<u8>)> = vec![
         (
             "SystemStructure.ssd".into(),
-            system_structure(&scenario.suspension.name, legs, a.duration, a.dt).into_bytes(),
+            system_structure(name, legs, floor.duration_s, a.dt).into_bytes(),
         ),
-        ("resources/SuspensionPlant.fmu".into(), read(&plant_fmu)?),
-        ("resources/MRDamperLeg.fmu".into(), read(&leg_fmu)?),
-        ("resources/plant.ssv".into(), plant_parameters(a, &config, &scenario).into_bytes()),
+        ("resources/SuspensionPlant.fmu".into(), plant_fmu),
+        ("resources/MRDamperLeg.fmu".into(), leg_fmu),
+        (
+            "resources/plant.ssv".into(),
+            plant_parameters(a, &config, &scenario, &floor).into_bytes(),
+        ),
     ];
     for i in 0..legs {
-        files.push((
-            format!("resources/leg{}.ssv", i + 1),
-            leg_parameters(a, &scenario, i).into_bytes(),
-        ));
+        let ssv = leg_parameters(a, &scenario, i).into_bytes();
+        files.push((format!("resources/leg{}.ssv", i + 1), ssv));
     }
     let files: Vec<(String, &[u8])> =
         files.iter().map(|(n, b)| (n.clone(), b.as_slice())).collect();
@@ -285,17 +335,16 @@ pub fn write_ssp(a: &SspArgs, scratch: &Path) -> Result<usize> {
     write_zip(&partial, &files, zip::CompressionMethod::Deflated)?;
     std::fs::rename(&partial, &a.out)
         .with_context(|| format!("cannot move {} into place", partial.display()))?;
-    Ok(legs)
+    Ok((legs, floor.duration_s))
 }
 
 /// Runs `mrsim ssp`.
 pub fn run(a: &SspArgs) -> Result<()> {
     let scratch = crate::cli::fmu::Scratch::new()?;
-    let legs = write_ssp(a, scratch.dir())?;
+    let (legs, duration) = write_ssp(a, scratch.dir())?;
     say!(
-        "wrote {} (SSP 1.0: SuspensionPlant + {legs} MRDamperLeg components, {} s at {} s, {:?})",
+        "wrote {} (SSP 1.0: SuspensionPlant + {legs} MRDamperLeg components, {duration} s at {} s, {:?})",
         a.out.display(),
-        a.duration,
         a.dt,
         a.control
     );
