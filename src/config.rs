@@ -31,7 +31,7 @@ impl PayloadArgs {
         }
         let mass = self.mass.unwrap_or(sus.payload.mass_kg);
         anyhow::ensure!(mass.is_finite() && mass > 0.0, "--mass must be positive, got {mass}");
-        let fraction = self.cg_fraction.unwrap_or(sus.payload.cg_m[2] / sus.payload_size_m[2]);
+        let fraction = self.cg_fraction.unwrap_or(sus.cg_fraction());
         anyhow::ensure!(
             (0.0..=1.0).contains(&fraction),
             "--cg-fraction must be between 0 and 1, got {fraction}"

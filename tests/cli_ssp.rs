@@ -55,12 +55,12 @@ fn run_in(tool: &str, ssp: &Path, out: &Path, steps: usize) -> String {
 /// The metrics `mrsim metrics` computes from a tool's response CSV, with the bands centred where
 /// `mrsim run` centred them.
 fn metrics_of(csv: &Path, run: &serde_json::Value) -> serde_json::Value {
-    let freqs: Vec<String> = run["mode_frequencies_hz"]
-        .as_object()
-        .expect("mode frequencies by name")
-        .values()
-        .map(|v| format!("{:?}", v.as_f64().unwrap()))
-        .collect();
+    // In the order `--mode-frequencies` takes them.
+    let freqs: Vec<String> =
+        ["rocking1_x", "rocking1_y", "rocking2_x", "rocking2_y", "vertical", "yaw"]
+            .iter()
+            .map(|n| format!("{:?}", run["mode_frequencies_hz"][n].as_f64().expect(n)))
+            .collect();
     let json = csv.with_extension("json");
     ok(&mrsim(&[
         "metrics",
@@ -121,6 +121,18 @@ fn the_archive_is_valid_ssp_with_every_leg_connected() {
     std::io::Read::read_to_string(&mut zip.by_name("resources/leg6.ssv").unwrap(), &mut ssv)
         .unwrap();
     assert!(ssv.contains(r#"name="control_mode"><ssv:Integer value="4"/>"#), "{ssv}");
+    // FMPy cannot set the plant's `config` String: its script refuses rather than quietly run
+    // the Pyramid.
+    let script = root().join("scripts/ssp/fmpy_run.py");
+    let out = Command::new(python())
+        .arg(script)
+        .arg(&hexapod)
+        .arg(scratch("ssp", "hexapod_fmpy.csv"))
+        .arg("10")
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && text.contains("plant.config = 'hexapod'"), "{text}");
 }
 
 /// Centralized Skyhook is refused with the reason, and a bad configuration is named.

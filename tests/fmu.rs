@@ -45,7 +45,7 @@ fn run_python(args: &[&std::ffi::OsStr], what: &str) -> String {
 }
 
 fn config(mode: i32) -> LegConfig {
-    let mode = fmu::variables::default_control_mode(mode).expect("an enumeration value");
+    let mode = fmu::variables::default_control_mode(mode).expect("a control_mode value");
     LegConfig {
         dataset: DamperDataSet::builtin("gse").unwrap(),
         q_star_m: -0.0762,

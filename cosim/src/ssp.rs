@@ -132,54 +132,67 @@ fn parse(
     ssd: &str,
     files: &mut zip::ZipArchive<std::fs::File>,
 ) -> std::result::Result<SystemStructure, String> {
-    {
-        let doc =
-            roxmltree::Document::parse(ssd).map_err(|e| format!("SystemStructure.ssd: {e}"))?;
-        let system = doc
-            .descendants()
-            .find(|n| n.has_tag_name("System"))
-            .ok_or("SystemStructure.ssd has no <ssd:System>")?;
-        let mut components = Vec::new();
-        for c in system.descendants().filter(|n| n.has_tag_name("Component")) {
-            let mut parameters = Vec::new();
-            for b in c.descendants().filter(|n| n.has_tag_name("ParameterBinding")) {
-                let source = attribute(b, "source")?;
-                let text = read_text(files, source)?;
-                parameters.extend(parameter_set(&text).map_err(|e| format!("{source}: {e}"))?);
-            }
-            components.push(Component {
-                name: attribute(c, "name")?.into(),
-                source: attribute(c, "source")?.into(),
-                parameters,
-            });
+    let doc = roxmltree::Document::parse(ssd).map_err(|e| format!("SystemStructure.ssd: {e}"))?;
+    let system = doc
+        .descendants()
+        .find(|n| n.has_tag_name("System"))
+        .ok_or("SystemStructure.ssd has no <ssd:System>")?;
+    let experiment = doc.descendants().find(|n| n.has_tag_name("DefaultExperiment"));
+    let step = doc.descendants().find(|n| n.has_tag_name("FixedStepAlgorithm"));
+    let number = |n: Option<roxmltree::Node>, a: &str| -> std::result::Result<f64, String> {
+        let node = n.ok_or(format!("SystemStructure.ssd gives no `{a}`"))?;
+        let text = attribute(node, a)?;
+        match text.parse::<f64>() {
+            Ok(x) if x.is_finite() => Ok(x),
+            _ => Err(format!("`{a}` = `{text}` is not a finite number")),
         }
-        let connections = system
-            .descendants()
-            .filter(|n| n.has_tag_name("Connection"))
-            .map(|c| {
-                let end = |e: &str, k: &str| -> std::result::Result<_, String> {
-                    Ok((attribute(c, e)?.to_string(), attribute(c, k)?.to_string()))
-                };
-                Ok(Connection {
-                    from: end("startElement", "startConnector")?,
-                    to: end("endElement", "endConnector")?,
-                })
-            })
-            .collect::<std::result::Result<_, String>>()?;
-        let experiment = doc.descendants().find(|n| n.has_tag_name("DefaultExperiment"));
-        let number = |n: Option<roxmltree::Node>, a: &str| -> std::result::Result<f64, String> {
-            let node = n.ok_or(format!("SystemStructure.ssd gives no `{a}`"))?;
-            attribute(node, a)?.parse().map_err(|e| format!("`{a}`: {e}"))
-        };
-        let step = doc.descendants().find(|n| n.has_tag_name("FixedStepAlgorithm"));
-        Ok(SystemStructure {
-            name: attribute(system, "name")?.into(),
-            components,
-            connections,
-            stop_time_s: number(experiment, "stopTime")?,
-            step_s: number(step, "baseStepSize")?,
-        })
+    };
+    Ok(SystemStructure {
+        name: attribute(system, "name")?.into(),
+        components: components(system, files)?,
+        connections: connections(system)?,
+        stop_time_s: number(experiment, "stopTime")?,
+        step_s: number(step, "baseStepSize")?,
+    })
+}
+
+/// The system's components with the parameters of their bindings.
+fn components(
+    system: roxmltree::Node,
+    files: &mut zip::ZipArchive<std::fs::File>,
+) -> std::result::Result<Vec<Component>, String> {
+    let mut components = Vec::new();
+    for c in system.descendants().filter(|n| n.has_tag_name("Component")) {
+        let mut parameters = Vec::new();
+        for b in c.descendants().filter(|n| n.has_tag_name("ParameterBinding")) {
+            let source = attribute(b, "source")?;
+            let text = read_text(files, source)?;
+            parameters.extend(parameter_set(&text).map_err(|e| format!("{source}: {e}"))?);
+        }
+        components.push(Component {
+            name: attribute(c, "name")?.into(),
+            source: attribute(c, "source")?.into(),
+            parameters,
+        });
     }
+    Ok(components)
+}
+
+/// The system's connections, in document order.
+fn connections(system: roxmltree::Node) -> std::result::Result<Vec<Connection>, String> {
+    system
+        .descendants()
+        .filter(|n| n.has_tag_name("Connection"))
+        .map(|c| {
+            let end = |e: &str, k: &str| -> std::result::Result<_, String> {
+                Ok((attribute(c, e)?.to_string(), attribute(c, k)?.to_string()))
+            };
+            Ok(Connection {
+                from: end("startElement", "startConnector")?,
+                to: end("endElement", "endConnector")?,
+            })
+        })
+        .collect()
 }
 
 /// The text file `name` of the archive.
@@ -461,22 +474,25 @@ fn plant_parameter<'a>(plant: &'a Component, name: &str) -> Option<&'a Parameter
     plant.parameters.iter().rev().find(|(n, _)| n == name).map(|(_, v)| v)
 }
 
-/// The configuration the component `plant` runs (its parameters over the plant FMU's defaults),
-/// whose modes centre table 5.1's bands.
+/// The configuration the component `plant` runs, from its parameter set (`config` and
+/// `temperature_c` required; `mass_kg`, `cg_fraction` where set), whose modes centre table
+/// 5.1's bands.
 fn plant_suspension(plant: &Component) -> Result<crate::Scenario> {
-    let real = |name: &str, default: f64| match plant_parameter(plant, name) {
-        Some(ParameterValue::Real(v)) => *v,
-        _ => default,
+    let missing =
+        |name: &str| CoSimError::Options(format!("the plant's parameter set gives no `{name}`"));
+    let real = |name: &str| match plant_parameter(plant, name) {
+        Some(ParameterValue::Real(v)) => Some(*v),
+        _ => None,
     };
-    let config = match plant_parameter(plant, "config") {
-        Some(ParameterValue::Text(c)) => c.as_str(),
-        _ => "pyramid",
+    let Some(ParameterValue::Text(config)) = plant_parameter(plant, "config") else {
+        return Err(missing("config"));
     };
+    let temperature_c = real("temperature_c").ok_or_else(|| missing("temperature_c"))?;
     crate::configurations::plant_scenario(
         config,
-        real("temperature_c", models::leg::defaults::TEMPERATURE_C),
-        real("mass_kg", 544.0),
-        real("cg_fraction", 1.0 / 3.0),
+        temperature_c,
+        real("mass_kg"),
+        real("cg_fraction"),
     )
 }
 
@@ -491,13 +507,17 @@ pub fn run_archive(path: &Path) -> Result<SspOutcome> {
     })?;
     let freqs = crate::run::band_centres(&plant_suspension(plant)?.suspension)?;
     let (step_s, stop) = (system.step_s, system.stop_time_s);
-    if !(step_s > 0.0 && stop >= step_s) {
+    let steps = (stop / step_s).round();
+    // A whole number of steps (no silent rounding), and a bound on the recorded series' memory.
+    if !(step_s > 0.0 && (1.0..=1e8).contains(&steps))
+        || (steps * step_s - stop).abs() > 1e-9 * stop.max(1.0)
+    {
         return Err(ssp_error(
             path,
-            format!("step {step_s} s and stop time {stop} s give no step"),
+            format!("stop time {stop} s is not a whole number (1 to 1e8) of {step_s} s steps"),
         ));
     }
-    let steps = (stop / step_s).round() as usize;
+    let steps = steps as usize;
     let mut run = archive.instantiate()?;
     let record = record_corner(&mut run, steps)?;
     Ok(SspOutcome {

@@ -1,4 +1,4 @@
-//! An FMU's interface as one table — variables, units, enumerations, log categories — from which
+//! An FMU's interface as one table — variables, units, log categories — from which
 //! `modelDescription.xml`, the GUID and the documentation's variable table are all derived.
 
 use quick_xml::Writer;
@@ -32,13 +32,6 @@ pub enum Kind {
         start: Option<i32>,
         /// Smallest and largest allowed value (`min`, `max`).
         range: Option<(i32, i32)>,
-    },
-    /// An item of one of the interface's enumerations.
-    Enumeration {
-        /// The enumeration's type name in `TypeDefinitions`.
-        declared_type: &'static str,
-        /// Start value.
-        start: i32,
     },
     /// A string.
     String {
@@ -77,15 +70,6 @@ impl Variable {
     }
 }
 
-/// An enumeration type: its name and items (name, value, description).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Enumeration {
-    /// Type name.
-    pub name: &'static str,
-    /// Items: name, value, description.
-    pub items: &'static [(&'static str, i32, &'static str)],
-}
-
 /// A unit definition: name and SI base-unit exponents (kg, m, s, A, K, rad) plus offset.
 pub type Unit = (&'static str, [i32; 6], f64);
 
@@ -100,8 +84,6 @@ pub struct Interface {
     pub generation_tool: &'static str,
     /// Unit definitions.
     pub units: &'static [Unit],
-    /// Enumeration types.
-    pub enumerations: &'static [Enumeration],
     /// Log categories (FMI 2.0, 2.2.4): name, description.
     pub log_categories: &'static [(&'static str, &'static str)],
     /// Default experiment: start, stop, step [s].
@@ -120,15 +102,15 @@ pub const LOG_CATEGORIES: [(&str, &str); 3] = [
 ];
 
 impl Interface {
-    /// The interface of `variables` with its identifier, descriptions, units, enumerations and
-    /// default experiment (start, stop, step [s]); every FMU of ours logs [`LOG_CATEGORIES`].
+    /// The interface of `variables` with its identifier, descriptions, units and default
+    /// experiment (start, stop, step [s]); every FMU of ours logs [`LOG_CATEGORIES`]. No FMI
+    /// Enumerations: libcosim drops Enumeration variables, so integers carry their values.
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         identifier: &'static str,
         description: &'static str,
         generation_tool: &'static str,
         units: &'static [Unit],
-        enumerations: &'static [Enumeration],
         default_experiment: [f64; 3],
         variables: Vec<Variable>,
     ) -> Self {
@@ -145,7 +127,6 @@ impl Interface {
             description,
             generation_tool,
             units,
-            enumerations,
             log_categories: &LOG_CATEGORIES,
             default_experiment,
             variables,
@@ -170,11 +151,6 @@ impl Interface {
         for v in &self.variables {
             canonical.push_str(&format!("|{}:{}:{:?}:{:?}", v.name, v.vr, v.causality, v.kind));
         }
-        for e in self.enumerations {
-            for (n, value, _) in e.items {
-                canonical.push_str(&format!("|{} {n}={value}", e.name));
-            }
-        }
         let namespace = uuid::Uuid::NAMESPACE_URL;
         format!("{{{}}}", uuid::Uuid::new_v5(&namespace, canonical.as_bytes()))
     }
@@ -196,9 +172,6 @@ impl Interface {
                 }
                 Kind::Integer { start, .. } => {
                     ("Integer".into(), "", start.map(|s| s.to_string()).unwrap_or_default())
-                }
-                Kind::Enumeration { declared_type, start } => {
-                    (format!("Enumeration {declared_type}"), "", start.to_string())
                 }
                 Kind::String { start } => ("String".into(), "", start.to_string()),
             };
@@ -227,7 +200,6 @@ impl Interface {
             .write_inner_content(|w| {
                 self.write_co_simulation(w)?;
                 self.write_unit_definitions(w)?;
-                self.write_type_definitions(w)?;
                 self.write_log_categories(w)?;
                 self.write_default_experiment(w)?;
                 self.write_model_variables(w)?;
@@ -274,37 +246,6 @@ impl Interface {
                         Ok(())
                     },
                 )?;
-            }
-            Ok(())
-        })?;
-        Ok(())
-    }
-
-    /// The `TypeDefinitions` element: one `SimpleType` per enumeration.
-    fn write_type_definitions(&self, w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-        if self.enumerations.is_empty() {
-            return Ok(());
-        }
-        w.create_element("TypeDefinitions").write_inner_content(|w| {
-            for e in self.enumerations {
-                w.create_element("SimpleType")
-                    .with_attribute(("name", e.name))
-                    .write_inner_content(|w| {
-                        w.create_element("Enumeration").write_inner_content(|w| {
-                            for (name, value, desc) in e.items {
-                                let value = value.to_string();
-                                w.create_element("Item")
-                                    .with_attributes([
-                                        ("name", *name),
-                                        ("value", value.as_str()),
-                                        ("description", *desc),
-                                    ])
-                                    .write_empty()?;
-                            }
-                            Ok(())
-                        })?;
-                        Ok(())
-                    })?;
             }
             Ok(())
         })?;
@@ -437,12 +378,6 @@ fn write_variable_type(w: &mut Writer<Vec<u8>>, kind: &Kind) -> io::Result<()> {
                 a.push(("start", s.as_str()));
             }
             w.create_element("Integer").with_attributes(a).write_empty()?;
-        }
-        Kind::Enumeration { declared_type, start } => {
-            let s = start.to_string();
-            w.create_element("Enumeration")
-                .with_attributes([("declaredType", *declared_type), ("start", s.as_str())])
-                .write_empty()?;
         }
         Kind::String { start } => {
             w.create_element("String").with_attribute(("start", *start)).write_empty()?;

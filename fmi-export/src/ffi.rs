@@ -420,7 +420,7 @@ pub unsafe fn fmi2SetReal<M: Slave>(
     }
 }
 
-/// fmi2GetInteger (the control-mode enumeration).
+/// fmi2GetInteger.
 pub unsafe fn fmi2GetInteger<M: Slave>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -441,7 +441,7 @@ pub unsafe fn fmi2GetInteger<M: Slave>(
     }
 }
 
-/// fmi2SetInteger (the control-mode enumeration).
+/// fmi2SetInteger.
 pub unsafe fn fmi2SetInteger<M: Slave>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -495,7 +495,7 @@ pub unsafe fn fmi2SetBoolean<M: Slave>(
     }
 }
 
-/// fmi2GetString (the data set); the strings stay valid until the next call.
+/// fmi2GetString; the strings stay valid until the next call.
 pub unsafe fn fmi2GetString<M: Slave>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
@@ -522,7 +522,7 @@ pub unsafe fn fmi2GetString<M: Slave>(
     }
 }
 
-/// fmi2SetString (the data set).
+/// fmi2SetString.
 pub unsafe fn fmi2SetString<M: Slave>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,

@@ -16,7 +16,7 @@ pub mod ffi;
 pub mod lifecycle;
 pub mod slave;
 
-pub use description::{Causality, Enumeration, Interface, Kind, Variable};
+pub use description::{Causality, Interface, Kind, Variable};
 pub use error::{FmiError, Severity, resource_path};
 pub use lifecycle::{Call, Phase};
 pub use slave::Slave;
@@ -126,7 +126,7 @@ macro_rules! export_fmi2 {
             unsafe { $crate::ffi::fmi2SetReal::<M>(c, vr, n, value) }
         }
 
-        /// fmi2GetInteger (the control-mode enumeration).
+        /// fmi2GetInteger.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Integer) -> fmi2Status {
             // SAFETY: forwarded unchanged: the importer's FMI 2.0 contract for this call is
@@ -134,7 +134,7 @@ macro_rules! export_fmi2 {
             unsafe { $crate::ffi::fmi2GetInteger::<M>(c, vr, n, value) }
         }
 
-        /// fmi2SetInteger (the control-mode enumeration).
+        /// fmi2SetInteger.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Integer) -> fmi2Status {
             // SAFETY: forwarded unchanged: the importer's FMI 2.0 contract for this call is
@@ -158,7 +158,7 @@ macro_rules! export_fmi2 {
             unsafe { $crate::ffi::fmi2SetBoolean::<M>(c, _vr, n, _value) }
         }
 
-        /// fmi2GetString (the data set); the strings stay valid until the next call.
+        /// fmi2GetString; the strings stay valid until the next call.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2String) -> fmi2Status {
             // SAFETY: forwarded unchanged: the importer's FMI 2.0 contract for this call is
@@ -166,7 +166,7 @@ macro_rules! export_fmi2 {
             unsafe { $crate::ffi::fmi2GetString::<M>(c, vr, n, value) }
         }
 
-        /// fmi2SetString (the data set).
+        /// fmi2SetString.
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2String) -> fmi2Status {
             // SAFETY: forwarded unchanged: the importer's FMI 2.0 contract for this call is

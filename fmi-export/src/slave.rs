@@ -36,8 +36,9 @@ pub trait Slave: Sized {
     fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError>;
     /// fmi2SetReal of one variable.
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), FmiError>;
-    /// fmi2GetInteger of one variable.
-    fn get_integer(&self, vr: u32) -> Result<i32, FmiError>;
+    /// fmi2GetInteger of one variable (`&mut`: an output read during initialization may build
+    /// the model from the parameters so far).
+    fn get_integer(&mut self, vr: u32) -> Result<i32, FmiError>;
     /// fmi2SetInteger of one variable.
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError>;
     /// fmi2GetString of one variable.

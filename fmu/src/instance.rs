@@ -80,9 +80,7 @@ impl Parameters {
                 }
                 Kind::Integer { start: Some(start), .. } => p.control_mode = start,
                 Kind::String { start } => p.dataset = start.into(),
-                Kind::Real { start: None, .. }
-                | Kind::Integer { start: None, .. }
-                | Kind::Enumeration { .. } => {}
+                Kind::Real { start: None, .. } | Kind::Integer { start: None, .. } => {}
             }
         }
         p
@@ -365,7 +363,7 @@ impl Instance {
     pub fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError> {
         if vr != vr::CONTROL_MODE {
             return Err(FmiError::error(format!(
-                "fmi2SetInteger: no Integer or Enumeration variable has value reference {vr}"
+                "fmi2SetInteger: no Integer variable has value reference {vr}"
             )));
         }
         self.require(Call::SetParameter, || "setting parameter `control_mode`".into())?;
@@ -382,7 +380,7 @@ impl Instance {
             Ok(self.parameters.control_mode)
         } else {
             Err(FmiError::error(format!(
-                "fmi2GetInteger: no Integer or Enumeration variable has value reference {vr}"
+                "fmi2GetInteger: no Integer variable has value reference {vr}"
             )))
         }
     }
@@ -543,7 +541,7 @@ impl Slave for Instance {
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), FmiError> {
         Instance::set_real(self, vr, value)
     }
-    fn get_integer(&self, vr: u32) -> Result<i32, FmiError> {
+    fn get_integer(&mut self, vr: u32) -> Result<i32, FmiError> {
         Instance::get_integer(self, vr)
     }
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError> {

@@ -99,7 +99,6 @@ pub fn interface() -> &'static Interface {
             "MR damper (lumped model 2.16/4.22, current-quadratic 4.52, temperature tables) with its decentralized leg controller and coil lag (4.42), after Semi-Active Six Degree of Freedom Vibration Control",
             concat!("mrsim-fmu ", env!("CARGO_PKG_VERSION")),
             &UNITS,
-            &[],
             [0.0, 1.0, 0.001],
             build(),
         )

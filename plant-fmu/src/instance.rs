@@ -220,16 +220,14 @@ impl Slave for Instance {
         Ok(())
     }
 
-    fn get_integer(&self, vr: u32) -> Result<i32, FmiError> {
+    fn get_integer(&mut self, vr: u32) -> Result<i32, FmiError> {
         self.require(Call::Get, || "fmi2GetInteger".into())?;
         let v = variable(vr, |k| matches!(k, Kind::Integer { .. }))?;
         if v.causality == Causality::Parameter {
             return Ok(self.parameters.integer(vr));
         }
-        let sim = self.sim.as_ref().ok_or_else(|| {
-            FmiError::error(format!("`{}` is not available before initialization ends", v.name))
-        })?;
-        Ok(sim.integer_output(vr).expect("every Integer output is listed"))
+        // Like the Real outputs, read during initialization they build the plant.
+        Ok(self.simulation()?.integer_output(vr).expect("every Integer output is listed"))
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError> {
@@ -277,22 +275,14 @@ impl Slave for Instance {
         })
     }
 
-    /// Rebuilds the plant from the snapshot's parameters and replays its steps.
+    /// Checks the snapshot (a deserialized one may come from anywhere), rebuilds the plant from
+    /// its parameters and replays its steps.
     fn restore(&mut self, s: &Snapshot) -> Result<(), FmiError> {
         self.require(Call::SetFmuState, || "fmi2SetFMUstate".into())?;
-        let forces: [f64; MAX_LEGS] =
-            s.forces.as_slice().try_into().map_err(|_| {
-                FmiError::error("fmi2SetFMUstate: the state has the wrong leg count")
-            })?;
+        let forces = s.check()?;
         let sim = match s.built {
             false => None,
-            true => {
-                let mut sim = Simulation::new(&s.parameters, self.resources.as_ref())?;
-                for step in &s.steps {
-                    sim.step(&step.forces, step.h)?;
-                }
-                Some(sim)
-            }
+            true => Some(s.replay(self.resources.as_ref())?),
         };
         (self.parameters, self.forces, self.sim) = (s.parameters.clone(), forces, sim);
         (self.phase, self.time, self.start_time) = (s.phase, s.time, s.start_time);
@@ -308,6 +298,46 @@ impl Slave for Instance {
         serde_json::from_slice(bytes).map_err(|e| {
             FmiError::error(format!("fmi2DeSerializeFMUstate: not a state of this FMU: {e}"))
         })
+    }
+}
+
+impl Snapshot {
+    /// The inputs, after checking that the state is one this FMU could have issued: its
+    /// parameters, a plant wherever its phase needs one, steps that chain from the start time
+    /// to its time.
+    fn check(&self) -> Result<[f64; MAX_LEGS], FmiError> {
+        let bad =
+            |why: &str| FmiError::error(format!("fmi2SetFMUstate: not a state of this FMU: {why}"));
+        if !Parameters::start().same_variables(&self.parameters) {
+            return Err(bad("its parameters are another FMU's"));
+        }
+        let needs_plant = matches!(self.phase, Phase::StepComplete | Phase::Terminated);
+        if (needs_plant || !self.steps.is_empty()) && !self.built {
+            return Err(bad("its phase or steps need a plant it does not have"));
+        }
+        let mut t = self.start_time;
+        for step in &self.steps {
+            check_step(t, t, step.h).map_err(|e| bad(&e.message))?;
+            t += step.h;
+        }
+        if (t - self.time).abs() > 1e-9 * (1.0 + t.abs()) {
+            return Err(bad("its steps do not end at its time"));
+        }
+        self.forces.as_slice().try_into().map_err(|_| bad("it has the wrong number of legs"))
+    }
+
+    /// The plant of the snapshot's parameters after its steps.
+    fn replay(&self, resources: Option<&PathBuf>) -> Result<Simulation, FmiError> {
+        let mut sim = Simulation::new(&self.parameters, resources)?;
+        for step in &self.steps {
+            if step.forces.len() != sim.leg_count() {
+                return Err(FmiError::error(
+                    "fmi2SetFMUstate: not a state of this FMU: a step has the wrong number of forces",
+                ));
+            }
+            sim.step(&step.forces, step.h)?;
+        }
+        Ok(sim)
     }
 }
 

@@ -4,7 +4,7 @@
 use crate::variables::interface;
 use fmi_export::{Causality, Kind};
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 /// The parameters of an instance.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -12,13 +12,19 @@ pub struct Parameters {
     reals: BTreeMap<u32, f64>,
     integers: BTreeMap<u32, i32>,
     strings: BTreeMap<u32, String>,
+    /// The parameters the importer set (the payload applies only where given).
+    given: BTreeSet<u32>,
 }
 
 impl Parameters {
     /// The start values of the model description.
     pub fn start() -> Self {
-        let mut p =
-            Self { reals: BTreeMap::new(), integers: BTreeMap::new(), strings: BTreeMap::new() };
+        let mut p = Self {
+            reals: BTreeMap::new(),
+            integers: BTreeMap::new(),
+            strings: BTreeMap::new(),
+            given: BTreeSet::new(),
+        };
         for v in interface().variables.iter().filter(|v| v.causality == Causality::Parameter) {
             match v.kind {
                 Kind::Real { start: Some(s), .. } => {
@@ -30,9 +36,7 @@ impl Parameters {
                 Kind::String { start } => {
                     p.strings.insert(v.vr, start.into());
                 }
-                Kind::Real { start: None, .. }
-                | Kind::Integer { start: None, .. }
-                | Kind::Enumeration { .. } => {}
+                Kind::Real { start: None, .. } | Kind::Integer { start: None, .. } => {}
             }
         }
         p
@@ -53,18 +57,41 @@ impl Parameters {
         &self.strings[&vr]
     }
 
-    /// Mutable access to the Real parameter `vr`, if it is one.
+    /// The Real parameter `vr` if the importer set it.
+    pub fn given_real(&self, vr: u32) -> Option<f64> {
+        self.given.contains(&vr).then(|| self.real(vr))
+    }
+
+    /// Mutable access to the Real parameter `vr`, if it is one; it counts as given.
     pub fn real_mut(&mut self, vr: u32) -> Option<&mut f64> {
-        self.reals.get_mut(&vr)
+        let v = self.reals.get_mut(&vr)?;
+        self.given.insert(vr);
+        Some(v)
     }
 
-    /// Mutable access to the Integer parameter `vr`, if it is one.
+    /// Mutable access to the Integer parameter `vr`, if it is one; it counts as given.
     pub fn integer_mut(&mut self, vr: u32) -> Option<&mut i32> {
-        self.integers.get_mut(&vr)
+        let v = self.integers.get_mut(&vr)?;
+        self.given.insert(vr);
+        Some(v)
     }
 
-    /// Mutable access to the String parameter `vr`, if it is one.
+    /// Mutable access to the String parameter `vr`, if it is one; it counts as given.
     pub fn string_mut(&mut self, vr: u32) -> Option<&mut String> {
-        self.strings.get_mut(&vr)
+        let v = self.strings.get_mut(&vr)?;
+        self.given.insert(vr);
+        Some(v)
+    }
+
+    /// Whether `other` holds the same parameters (a state of this FMU's interface).
+    pub fn same_variables(&self, other: &Self) -> bool {
+        self.reals.keys().eq(other.reals.keys())
+            && self.integers.keys().eq(other.integers.keys())
+            && self.strings.keys().eq(other.strings.keys())
+            && other.given.iter().all(|vr| {
+                self.reals.contains_key(vr)
+                    || self.integers.contains_key(vr)
+                    || self.strings.contains_key(vr)
+            })
     }
 }

@@ -29,6 +29,9 @@ pub struct Simulation {
     body: [f64; BODY_OUTPUTS.len()],
 }
 
+/// The most samples a floor may have: 2000 s at 1 ms (about 150 MB).
+const MAX_FLOOR_SAMPLES: f64 = 2e6;
+
 /// The configuration `spec` names: a built-in URDF under `resources/`, or an absolute path.
 fn configuration(spec: &str, resources: Option<&PathBuf>) -> Result<String, FmiError> {
     if Path::new(spec).is_absolute() {
@@ -56,8 +59,8 @@ fn scenario(p: &Parameters, resources: Option<&PathBuf>) -> Result<Scenario, Fmi
     let scenario = cosim::configurations::plant_scenario(
         &spec,
         p.real(vr::TEMPERATURE),
-        p.real(vr::MASS),
-        p.real(vr::CG_FRACTION),
+        p.given_real(vr::MASS),
+        p.given_real(vr::CG_FRACTION),
     )
     .map_err(|e| FmiError::error(format!("config `{spec}`: {e}")))?;
     let legs = scenario.suspension.dampers.len();
@@ -75,9 +78,17 @@ fn scenario(p: &Parameters, resources: Option<&PathBuf>) -> Result<Scenario, Fmi
 fn floor(p: &Parameters, resources: Option<&PathBuf>) -> Result<(FloorRecord, f64), FmiError> {
     let (duration, dt, scale) =
         (p.real(vr::DURATION), p.real(vr::FLOOR_DT), p.real(vr::FLOOR_SCALE));
-    if !(duration >= 1.0 && dt > 0.0 && dt <= 0.05 && scale > 0.0) {
+    if !(duration >= 1.0 && dt > 0.0 && dt <= 0.05 && scale > 0.0 && scale.is_finite()) {
         return Err(FmiError::error(format!(
             "duration_s = {duration} must be at least 1 s, floor_dt_s = {dt} in (0, 0.05] s and floor_scale = {scale} positive"
+        )));
+    }
+    // A bound on the floor's memory (nine series of f64): past it an importer's process would
+    // abort on allocation, which no error status could report.
+    if duration / dt > MAX_FLOOR_SAMPLES {
+        return Err(FmiError::error(format!(
+            "duration_s / floor_dt_s = {:.0} samples is more than the {MAX_FLOOR_SAMPLES:.0} a floor may have",
+            duration / dt
         )));
     }
     let (record, duration) = match p.string(vr::FLOOR_RECORD) {
@@ -87,7 +98,8 @@ fn floor(p: &Parameters, resources: Option<&PathBuf>) -> Result<(FloorRecord, f6
                 let names = cosim::sweep::FLOORS.map(|(n, _)| n).join(", ");
                 FmiError::error(format!("floor_kind `{name}` is none of {names}"))
             })?;
-            let seed = p.integer(vr::FLOOR_SEED) as u64;
+            let seed = u64::try_from(p.integer(vr::FLOOR_SEED))
+                .map_err(|_| FmiError::error("floor_seed must not be negative"))?;
             (synthesize(&kind.spectrum(), duration, dt, seed), duration)
         }
         file => {

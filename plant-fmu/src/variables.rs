@@ -46,7 +46,11 @@ pub const BODY_OUTPUTS: [(&str, &str, &str); 18] = [
     ("cabinet_x_m", "m", "cabinet frame origin displacement from equilibrium, world x"),
     ("cabinet_y_m", "m", "cabinet frame origin displacement from equilibrium, world y"),
     ("cabinet_z_m", "m", "cabinet frame origin displacement from equilibrium, world z"),
-    ("cabinet_roll_rad", "rad", "cabinet roll about world x (intrinsic x-y-z Euler angles)"),
+    (
+        "cabinet_roll_rad",
+        "rad",
+        "cabinet roll: the rotation is Rz(yaw) Ry(pitch) Rx(roll) in world axes",
+    ),
     ("cabinet_pitch_rad", "rad", "cabinet pitch about y"),
     ("cabinet_yaw_rad", "rad", "cabinet yaw about z"),
     (
@@ -136,7 +140,7 @@ fn parameters() -> Vec<Variable> {
             Parameter,
             "kg",
             Some(544.0),
-            "payload mass (5.5.2); applied only where it differs from the configuration's own",
+            "payload mass; unless set, the configuration's own (the start value is the Pyramid's, 5.5.2)",
         ),
         Variable::real(
             "cg_fraction",
@@ -144,7 +148,7 @@ fn parameters() -> Vec<Variable> {
             Parameter,
             "",
             Some(1.0 / 3.0),
-            "CG height as a fraction of the cabinet height (6.4); with mass_kg, the inertia follows from the dissertation's three variants",
+            "CG height as a fraction of the cabinet height (6.4); unless set, the configuration's own. A payload other than the configuration's takes its inertia from the dissertation's three variants (5.5.2, 6.4.1, 6.4.2; reconstructed between them)",
         ),
         Variable::real(
             "temperature_c",
@@ -276,7 +280,6 @@ pub fn interface() -> &'static Interface {
             "The cabinet suspension plant of Semi-Active Six Degree of Freedom Vibration Control: a URDF configuration as a Rapier multibody (or the small-angle model 4.41) on a synthesized floor, taking each leg's damper force and giving each leg the signals the MRDamperLeg FMU takes, and the table 5.1 top-corner response",
             concat!("mrsim-plant-fmu ", env!("CARGO_PKG_VERSION")),
             &UNITS,
-            &[],
             [0.0, 60.0, 0.001],
             variables,
         )

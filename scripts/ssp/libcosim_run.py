@@ -37,9 +37,10 @@ def samples(name):
 
 
 columns = [samples(n) for n in names]
+step = execution.status().current_time / steps / 1e9  # the archive's step [s], from libcosim's clock
 with open(out, "w", newline="") as f:
     w = csv.writer(f)
     w.writerow(["time_s", "acc_x_mps2", "acc_y_mps2", "acc_z_mps2", "rel_disp_x_m", "rel_disp_y_m", "rel_disp_z_m"])
     for k in range(steps):
-        w.writerow([repr((k + 1) * 1e-3)] + [repr(float(c[k])) for c in columns])
+        w.writerow([repr((k + 1) * step)] + [repr(float(c[k])) for c in columns])
 print(f"libcosim: {steps} steps in {wall:.2f} s wall")

@@ -212,7 +212,7 @@ pub fn cross_check(path: &Path) -> Result<usize> {
     let fmu = DamperFmu::load(path)?;
     let mut compared = 0;
     for (name, value, _) in variables::CONTROL_MODES {
-        let mode = variables::default_control_mode(value).expect("an enumeration value");
+        let mode = variables::default_control_mode(value).expect("a control_mode value");
         let config = LegConfig::with_defaults(mode)?;
         let params = LegParameters { control_mode: Some(value), ..Default::default() };
         let mut legs: [Box<dyn LegUnit>; 2] = [

@@ -32,8 +32,8 @@ pub struct SspArgs {
     /// Built-in floor disturbance the plant synthesizes.
     #[arg(long, value_enum, default_value = "colored-delivered")]
     pub kind: Kind,
-    /// Seed of the floor's random phases.
-    #[arg(long, default_value_t = 1)]
+    /// Seed of the floor's random phases (an FMI Integer: at most 2147483647).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(0..=i32::MAX as i64))]
     pub seed: u32,
     /// Duration of the experiment and of the synthesized floor [s].
     #[arg(long, default_value_t = 60.0, value_name = "S")]
@@ -178,6 +178,7 @@ fn leg_connectors() -> Vec<(String, &'static str, &'static str)> {
 /// `SystemStructure.ssd` for `legs` legs: the connections plant → legs first, then legs →
 /// plant (the order `mrsim run --ssp` evaluates them in).
 fn system_structure(name: &str, legs: usize, duration: f64, dt: f64) -> String {
+    let name = attr(name);
     let mut x = format!(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\" version=\"1.0\" name=\"{name}\" generationTool=\"mrsim {}\">\n  <ssd:System name=\"{name}\" description=\"cabinet suspension: the SuspensionPlant FMU and one MRDamperLeg FMU per damper\">\n    <ssd:Elements>\n",
         env!("CARGO_PKG_VERSION")
@@ -235,7 +236,7 @@ fn plant_parameters(
             ("floor_dt_s", Value::Real(a.dt)),
             ("temperature_c", Value::Real(a.temperature)),
             ("mass_kg", Value::Real(sus.payload.mass_kg)),
-            ("cg_fraction", Value::Real(sus.payload.cg_m[2] / sus.payload_size_m[2])),
+            ("cg_fraction", Value::Real(sus.cg_fraction())),
         ],
     )
 }
@@ -282,8 +283,13 @@ fn check(a: &SspArgs) -> Result<()> {
         );
     }
     ensure!(
-        a.duration >= 1.0 && a.dt > 0.0 && a.dt <= 0.05,
-        "--duration must be at least 1 s and --dt in (0, 0.05] s"
+        a.duration >= 1.0 && a.duration.is_finite() && a.dt > 0.0 && a.dt <= 0.05,
+        "--duration must be a finite number of seconds, at least 1, and --dt in (0, 0.05] s"
+    );
+    ensure!(
+        a.scale > 0.0 && a.scale.is_finite(),
+        "--scale must be a positive factor, got {}",
+        a.scale
     );
     Ok(())
 }

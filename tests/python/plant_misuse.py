@@ -61,7 +61,9 @@ def slave(name="plant", guid=None):
     return s
 
 
-def expect_error(name, fn, reason):
+def expect_error(name, fn, reason, instantiate=False):
+    """`fn` must return fmi2Error and log `reason`; fmpy raises a plain Exception instead when
+    fmi2Instantiate returns NULL, which counts only for `instantiate`."""
     logged.clear()
     try:
         fn()
@@ -69,8 +71,9 @@ def expect_error(name, fn, reason):
         said = any(reason in m for m in logged)
         check(f"{name} (logged: {logged[-1:] if logged else 'nothing'})", e.status == fmi2Error and said)
         return
-    except Exception as e:  # fmpy raises plain exceptions for instantiate failures
-        check(name + f" ({type(e).__name__})", True)
+    except Exception as e:
+        said = any(reason in m for m in logged)
+        check(f"{name} ({type(e).__name__}, logged: {logged[-1:]})", instantiate and said)
         return
     check(name + " (no error returned)", False)
 
@@ -97,7 +100,8 @@ def drive(s, k):
     return s.getReal(outputs)
 
 
-expect_error("instantiate with a wrong GUID fails", lambda: slave(guid="{00000000-0000-0000-0000-000000000000}"), "GUID")
+expect_error("instantiate with a wrong GUID fails", lambda: slave(guid="{00000000-0000-0000-0000-000000000000}"), "GUID",
+             instantiate=True)
 
 
 def misuse(name, fn, reason, prepare=lambda s: ready(s, "reference")):

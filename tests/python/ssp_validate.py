@@ -29,6 +29,8 @@ def validate(ssp):
             if not schema.validate(doc):
                 sys.exit(f"{name} is not valid SSP 1.0: {schema.error_log}")
             checked += 1
+    if checked < 2:
+        sys.exit(f"validate: only {checked} SSD/SSV files in {ssp}")
     print(f"validate: {checked} files valid against the SSP 1.0 schemas")
 
 

@@ -220,7 +220,7 @@ fn prepare(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result
     let control = factor::control(text(v(FactorName::Control))).expect("checked by the plan");
     let temperature = num(FactorName::TemperatureC);
     let mut sus = crate::configurations::suspension(config, temperature)?;
-    let file_fraction = sus.payload.cg_m[2] / sus.payload_size_m[2];
+    let file_fraction = sus.cg_fraction();
     let mass = number(v(FactorName::MassKg)).unwrap_or(sus.payload.mass_kg);
     let fraction = number(v(FactorName::CgFraction)).unwrap_or(file_fraction);
     let varied = number(v(FactorName::MassKg)).is_some()

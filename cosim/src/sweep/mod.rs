@@ -49,7 +49,7 @@ pub fn configuration_facts(name: &str) -> std::result::Result<ConfigurationFacts
     Ok(ConfigurationFacts {
         temperature_range_c,
         mass_kg: sus.payload.mass_kg,
-        cg_fraction: sus.payload.cg_m[2] / sus.payload_size_m[2],
+        cg_fraction: sus.cg_fraction(),
     })
 }
 

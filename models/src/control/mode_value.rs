@@ -1,10 +1,10 @@
-//! The leg control laws as the values of the leg FMU's `ControlMode` enumeration: the one
+//! The leg control laws as the values of the leg FMU's `control_mode` Integer: the one
 //! numbering the FMU and every importer of it (the co-simulation, the SSP parameter sets) share,
 //! as [`crate::leg::LegInputs::NAMES`] is the one list of its inputs.
 
 use super::{ControlMode, Skyhook, SlidingMode};
 
-/// The `control_mode` enumeration of the leg FMU: one value per leg control law.
+/// The values of the leg FMU's `control_mode` Integer: one per leg control law.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[repr(i32)]
 pub enum ControlModeValue {
@@ -21,11 +21,11 @@ pub enum ControlModeValue {
 }
 
 impl ControlModeValue {
-    /// Every value, in enumeration order.
+    /// Every value, in order.
     pub const ALL: [Self; 5] =
         [Self::Off, Self::PassiveOn, Self::Skyhook, Self::SlidingMode, Self::ForceCommand];
 
-    /// The enumeration item's name in the model description.
+    /// The law's name (in the variable's description and the documentation).
     pub const fn name(self) -> &'static str {
         match self {
             Self::Off => "off",
@@ -36,7 +36,7 @@ impl ControlModeValue {
         }
     }
 
-    /// The enumeration item's description in the model description.
+    /// The law's description in the documentation.
     pub const fn description(self) -> &'static str {
         match self {
             Self::Off => "Control Off: 0 A (5.4)",
@@ -60,7 +60,7 @@ impl ControlModeValue {
 impl TryFrom<i32> for ControlModeValue {
     type Error = i32;
 
-    /// The enumeration item of `value`, or `value` back when it is none.
+    /// The law of `value`, or `value` back when it is none.
     fn try_from(value: i32) -> Result<Self, i32> {
         Self::ALL.into_iter().find(|m| *m as i32 == value).ok_or(value)
     }
@@ -78,7 +78,7 @@ impl From<&ControlMode> for ControlModeValue {
     }
 }
 
-/// The control modes of the `control_mode` enumeration: (name, value, description), from
+/// The values of `control_mode`: (name, value, description), from
 /// [`ControlModeValue`].
 pub const CONTROL_MODES: [(&str, i32, &str); 5] = {
     const fn row(m: ControlModeValue) -> (&'static str, i32, &'static str) {
@@ -88,8 +88,8 @@ pub const CONTROL_MODES: [(&str, i32, &str); 5] = {
     [row(all[0]), row(all[1]), row(all[2]), row(all[3]), row(all[4])]
 };
 
-/// The leg control law of the `control_mode` enumeration value `value` with the gains at their
-/// default values (5.4); `None` for a value outside the enumeration.
+/// The leg control law of the `control_mode` value `value` with the gains at their
+/// default values (5.4); `None` for a value outside 1..=5.
 pub fn default_control_mode(value: i32) -> Option<ControlMode> {
     Some(match ControlModeValue::try_from(value).ok()? {
         ControlModeValue::Off => ControlMode::Off,
@@ -100,7 +100,7 @@ pub fn default_control_mode(value: i32) -> Option<ControlMode> {
     })
 }
 
-/// The `control_mode` enumeration value of a leg control law.
+/// The `control_mode` value of a leg control law.
 pub fn control_mode_value(mode: &ControlMode) -> i32 {
     ControlModeValue::from(mode) as i32
 }

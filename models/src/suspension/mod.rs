@@ -268,6 +268,11 @@ impl<D> Suspension<D> {
         self.payload.cg_m.coords
     }
 
+    /// The CG height as a fraction of the cabinet height (the payload variants of 6.4).
+    pub fn cg_fraction(&self) -> f64 {
+        self.payload.cg_m[2] / self.payload_size_m[2]
+    }
+
     /// The same suspension with another payload: mass [kg], CG height above the payload frame
     /// origin [m] and inertia diagonal about the CG [kg m²] (a scenario override, 6.4).
     pub fn with_payload(&self, mass_kg: f64, cg_height_m: f64, inertia_diag: [f64; 3]) -> Self

@@ -1,4 +1,5 @@
 //! `libsuspensionplant.so`: the SuspensionPlant FMU's binary, the FMI 2.0 C API generated over
-//! [`suspension_plant::instance::Instance`] (all its unsafe code is in `fmi_export::ffi`).
+//! [`suspension_plant::instance::Instance`]. The macro's wrappers forward each call unchanged to
+//! `fmi_export::ffi`, whose unsafe blocks check the pointers; each wrapper's own block says so.
 
 fmi_export::export_fmi2!(suspension_plant::instance::Instance);

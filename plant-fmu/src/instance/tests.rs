@@ -108,3 +108,36 @@ fn misuse_is_named() {
     assert!(e.message.contains("tripod") && e.message.contains("pyramid"), "{}", e.message);
     assert!(bad.set_integer(vr::FLOOR_SEED, -1).unwrap_err().message.contains("outside"));
 }
+
+/// fmi2DeSerializeFMUstate accepts bytes from anywhere: a state this FMU could not have issued
+/// (a plant missing for its phase, steps not ending at its time, a step of another leg count, a
+/// negative step) is refused with the reason, not replayed.
+#[test]
+fn a_forged_state_is_refused() {
+    let mut inst = ready("reference");
+    for k in 0..3 {
+        inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    let good = inst.snapshot().unwrap();
+    let json = String::from_utf8(Instance::serialize(&good)).unwrap();
+    let forged = [
+        json.replace("\"built\":true", "\"built\":false"),
+        json.replace("\"time\":0.003", "\"time\":0.5"),
+        json.replacen("\"forces\":[0.0,0.0,0.0,0.0]", "\"forces\":[0.0]", 1),
+        json.replacen("\"h\":0.001", "\"h\":-0.001", 1),
+    ];
+    let mut fresh = ready("reference");
+    for (k, text) in forged.iter().enumerate() {
+        assert_ne!(text, &json, "forgery {k} changed nothing");
+        let e = Instance::deserialize(text.as_bytes())
+            .and_then(|s| fresh.restore(&s))
+            .expect_err(&format!("forgery {k} was accepted"));
+        assert!(
+            e.message.contains("fmi2SetFMUstate") || e.message.contains("fmi2DoStep"),
+            "{k}: {}",
+            e.message
+        );
+    }
+    fresh.restore(&good).unwrap();
+    assert_eq!(fresh.time(), inst.time());
+}
