@@ -135,6 +135,7 @@ impl Interface {
     }
 
     /// The variable with value reference `vr`, if any.
+    #[inline]
     pub fn by_vr(&self, vr: u32) -> Option<&Variable> {
         self.index.get(vr as usize).copied().flatten().map(|i| &self.variables[i])
     }

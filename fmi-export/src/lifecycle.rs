@@ -49,6 +49,7 @@ impl Call {
     /// The phases each call is allowed in: the one table of the state machine (FMI 2.0, 4.2.4;
     /// Reference-FMUs' masks). fmi2Reset, fmi2FreeInstance and the state (de)serialization
     /// calls are allowed in every phase.
+    #[inline]
     pub const fn allowed(self) -> &'static [Phase] {
         use Phase::*;
         match self {
@@ -64,6 +65,7 @@ impl Call {
     }
 
     /// Checks that the call is allowed in `phase`; `what` names it in the error.
+    #[inline]
     pub fn require(self, phase: Phase, what: impl FnOnce() -> String) -> Result<(), FmiError> {
         let allowed = self.allowed();
         if allowed.contains(&phase) {
@@ -80,6 +82,7 @@ impl Call {
 /// Checks a communication step (FMI 2.0, fmi2DoStep): finite, positive in size, and starting
 /// where the last one ended at `now` (importers accumulate their clock in their own arithmetic,
 /// hence the round-off allowance).
+#[inline]
 pub fn check_step(now: f64, t: f64, h: f64) -> Result<(), FmiError> {
     if !(t.is_finite() && h.is_finite() && h > 0.0) {
         return Err(FmiError::error(format!(

@@ -15,20 +15,14 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Error, fmi2OK
 from fmpy.fmi1 import FMICallException
 
+from fmu_checks import Checks, leak_check, state_round_trip
+
 fmu_path = sys.argv[1]
 unzipdir = str(extract(fmu_path, tempfile.mkdtemp()))
 md = read_model_description(unzipdir)
 VR = {v.name: v.valueReference for v in md.modelVariables}
-failures = []
-checks = 0
-
-
-def check(name, ok):
-    global checks
-    checks += 1
-    print(("ok   " if ok else "FAIL ") + name)
-    if not ok:
-        failures.append(name)
+checks = Checks("misuse suite")
+check = checks.check
 
 
 def slave(name="leg", guid=None, unzip=unzipdir):
@@ -180,45 +174,15 @@ a.freeInstance()
 b.freeInstance()
 
 # State: save, continue, restore, continue again -> bit-identical; serialization too.
-s = ready(slave("state"))
-for k in range(100):
-    drive(s, k)
-state = s.getFMUstate()
-first = [drive(s, k) for k in range(100, 200)]
-s.setFMUstate(state)
-second = [drive(s, k) for k in range(100, 200)]
-check("restoring the FMU state reproduces the outputs bit for bit", first == second)
-blob = s.serializeFMUstate(state)
-s.freeFMUstate(state)
-restored = s.deSerializeFMUstate(blob)
-s.setFMUstate(restored)
-third = [drive(s, k) for k in range(100, 200)]
-check("a deserialized FMU state reproduces the outputs bit for bit", first == third)
-s.freeFMUstate(restored)
-s.freeInstance()
+state_round_trip(checks, ready(slave("state")), drive)
 
 
-def rss_kib():
-    with open("/proc/self/status") as f:
-        for line in f:
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1])
-    return 0
-
-
-for _ in range(200):
-    x = slave("warm")
-    x.freeInstance()
-before = rss_kib()
-for _ in range(2000):
+def cycle():
     x = slave("cycle")
     ready(x)
     drive(x, 0)
     x.freeInstance()
-after = rss_kib()
-check(f"2000 instantiate/free cycles leak no memory (RSS {before} -> {after} KiB)", after - before < 4096)
 
-if failures:
-    print(f"misuse suite: {len(failures)} of {checks} checks failed", file=sys.stderr)
-    sys.exit(1)
-print(f"misuse suite: all {checks} checks passed")
+
+leak_check(checks, cycle, warm=200, cycles=2000, limit_kib=4096)
+checks.finish()

@@ -20,23 +20,16 @@ from fmpy.logging import addLoggerProxy
 from fmpy.fmi1 import calloc, free
 from fmpy.validation import validate_fmu
 
+from fmu_checks import Checks, leak_check, state_round_trip
+
 fmu_path = sys.argv[1]
 problems = validate_fmu(fmu_path)
 unzipdir = str(extract(fmu_path, tempfile.mkdtemp()))
 md = read_model_description(unzipdir)
 VR = {v.name: v.valueReference for v in md.modelVariables}
-failures = []
-checks = 0
+checks = Checks("plant misuse suite")
+check = checks.check
 logged = []
-
-
-def check(name, ok):
-    global checks
-    checks += 1
-    print(("ok   " if ok else "FAIL ") + name)
-    if not ok:
-        failures.append(name)
-
 
 check("fmpy validate_fmu finds no problem " + repr(problems), not problems)
 
@@ -154,44 +147,14 @@ b.freeInstance()
 
 # State on the Rapier scene: save, continue, restore, continue again -> bit-identical;
 # serialization too.
-s = ready(slave("state"), "scene")
-for k in range(100):
-    drive(s, k)
-state = s.getFMUstate()
-first = [drive(s, k) for k in range(100, 200)]
-s.setFMUstate(state)
-second = [drive(s, k) for k in range(100, 200)]
-check("restoring the FMU state reproduces the scene's outputs bit for bit", first == second)
-blob = s.serializeFMUstate(state)
-s.freeFMUstate(state)
-restored = s.deSerializeFMUstate(blob)
-s.setFMUstate(restored)
-third = [drive(s, k) for k in range(100, 200)]
-check("a deserialized FMU state reproduces the outputs bit for bit", first == third)
-s.freeFMUstate(restored)
-s.freeInstance()
+state_round_trip(checks, ready(slave("state"), "scene"), drive, "scene's outputs")
 
 
-def rss_kib():
-    with open("/proc/self/status") as f:
-        for line in f:
-            if line.startswith("VmRSS:"):
-                return int(line.split()[1])
-    return 0
-
-
-for _ in range(30):
-    x = ready(slave("warm"), "reference")
-    x.freeInstance()
-before = rss_kib()
-for _ in range(300):
+def cycle():
     x = ready(slave("cycle"), "reference")
     drive(x, 0)
     x.freeInstance()
-after = rss_kib()
-check(f"300 instantiate/initialize/free cycles leak no memory (RSS {before} -> {after} KiB)", after - before < 8192)
 
-if failures:
-    print(f"plant misuse suite: {len(failures)} of {checks} checks failed", file=sys.stderr)
-    sys.exit(1)
-print(f"plant misuse suite: all {checks} checks passed")
+
+leak_check(checks, cycle, warm=30, cycles=300, limit_kib=8192)
+checks.finish()

@@ -1,0 +1,126 @@
+//! Status queries and the entry points this FMU does not support.
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+
+use super::*;
+
+/// fmi2CancelStep: steps complete synchronously, so there is nothing to cancel.
+pub unsafe fn fmi2CancelStep<M: Slave>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
+    unsafe {
+        with::<M>(c, "fmi2CancelStep", |_| {
+            Err(FmiError::error("not supported: fmi2DoStep never returns fmi2Pending"))
+        })
+    }
+}
+
+/// fmi2GetStatus: no asynchronous step is ever pending.
+pub unsafe fn fmi2GetStatus<M: Slave>(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2Status,
+) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
+    unsafe {
+        with::<M>(c, "fmi2GetStatus", |_| {
+            Err(FmiError {
+                severity: Severity::Discard,
+                message: "no status is available: steps never return fmi2Pending".into(),
+            })
+        })
+    }
+}
+
+/// fmi2GetRealStatus: fmi2LastSuccessfulTime.
+pub unsafe fn fmi2GetRealStatus<M: Slave>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
+    unsafe {
+        with::<M>(c, "fmi2GetRealStatus", |comp| {
+            if kind != fmi2StatusKind_fmi2LastSuccessfulTime || value.is_null() {
+                return Err(FmiError {
+                    severity: Severity::Discard,
+                    message: "only fmi2LastSuccessfulTime is available".into(),
+                });
+            }
+            *value = comp.inst.time();
+            Ok(OK)
+        })
+    }
+}
+
+/// fmi2GetIntegerStatus: none available.
+pub unsafe fn fmi2GetIntegerStatus<M: Slave>(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
+    unsafe {
+        with::<M>(c, "fmi2GetIntegerStatus", |_| {
+            Err(FmiError {
+                severity: Severity::Discard,
+                message: "no Integer status is available".into(),
+            })
+        })
+    }
+}
+
+/// fmi2GetBooleanStatus: fmi2Terminated is always false.
+pub unsafe fn fmi2GetBooleanStatus<M: Slave>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
+    unsafe {
+        with::<M>(c, "fmi2GetBooleanStatus", |_| {
+            if kind != fmi2StatusKind_fmi2Terminated || value.is_null() {
+                return Err(FmiError {
+                    severity: Severity::Discard,
+                    message: "only fmi2Terminated is available".into(),
+                });
+            }
+            *value = 0;
+            Ok(OK)
+        })
+    }
+}
+
+/// fmi2GetStringStatus: none available.
+pub unsafe fn fmi2GetStringStatus<M: Slave>(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
+    // checked before use inside.
+    unsafe {
+        with::<M>(c, "fmi2GetStringStatus", |_| {
+            Err(FmiError {
+                severity: Severity::Discard,
+                message: "no String status is available".into(),
+            })
+        })
+    }
+}
+
+/// An entry point this FMU does not support (`why`): fmi2Error with the reason logged.
+pub unsafe fn unsupported<M: Slave>(c: fmi2Component, call: &str, why: &str) -> fmi2Status {
+    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
+    // importer has not freed (FMI 2.0); `with` rejects null.
+    unsafe { with::<M>(c, call, |_| Err(FmiError::error(format!("not supported: {why}")))) }
+}

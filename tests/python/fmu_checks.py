@@ -1,0 +1,63 @@
+"""Checks shared by the FMU misuse suites (fmu_misuse.py for the leg, plant_misuse.py for the
+plant): a named pass/fail list, FMU state round trips, and the instantiate/free leak check."""
+import sys
+
+
+class Checks:
+    """Named checks; `finish` exits non-zero if any failed."""
+
+    def __init__(self, suite):
+        self.suite, self.failures, self.count = suite, [], 0
+
+    def check(self, name, ok):
+        self.count += 1
+        print(("ok   " if ok else "FAIL ") + name)
+        if not ok:
+            self.failures.append(name)
+
+    def finish(self):
+        if self.failures:
+            print(f"{self.suite}: {len(self.failures)} of {self.count} checks failed", file=sys.stderr)
+            sys.exit(1)
+        print(f"{self.suite}: all {self.count} checks passed")
+
+
+def state_round_trip(checks, s, drive, what="outputs"):
+    """Save the state of `s` after 100 steps of `drive`, run 100 more, restore, run them again:
+    bit-identical; a serialized and deserialized state too."""
+    for k in range(100):
+        drive(s, k)
+    state = s.getFMUstate()
+    first = [drive(s, k) for k in range(100, 200)]
+    s.setFMUstate(state)
+    second = [drive(s, k) for k in range(100, 200)]
+    checks.check(f"restoring the FMU state reproduces the {what} bit for bit", first == second)
+    blob = s.serializeFMUstate(state)
+    s.freeFMUstate(state)
+    restored = s.deSerializeFMUstate(blob)
+    s.setFMUstate(restored)
+    third = [drive(s, k) for k in range(100, 200)]
+    checks.check("a deserialized FMU state reproduces the outputs bit for bit", first == third)
+    s.freeFMUstate(restored)
+    s.freeInstance()
+
+
+def rss_kib():
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    return 0
+
+
+def leak_check(checks, cycle, warm, cycles, limit_kib):
+    """`cycles` runs of `cycle` (instantiate, use, free) after `warm` warm-up ones must not grow
+    the resident memory by `limit_kib` or more."""
+    for _ in range(warm):
+        cycle()
+    before = rss_kib()
+    for _ in range(cycles):
+        cycle()
+    after = rss_kib()
+    checks.check(f"{cycles} instantiate/free cycles leak no memory (RSS {before} -> {after} KiB)",
+                 after - before < limit_kib)
