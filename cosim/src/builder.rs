@@ -108,6 +108,7 @@ pub struct CoSimBuilder<'a> {
     scenario: &'a Scenario,
     legs: Legs<'a>,
     engine: Engine,
+    scene_options: scene::SceneOptions,
     floor: Option<&'a FloorRecord>,
     duration_s: Option<f64>,
 }
@@ -119,6 +120,7 @@ pub struct CoSim<'a> {
     scenario: &'a Scenario,
     legs: Legs<'a>,
     engine: Engine,
+    scene_options: scene::SceneOptions,
     floor: &'a FloorRecord,
     steps: usize,
 }
@@ -143,6 +145,7 @@ impl<'a> CoSim<'a> {
             scenario,
             legs: Legs::InProcess,
             engine: Engine::Scene,
+            scene_options: scene::SceneOptions::default(),
             floor: None,
             duration_s: None,
         }
@@ -155,7 +158,8 @@ impl<'a> CoSim<'a> {
 
     /// Runs the co-simulation, reporting to `observer`.
     pub fn run(&self, observer: &mut dyn Observer) -> Result<RunOutcome> {
-        run(self.scenario, self.floor, self.steps, self.legs, self.engine, observer)
+        let plant = (self.engine, self.scene_options);
+        run(self.scenario, self.floor, self.steps, self.legs, plant, observer)
     }
 }
 
@@ -169,6 +173,13 @@ impl<'a> CoSimBuilder<'a> {
     /// The plant: the Rapier scene or the reference plant of chapter 4.
     pub fn plant(mut self, engine: Engine) -> Self {
         self.engine = engine;
+        self
+    }
+
+    /// How the Rapier scene is built and integrated (default: [`scene::SceneOptions::default`];
+    /// the reference plant ignores it) — e.g. the legs' formulation, for a study of it.
+    pub fn scene_options(mut self, options: scene::SceneOptions) -> Self {
+        self.scene_options = options;
         self
     }
 
@@ -213,7 +224,14 @@ impl<'a> CoSimBuilder<'a> {
                 steps.max(1)
             }
         };
-        Ok(CoSim { scenario: self.scenario, legs: self.legs, engine: self.engine, floor, steps })
+        Ok(CoSim {
+            scenario: self.scenario,
+            legs: self.legs,
+            engine: self.engine,
+            scene_options: self.scene_options,
+            floor,
+            steps,
+        })
     }
 }
 

@@ -90,7 +90,8 @@ impl ReferencePlant {
     /// (preload) stiffness that the scene has by construction, so that the two engines model the
     /// same physics and differ only where the small-angle assumptions fail.
     pub fn new(sus: &Suspension, rest_forces: Vec<f64>) -> Result<Self> {
-        let (springs, _) = scene::statics::balanced_springs(sus, &rest_forces)?;
+        let chain = scene::SceneOptions::default().leg_chain;
+        let (springs, _) = scene::statics::balanced_springs(sus, &rest_forces, chain)?;
         Ok(Self {
             plant: RigidPlant::new(sus, rest_forces, true).ok_or_else(crate::run::singular_mass)?,
             sus: sus.clone(),
@@ -210,7 +211,16 @@ pub struct ScenePlant {
 impl ScenePlant {
     /// The scene of `sus` whose dampers rest with `rest_forces`.
     pub fn new(sus: &Suspension, rest_forces: &[f64]) -> Result<Self> {
-        Ok(Self { scene: scene::Scene::new(sus, rest_forces, scene::SceneOptions::default())? })
+        Self::with_options(sus, rest_forces, scene::SceneOptions::default())
+    }
+
+    /// The scene of `sus` built and integrated with `options`.
+    pub fn with_options(
+        sus: &Suspension,
+        rest_forces: &[f64],
+        options: scene::SceneOptions,
+    ) -> Result<Self> {
+        Ok(Self { scene: scene::Scene::new(sus, rest_forces, options)? })
     }
 }
 

@@ -77,12 +77,21 @@ pub fn plant_for(scenario: &Scenario) -> Result<RigidPlant> {
     RigidPlant::new(sus, rest_forces(sus), false).ok_or_else(singular_mass)
 }
 
-/// The plant of `scenario` on `engine`.
+/// The plant of `scenario` on `engine`, a scene built with the default options.
 pub fn make_plant(engine: Engine, scenario: &Scenario) -> Result<Box<dyn Plant>> {
+    make_plant_with(engine, scenario, scene::SceneOptions::default())
+}
+
+/// The plant of `scenario` on `engine`, a scene built with `options`.
+pub fn make_plant_with(
+    engine: Engine,
+    scenario: &Scenario,
+    options: scene::SceneOptions,
+) -> Result<Box<dyn Plant>> {
     let sus = &scenario.suspension;
     let rest = rest_forces(sus);
     Ok(match engine {
-        Engine::Scene => Box::new(ScenePlant::new(sus, &rest)?),
+        Engine::Scene => Box::new(ScenePlant::with_options(sus, &rest, options)?),
         Engine::Reference => Box::new(ReferencePlant::new(sus, rest)?),
     })
 }
@@ -303,13 +312,14 @@ impl Coupled<'_> {
     }
 }
 
-/// The plant of `scenario` on `engine` coupled to its legs, started on `floor`.
+/// The plant of `scenario` on `plant` (engine, scene options) coupled to its legs, started on
+/// `floor`.
 fn couple<'a>(
     scenario: &'a Scenario,
     floor: &'a FloorRecord,
     dt: f64,
     legs: Legs,
-    engine: Engine,
+    plant: (Engine, scene::SceneOptions),
 ) -> Result<Coupled<'a>> {
     let fmu = match legs {
         Legs::Fmu(path) => Some(DamperFmu::load(path)?),
@@ -328,7 +338,7 @@ fn couple<'a>(
     } else {
         None
     };
-    let mut plant = make_plant(engine, scenario)?;
+    let mut plant = make_plant_with(plant.0, scenario, plant.1)?;
     plant.start_on(floor);
     let corner = sus
         .accelerometers
@@ -354,7 +364,7 @@ fn couple<'a>(
     })
 }
 
-/// Runs `scenario` under `floor` for `steps` steps of `dt` on `engine`, reporting progress,
+/// Runs `scenario` under `floor` for `steps` steps of `dt` on `plant`, reporting progress,
 /// every `observer.frame_every()`-th state and each limit event to `observer`: the engine under
 /// [`crate::CoSim::run`], which every caller goes through.
 pub(crate) fn run(
@@ -362,12 +372,12 @@ pub(crate) fn run(
     floor: &FloorRecord,
     steps: usize,
     legs: Legs,
-    engine: Engine,
+    plant: (Engine, scene::SceneOptions),
     observer: &mut dyn Observer,
 ) -> Result<RunOutcome> {
     let (sus, dt) = (&scenario.suspension, floor.dt);
     let freqs = band_centres(sus)?;
-    let mut system = couple(scenario, floor, dt, legs, engine)?;
+    let mut system = couple(scenario, floor, dt, legs, plant)?;
     let mut limits = Limits::new(sus);
     let mut timings = Timings::default();
     let started = Instant::now();

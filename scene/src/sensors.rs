@@ -101,11 +101,11 @@ impl Scene {
     fn read_leg(&self, i: usize, pose: &Isometry3<f64>) -> LegReading {
         let l = &self.legs[i];
         let cyl = self.body(l.cylinder);
-        let rod = self.body(l.rod);
-        let (d, p) = (from_glam(cyl.position().translation), from_glam(rod.position().translation));
+        let (d, p) = (from_glam(cyl.position().translation), self.pin_position(l));
         let span = p - d;
         let u = span.normalize();
-        let rel = from_glam(rod.velocity_at_point(to_glam(&p)))
+        let pin_body = self.body(self.pin_body(l));
+        let rel = from_glam(pin_body.velocity_at_point(to_glam(&p)))
             - from_glam(cyl.velocity_at_point(to_glam(&d)));
         let to_body = pose.rotation.inverse();
         LegReading {

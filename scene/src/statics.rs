@@ -77,11 +77,14 @@ pub struct LegMass {
     pub rod_com_m: f64,
     /// Rod transverse inertia about its centre of mass [kg m²].
     pub rod_inertia: f64,
+    /// Whether the rod rides with the pin along the stroke (a cylinder–rod chain) or is fixed to
+    /// the cylinder (a strut, [`crate::LegChain::Strut`]).
+    pub rod_rides_stroke: bool,
 }
 
 impl LegMass {
-    /// The mass distribution of a damper leg read from the URDF.
-    pub fn of(d: &models::suspension::DamperLink) -> Self {
+    /// The mass distribution of a damper leg read from the URDF, built as `chain`.
+    pub fn of(d: &models::suspension::DamperLink, chain: crate::LegChain) -> Self {
         Self {
             cylinder_kg: d.cylinder.mass_kg,
             cylinder_com_m: d.cylinder.com_m,
@@ -89,14 +92,15 @@ impl LegMass {
             rod_kg: d.rod.mass_kg,
             rod_com_m: d.rod.com_m,
             rod_inertia: d.rod.inertia_kg_m2[0],
+            rod_rides_stroke: chain.rod_rides_the_stroke(),
         }
     }
 
     /// Force on the cabinet at the pin [N] of a leg from floor pivot `pivot` to pin `pin` whose
-    /// damper pushes the two apart with `axial` [N], in static balance with gravity: the rod's
-    /// weight reduces the push along the axis, and the moment of both links' weight about the
-    /// pivot is carried by a force across the axis at the pin (the universal joint carries no
-    /// swing moment).
+    /// damper pushes the two apart with `axial` [N], in static balance with gravity: a rod that
+    /// rides the stroke reduces the push along the axis by its weight (a strut's rod weighs on
+    /// the pivot instead), and the moment of both links' weight about the pivot is carried by a
+    /// force across the axis at the pin (the universal joint carries no swing moment).
     pub fn pin_force(&self, pivot: &Vector3<f64>, pin: &Vector3<f64>, axial: f64) -> Vector3<f64> {
         let span = pin - pivot;
         let len = span.norm();
@@ -106,12 +110,13 @@ impl LegMass {
         let weight_moment =
             g * (self.cylinder_kg * self.cylinder_com_m + self.rod_kg * (len + self.rod_com_m));
         let across = (weight_moment - u * u.dot(&weight_moment)) / len;
-        u * (axial + self.rod_kg * g.dot(&u)) + across
+        let riding = if self.rod_rides_stroke { self.rod_kg } else { 0.0 };
+        u * (axial + riding * g.dot(&u)) + across
     }
 
     /// Effective mass of the leg at its pin [kg], as a 3 × 3 matrix in world axes for a leg of
-    /// length `len` along `u`: the rod moves with the pin along the axis, and both links swing
-    /// about the pivot with the pin's motion across it.
+    /// length `len` along `u`: a riding rod moves with the pin along the axis (a strut's does
+    /// not), and both links swing about the pivot with the pin's motion across it.
     pub fn pin_mass(&self, u: &Vector3<f64>, len: f64) -> Matrix3<f64> {
         let across = (self.rod_kg * (len + self.rod_com_m).powi(2)
             + self.rod_inertia
@@ -119,7 +124,8 @@ impl LegMass {
             + self.cylinder_inertia)
             / (len * len);
         let axial = u * u.transpose();
-        axial * self.rod_kg + (Matrix3::identity() - axial) * across
+        let riding = if self.rod_rides_stroke { self.rod_kg } else { 0.0 };
+        axial * riding + (Matrix3::identity() - axial) * across
     }
 }
 
@@ -127,10 +133,12 @@ impl LegMass {
 /// exerting `rest_forces[i]` — is the exact static equilibrium with gravity on the payload and
 /// on the leg links (5.8)–(5.10), and the largest move of a free end from the URDF's [m]. The
 /// URDF's free ends balance the payload alone; the least-norm move of the free ends cancels the
-/// wrench about the CG the legs' weight leaves (choosing the mounting heights l_b of 5.10).
+/// wrench about the CG the legs' weight leaves (choosing the mounting heights l_b of 5.10). The
+/// legs are built as `chain` (which decides where the rod's weight goes).
 pub fn balanced_springs(
     sus: &Suspension,
     rest_forces: &[f64],
+    chain: crate::LegChain,
 ) -> Result<(Vec<Spring>, f64), SceneError> {
     let cg = sus.cg();
     let mut springs: Vec<Spring> = sus
@@ -152,7 +160,7 @@ pub fn balanced_springs(
     }
     for (d, &rest) in sus.dampers.iter().zip(rest_forces) {
         let (pivot, pin) = (d.floor_point.coords, d.body_point.coords);
-        let f = LegMass::of(d).pin_force(&pivot, &pin, rest);
+        let f = LegMass::of(d, chain).pin_force(&pivot, &pin, rest);
         force += f;
         moment += (pin - cg).cross(&f);
     }

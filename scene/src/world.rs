@@ -17,15 +17,34 @@ use rapier3d_f64::prelude::*;
 /// How a damper leg's cylinder and rod are joined at the stroke.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum LegChain {
-    /// A prismatic impulse joint, like the leg's universal and spherical joints. Energy is
-    /// conserved (below 0.1 % over 60 s, tested).
-    #[default]
+    /// A prismatic impulse joint, like the leg's universal and spherical joints (12 constraint
+    /// rows per leg). Energy is conserved (below 0.1 % over 60 s, tested). The default until the
+    /// seventh session; `cargo run -p mrsim-cosim --example step_size_study` compares it with
+    /// the strut.
     ImpulseJoints,
     /// A reduced-coordinate multibody (cylinder root, prismatic link). Rapier 0.36's multibody
     /// integration dissipates energy at this step size — about 14 % of the vibration energy in
     /// 10 s at 1 ms (`cargo run -p mrsim-scene --example energy_drift`) — damping the physics
     /// does not have, so it is not the default.
     Multibody,
+    /// Cylinder and rod as one rigid strut: the universal joint at the floor (4 constraint rows)
+    /// and, at the cabinet pin, a generic joint that leaves the stroke and every rotation free
+    /// (2 rows) — 6 rows per leg against the chain's 12, which is what the solver's cost
+    /// follows. The rod's mass then swings with the strut instead of riding with the pin along
+    /// the stroke: the cabinet no longer carries the rod's axial inertia or the axial part of its
+    /// weight (a few kg against the payload's 544; [`crate::statics::LegMass::pin_force`] and
+    /// `pin_mass` model both formulations). The default: it steps the scene 1.6× faster, and
+    /// the table 5.1 metrics move by less than the chain's own 1 ms discretization error
+    /// (`cargo run -p mrsim-cosim --example step_size_study`; README, Performance).
+    #[default]
+    Strut,
+}
+
+impl LegChain {
+    /// Whether the rod is a body of its own, riding with the pin along the stroke.
+    pub fn rod_rides_the_stroke(self) -> bool {
+        !matches!(self, LegChain::Strut)
+    }
 }
 
 /// How the scene integrates.
@@ -44,7 +63,7 @@ pub struct SceneOptions {
 
 impl Default for SceneOptions {
     fn default() -> Self {
-        Self { leg_chain: LegChain::ImpulseJoints, substeps: 1, joint_iterations: 2 }
+        Self { leg_chain: LegChain::Strut, substeps: 1, joint_iterations: 2 }
     }
 }
 
@@ -52,8 +71,10 @@ impl Default for SceneOptions {
 #[derive(Debug, Clone)]
 pub(crate) struct LegBodies {
     pub(crate) name: String,
+    /// The cylinder, or the whole strut of [`LegChain::Strut`].
     pub(crate) cylinder: RigidBodyHandle,
-    pub(crate) rod: RigidBodyHandle,
+    /// The rod, riding with the pin along the stroke; none in a strut.
+    pub(crate) rod: Option<RigidBodyHandle>,
     /// Floor pivot D in the floor frame [m].
     pub(crate) pivot: Vector3<f64>,
     /// Pin d on the cabinet, in the cabinet frame [m].
@@ -128,7 +149,8 @@ pub(crate) fn dynamic_handles(
     cabinet: RigidBodyHandle,
     legs: &[LegBodies],
 ) -> impl Iterator<Item = RigidBodyHandle> + '_ {
-    std::iter::once(cabinet).chain(legs.iter().flat_map(|l| [l.cylinder, l.rod]))
+    std::iter::once(cabinet)
+        .chain(legs.iter().flat_map(|l| std::iter::once(l.cylinder).chain(l.rod)))
 }
 
 fn positive(element: &str, mass_kg: f64) -> Result<(), SceneError> {
@@ -173,7 +195,7 @@ fn validated_inertia(
 }
 
 /// Every damper leg's geometry and masses, checked for a nonzero length and positive masses.
-fn checked_legs(sus: &Suspension) -> Result<Vec<CheckedLeg<'_>>, SceneError> {
+fn checked_legs(sus: &Suspension, chain: LegChain) -> Result<Vec<CheckedLeg<'_>>, SceneError> {
     let mut legs_geo = Vec::new();
     for d in &sus.dampers {
         let pivot = d.floor_point.coords;
@@ -184,7 +206,7 @@ fn checked_legs(sus: &Suspension) -> Result<Vec<CheckedLeg<'_>>, SceneError> {
         }
         positive(&format!("damper leg `{}` cylinder", d.name), d.cylinder.mass_kg)?;
         positive(&format!("damper leg `{}` rod", d.name), d.rod.mass_kg)?;
-        legs_geo.push((d, pivot, pin, len, LegMass::of(d)));
+        legs_geo.push((d, pivot, pin, len, LegMass::of(d, chain)));
     }
     Ok(legs_geo)
 }
@@ -249,7 +271,8 @@ fn insert_stroke_joint(
         .local_anchor2(Vector::ZERO)
         .build();
     match leg_chain {
-        LegChain::ImpulseJoints => {
+        // A strut has no stroke joint (insert_leg builds it as one body).
+        LegChain::ImpulseJoints | LegChain::Strut => {
             world.insert_impulse_joint(cylinder, rod, stroke);
         }
         LegChain::Multibody => {
@@ -282,8 +305,64 @@ fn universal_joint(pivot: Vector3<f64>, rot: UnitQuaternion<f64>) -> GenericJoin
         .build()
 }
 
-/// Inserts one damper leg: its cylinder and rod, the stroke joint, the universal joint to the
-/// floor and the spherical joint to the cabinet, in that order.
+/// Leg `d`'s cylinder and rod as one strut body at the pivot, oriented by `rot`: both masses,
+/// the combined centre of mass and the transverse inertia about it (parallel axes).
+fn strut_link(
+    pivot: Vector3<f64>,
+    rot: UnitQuaternion<f64>,
+    d: &DamperLink,
+    len: f64,
+) -> RigidBody {
+    let (c, r) = (&d.cylinder, &d.rod);
+    let mass = c.mass_kg + r.mass_kg;
+    let (zc, zr) = (c.com_m, len + r.com_m);
+    let com = (c.mass_kg * zc + r.mass_kg * zr) / mass;
+    let transverse = c.inertia_kg_m2[0]
+        + c.mass_kg * (zc - com).powi(2)
+        + r.inertia_kg_m2[0]
+        + r.mass_kg * (zr - com).powi(2);
+    let axial = (c.inertia_kg_m2[1] + r.inertia_kg_m2[1]).max(1e-9);
+    leg_link(pivot, rot, &LegLink { mass_kg: mass, com_m: com, inertia_kg_m2: [transverse, axial] })
+}
+
+/// The joint at the cabinet pin of a strut of length `len` oriented by `rot`: the pin slides
+/// along the strut (the stroke) and turns freely; only the two directions across it are held.
+fn slider_joint(pin: Vector3<f64>, rot: UnitQuaternion<f64>, len: f64) -> GenericJoint {
+    let x_to_z =
+        UnitQuaternion::rotation_between(&Vector3::x(), &Vector3::z()).expect("not opposite");
+    let on_strut = Isometry3::from_parts(Translation3::new(0.0, 0.0, len), x_to_z);
+    let on_cabinet = Isometry3::from_parts(pin.into(), rot * x_to_z);
+    GenericJointBuilder::new(JointAxesMask::LIN_Y | JointAxesMask::LIN_Z)
+        .local_frame1(pose_from_iso(&on_strut))
+        .local_frame2(pose_from_iso(&on_cabinet))
+        .contacts_enabled(false)
+        .build()
+}
+
+/// Leg `d`'s cylinder and rod joined by the stroke joint and the rod to the cabinet by a
+/// spherical joint; returns (cylinder, rod).
+fn insert_chain(
+    world: &mut PhysicsWorld,
+    cabinet: RigidBodyHandle,
+    geo: &CheckedLeg<'_>,
+    rot: UnitQuaternion<f64>,
+    leg_chain: LegChain,
+) -> Result<(RigidBodyHandle, RigidBodyHandle), SceneError> {
+    let (d, pivot, pin, len, _) = *geo;
+    let cylinder = world.insert_body(leg_link(pivot, rot, &d.cylinder));
+    let rod = world.insert_body(leg_link(pin, rot, &d.rod));
+    insert_stroke_joint(world, cylinder, rod, len, leg_chain, d)?;
+    let ball = SphericalJointBuilder::new()
+        .local_anchor1(Vector::ZERO)
+        .local_anchor2(to_glam(&pin))
+        .contacts_enabled(false)
+        .build();
+    world.insert_impulse_joint(rod, cabinet, ball);
+    Ok((cylinder, rod))
+}
+
+/// Inserts one damper leg: its cylinder and rod (or its strut) with their joints, and the
+/// universal joint to the floor.
 fn insert_leg(
     world: &mut PhysicsWorld,
     floor: RigidBodyHandle,
@@ -296,17 +375,15 @@ fn insert_leg(
     let rot = UnitQuaternion::rotation_between(&Vector3::z(), &u).unwrap_or_else(|| {
         UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
     });
-    let cylinder = world.insert_body(leg_link(pivot, rot, &d.cylinder));
-    let rod = world.insert_body(leg_link(pin, rot, &d.rod));
-    insert_stroke_joint(world, cylinder, rod, len, leg_chain, d)?;
-    let universal = universal_joint(pivot, rot);
-    world.insert_impulse_joint(floor, cylinder, universal);
-    let ball = SphericalJointBuilder::new()
-        .local_anchor1(Vector::ZERO)
-        .local_anchor2(to_glam(&pin))
-        .contacts_enabled(false)
-        .build();
-    world.insert_impulse_joint(rod, cabinet, ball);
+    let (cylinder, rod) = if leg_chain.rod_rides_the_stroke() {
+        let (cylinder, rod) = insert_chain(world, cabinet, &geo, rot, leg_chain)?;
+        (cylinder, Some(rod))
+    } else {
+        let strut = world.insert_body(strut_link(pivot, rot, d, len));
+        world.insert_impulse_joint(strut, cabinet, slider_joint(pin, rot, len));
+        (strut, None)
+    };
+    world.insert_impulse_joint(floor, cylinder, universal_joint(pivot, rot));
     Ok(LegBodies {
         name: d.name.clone(),
         cylinder,
@@ -330,7 +407,7 @@ fn configure_solver(world: &mut PhysicsWorld, joint_iterations: usize) {
 /// Folds the additional mass properties of the cabinet and leg links into their bodies.
 fn fold_mass_properties(world: &mut PhysicsWorld, cabinet: RigidBodyHandle, legs: &[LegBodies]) {
     // Fold the additional mass properties in before anything reads them.
-    for h in [cabinet].into_iter().chain(legs.iter().flat_map(|l| [l.cylinder, l.rod])) {
+    for h in dynamic_handles(cabinet, legs).collect::<Vec<_>>() {
         let colliders = &world.colliders;
         if let Some(rb) = world.bodies.get_mut(h) {
             rb.recompute_mass_properties_from_colliders(colliders);
@@ -355,8 +432,9 @@ impl Scene {
     ) -> Result<Self, SceneError> {
         let inertia = validated_inertia(sus, rest_forces, options)?;
         let cg = sus.cg();
-        let legs_geo = checked_legs(sus)?;
-        let (springs, preload_correction_m) = crate::statics::balanced_springs(sus, rest_forces)?;
+        let legs_geo = checked_legs(sus, options.leg_chain)?;
+        let (springs, preload_correction_m) =
+            crate::statics::balanced_springs(sus, rest_forces, options.leg_chain)?;
 
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, 0.0, -G);
@@ -438,12 +516,19 @@ impl Scene {
             ("floor".to_string(), self.floor_pose()),
             ("cabinet".to_string(), self.cabinet_pose()),
         ];
+        let cabinet = self.cabinet_pose();
         for l in &self.legs {
-            v.push((
-                format!("{}_cylinder", l.name),
-                iso_from_pose(self.body(l.cylinder).position()),
-            ));
-            v.push((format!("{}_rod", l.name), iso_from_pose(self.body(l.rod).position())));
+            let cylinder = iso_from_pose(self.body(l.cylinder).position());
+            // A strut's rod is drawn where a rod would be: at the pin, along the strut.
+            let rod = match l.rod {
+                Some(rod) => iso_from_pose(self.body(rod).position()),
+                None => Isometry3::from_parts(
+                    cabinet.transform_point(&l.pin.into()).coords.into(),
+                    cylinder.rotation,
+                ),
+            };
+            v.push((format!("{}_cylinder", l.name), cylinder));
+            v.push((format!("{}_rod", l.name), rod));
         }
         v
     }
@@ -451,10 +536,20 @@ impl Scene {
     /// Leg `i`'s floor pivot and cabinet pin in world coordinates [m].
     pub fn leg_ends(&self, i: usize) -> (Vector3<f64>, Vector3<f64>) {
         let l = &self.legs[i];
-        (
-            iso_from_pose(self.body(l.cylinder).position()).translation.vector,
-            iso_from_pose(self.body(l.rod).position()).translation.vector,
-        )
+        (from_glam(self.body(l.cylinder).position().translation), self.pin_position(l))
+    }
+
+    /// Leg `l`'s cabinet pin in world coordinates [m]: its rod's origin, or the cabinet's point.
+    pub(crate) fn pin_position(&self, l: &LegBodies) -> Vector3<f64> {
+        match l.rod {
+            Some(rod) => from_glam(self.body(rod).position().translation),
+            None => self.cabinet_pose().transform_point(&l.pin.into()).coords,
+        }
+    }
+
+    /// The body the damper pushes at leg `l`'s pin: its rod, or the cabinet.
+    pub(crate) fn pin_body(&self, l: &LegBodies) -> RigidBodyHandle {
+        l.rod.unwrap_or(self.cabinet)
     }
 
     /// Spring `j`'s free end (on the floor) and seat (on the cabinet) in world coordinates [m].
@@ -615,10 +710,11 @@ impl Scene {
             let (d, p) = ends[i];
             let u = (p - d).normalize();
             let f = damper[i];
-            // The damper acts along its own axis between the rod (at the pin) and the cylinder
-            // (at the pivot): equal and opposite, so it does no net work on the leg pair's
-            // rigid motion.
-            if let Some(b) = self.world.bodies.get_mut(l.rod) {
+            // The damper acts along its own axis between the rod (or, on a strut, the cabinet)
+            // at the pin and the cylinder at the pivot: equal and opposite, so it does no net
+            // work on the leg pair's rigid motion.
+            let pin_body = l.rod.unwrap_or(self.cabinet);
+            if let Some(b) = self.world.bodies.get_mut(pin_body) {
                 b.add_force_at_point(to_glam(&(u * f)), to_glam(&p), false);
             }
             if let Some(b) = self.world.bodies.get_mut(l.cylinder) {

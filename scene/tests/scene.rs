@@ -69,53 +69,63 @@ fn elastic_forces(scene: &Scene, sus: &Suspension, rest: &[f64]) -> Vec<f64> {
 /// the cabinet does not move, every damper stays at mid-stroke q*, and each spring's sag is
 /// the one (5.8) gives for its share of the load: the payload's weight, less the dampers'
 /// static push, plus what the leg links' weight hangs on the cabinet (their moment about the
-/// floor pivot, computed here from the leg masses independently of the scene).
+/// floor pivot, computed here from the leg masses independently of the scene; a riding rod's
+/// weight along the axis too), for both leg formulations.
 #[test]
 fn starts_in_static_equilibrium_with_the_sag_of_5_8() {
-    for name in ["pyramid", "vertical", "trapezoid", "vee", "hexapod"] {
-        let (sus, dampers, rest) = setup(name);
-        let mut scene = Scene::new(&sus, &rest, SceneOptions::default()).unwrap();
-        let mut worst: f64 = 0.0;
-        // The working limits are watched from outside the scene, after every step.
-        let (mut limits, mut sample) = (LimitMonitor::new(&sus), LimitSample::default());
-        for _ in 0..2000 {
-            let f = zero_field_forces(&scene, &dampers);
-            scene.step(&f, &StillFloor, 1e-3).unwrap();
-            worst = worst.max(scene.point_displacement(&sus.cg()).norm());
-            scene.limit_sample(&mut sample);
-            limits.check(scene.time(), &sample.reading());
+    for chain in [scene::LegChain::Strut, scene::LegChain::ImpulseJoints] {
+        for name in ["pyramid", "vertical", "trapezoid", "vee", "hexapod"] {
+            static_equilibrium(name, chain);
         }
-        // Vertical balance of (5.8), summed over the N identical springs.
-        let mut load = sus.payload.mass_kg * G;
-        for (d, f) in sus.dampers.iter().zip(&rest) {
-            let (pivot, pin) = (d.floor_point.coords, d.body_point.coords);
-            let len = (pin - pivot).norm();
-            let u = (pin - pivot) / len;
-            let axial = f - d.rod.mass_kg * G * u.z;
-            let arm = d.cylinder.mass_kg * d.cylinder.com_m + d.rod.mass_kg * (len + d.rod.com_m);
-            // Weight moment about the pivot, carried at the pin across the axis.
-            let across_z = -G * arm * (1.0 - u.z * u.z) / len;
-            load -= axial * u.z + across_z;
-        }
-        let k_a: f64 = sus.springs.iter().map(|s| s.axial_n_per_m).sum();
-        let sag = load / k_a;
-        for (j, c) in scene.spring_compressions().iter().enumerate() {
-            assert!((c - sag).abs() < 1e-4 * sag, "{name} spring {j}: sag {c} m vs (5.8) {sag} m");
-        }
-        for i in 0..scene.leg_count() {
-            let q = scene.leg_reading(i).stroke_m;
-            let q_star = sus.dampers[i].q_star_m;
-            assert!(
-                (q - q_star).abs() < 1e-4 * q_star.abs(),
-                "{name} leg {i}: stroke {q} vs q* {q_star}"
-            );
-        }
-        assert!(
-            worst < 1e-4 * sag,
-            "{name}: the cabinet moved {worst} m from its start (sag {sag} m)"
-        );
-        assert!(limits.events().is_empty(), "{name}: {:?}", limits.events());
     }
+}
+
+/// The static-equilibrium check of configuration `name` with its legs built as `chain`.
+fn static_equilibrium(name: &str, chain: scene::LegChain) {
+    let (sus, dampers, rest) = setup(name);
+    let options = SceneOptions { leg_chain: chain, ..SceneOptions::default() };
+    let mut scene = Scene::new(&sus, &rest, options).unwrap();
+    let riding = |rod_kg: f64| if chain.rod_rides_the_stroke() { rod_kg } else { 0.0 };
+    let mut worst: f64 = 0.0;
+    // The working limits are watched from outside the scene, after every step.
+    let (mut limits, mut sample) = (LimitMonitor::new(&sus), LimitSample::default());
+    for _ in 0..2000 {
+        let f = zero_field_forces(&scene, &dampers);
+        scene.step(&f, &StillFloor, 1e-3).unwrap();
+        worst = worst.max(scene.point_displacement(&sus.cg()).norm());
+        scene.limit_sample(&mut sample);
+        limits.check(scene.time(), &sample.reading());
+    }
+    // Vertical balance of (5.8), summed over the N identical springs.
+    let mut load = sus.payload.mass_kg * G;
+    for (d, f) in sus.dampers.iter().zip(&rest) {
+        let (pivot, pin) = (d.floor_point.coords, d.body_point.coords);
+        let len = (pin - pivot).norm();
+        let u = (pin - pivot) / len;
+        let axial = f - riding(d.rod.mass_kg) * G * u.z;
+        let arm = d.cylinder.mass_kg * d.cylinder.com_m + d.rod.mass_kg * (len + d.rod.com_m);
+        // Weight moment about the pivot, carried at the pin across the axis.
+        let across_z = -G * arm * (1.0 - u.z * u.z) / len;
+        load -= axial * u.z + across_z;
+    }
+    let k_a: f64 = sus.springs.iter().map(|s| s.axial_n_per_m).sum();
+    let sag = load / k_a;
+    for (j, c) in scene.spring_compressions().iter().enumerate() {
+        assert!(
+            (c - sag).abs() < 1e-4 * sag,
+            "{name} {chain:?} spring {j}: sag {c} m vs (5.8) {sag} m"
+        );
+    }
+    for i in 0..scene.leg_count() {
+        let q = scene.leg_reading(i).stroke_m;
+        let q_star = sus.dampers[i].q_star_m;
+        assert!(
+            (q - q_star).abs() < 1e-4 * q_star.abs(),
+            "{name} leg {i}: stroke {q} vs q* {q_star}"
+        );
+    }
+    assert!(worst < 1e-4 * sag, "{name}: the cabinet moved {worst} m from its start (sag {sag} m)");
+    assert!(limits.events().is_empty(), "{name}: {:?}", limits.events());
 }
 
 /// The reference model's undamped frequencies — M̄ + m̄_f,0 and K̄ + k̄_d,0 of (4.33)/(4.44)
@@ -128,7 +138,7 @@ fn reference_undamped(sus: &Suspension) -> (Vec<f64>, DMatrix<f64>) {
     for d in &sus.dampers {
         let (pivot, pin) = (d.floor_point.coords, d.body_point.coords);
         let len = (pin - pivot).norm();
-        let legs = scene::statics::LegMass::of(d);
+        let legs = scene::statics::LegMass::of(d, scene::SceneOptions::default().leg_chain);
         let mut e = nalgebra::Matrix3x6::zeros();
         e.fixed_view_mut::<3, 3>(0, 0).copy_from(&nalgebra::Matrix3::identity());
         e.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-models::suspension::skew(&(pin - cg))));
