@@ -1,7 +1,8 @@
-//! Energy drift of the free Pyramid scene with both leg-chain formulations, side by side: a
-//! 20 ms blow, then 10 s of free vibration with the dampers' elastic zero-field part only (no
-//! damping), floor at rest. Prints the mean vibration energy over the first and the last half
-//! second. Run from the repository root: `cargo run -p mrsim-scene --example energy_drift`.
+//! Energy drift of the free Pyramid scene with each leg formulation (strut, impulse-joint
+//! chain, multibody chain), side by side: a 20 ms blow, then 10 s of free vibration with the
+//! dampers' elastic zero-field part only (no damping), floor at rest. Prints the mean vibration
+//! energy over the first and the last half second. Run from the repository root:
+//! `cargo run -p mrsim-scene --example energy_drift`.
 
 use models::damper::{DamperDataSet, LumpedDamper};
 use models::suspension::SuspensionSpec;
@@ -26,7 +27,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .sum()
     };
     let dt = 1e-3;
-    for chain in [LegChain::ImpulseJoints, LegChain::Multibody] {
+    for chain in [LegChain::Strut, LegChain::ImpulseJoints, LegChain::Multibody] {
         let options = SceneOptions { leg_chain: chain, ..SceneOptions::default() };
         let mut scene = Scene::new(&sus, &rest, options)?;
         scene.set_external_wrench([60.0, 50.0, 120.0], [25.0, 30.0, 15.0]);
