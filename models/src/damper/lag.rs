@@ -17,12 +17,36 @@ use serde::{Deserialize, Serialize};
 pub struct CoilLag {
     tau_s: f64,
     current_a: f64,
+    #[serde(skip)]
+    decay: Decay,
+}
+
+/// `e^{−h/τ}` for the last step size `h`: a run at one step size evaluates the exponential once
+/// instead of once per step and leg (it was about 5 % of the reference co-simulation). A cache,
+/// not state: it takes no part in equality or serialization.
+#[derive(Debug, Clone, Copy)]
+struct Decay {
+    dt: f64,
+    factor: f64,
+}
+
+impl Default for Decay {
+    fn default() -> Self {
+        // NaN equals no step size, so the first step computes the factor.
+        Self { dt: f64::NAN, factor: 0.0 }
+    }
+}
+
+impl PartialEq for Decay {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 impl CoilLag {
     /// A lag with time constant `tau_s` [s] (zero: no lag) starting at `current_a` [A].
     pub fn new(tau_s: f64, current_a: f64) -> Self {
-        Self { tau_s, current_a }
+        Self { tau_s, current_a, decay: Decay::default() }
     }
 
     /// Time constant τ [s].
@@ -43,7 +67,10 @@ impl CoilLag {
     /// Advances by `dt` [s] with the command `command_a` [A] held, exactly; returns φ.
     pub fn step(&mut self, command_a: f64, dt: f64) -> f64 {
         self.current_a = if self.tau_s > 0.0 {
-            command_a + (self.current_a - command_a) * (-dt / self.tau_s).exp()
+            if self.decay.dt != dt {
+                self.decay = Decay { dt, factor: (-dt / self.tau_s).exp() };
+            }
+            command_a + (self.current_a - command_a) * self.decay.factor
         } else {
             command_a
         };
