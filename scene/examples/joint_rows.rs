@@ -2,13 +2,15 @@
 //! stepping the Pyramid's cabinet on its four legs built two ways, side by side, with the
 //! scene's solver settings (one outer iteration of two warm-started PGS sweeps, 1 ms):
 //!
-//! - `chain`: the scene's legs — cylinder and rod bodies, a universal joint at the floor
-//!   (4 locked rows), a prismatic stroke (5) and a spherical joint at the cabinet (3): 12 rows;
-//! - `strut`: cylinder and rod as one body, the universal joint at the floor and a generic
-//!   joint at the cabinet that leaves the stroke and all three rotations free (2 rows): 6 rows.
+//! - `chain`: the scene's former legs (`LegChain::ImpulseJoints`) — cylinder and rod bodies, a
+//!   universal joint at the floor (4 locked rows), a prismatic stroke (5) and a spherical joint at
+//!   the cabinet (3): 12 rows;
+//! - `strut`: the scene's legs since the seventh session (`LegChain::Strut`) — cylinder and rod
+//!   as one body, the universal joint at the floor and a generic joint at the cabinet that leaves
+//!   the stroke and all three rotations free (2 rows): 6 rows.
 //!
-//! Only the cost is compared: the strut moves the rod's mass with the cylinder, a model change
-//! the scene has not made. The cabinet is held by spring-dampers in every direction (the coil
+//! Only the cost is compared here, in bare Rapier; `cargo run -p mrsim-cosim --example
+//! step_size_study` compares the two formulations' results. The cabinet is held by spring-dampers in every direction (the coil
 //! springs' role) and shaken laterally at 2 Hz, so every joint works. Run from the repository root:
 //! `cargo run -p mrsim-scene --example joint_rows`.
 
