@@ -2,9 +2,10 @@
 //! from the URDF files of `urdf/`) as the reference model of chapter 4.
 //!
 //! - [`Scene`]: a kinematic floor moved by the floor motion w̄(t), the cabinet, each damper leg
-//!   as a cylinder–prismatic–rod chain on a universal joint at the floor and a spherical joint at
-//!   the cabinet (impulse joints by default; a reduced-coordinate multibody on request,
-//!   [`LegChain`]), the coil springs as three-axis linear springs (4.12), gravity. It
+//!   as a rigid strut on a universal joint at the floor, sliding and turning freely at its
+//!   cabinet pin (by default; a cylinder–prismatic–rod chain of impulse joints or a
+//!   reduced-coordinate multibody on request, [`LegChain`]), the coil springs as three-axis
+//!   linear springs (4.12), gravity. It
 //!   starts at the static equilibrium of (5.8)–(5.10): springs preloaded, dampers at mid-stroke.
 //! - Sensors ([`LegReading`], [`Scene::point_acceleration`], [`Scene::velocity`]) for the leg
 //!   controllers (4.58), centralized control (4.89) and the metrics of table 5.1; actuators: an

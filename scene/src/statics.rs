@@ -80,6 +80,8 @@ pub struct LegMass {
     /// Whether the rod rides with the pin along the stroke (a cylinder–rod chain) or is fixed to
     /// the cylinder (a strut, [`crate::LegChain::Strut`]).
     pub rod_rides_stroke: bool,
+    /// The leg's length at rest [m]: where a strut's rod stays, whatever the stroke.
+    pub rest_length_m: f64,
 }
 
 impl LegMass {
@@ -93,6 +95,7 @@ impl LegMass {
             rod_com_m: d.rod.com_m,
             rod_inertia: d.rod.inertia_kg_m2[0],
             rod_rides_stroke: chain.rod_rides_the_stroke(),
+            rest_length_m: (d.body_point - d.floor_point).norm(),
         }
     }
 
@@ -108,17 +111,24 @@ impl LegMass {
         let g = Vector3::new(0.0, 0.0, -G);
         // Moment arm-weighted weight G of the whole leg about the pivot: M = u × G.
         let weight_moment =
-            g * (self.cylinder_kg * self.cylinder_com_m + self.rod_kg * (len + self.rod_com_m));
+            g * (self.cylinder_kg * self.cylinder_com_m + self.rod_kg * self.rod_arm(len));
         let across = (weight_moment - u * u.dot(&weight_moment)) / len;
         let riding = if self.rod_rides_stroke { self.rod_kg } else { 0.0 };
         u * (axial + riding * g.dot(&u)) + across
+    }
+
+    /// The rod's centre of mass from the pivot [m] for a leg of length `len`: it rides with the
+    /// pin, or on a strut stays where it was built.
+    fn rod_arm(&self, len: f64) -> f64 {
+        let length = if self.rod_rides_stroke { len } else { self.rest_length_m };
+        length + self.rod_com_m
     }
 
     /// Effective mass of the leg at its pin [kg], as a 3 × 3 matrix in world axes for a leg of
     /// length `len` along `u`: a riding rod moves with the pin along the axis (a strut's does
     /// not), and both links swing about the pivot with the pin's motion across it.
     pub fn pin_mass(&self, u: &Vector3<f64>, len: f64) -> Matrix3<f64> {
-        let across = (self.rod_kg * (len + self.rod_com_m).powi(2)
+        let across = (self.rod_kg * self.rod_arm(len).powi(2)
             + self.rod_inertia
             + self.cylinder_kg * self.cylinder_com_m.powi(2)
             + self.cylinder_inertia)

@@ -1,9 +1,9 @@
 //! The Rapier (f64) world of one suspension: a kinematic floor moved by the prescribed floor
 //! motion w̄(t), the cabinet as a dynamic body with the URDF's mass, CG and inertia, each damper
-//! leg as a two-link chain (cylinder, prismatic stroke, rod; impulse joints by default, a
-//! multibody on request, [`LegChain`]) hung from the floor by a universal joint and closed onto
-//! the cabinet by a spherical impulse joint, and the coil
-//! springs as three-axis linear springs (4.12) applied as forces. Gravity acts on every body.
+//! leg hung from the floor by a universal joint — by default a rigid strut sliding and turning
+//! freely at its cabinet pin, on request a two-link chain (cylinder, prismatic stroke, rod)
+//! closed onto the cabinet by a spherical joint ([`LegChain`]) — and the coil springs as
+//! three-axis linear springs (4.12) applied as forces. Gravity acts on every body.
 
 use crate::SceneError;
 use crate::sensors::LegReading;
@@ -18,8 +18,9 @@ use rapier3d_f64::prelude::*;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum LegChain {
     /// A prismatic impulse joint, like the leg's universal and spherical joints (12 constraint
-    /// rows per leg). Energy is conserved (below 0.1 % over 60 s, tested). The default until the
-    /// seventh session; `cargo run -p mrsim-cosim --example step_size_study` compares it with
+    /// rows per leg). Energy is conserved (0.07 % of the vibration energy in 10 s at 1 ms, `cargo
+    /// run -p mrsim-scene --example energy_drift`; the 60 s energy test ran on it while it was the
+    /// default). The default until the seventh session; `cargo run -p mrsim-cosim --example step_size_study` compares it with
     /// the strut.
     ImpulseJoints,
     /// A reduced-coordinate multibody (cylinder root, prismatic link). Rapier 0.36's multibody
@@ -33,7 +34,7 @@ pub enum LegChain {
     /// follows. The rod's mass then swings with the strut instead of riding with the pin along
     /// the stroke: the cabinet no longer carries the rod's axial inertia or the axial part of its
     /// weight (a few kg against the payload's 544; [`crate::statics::LegMass::pin_force`] and
-    /// `pin_mass` model both formulations). The default: it steps the scene 1.6× faster, and
+    /// `pin_mass` model both formulations). The default: it steps the scene 1.5× faster, and
     /// the table 5.1 metrics move by less than the chain's own 1 ms discretization error
     /// (`cargo run -p mrsim-cosim --example step_size_study`; README, Performance).
     #[default]
@@ -271,9 +272,14 @@ fn insert_stroke_joint(
         .local_anchor2(Vector::ZERO)
         .build();
     match leg_chain {
-        // A strut has no stroke joint (insert_leg builds it as one body).
-        LegChain::ImpulseJoints | LegChain::Strut => {
+        LegChain::ImpulseJoints => {
             world.insert_impulse_joint(cylinder, rod, stroke);
+        }
+        LegChain::Strut => {
+            return Err(SceneError::Invalid {
+                element: format!("damper leg `{}`", d.name),
+                message: "a strut has no stroke joint".into(),
+            });
         }
         LegChain::Multibody => {
             let handle = world.insert_multibody_joint(cylinder, rod, stroke).ok_or_else(|| {
@@ -339,30 +345,8 @@ fn slider_joint(pin: Vector3<f64>, rot: UnitQuaternion<f64>, len: f64) -> Generi
         .build()
 }
 
-/// Leg `d`'s cylinder and rod joined by the stroke joint and the rod to the cabinet by a
-/// spherical joint; returns (cylinder, rod).
-fn insert_chain(
-    world: &mut PhysicsWorld,
-    cabinet: RigidBodyHandle,
-    geo: &CheckedLeg<'_>,
-    rot: UnitQuaternion<f64>,
-    leg_chain: LegChain,
-) -> Result<(RigidBodyHandle, RigidBodyHandle), SceneError> {
-    let (d, pivot, pin, len, _) = *geo;
-    let cylinder = world.insert_body(leg_link(pivot, rot, &d.cylinder));
-    let rod = world.insert_body(leg_link(pin, rot, &d.rod));
-    insert_stroke_joint(world, cylinder, rod, len, leg_chain, d)?;
-    let ball = SphericalJointBuilder::new()
-        .local_anchor1(Vector::ZERO)
-        .local_anchor2(to_glam(&pin))
-        .contacts_enabled(false)
-        .build();
-    world.insert_impulse_joint(rod, cabinet, ball);
-    Ok((cylinder, rod))
-}
-
-/// Inserts one damper leg: its cylinder and rod (or its strut) with their joints, and the
-/// universal joint to the floor.
+/// Inserts one damper leg: its cylinder and rod (or its strut), the universal joint to the
+/// floor and the joint at the cabinet pin.
 fn insert_leg(
     world: &mut PhysicsWorld,
     floor: RigidBodyHandle,
@@ -375,15 +359,30 @@ fn insert_leg(
     let rot = UnitQuaternion::rotation_between(&Vector3::z(), &u).unwrap_or_else(|| {
         UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
     });
+    // The joints in the chain's original order (stroke, universal, then the pin), which the
+    // solver's sweeps follow.
     let (cylinder, rod) = if leg_chain.rod_rides_the_stroke() {
-        let (cylinder, rod) = insert_chain(world, cabinet, &geo, rot, leg_chain)?;
+        let cylinder = world.insert_body(leg_link(pivot, rot, &d.cylinder));
+        let rod = world.insert_body(leg_link(pin, rot, &d.rod));
+        insert_stroke_joint(world, cylinder, rod, len, leg_chain, d)?;
         (cylinder, Some(rod))
     } else {
-        let strut = world.insert_body(strut_link(pivot, rot, d, len));
-        world.insert_impulse_joint(strut, cabinet, slider_joint(pin, rot, len));
-        (strut, None)
+        (world.insert_body(strut_link(pivot, rot, d, len)), None)
     };
     world.insert_impulse_joint(floor, cylinder, universal_joint(pivot, rot));
+    match rod {
+        Some(rod) => {
+            let ball = SphericalJointBuilder::new()
+                .local_anchor1(Vector::ZERO)
+                .local_anchor2(to_glam(&pin))
+                .contacts_enabled(false)
+                .build();
+            world.insert_impulse_joint(rod, cabinet, ball);
+        }
+        None => {
+            world.insert_impulse_joint(cylinder, cabinet, slider_joint(pin, rot, len));
+        }
+    }
     Ok(LegBodies {
         name: d.name.clone(),
         cylinder,
