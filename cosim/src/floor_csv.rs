@@ -77,6 +77,60 @@ impl RecordUnits {
     }
 }
 
+/// The value columns of a record's `header` (their indices and names) and their units: named by
+/// the header's unit suffixes, or plain `x, y, z` in the given `units`; `file` names the record
+/// in errors.
+fn value_columns(
+    header: &[String],
+    units: Option<RecordUnits>,
+    file: &str,
+) -> Result<(Vec<usize>, Vec<String>, RecordUnits)> {
+    let find = |name: &str| header.iter().position(|h| h == name);
+    let candidates: [(&str, RecordUnits); 5] = [
+        ("disp_{}_m", RecordUnits::M),
+        ("disp_{}_mm", RecordUnits::Mm),
+        ("disp_{}_in", RecordUnits::In),
+        ("acc_{}_mps2", RecordUnits::Mps2),
+        ("acc_{}_g", RecordUnits::G),
+    ];
+    let mut chosen = None;
+    for (pattern, u) in candidates {
+        let names: Vec<String> = ["x", "y", "z"].iter().map(|a| pattern.replace("{}", a)).collect();
+        let idx: Vec<Option<usize>> = names.iter().map(|n| find(n)).collect();
+        if idx.iter().all(Option::is_some) {
+            chosen = Some((idx.into_iter().flatten().collect::<Vec<_>>(), names, u));
+            break;
+        }
+    }
+    match (chosen, units) {
+        (Some((idx, names, header_units)), given) => {
+            if let Some(g) = given.filter(|g| *g != header_units) {
+                return Err(record_error(format!(
+                    "{file}: --record-units {g:?} contradicts the header's units ({})",
+                    names.join(", ")
+                )));
+            }
+            Ok((idx, names, header_units))
+        }
+        (None, Some(u)) => {
+            let idx =
+                ["x", "y", "z"].iter().map(|a| find(a)).collect::<Option<Vec<_>>>().ok_or_else(
+                    || {
+                        record_error(format!(
+                            "{file}: with --record-units the value columns must be named x, y, z"
+                        ))
+                    },
+                )?;
+            Ok((idx, vec!["x".into(), "y".into(), "z".into()], u))
+        }
+        (None, None) => Err(record_error(format!(
+            "{file}: missing value columns: expected disp_x_m, disp_y_m, disp_z_m (or _mm, _in), or acc_x_mps2 … (or _g), \
+             or x, y, z with --record-units; found {}",
+            header.join(", ")
+        ))),
+    }
+}
+
 /// Reads a measured floor record and resamples it to `dt`. The header names the time column
 /// (`time_s`) and three value columns whose names carry the unit: `disp_{x,y,z}_{m,mm,in}` or
 /// `acc_{x,y,z}_{mps2,g}` (a file written by `mrsim disturbance` is read by its displacement).
@@ -96,51 +150,7 @@ pub fn read(
     let time = find("time_s").ok_or_else(|| {
         record_error(format!("{file}: no `time_s` column (columns: {})", header.join(", ")))
     })?;
-    let candidates: [(&str, RecordUnits); 5] = [
-        ("disp_{}_m", RecordUnits::M),
-        ("disp_{}_mm", RecordUnits::Mm),
-        ("disp_{}_in", RecordUnits::In),
-        ("acc_{}_mps2", RecordUnits::Mps2),
-        ("acc_{}_g", RecordUnits::G),
-    ];
-    let mut chosen = None;
-    for (pattern, u) in candidates {
-        let names: Vec<String> = ["x", "y", "z"].iter().map(|a| pattern.replace("{}", a)).collect();
-        let idx: Vec<Option<usize>> = names.iter().map(|n| find(n)).collect();
-        if idx.iter().all(Option::is_some) {
-            chosen = Some((idx.into_iter().flatten().collect::<Vec<_>>(), names, u));
-            break;
-        }
-    }
-    let (idx, names, u) = match (chosen, units) {
-        (Some((idx, names, header_units)), given) => {
-            if let Some(g) = given.filter(|g| *g != header_units) {
-                return Err(record_error(format!(
-                    "{file}: --record-units {g:?} contradicts the header's units ({})",
-                    names.join(", ")
-                )));
-            }
-            (idx, names, header_units)
-        }
-        (None, Some(u)) => {
-            let idx =
-                ["x", "y", "z"].iter().map(|a| find(a)).collect::<Option<Vec<_>>>().ok_or_else(
-                    || {
-                        record_error(format!(
-                            "{file}: with --record-units the value columns must be named x, y, z"
-                        ))
-                    },
-                )?;
-            (idx, vec!["x".into(), "y".into(), "z".into()], u)
-        }
-        (None, None) => {
-            return Err(record_error(format!(
-                "{file}: missing value columns: expected disp_x_m, disp_y_m, disp_z_m (or _mm, _in), or acc_x_mps2 … (or _g), \
-                 or x, y, z with --record-units; found {}",
-                header.join(", ")
-            )));
-        }
-    };
+    let (idx, names, u) = value_columns(&header, units, &file.to_string())?;
     let (quantity, scale) = u.quantity_and_scale(highpass_hz);
     let (mut times, mut values) = (Vec::new(), Vec::new());
     for (row, rec) in r.records().enumerate() {

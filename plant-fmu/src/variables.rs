@@ -121,18 +121,16 @@ pub fn leg_force_vr(n: usize) -> u32 {
     vr::LEG + vr::LEG_STRIDE * (n as u32 - 1)
 }
 
-/// The parameters (5.5.2 defaults: the Pyramid, 544 kg, CG at 1/3, 25 °C, the delivered Colored
-/// floor of 60 s at 1 ms, seed 1, the Rapier scene).
-fn parameters() -> Vec<Variable> {
+/// A String parameter.
+fn text(name: &str, vr: u32, start: &'static str, description: impl Into<String>) -> Variable {
+    let (name, causality, kind) = (name.into(), Causality::Parameter, Kind::String { start });
+    Variable { name, vr, causality, kind, description: description.into() }
+}
+
+/// The plant's parameters (5.5.2 defaults: the Pyramid, 544 kg, CG at 1/3, 25 °C, the Rapier
+/// scene).
+fn plant_parameters() -> Vec<Variable> {
     use Causality::Parameter;
-    let text = |name: &str, vr, start, description: &str| Variable {
-        name: name.into(),
-        vr,
-        causality: Parameter,
-        kind: Kind::String { start },
-        description: description.into(),
-    };
-    let floors = cosim::sweep::FLOORS.map(|(n, _)| n).join(", ");
     vec![
         Variable::real(
             "mass_kg",
@@ -158,6 +156,26 @@ fn parameters() -> Vec<Variable> {
             Some(defaults::TEMPERATURE_C),
             "damper operating temperature: the dampers' rest forces and the legN_temperature_c outputs",
         ),
+        text(
+            "config",
+            vr::CONFIG,
+            "pyramid",
+            "configuration: a URDF under resources/ by name (pyramid, vertical, trapezoid, vee, hexapod) or an absolute path",
+        ),
+        text(
+            "engine",
+            vr::ENGINE,
+            "scene",
+            "plant: scene (the Rapier multibody) or reference (the small-angle model of chapter 4, 4.41)",
+        ),
+    ]
+}
+
+/// The floor's parameters (the delivered Colored floor of 60 s at 1 ms, seed 1).
+fn floor_parameters() -> Vec<Variable> {
+    use Causality::Parameter;
+    let floors = cosim::sweep::FLOORS.map(|(n, _)| n).join(", ");
+    vec![
         Variable::real(
             "floor_scale",
             vr::FLOOR_SCALE,
@@ -190,26 +208,11 @@ fn parameters() -> Vec<Variable> {
             description: "seed of the floor's random phases (mrsim disturbance --seed)".into(),
         },
         text(
-            "config",
-            vr::CONFIG,
-            "pyramid",
-            "configuration: a URDF under resources/ by name (pyramid, vertical, trapezoid, vee, hexapod) or an absolute path",
+            "floor_kind",
+            vr::FLOOR_KIND,
+            "colored-delivered",
+            format!("built-in floor disturbance ({floors}), as mrsim disturbance --kind"),
         ),
-        text(
-            "engine",
-            vr::ENGINE,
-            "scene",
-            "plant: scene (the Rapier multibody) or reference (the small-angle model of chapter 4, 4.41)",
-        ),
-        Variable {
-            name: "floor_kind".into(),
-            vr: vr::FLOOR_KIND,
-            causality: Parameter,
-            kind: Kind::String { start: "colored-delivered" },
-            description: format!(
-                "built-in floor disturbance ({floors}), as mrsim disturbance --kind"
-            ),
-        },
         text(
             "floor_record",
             vr::FLOOR_RECORD,
@@ -272,7 +275,8 @@ fn leg_variables(n: usize) -> Vec<Variable> {
 pub fn interface() -> &'static Interface {
     static INTERFACE: std::sync::OnceLock<Interface> = std::sync::OnceLock::new();
     INTERFACE.get_or_init(|| {
-        let mut variables = parameters();
+        let mut variables = plant_parameters();
+        variables.extend(floor_parameters());
         variables.extend(body_outputs());
         variables.extend((1..=MAX_LEGS).flat_map(leg_variables));
         Interface::new(
