@@ -115,15 +115,7 @@ impl DamperFmu {
             Common::set_string(&mut inst, &[vr("dataset")?], &[value])
                 .map_err(|e| fmu_error(format!("{name}: dataset = {ds}: {e:?}")))?;
         }
-        Common::setup_experiment(&mut inst, None, 0.0, None)
-            .map_err(|e| fmu_error(format!("{name}: fmi2SetupExperiment: {e:?}")))?;
-        Common::enter_initialization_mode(&mut inst)
-            .map_err(|e| fmu_error(format!("{name}: fmi2EnterInitializationMode: {e:?}")))?;
-        Common::exit_initialization_mode(&mut inst).map_err(|e| {
-            fmu_error(format!(
-                "{name}: fmi2ExitInitializationMode (see the FMU's log above): {e:?}"
-            ))
-        })?;
+        initialize(&mut inst, name)?;
         Ok(FmuLeg { inst, name: name.into(), inputs: self.inputs, outputs: self.outputs })
     }
 }
@@ -157,7 +149,19 @@ impl LegUnit for FmuLeg {
     }
 }
 
+/// fmi2SetupExperiment at 0 and the initialization mode of instance `name`, each failure named.
+pub(crate) fn initialize(inst: &mut InstanceCS, name: &str) -> Result<()> {
+    Common::setup_experiment(inst, None, 0.0, None)
+        .map_err(|e| fmu_error(format!("{name}: fmi2SetupExperiment: {e:?}")))?;
+    Common::enter_initialization_mode(inst)
+        .map_err(|e| fmu_error(format!("{name}: fmi2EnterInitializationMode: {e:?}")))?;
+    Common::exit_initialization_mode(inst).map_err(|e| {
+        fmu_error(format!("{name}: fmi2ExitInitializationMode (see the FMU's log above): {e:?}"))
+    })?;
+    Ok(())
+}
+
 /// An FMU error with its message.
-fn fmu_error(message: String) -> CoSimError {
+pub(crate) fn fmu_error(message: String) -> CoSimError {
     CoSimError::Fmu(message)
 }

@@ -209,13 +209,9 @@ pub struct ScenePlant {
 }
 
 impl ScenePlant {
-    /// The scene of `sus` whose dampers rest with `rest_forces`.
-    pub fn new(sus: &Suspension, rest_forces: &[f64]) -> Result<Self> {
-        Self::with_options(sus, rest_forces, scene::SceneOptions::default())
-    }
-
-    /// The scene of `sus` built and integrated with `options`.
-    pub fn with_options(
+    /// The scene of `sus` whose dampers rest with `rest_forces`, built and integrated with
+    /// `options`.
+    pub fn new(
         sus: &Suspension,
         rest_forces: &[f64],
         options: scene::SceneOptions,

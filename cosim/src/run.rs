@@ -77,13 +77,8 @@ pub fn plant_for(scenario: &Scenario) -> Result<RigidPlant> {
     RigidPlant::new(sus, rest_forces(sus), false).ok_or_else(singular_mass)
 }
 
-/// The plant of `scenario` on `engine`, a scene built with the default options.
-pub fn make_plant(engine: Engine, scenario: &Scenario) -> Result<Box<dyn Plant>> {
-    make_plant_with(engine, scenario, scene::SceneOptions::default())
-}
-
 /// The plant of `scenario` on `engine`, a scene built with `options`.
-pub fn make_plant_with(
+pub fn make_plant(
     engine: Engine,
     scenario: &Scenario,
     options: scene::SceneOptions,
@@ -91,7 +86,7 @@ pub fn make_plant_with(
     let sus = &scenario.suspension;
     let rest = rest_forces(sus);
     Ok(match engine {
-        Engine::Scene => Box::new(ScenePlant::with_options(sus, &rest, options)?),
+        Engine::Scene => Box::new(ScenePlant::new(sus, &rest, options)?),
         Engine::Reference => Box::new(ReferencePlant::new(sus, rest)?),
     })
 }
@@ -338,15 +333,9 @@ fn couple<'a>(
     } else {
         None
     };
-    let mut plant = make_plant_with(plant.0, scenario, plant.1)?;
+    let mut plant = make_plant(plant.0, scenario, plant.1)?;
     plant.start_on(floor);
-    let corner = sus
-        .accelerometers
-        .iter()
-        .find(|(n, _)| n == "top_corner")
-        .ok_or_else(no_top_corner)?
-        .1
-        .coords;
+    let corner = top_corner(sus)?;
     let n = units.len();
     Ok(Coupled {
         plant,
@@ -427,6 +416,12 @@ pub fn band_centres(sus: &Suspension) -> Result<ModeFrequencies> {
             "the configuration lacks a mode of table 5.1".into()
         })
     })
+}
+
+/// The table 5.1 top-corner accelerometer of `sus`, in the cabinet frame [m].
+pub fn top_corner(sus: &Suspension) -> Result<Vector3<f64>> {
+    let corner = sus.accelerometers.iter().find(|(n, _)| n == "top_corner");
+    Ok(corner.ok_or_else(no_top_corner)?.1.coords)
 }
 
 /// The error of a configuration without the table 5.1 accelerometer.

@@ -10,6 +10,7 @@
 //! inputs of the previous communication point (Jacobi), one step of delay on every connection.
 
 use crate::error::{CoSimError, Result};
+use crate::fmu_leg::fmu_error;
 use crate::study::CornerRecord;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
@@ -242,10 +243,6 @@ pub struct SspRun {
     _imports: HashMap<String, Fmi2Import>,
 }
 
-fn fmu_error(message: String) -> CoSimError {
-    CoSimError::Fmu(message)
-}
-
 impl Unit {
     fn var(&self, name: &str) -> Result<(u32, VarType)> {
         self.vars
@@ -328,7 +325,7 @@ impl SspArchive {
             for (name, value) in &c.parameters {
                 unit.set(name, value)?;
             }
-            initialize(&mut unit)?;
+            crate::fmu_leg::initialize(&mut unit.inst, &c.name)?;
             units.push(unit);
         }
         let links = self.links(&units)?;
@@ -354,19 +351,6 @@ impl SspArchive {
             .map(|c| Ok(Link { from: end(&c.from)?, to: end(&c.to)? }))
             .collect()
     }
-}
-
-/// fmi2SetupExperiment at 0 and the initialization mode.
-fn initialize(unit: &mut Unit) -> Result<()> {
-    let name = unit.name.clone();
-    Common::setup_experiment(&mut unit.inst, None, 0.0, None)
-        .map_err(|e| fmu_error(format!("{name}: fmi2SetupExperiment: {e:?}")))?;
-    Common::enter_initialization_mode(&mut unit.inst)
-        .map_err(|e| fmu_error(format!("{name}: fmi2EnterInitializationMode: {e:?}")))?;
-    Common::exit_initialization_mode(&mut unit.inst).map_err(|e| {
-        fmu_error(format!("{name}: fmi2ExitInitializationMode (see the FMU's log above): {e:?}"))
-    })?;
-    Ok(())
 }
 
 /// Value references of Real outputs of one component, read together.
@@ -465,8 +449,6 @@ pub struct SspOutcome {
     pub steps: usize,
     /// The communication step [s].
     pub step_s: f64,
-    /// The top corner's and the floor's series.
-    pub record: CornerRecord,
 }
 
 /// The value of the plant component's parameter `name`, if the parameter sets give one.
@@ -525,6 +507,5 @@ pub fn run_archive(path: &Path) -> Result<SspOutcome> {
         mode_frequencies: freqs,
         steps,
         step_s,
-        record,
     })
 }

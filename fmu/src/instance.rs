@@ -220,40 +220,6 @@ impl Instance {
         call.require(self.phase(), what)
     }
 
-    /// Moves the instance to its error phase: a call returned fmi2Error (FMI 2.0, 2.1.3).
-    pub fn fail(&mut self) {
-        let leg = std::mem::replace(&mut self.state, State::Instantiated).take_leg();
-        self.state = State::Error { leg };
-    }
-
-    /// fmi2SetupExperiment.
-    pub fn setup_experiment(&mut self, start_time: f64) -> Result<(), FmiError> {
-        self.require(Call::SetupExperiment, || "fmi2SetupExperiment".into())?;
-        if !start_time.is_finite() {
-            return Err(FmiError::error("fmi2SetupExperiment: startTime is not finite"));
-        }
-        self.time = start_time;
-        Ok(())
-    }
-
-    /// fmi2EnterInitializationMode.
-    pub fn enter_initialization(&mut self) -> Result<(), FmiError> {
-        self.require(Call::EnterInitializationMode, || "fmi2EnterInitializationMode".into())?;
-        self.state = State::Initialization { leg: None };
-        Ok(())
-    }
-
-    /// fmi2ExitInitializationMode: checks every parameter and builds the leg.
-    pub fn exit_initialization(&mut self) -> Result<(), FmiError> {
-        self.require(Call::ExitInitializationMode, || "fmi2ExitInitializationMode".into())?;
-        let leg = match std::mem::replace(&mut self.state, State::Initialization { leg: None }) {
-            State::Initialization { leg: Some(leg) } => leg,
-            _ => self.build_leg()?,
-        };
-        self.state = State::StepComplete { leg };
-        Ok(())
-    }
-
     /// The leg the parameters describe, with the data set read once per `dataset` value.
     fn build_leg(&mut self) -> Result<DamperLeg, FmiError> {
         let spec = &self.parameters.dataset;
@@ -282,8 +248,148 @@ impl Instance {
         }
     }
 
+    /// The outputs for the inputs last set; in initialization mode they follow from the
+    /// parameters set so far.
+    fn outputs(&mut self) -> Result<LegOutputs, FmiError> {
+        if let State::Initialization { leg: None } = self.state {
+            let built = self.build_leg()?;
+            self.state = State::Initialization { leg: Some(built) };
+        }
+        let leg = self.state.leg().ok_or_else(|| {
+            FmiError::error("the outputs are not available: initialization did not complete")
+        })?;
+        leg.outputs(&self.inputs).map_err(|e| FmiError::error(e.to_string()))
+    }
+}
+
+impl Snapshot {
+    /// fmi2SerializeFMUstate: JSON, whose numbers round-trip every f64 exactly.
+    pub fn to_bytes(&self) -> Vec<u8> {
+        serde_json::to_vec(self).expect("a snapshot always serializes")
+    }
+
+    /// fmi2DeSerializeFMUstate.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, FmiError> {
+        serde_json::from_slice(bytes).map_err(|e| {
+            FmiError::error(format!("fmi2DeSerializeFMUstate: not a state of this FMU: {e}"))
+        })
+    }
+}
+
+/// The C API's view of an instance (FMI 2.0, one method per call).
+impl Slave for Instance {
+    type Snapshot = Snapshot;
+
+    fn interface() -> &'static Interface {
+        variables::interface()
+    }
+
+    fn instantiate(name: String, resources: Option<PathBuf>) -> Self {
+        Self::new(name, resources)
+    }
+
+    /// Moves the instance to its error phase: a call returned fmi2Error (FMI 2.0, 2.1.3).
+    fn fail(&mut self) {
+        let leg = std::mem::replace(&mut self.state, State::Instantiated).take_leg();
+        self.state = State::Error { leg };
+    }
+
+    /// fmi2SetupExperiment.
+    fn setup_experiment(&mut self, start_time: f64) -> Result<(), FmiError> {
+        self.require(Call::SetupExperiment, || "fmi2SetupExperiment".into())?;
+        if !start_time.is_finite() {
+            return Err(FmiError::error("fmi2SetupExperiment: startTime is not finite"));
+        }
+        self.time = start_time;
+        Ok(())
+    }
+
+    /// fmi2EnterInitializationMode.
+    fn enter_initialization(&mut self) -> Result<(), FmiError> {
+        self.require(Call::EnterInitializationMode, || "fmi2EnterInitializationMode".into())?;
+        self.state = State::Initialization { leg: None };
+        Ok(())
+    }
+
+    /// fmi2ExitInitializationMode: checks every parameter and builds the leg.
+    fn exit_initialization(&mut self) -> Result<(), FmiError> {
+        self.require(Call::ExitInitializationMode, || "fmi2ExitInitializationMode".into())?;
+        let leg = match std::mem::replace(&mut self.state, State::Initialization { leg: None }) {
+            State::Initialization { leg: Some(leg) } => leg,
+            _ => self.build_leg()?,
+        };
+        self.state = State::StepComplete { leg };
+        Ok(())
+    }
+
+    /// fmi2Terminate.
+    fn terminate(&mut self) -> Result<(), FmiError> {
+        self.require(Call::Terminate, || "fmi2Terminate".into())?;
+        let State::StepComplete { leg } = std::mem::replace(&mut self.state, State::Instantiated)
+        else {
+            unreachable!("fmi2Terminate is allowed in StepComplete only")
+        };
+        self.state = State::Terminated { leg };
+        Ok(())
+    }
+
+    /// fmi2Reset: back to the freshly instantiated state (the data set stays cached).
+    fn reset(&mut self) {
+        let dataset = self.dataset.take();
+        *self = Self::new(std::mem::take(&mut self.name), self.resources.take());
+        self.dataset = dataset;
+    }
+
+    /// Time reached by the last step.
+    fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// fmi2DoStep.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
+        self.require(Call::DoStep, || "fmi2DoStep".into())?;
+        fmi_export::lifecycle::check_step(self.time, t, h)?;
+        let State::StepComplete { leg } = &mut self.state else {
+            unreachable!("fmi2DoStep is allowed in StepComplete only")
+        };
+        leg.step(&self.inputs, h)
+            .map_err(|e| FmiError::error(format!("fmi2DoStep at t = {t}: {e}")))?;
+        self.time = t + h;
+        Ok(())
+    }
+
+    /// fmi2GetReal for several variables; the outputs are evaluated once for the whole call.
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
+        self.require(Call::Get, || "fmi2GetReal".into())?;
+        let mut outputs = None;
+        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
+            let v = real_variable("fmi2GetReal", vr)?;
+            *value = match v.causality {
+                Causality::Parameter => self.parameters.real(vr),
+                Causality::Input => *input_field(&mut self.inputs, vr).ok_or_else(|| {
+                    FmiError::error(format!("fmi2GetReal: `{}` is no input of the leg", v.name))
+                })?,
+                Causality::Output => {
+                    let o = match outputs {
+                        Some(o) => o,
+                        None => *outputs.insert(self.outputs()?),
+                    };
+                    match vr {
+                        vr::FORCE => o.force_n,
+                        vr::CURRENT_CMD => o.current_cmd_a,
+                        vr::CURRENT => o.current_a,
+                        vr::POWER => o.power_w,
+                        vr::DESIRED_FORCE => o.desired_force_n,
+                        _ => unreachable!("every output is listed"),
+                    }
+                }
+            };
+        }
+        Ok(())
+    }
+
     /// fmi2SetReal for one variable.
-    pub fn set_real(&mut self, vr: u32, value: f64) -> Result<(), FmiError> {
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), FmiError> {
         let v = real_variable("fmi2SetReal", vr)?;
         match v.causality {
             Causality::Output => {
@@ -316,51 +422,20 @@ impl Instance {
         Ok(())
     }
 
-    /// The outputs for the inputs last set; in initialization mode they follow from the
-    /// parameters set so far.
-    fn outputs(&mut self) -> Result<LegOutputs, FmiError> {
-        if let State::Initialization { leg: None } = self.state {
-            let built = self.build_leg()?;
-            self.state = State::Initialization { leg: Some(built) };
+    /// fmi2GetInteger.
+    fn get_integer(&mut self, vr: u32) -> Result<i32, FmiError> {
+        self.require(Call::Get, || "fmi2GetInteger".into())?;
+        if vr == vr::CONTROL_MODE {
+            Ok(self.parameters.control_mode)
+        } else {
+            Err(FmiError::error(format!(
+                "fmi2GetInteger: no Integer variable has value reference {vr}"
+            )))
         }
-        let leg = self.state.leg().ok_or_else(|| {
-            FmiError::error("the outputs are not available: initialization did not complete")
-        })?;
-        leg.outputs(&self.inputs).map_err(|e| FmiError::error(e.to_string()))
-    }
-
-    /// fmi2GetReal for several variables; the outputs are evaluated once for the whole call.
-    pub fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
-        self.require(Call::Get, || "fmi2GetReal".into())?;
-        let mut outputs = None;
-        for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let v = real_variable("fmi2GetReal", vr)?;
-            *value = match v.causality {
-                Causality::Parameter => self.parameters.real(vr),
-                Causality::Input => *input_field(&mut self.inputs, vr).ok_or_else(|| {
-                    FmiError::error(format!("fmi2GetReal: `{}` is no input of the leg", v.name))
-                })?,
-                Causality::Output => {
-                    let o = match outputs {
-                        Some(o) => o,
-                        None => *outputs.insert(self.outputs()?),
-                    };
-                    match vr {
-                        vr::FORCE => o.force_n,
-                        vr::CURRENT_CMD => o.current_cmd_a,
-                        vr::CURRENT => o.current_a,
-                        vr::POWER => o.power_w,
-                        vr::DESIRED_FORCE => o.desired_force_n,
-                        _ => unreachable!("every output is listed"),
-                    }
-                }
-            };
-        }
-        Ok(())
     }
 
     /// fmi2SetInteger (the control mode).
-    pub fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError> {
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError> {
         if vr != vr::CONTROL_MODE {
             return Err(FmiError::error(format!(
                 "fmi2SetInteger: no Integer variable has value reference {vr}"
@@ -373,20 +448,20 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2GetInteger.
-    pub fn get_integer(&self, vr: u32) -> Result<i32, FmiError> {
-        self.require(Call::Get, || "fmi2GetInteger".into())?;
-        if vr == vr::CONTROL_MODE {
-            Ok(self.parameters.control_mode)
+    /// fmi2GetString.
+    fn get_string(&self, vr: u32) -> Result<&str, FmiError> {
+        self.require(Call::Get, || "fmi2GetString".into())?;
+        if vr == vr::DATASET {
+            Ok(&self.parameters.dataset)
         } else {
             Err(FmiError::error(format!(
-                "fmi2GetInteger: no Integer variable has value reference {vr}"
+                "fmi2GetString: no String variable has value reference {vr}"
             )))
         }
     }
 
     /// fmi2SetString (the data set).
-    pub fn set_string(&mut self, vr: u32, value: &str) -> Result<(), FmiError> {
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), FmiError> {
         if vr != vr::DATASET {
             return Err(FmiError::error(format!(
                 "fmi2SetString: no String variable has value reference {vr}"
@@ -401,56 +476,8 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2GetString.
-    pub fn get_string(&self, vr: u32) -> Result<&str, FmiError> {
-        self.require(Call::Get, || "fmi2GetString".into())?;
-        if vr == vr::DATASET {
-            Ok(&self.parameters.dataset)
-        } else {
-            Err(FmiError::error(format!(
-                "fmi2GetString: no String variable has value reference {vr}"
-            )))
-        }
-    }
-
-    /// fmi2DoStep.
-    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
-        self.require(Call::DoStep, || "fmi2DoStep".into())?;
-        fmi_export::lifecycle::check_step(self.time, t, h)?;
-        let State::StepComplete { leg } = &mut self.state else {
-            unreachable!("fmi2DoStep is allowed in StepComplete only")
-        };
-        leg.step(&self.inputs, h)
-            .map_err(|e| FmiError::error(format!("fmi2DoStep at t = {t}: {e}")))?;
-        self.time = t + h;
-        Ok(())
-    }
-
-    /// fmi2Terminate.
-    pub fn terminate(&mut self) -> Result<(), FmiError> {
-        self.require(Call::Terminate, || "fmi2Terminate".into())?;
-        let State::StepComplete { leg } = std::mem::replace(&mut self.state, State::Instantiated)
-        else {
-            unreachable!("fmi2Terminate is allowed in StepComplete only")
-        };
-        self.state = State::Terminated { leg };
-        Ok(())
-    }
-
-    /// fmi2Reset: back to the freshly instantiated state (the data set stays cached).
-    pub fn reset(&mut self) {
-        let dataset = self.dataset.take();
-        *self = Self::new(std::mem::take(&mut self.name), self.resources.take());
-        self.dataset = dataset;
-    }
-
-    /// Time reached by the last step.
-    pub fn time(&self) -> f64 {
-        self.time
-    }
-
     /// fmi2GetFMUstate.
-    pub fn snapshot(&self) -> Result<Snapshot, FmiError> {
+    fn snapshot(&self) -> Result<Snapshot, FmiError> {
         self.require(Call::GetFmuState, || "fmi2GetFMUstate".into())?;
         Ok(Snapshot {
             phase: self.phase(),
@@ -462,7 +489,7 @@ impl Instance {
     }
 
     /// fmi2SetFMUstate.
-    pub fn restore(&mut self, s: &Snapshot) -> Result<(), FmiError> {
+    fn restore(&mut self, s: &Snapshot) -> Result<(), FmiError> {
         self.require(Call::SetFmuState, || "fmi2SetFMUstate".into())?;
         self.parameters = s.parameters.clone();
         self.inputs = s.inputs;
@@ -485,83 +512,11 @@ impl Instance {
         };
         Ok(())
     }
-}
 
-impl Snapshot {
-    /// fmi2SerializeFMUstate: JSON, whose numbers round-trip every f64 exactly.
-    pub fn to_bytes(&self) -> Vec<u8> {
-        serde_json::to_vec(self).expect("a snapshot always serializes")
-    }
-
-    /// fmi2DeSerializeFMUstate.
-    pub fn from_bytes(bytes: &[u8]) -> Result<Self, FmiError> {
-        serde_json::from_slice(bytes).map_err(|e| {
-            FmiError::error(format!("fmi2DeSerializeFMUstate: not a state of this FMU: {e}"))
-        })
-    }
-}
-
-/// The C API's view of an instance: each call forwards to the method of the same name.
-impl Slave for Instance {
-    type Snapshot = Snapshot;
-
-    fn interface() -> &'static Interface {
-        variables::interface()
-    }
-    fn instantiate(name: String, resources: Option<PathBuf>) -> Self {
-        Self::new(name, resources)
-    }
-    fn fail(&mut self) {
-        Instance::fail(self)
-    }
-    fn setup_experiment(&mut self, start_time: f64) -> Result<(), FmiError> {
-        Instance::setup_experiment(self, start_time)
-    }
-    fn enter_initialization(&mut self) -> Result<(), FmiError> {
-        Instance::enter_initialization(self)
-    }
-    fn exit_initialization(&mut self) -> Result<(), FmiError> {
-        Instance::exit_initialization(self)
-    }
-    fn terminate(&mut self) -> Result<(), FmiError> {
-        Instance::terminate(self)
-    }
-    fn reset(&mut self) {
-        Instance::reset(self)
-    }
-    fn time(&self) -> f64 {
-        Instance::time(self)
-    }
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
-        Instance::do_step(self, t, h)
-    }
-    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
-        Instance::get_reals(self, vrs, values)
-    }
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), FmiError> {
-        Instance::set_real(self, vr, value)
-    }
-    fn get_integer(&mut self, vr: u32) -> Result<i32, FmiError> {
-        Instance::get_integer(self, vr)
-    }
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError> {
-        Instance::set_integer(self, vr, value)
-    }
-    fn get_string(&self, vr: u32) -> Result<&str, FmiError> {
-        Instance::get_string(self, vr)
-    }
-    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), FmiError> {
-        Instance::set_string(self, vr, value)
-    }
-    fn snapshot(&self) -> Result<Snapshot, FmiError> {
-        Instance::snapshot(self)
-    }
-    fn restore(&mut self, s: &Snapshot) -> Result<(), FmiError> {
-        Instance::restore(self, s)
-    }
     fn serialize(s: &Snapshot) -> Vec<u8> {
         s.to_bytes()
     }
+
     fn deserialize(bytes: &[u8]) -> Result<Snapshot, FmiError> {
         Snapshot::from_bytes(bytes)
     }

@@ -76,11 +76,6 @@ impl Instance {
         }
     }
 
-    /// The instance name given to fmi2Instantiate.
-    pub fn name(&self) -> &str {
-        &self.name
-    }
-
     /// The current phase.
     pub fn phase(&self) -> Phase {
         self.phase
@@ -213,9 +208,9 @@ impl Slave for Instance {
         if !value.is_finite() {
             return Err(FmiError::error(format!("`{}` = {value} is not a finite number", v.name)));
         }
-        match self.parameters.real_mut(vr) {
-            Some(p) => *p = value,
-            None => self.forces[leg_of_input(vr)] = value,
+        match v.causality {
+            Causality::Input => self.forces[leg_of_input(vr)] = value,
+            _ => *self.parameters.real_mut(vr).expect("a listed Real parameter") = value,
         }
         Ok(())
     }

@@ -8,6 +8,7 @@ use cosim::{Scenario, observers::Limits};
 use fmi_export::FmiError;
 use models::leg::LegInputs;
 use models::signals::{FloorRecord, synthesize};
+use models::suspension::limits::Limit;
 use nalgebra::Vector3;
 use std::path::{Path, PathBuf};
 
@@ -22,7 +23,7 @@ pub struct Simulation {
     /// The top-corner accelerometer in the cabinet frame (table 5.1).
     corner: Vector3<f64>,
     limits: Limits,
-    leg_names: Vec<String>,
+    leg_count: usize,
     /// End stops, springs, CG perimeter: limits crossed so far.
     events: [i32; 3],
     legs: Vec<LegInputs>,
@@ -138,14 +139,9 @@ impl Simulation {
         let scenario = scenario(p, resources)?;
         let (floor, duration_s) = floor(p, resources)?;
         let sus = &scenario.suspension;
-        let corner = sus
-            .accelerometers
-            .iter()
-            .find(|(n, _)| n == "top_corner")
-            .ok_or_else(|| FmiError::error("the configuration has no `top_corner` accelerometer"))?
-            .1
-            .coords;
-        let mut plant = cosim::run::make_plant(engine, &scenario)
+        let corner = cosim::run::top_corner(sus).map_err(|e| FmiError::error(e.to_string()))?;
+        let options = scene::SceneOptions::default();
+        let mut plant = cosim::run::make_plant(engine, &scenario, options)
             .map_err(|e| FmiError::error(format!("building the {engine:?} plant: {e}")))?;
         plant.start_on(&floor);
         let mut sim = Self {
@@ -155,7 +151,7 @@ impl Simulation {
             temperature_c: scenario.temperature_c,
             corner,
             limits: Limits::new(sus),
-            leg_names: sus.dampers.iter().map(|d| d.name.clone()).collect(),
+            leg_count: sus.dampers.len(),
             events: [0; 3],
             legs: Vec::with_capacity(sus.dampers.len()),
             body: [0.0; BODY_OUTPUTS.len()],
@@ -166,7 +162,7 @@ impl Simulation {
 
     /// Legs of the configuration.
     pub fn leg_count(&self) -> usize {
-        self.leg_names.len()
+        self.leg_count
     }
 
     /// Advances by `h` with the damper `forces` (one per leg) held; an error names a step past
@@ -184,10 +180,10 @@ impl Simulation {
             .step(forces, &self.floor, h)
             .map_err(|e| FmiError::error(format!("at t = {t} s: {e}")))?;
         for event in self.limits.check(self.plant.as_ref(), &self.floor) {
-            let counter = match event.element.as_str() {
-                "cabinet" => 2,
-                e if self.leg_names.iter().any(|n| n == e) => 0,
-                _ => 1,
+            let counter = match event.limit {
+                Limit::EndStop => 0,
+                Limit::Spring => 1,
+                Limit::CgPerimeter => 2,
             };
             self.events[counter] += 1;
         }
@@ -202,7 +198,7 @@ impl Simulation {
     /// accelerations exist).
     fn refresh(&mut self, stepped: bool) {
         let (plant, floor) = (self.plant.as_ref(), &self.floor);
-        plant.all_leg_inputs(self.leg_names.len(), floor, self.temperature_c, &mut self.legs);
+        plant.all_leg_inputs(self.leg_count, floor, self.temperature_c, &mut self.legs);
         let pose = plant.cabinet_pose(floor);
         let (roll, pitch, yaw) = pose.rotation.euler_angles();
         let (w, _, wa) = floor.at(plant.time());
@@ -243,7 +239,7 @@ impl Simulation {
     /// The Integer output of value reference `vr`, if it is one.
     pub fn integer_output(&self, vr: u32) -> Option<i32> {
         match vr {
-            vr::LEG_COUNT => Some(self.leg_names.len() as i32),
+            vr::LEG_COUNT => Some(self.leg_count as i32),
             _ => vr.checked_sub(vr::EVENTS).and_then(|k| self.events.get(k as usize)).copied(),
         }
     }

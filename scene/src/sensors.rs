@@ -101,7 +101,7 @@ impl Scene {
     fn read_leg(&self, i: usize, pose: &Isometry3<f64>) -> LegReading {
         let l = &self.legs[i];
         let cyl = self.body(l.cylinder);
-        let (d, p) = (from_glam(cyl.position().translation), self.pin_position(l));
+        let (d, p) = (from_glam(cyl.position().translation), self.pin_position(l, pose));
         let span = p - d;
         let u = span.normalize();
         let pin_body = self.body(self.pin_body(l));

@@ -534,15 +534,21 @@ impl Scene {
 
     /// Leg `i`'s floor pivot and cabinet pin in world coordinates [m].
     pub fn leg_ends(&self, i: usize) -> (Vector3<f64>, Vector3<f64>) {
-        let l = &self.legs[i];
-        (from_glam(self.body(l.cylinder).position().translation), self.pin_position(l))
+        self.leg_ends_at(i, &self.cabinet_pose())
     }
 
-    /// Leg `l`'s cabinet pin in world coordinates [m]: its rod's origin, or the cabinet's point.
-    pub(crate) fn pin_position(&self, l: &LegBodies) -> Vector3<f64> {
+    /// [`Scene::leg_ends`] with the cabinet at `cabinet` (the pose the caller already holds).
+    fn leg_ends_at(&self, i: usize, cabinet: &Isometry3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        let l = &self.legs[i];
+        (from_glam(self.body(l.cylinder).position().translation), self.pin_position(l, cabinet))
+    }
+
+    /// Leg `l`'s cabinet pin in world coordinates [m] with the cabinet at `cabinet`: its rod's
+    /// origin, or the cabinet's point.
+    pub(crate) fn pin_position(&self, l: &LegBodies, cabinet: &Isometry3<f64>) -> Vector3<f64> {
         match l.rod {
             Some(rod) => from_glam(self.body(rod).position().translation),
-            None => self.cabinet_pose().transform_point(&l.pin.into()).coords,
+            None => cabinet.transform_point(&l.pin.into()).coords,
         }
     }
 
@@ -687,7 +693,7 @@ impl Scene {
             }),
         );
         work.ends.clear();
-        work.ends.extend((0..self.legs.len()).map(|i| self.leg_ends(i)));
+        work.ends.extend((0..self.legs.len()).map(|i| self.leg_ends_at(i, &cabinet)));
         let (spring, ends) = (&work.spring, &work.ends);
         // Every dynamic body carries user forces only from this step (Rapier keeps them).
         let bodies = &mut self.world.bodies;
@@ -712,8 +718,7 @@ impl Scene {
             // The damper acts along its own axis between the rod (or, on a strut, the cabinet)
             // at the pin and the cylinder at the pivot: equal and opposite, so it does no net
             // work on the leg pair's rigid motion.
-            let pin_body = l.rod.unwrap_or(self.cabinet);
-            if let Some(b) = self.world.bodies.get_mut(pin_body) {
+            if let Some(b) = self.world.bodies.get_mut(self.pin_body(l)) {
                 b.add_force_at_point(to_glam(&(u * f)), to_glam(&p), false);
             }
             if let Some(b) = self.world.bodies.get_mut(l.cylinder) {

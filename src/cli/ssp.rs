@@ -7,6 +7,8 @@ use anyhow::{Context, Result, bail, ensure};
 use clap::Args;
 use cosim::Scenario;
 use cosim::plant::Engine;
+// The values `mrsim ssp` writes are the ones `mrsim run --ssp` reads back.
+use cosim::ssp::ParameterValue as Value;
 use cosim::study::Control;
 use models::control::mode_value::control_mode_value;
 use plant_fmu::variables::{self as plant, LEG_OUTPUTS, MAX_LEGS};
@@ -107,13 +109,6 @@ fn attr(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
-/// A parameter value of an SSV.
-enum Value {
-    Real(f64),
-    Integer(i64),
-    Text(String),
-}
-
 /// An `ssv:ParameterSet` document.
 fn parameter_set(name: &str, values: &[(&str, Value)]) -> String {
     let mut x = format!(
@@ -124,6 +119,7 @@ fn parameter_set(name: &str, values: &[(&str, Value)]) -> String {
         let (tag, value) = match v {
             Value::Real(r) => ("Real", format!("{r:?}")),
             Value::Integer(i) => ("Integer", i.to_string()),
+            Value::Boolean(b) => ("Boolean", b.to_string()),
             Value::Text(t) => ("String", attr(t)),
         };
         let _ = writeln!(
@@ -230,7 +226,10 @@ fn plant_parameters(
                 "floor_record",
                 Value::Text(floor.record.as_ref().map_or("", |_| RECORD_RESOURCE).into()),
             ),
-            ("floor_seed", Value::Integer(a.seed.into())),
+            (
+                "floor_seed",
+                Value::Integer(i32::try_from(a.seed).expect("--seed is at most i32::MAX")),
+            ),
             ("floor_scale", Value::Real(a.scale)),
             ("duration_s", Value::Real(floor.duration_s)),
             ("floor_dt_s", Value::Real(a.dt)),
@@ -246,7 +245,7 @@ fn leg_parameters(a: &SspArgs, scenario: &Scenario, i: usize) -> String {
     let d = &scenario.suspension.dampers[i];
     let mode = a.control.leg_mode();
     let mut values = vec![
-        ("control_mode", Value::Integer(control_mode_value(&mode).into())),
+        ("control_mode", Value::Integer(control_mode_value(&mode))),
         ("q_star_m", Value::Real(d.q_star_m)),
         ("phi_max_a", Value::Real(d.dataset.phi_max_a)),
         ("coil_lag_s", Value::Real(d.dataset.coil_lag_s)),

@@ -26,10 +26,7 @@ pub unsafe fn fmi2GetStatus<M: Slave>(
     // checked before use inside.
     unsafe {
         with::<M>(c, "fmi2GetStatus", |_| {
-            Err(FmiError {
-                severity: Severity::Discard,
-                message: "no status is available: steps never return fmi2Pending".into(),
-            })
+            Err(FmiError::discard("no status is available: steps never return fmi2Pending"))
         })
     }
 }
@@ -46,10 +43,7 @@ pub unsafe fn fmi2GetRealStatus<M: Slave>(
     unsafe {
         with::<M>(c, "fmi2GetRealStatus", |comp| {
             if kind != fmi2StatusKind_fmi2LastSuccessfulTime || value.is_null() {
-                return Err(FmiError {
-                    severity: Severity::Discard,
-                    message: "only fmi2LastSuccessfulTime is available".into(),
-                });
+                return Err(FmiError::discard("only fmi2LastSuccessfulTime is available"));
             }
             *value = comp.inst.time();
             Ok(OK)
@@ -68,10 +62,7 @@ pub unsafe fn fmi2GetIntegerStatus<M: Slave>(
     // checked before use inside.
     unsafe {
         with::<M>(c, "fmi2GetIntegerStatus", |_| {
-            Err(FmiError {
-                severity: Severity::Discard,
-                message: "no Integer status is available".into(),
-            })
+            Err(FmiError::discard("no Integer status is available"))
         })
     }
 }
@@ -88,10 +79,7 @@ pub unsafe fn fmi2GetBooleanStatus<M: Slave>(
     unsafe {
         with::<M>(c, "fmi2GetBooleanStatus", |_| {
             if kind != fmi2StatusKind_fmi2Terminated || value.is_null() {
-                return Err(FmiError {
-                    severity: Severity::Discard,
-                    message: "only fmi2Terminated is available".into(),
-                });
+                return Err(FmiError::discard("only fmi2Terminated is available"));
             }
             *value = 0;
             Ok(OK)
@@ -110,10 +98,7 @@ pub unsafe fn fmi2GetStringStatus<M: Slave>(
     // checked before use inside.
     unsafe {
         with::<M>(c, "fmi2GetStringStatus", |_| {
-            Err(FmiError {
-                severity: Severity::Discard,
-                message: "no String status is available".into(),
-            })
+            Err(FmiError::discard("no String status is available"))
         })
     }
 }

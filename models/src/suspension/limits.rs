@@ -13,11 +13,25 @@ pub const STROKE_HALF_M: f64 = 3.0 * INCH_M;
 /// Largest spring deflection from its free length [m] (5.5.3: the coil's outer diameter, 5.68 in).
 pub const SPRING_LIMIT_M: f64 = 5.68 * INCH_M;
 
+/// Which working limit an event crossed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Limit {
+    /// A damper's end stop, ±3 in from mid-stroke (5.2.1.1).
+    EndStop,
+    /// A spring deflected beyond the coil's outer diameter (5.5.3).
+    Spring,
+    /// The CG outside the perimeter of the spring attachments (5.5.3).
+    CgPerimeter,
+}
+
 /// A limit crossed during a run (reported once per element, at its first crossing).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Event {
     /// Time of the first crossing [s].
     pub time_s: f64,
+    /// Which limit.
+    pub limit: Limit,
     /// What happened.
     pub kind: String,
     /// The leg, spring or body concerned.
@@ -85,9 +99,9 @@ impl LimitMonitor {
         }
     }
 
-    fn once(&mut self, time_s: f64, element: String, kind: impl FnOnce() -> String) {
+    fn once(&mut self, time_s: f64, element: String, limit: Limit, kind: impl FnOnce() -> String) {
         if !self.events.iter().any(|e| e.element == element) {
-            self.events.push(Event { time_s, kind: kind(), element });
+            self.events.push(Event { time_s, limit, kind: kind(), element });
         }
     }
 
@@ -96,14 +110,14 @@ impl LimitMonitor {
         for (i, &q) in r.stroke_from_mid_m.iter().enumerate() {
             if q.abs() > STROKE_HALF_M {
                 let name = self.legs.get(i).cloned().unwrap_or_else(|| format!("leg{}", i + 1));
-                self.once(time_s, name, || {
+                self.once(time_s, name, Limit::EndStop, || {
                     "end-stop contact: stroke beyond ±3 in from mid-stroke".into()
                 });
             }
         }
         for (j, &d) in r.spring_compression_m.iter().enumerate() {
             if d.abs() > SPRING_LIMIT_M {
-                self.once(time_s, format!("spring{}", j + 1), || {
+                self.once(time_s, format!("spring{}", j + 1), Limit::Spring, || {
                     format!(
                         "spring deflection {:.3} in beyond the coil's 5.68 in outer diameter (5.5.3)",
                         d / INCH_M
@@ -113,7 +127,7 @@ impl LimitMonitor {
         }
         let [x, y] = r.cg_offset_m;
         if self.perimeter.is_some_and(|(px, py)| x.abs() > px || y.abs() > py) {
-            self.once(time_s, "cabinet".into(), || {
+            self.once(time_s, "cabinet".into(), Limit::CgPerimeter, || {
                 "CG outside the perimeter of the spring attachments (5.5.3)".into()
             });
         }
