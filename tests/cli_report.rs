@@ -1,6 +1,10 @@
 //! `mrsim report` regenerates docs/validation.md from the studies; the committed file must be
 //! what the code computes, so every number in it traces to a computation (and a change to the
 //! physics that moves a published comparison shows up as a failing check, not a stale document).
+//!
+//! Exact: the report runs on rustfft's scalar kernels and re-runs itself on glibc's baseline libm
+//! kernels, so the document is the same on every x86-64 CPU (src/cli/report/check.rs says why a
+//! tolerance would not do: FMA builds of libm move published digits).
 
 mod common;
 
@@ -16,7 +20,7 @@ fn validation_document_is_current() {
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
     );
-    // A document that differs is an error naming the first differing line.
+    // A document that differs is an error naming the first differing line and the numbers.
     let stale = common::scratch("cli_report", "stale.md");
     std::fs::write(&stale, std::fs::read_to_string(&doc).unwrap().replacen("0.", "9.", 1)).unwrap();
     let out = mrsim(&["report", "--check", "--out", stale.to_str().unwrap()]);

@@ -1,6 +1,9 @@
 //! End-to-end checks of `mrsim run`: the co-simulation through the FMU equals the in-process
 //! cross-check bit for bit, for decentralized and centralized control, on both engines; its JSON
 //! contract; its Rerun recording read back by the Python rerun-sdk; the modes recording; errors.
+//!
+//! Exact comparisons here are right on any CPU: both sides are computed by this build in this test
+//! run, on one machine (two runs of our code, not a file written elsewhere).
 
 mod common;
 

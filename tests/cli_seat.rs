@@ -1,4 +1,7 @@
 //! End-to-end checks of `mrsim seat`: the JSON contract and thread-count independence.
+//!
+//! Exact comparisons here are right on any CPU: both sides are computed by this build in this test
+//! run, on one machine (two runs of our code, not a file written elsewhere).
 
 mod common;
 

@@ -1,5 +1,8 @@
 //! End-to-end checks of `mrsim disturbance` and `mrsim metrics`: CSV contract, determinism,
 //! round trip, errors, and the metrics of a rigid path.
+//!
+//! Exact comparisons here are right on any CPU: both sides are computed by this build in this test
+//! run, on one machine (two runs of our code, not a file written elsewhere).
 
 mod common;
 

@@ -1,5 +1,9 @@
 //! The suspension as an SSP: `mrsim ssp`, the SuspensionPlant FMU, and the archive run by
 //! libcosim, FMPy and our own master against `mrsim run`.
+//!
+//! `mrsim run --ssp` against `mrsim run` is exact (both are this build's code, run here); the
+//! libcosim and FMPy runs are compared within 5 % (their masters couple by Jacobi, one step
+//! behind; the README tables the differences).
 
 mod common;
 

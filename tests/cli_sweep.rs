@@ -1,6 +1,11 @@
 //! `mrsim sweep` end to end: one plan gives the identical table alone, sharded and merged, on a
 //! Dask LocalCluster (with a shard that fails once and is retried), and after a kill and resume; a case re-run alone equals its row and
 //! `mrsim run` with the same options; bad plans are refused with their line before any case runs.
+//!
+//! Exact comparisons here are right on any CPU: both sides are computed by this build in this test
+//! run, on one machine (two runs of our code, not a file written elsewhere).
+//! (The LocalCluster's workers run on this machine too: tables from workers on other CPUs may
+//! differ in last bits, through rustfft's and libm's CPU-dispatched kernels.)
 
 mod common;
 

@@ -1,6 +1,10 @@
 //! The packaged FMU in third-party importers: fmpy (validation, simulation in every control mode
 //! against the Rust library, misuse suite) and OSP's libcosim; and the README's fmpy example.
 //!
+//! The numbers are ours in both paths (the importers only pass them through), so the comparisons
+//! are tight but not exact: 1e-12 through fmpy, 1e-9 through libcosim, whose clock counts integer
+//! nanoseconds.
+//!
 //! The Python tools come from the project virtual environment that `scripts/test` installs; a
 //! missing tool fails these tests.
 

@@ -14,6 +14,7 @@ mid-stroke (5.8-5.10).
 """
 import json
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -356,7 +357,22 @@ def urdf_texts(p):
     return {name: write(name, text, legs, p) for name, (text, legs) in configs(p).items()}
 
 
+# glibc's libm picks FMA builds of sin, cos, atan2, ... by the CPU, whose last bits differ from its
+# baseline (SSE2) builds; the files print 10 significant digits, so that shows only at a rounding
+# midpoint, but this script runs on the baseline builds, which every x86-64 CPU executes alike, so
+# that its output is the same on every machine (as mrsim report does; glibc reads its tunables at
+# start-up, hence the re-execution).
+BASELINE_LIBM = "glibc.cpu.hwcaps=-AVX,-AVX2,-FMA,-FMA4,-AVX512F"
+
+
+def on_baseline_libm():
+    if os.environ.get("GLIBC_TUNABLES") != BASELINE_LIBM:
+        os.execve(sys.executable, [sys.executable, *sys.argv],
+                  dict(os.environ, GLIBC_TUNABLES=BASELINE_LIBM))
+
+
 def main():
+    on_baseline_libm()
     check = "--check" in sys.argv[1:]
     here = Path(__file__).resolve().parent
     stale = []

@@ -26,11 +26,43 @@ documented value and the others refitted from where they are, until none is left
 
 Held out, never used: table 5.4, tables 6.2-6.6, fig. 6.8, the measured frequencies of 5.6.1.
 
-Usage: identify.py [--check]
-  writes urdf/identified.json (then run urdf/generate.py to write the URDFs); --check refits and
-  fails when urdf/identified.json is not what the fit gives.
+Checking a committed identification (--check). The fit is deterministic on one machine, but
+SciPy's trust-region steps go through the LAPACK/BLAS kernels OpenBLAS picks for the processor, so
+another CPU takes another path (another number of model evaluations) to the same optimum and
+writes parameters that differ in their sixth or seventh digit. The check therefore asks whether
+the committed file is *a solution of the fit on this machine*, not whether this machine writes
+the same text:
+1. The file's own data are exact: its parameters, bounds and held values are generate.py's, and
+   the values lie within their bounds (our data, no numerics).
+2. The targets it records are what the model gives at its values, within 2e-6 (the file rounds
+   them to 6 decimals; the model is this project's Rust reference model, whose last digits may
+   differ with the libm it runs on), and its cost within a relative 1e-6.
+3. A refit started away from the committed point (every free parameter moved by --start-offset
+   of its bound width, alternating in sign) returns to it: every parameter within PARAMETER_TOL
+   (1e-3) of its bound width, the cost within a relative COST_TOL (1e-6). Why these: the fit stops
+   when a step improves the cost by less than ftol = 1e-10 of it; along a direction whose
+   standard deviation is sigma (<= 1 bound width for every fitted parameter, else it would be
+   held) that leaves the parameter within sigma * sqrt(2 * 1e-10 * cost) ~ 5e-5 of the optimum,
+   20x inside PARAMETER_TOL, and the cost within a relative 1e-10, 1e4x inside COST_TOL. Across
+   CPUs the committed parameters were seen to move by about 1e-5 of their bound width and the
+   cost by 1e-9. A parameter moved by 1 % of its bound width fails (tests/urdf_tools.rs).
+4. The identifiability verdicts hold at the committed point: the same parameters sit on their
+   bounds, and every fitted interior parameter's standard deviation is within a relative 1e-2 of
+   the recorded one and at most UNDETERMINED_STD (no further parameter would be held). The
+   standard deviations come from a central-difference Jacobian whose interior condition number
+   is about 7, so LAPACK's rounding moves them far less than 1e-2. Which parameters were held is
+   a decision the fit took on its way (at its own optimum with the parameter still free), so the
+   check takes the held set from the file, with their documented values (check 1); a full refit
+   (identify.py without --check) re-derives it.
+--start-offset and --x-scale change the refit's path (as another CPU's kernels do); the committed
+file must pass under any of them.
+
+Usage: identify.py [--check [--file PATH] [--start-offset F] [--x-scale jac|1]]
+  writes urdf/identified.json (then run urdf/generate.py to write the URDFs); --check verifies
+  urdf/identified.json (or PATH) as above and fails naming every check that does not hold.
 Environment: MRSIM (the mrsim binary; default $CARGO_TARGET_DIR/debug/mrsim or target/debug/mrsim).
 """
+import argparse
 import json
 import math
 import os
@@ -64,6 +96,11 @@ EFFECTIVENESS = {
 }
 TOLERANCE = {"frequency": 0.05, "effectiveness": 0.05, "shape": 0.1}
 UNDETERMINED_STD = 1.0  # of the bound width: the targets do not pin it even to its range
+# --check's tolerances (argued in the module doc).
+TARGET_TOL = 2e-6  # recorded model values: 6 decimals plus the model's last digits
+PARAMETER_TOL = 1e-3  # of the bound width: the refit's distance from the committed point
+COST_TOL = 1e-6  # relative
+STD_TOL = 1e-2  # relative, on the recorded standard deviations
 
 
 def mrsim_binary():
@@ -155,10 +192,10 @@ class Problem:
     def residuals(self, x):
         return np.array([weighted(r) for r in targets_of(self.model.modes(self.values(x)))])
 
-    def fit(self, start):
+    def fit(self, start, x_scale=1.0):
         x0 = np.clip(self.scaled(start), 0.0, 1.0)
         return least_squares(self.residuals, x0, bounds=(0.0, 1.0), method="trf",
-                             diff_step=1e-4, x_scale=1.0, xtol=1e-8, ftol=1e-10, max_nfev=200)
+                             diff_step=1e-4, x_scale=x_scale, xtol=1e-8, ftol=1e-10, max_nfev=200)
 
 
 def jacobian(problem, x, step=1e-4):
@@ -250,16 +287,143 @@ def identify():
     return report
 
 
+def interior_std(jac, columns):
+    """Each listed column's standard deviation from (J^T J)^-1 over those columns (see
+    identifiability), in units of its bound width."""
+    j = jac[:, columns]
+    cov = np.linalg.pinv(j.T @ j, rcond=1e-12)
+    return [float(np.sqrt(max(cov[i, i], 0.0))) for i in range(len(columns))]
+
+
+def check_data(committed):
+    """Check 1 (module doc): the file's parameters, bounds and held values are generate.py's."""
+    failures = []
+    spec = {p[0]: p for p in generate.PARAMETERS}
+    documented = generate.documented_values()
+    entries = committed["parameters"]
+    if sorted(entries) != sorted(spec):
+        failures.append(f"parameters {sorted(entries)} are not generate.py's {sorted(spec)}")
+        return failures
+    for n, entry in entries.items():
+        lo, hi = spec[n][3], spec[n][4]
+        if (entry["lower"], entry["upper"]) != (lo, hi):
+            failures.append(f"{n}: bounds [{entry['lower']}, {entry['upper']}] are not "
+                            f"generate.py's [{lo}, {hi}]")
+        if not lo <= entry["value"] <= hi:
+            failures.append(f"{n} = {entry['value']} lies outside its bounds [{lo}, {hi}]")
+    for n in committed["identifiability"]["held"]:
+        if entries[n]["value"] != round(documented[n], 10):  # as identify() writes it
+            failures.append(f"{n} is held but {entries[n]['value']} is not its documented "
+                            f"{documented[n]}")
+    return failures
+
+
+def check_targets(model, committed, values):
+    """Check 2: the recorded targets and cost are what the model gives at the values."""
+    failures = []
+    rows = targets_of(model.modes(values))
+    recorded = {(t["configuration"], t["quantity"]): t["model"] for t in committed["targets"]}
+    for c, q, v, _, _ in rows:
+        old = recorded.get((c, q))
+        if old is None or not abs(v - old) <= TARGET_TOL:
+            failures.append(f"{c} {q}: the model gives {v:.8g}, the file records {old}")
+    cost = float(0.5 * np.sum(np.array([weighted(r) for r in rows]) ** 2))
+    if not abs(cost - committed["cost"]) <= COST_TOL * committed["cost"]:
+        failures.append(f"cost: the model gives {cost:.10g}, the file records {committed['cost']}")
+    return failures
+
+
+def check_refit(problem, committed, values, start_offset, x_scale):
+    """Check 3: a refit started start_offset (of each bound width) away returns to the file."""
+    failures = []
+    x_c = problem.scaled(values)
+    signs = np.array([1.0 if k % 2 == 0 else -1.0 for k in range(len(x_c))])
+    x0 = np.clip(x_c + start_offset * signs, 0.0, 1.0)
+    result = problem.fit(problem.values(x0), x_scale=x_scale)
+    for n, xr, xc in zip(problem.free, result.x, x_c):
+        if not abs(xr - xc) <= PARAMETER_TOL:
+            failures.append(f"{n}: the refit ends at {problem.values(result.x)[n]:.10g}, "
+                            f"{abs(xr - xc):.2g} of its bound width from the file's {values[n]} "
+                            f"(allowed {PARAMETER_TOL})")
+    cost = float(result.cost)  # least_squares: 0.5 * sum(r^2), as the file records it
+    if not abs(cost - committed["cost"]) <= COST_TOL * committed["cost"]:
+        failures.append(f"cost: the refit ends at {cost:.10g}, the file records "
+                        f"{committed['cost']} (allowed relative {COST_TOL})")
+    return failures
+
+
+def check_identifiability(model, committed, values):
+    """Check 4: bounds that bind, standard deviations and held parameters as recorded."""
+    failures = []
+    ident = committed["identifiability"]
+    free, held = ident["free"], ident["held"]
+    every = Problem(model, free, {n: values[n] for n in held})
+    x = every.scaled(values)
+    _, jac = jacobian(every, x)
+    on_bound = [n for n, xi in zip(every.free, x) if xi < 1e-3 or xi > 1 - 1e-3]
+    if sorted(on_bound) != sorted(ident["on_bound"]):
+        failures.append(f"on their bounds: {sorted(on_bound)}, the file says "
+                        f"{sorted(ident['on_bound'])}")
+    interior = [k for k, n in enumerate(every.free) if n not in on_bound]
+    for k, sd in zip(interior, interior_std(jac, interior)):
+        n = every.free[k]
+        old = committed["parameters"][n].get("std_of_bound_width")
+        if sd > UNDETERMINED_STD:
+            failures.append(f"{n}: standard deviation {sd:.4g} of its bound width exceeds "
+                            f"{UNDETERMINED_STD}: the fit would hold it")
+        if old is None or not abs(sd - old) <= STD_TOL * old:
+            failures.append(f"{n}: standard deviation {sd:.6g}, the file records {old}")
+    return failures
+
+
+def check(path, start_offset, x_scale):
+    """--check: the failures of checks 1-4 (module doc) for the identification at path."""
+    committed = json.loads(path.read_text())
+    failures = check_data(committed)
+    if failures:
+        return failures
+    model = Model()
+    values = {n: e["value"] for n, e in committed["parameters"].items()}
+    ident = committed["identifiability"]
+    problem = Problem(model, ident["free"], {n: values[n] for n in ident["held"]})
+    failures += check_targets(model, committed, values)
+    failures += check_refit(problem, committed, values, start_offset, x_scale)
+    failures += check_identifiability(model, committed, values)
+    return failures
+
+
+def arguments():
+    parser = argparse.ArgumentParser(description="Identifies the configurations' unstated "
+                                     "parameters (see the module doc).")
+    parser.add_argument("--check", action="store_true",
+                        help="verify a committed identification instead of writing one")
+    parser.add_argument("--file", type=Path, default=OUT,
+                        help="with --check: the identification to verify (urdf/identified.json)")
+    parser.add_argument("--start-offset", type=float, default=0.01,
+                        help="with --check: the refit's start, off the committed point, in bound "
+                        "widths (0.01)")
+    parser.add_argument("--x-scale", choices=["1", "jac"], default="1",
+                        help="with --check: least_squares' x_scale for the refit (1)")
+    args = parser.parse_args()
+    if not 0.0 <= args.start_offset <= 0.2:
+        parser.error(f"--start-offset {args.start_offset} is outside [0, 0.2]")
+    return args
+
+
 def main():
-    check = "--check" in sys.argv[1:]
+    args = arguments()
+    if args.check:
+        if not args.file.exists():
+            sys.exit(f"identify.py --check: {args.file} does not exist: run urdf/identify.py")
+        x_scale = 1.0 if args.x_scale == "1" else "jac"
+        failures = check(args.file, args.start_offset, x_scale)
+        if failures:
+            sys.exit(f"{args.file} is not a solution of the fit on this machine:\n  "
+                     + "\n  ".join(failures) + "\nrun urdf/identify.py to refit")
+        print(f"{args.file} is a solution of the fit on this machine")
+        return
     report = identify()
     text = json.dumps(report, indent=2, ensure_ascii=False) + "\n"
-    if check:
-        old = OUT.read_text() if OUT.exists() else ""
-        if old != text:
-            sys.exit("urdf/identified.json is not what the fit gives: run urdf/identify.py")
-        print("urdf/identified.json is current")
-        return
     OUT.write_text(text)
     free = report["identifiability"]["free"]
     print(f"wrote {OUT} (cost {report['cost']:.4g}, {len(free)} fitted, "

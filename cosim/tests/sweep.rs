@@ -1,6 +1,9 @@
 //! The sweep's designs and draws: factorial nesting and counts, Latin-hypercube stratification,
 //! the truncated normal's bounds and moments, reproducible case seeds, the damper scatter's
 //! spread, the reconstructed payload inertia, and the percentiles of the summary.
+//!
+//! The exact comparisons of the inertia plane and the percentiles are of additions,
+//! multiplications and divisions of constants, which IEEE 754 rounds the same on every CPU.
 
 use cosim::sweep::{FactorName, Plan, Value, configuration_facts, quantile};
 

@@ -20,6 +20,7 @@ use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
+mod check;
 mod conclusions;
 
 const TEMPLATE: &str = include_str!("report.md");
@@ -31,13 +32,15 @@ const CONFIGS: [&str; 5] = ["pyramid", "vertical", "trapezoid", "vee", "hexapod"
     after_help = "Example:\n  mrsim report                 (rewrites docs/validation.md)\n  \
 mrsim report --check         (fails if docs/validation.md is not what the code computes)\n\n\
 Runs everything the document reports — about fifteen seconds on two cores — with the defaults of\n\
-each command (seed 1, 60 s, 1 ms). Deterministic: the same code gives the same file."
+each command (seed 1, 60 s, 1 ms). Deterministic on every x86-64 CPU: the same code gives the same\n\
+file. The report re-runs itself with glibc's libm on its baseline kernels (GLIBC_TUNABLES), which\n\
+every CPU executes alike, where FMA builds would move last bits; the FFTs use scalar kernels."
 )]
 pub struct ReportArgs {
     /// Where to write the document.
     #[arg(long, default_value = "docs/validation.md", value_name = "PATH")]
     pub out: PathBuf,
-    /// Do not write: compare with the existing file and fail on any difference.
+    /// Do not write: compare with the existing file and fail on any difference, naming it.
     #[arg(long)]
     pub check: bool,
 }
@@ -591,8 +594,32 @@ fn hat_derivation(v: &mut Values) {
     }
 }
 
+/// glibc's libm picks FMA or AVX builds of `exp`, `sin`, `cos`, `tanh`, … at load time by the
+/// CPU, and their last bits differ from its baseline (SSE2) builds; through 60 s of switching
+/// control laws that moves published digits (measured: m9 of SMC on the Launch floor 2.81 against
+/// 2.83 g). The report runs on the baseline builds, which every x86-64 CPU executes alike, so
+/// that the document is the same on every machine of this kind (with rustfft's scalar kernels,
+/// Cargo.toml). glibc reads its tunables only at start-up, hence the re-execution.
+const BASELINE_LIBM: &str = "glibc.cpu.hwcaps=-AVX,-AVX2,-FMA,-FMA4,-AVX512F";
+
+/// Re-runs this command with glibc's libm on its baseline kernels unless it already is; the
+/// child's exit code ends this process.
+fn on_baseline_libm() -> Result<()> {
+    if std::env::var("GLIBC_TUNABLES").is_ok_and(|t| t == BASELINE_LIBM) {
+        return Ok(());
+    }
+    let exe = std::env::current_exe().context("cannot locate the mrsim executable")?;
+    let status = std::process::Command::new(&exe)
+        .args(std::env::args_os().skip(1))
+        .env("GLIBC_TUNABLES", BASELINE_LIBM)
+        .status()
+        .with_context(|| format!("cannot re-run {} on the baseline libm", exe.display()))?;
+    std::process::exit(status.code().unwrap_or(1));
+}
+
 /// Runs `mrsim report`.
 pub fn run(a: &ReportArgs) -> Result<()> {
+    on_baseline_libm()?;
     let mut v = Values::default();
     identification(&mut v)?;
     modes(&mut v)?;
@@ -606,16 +633,10 @@ pub fn run(a: &ReportArgs) -> Result<()> {
     if a.check {
         let old = std::fs::read_to_string(&a.out)
             .with_context(|| format!("cannot read {}", a.out.display()))?;
-        if old != text {
-            let line = old
-                .lines()
-                .zip(text.lines())
-                .position(|(x, y)| x != y)
-                .unwrap_or_else(|| old.lines().count().min(text.lines().count()));
+        if let Some((line, what)) = check::first_difference(&old, &text) {
             bail!(
-                "{} is not what the code computes (first difference at line {}): run `mrsim report`",
+                "{} is not what the code computes (first difference at line {line}: {what}): run `mrsim report`",
                 a.out.display(),
-                line + 1
             );
         }
         say!("{} is current", a.out.display());
