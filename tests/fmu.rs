@@ -287,3 +287,42 @@ fn foreign_fmu_with_a_wrong_interface_is_named() {
         "{err}"
     );
 }
+
+/// The names of an ELF64 little-endian file's sections (the section header table and its
+/// string table, as the ELF specification lays them out).
+fn elf_section_names(elf: &[u8]) -> Vec<String> {
+    assert!(elf.starts_with(b"\x7fELF\x02\x01"), "not a little-endian ELF64 file");
+    let u16_at = |o: usize| u16::from_le_bytes(elf[o..o + 2].try_into().unwrap()) as usize;
+    let u32_at = |o: usize| u32::from_le_bytes(elf[o..o + 4].try_into().unwrap()) as usize;
+    let u64_at = |o: usize| u64::from_le_bytes(elf[o..o + 8].try_into().unwrap()) as usize;
+    let (shoff, shentsize, shnum, shstrndx) =
+        (u64_at(0x28), u16_at(0x3A), u16_at(0x3C), u16_at(0x3E));
+    let header = |i: usize| shoff + i * shentsize;
+    let strtab = u64_at(header(shstrndx) + 0x18);
+    (0..shnum)
+        .map(|i| {
+            let start = strtab + u32_at(header(i));
+            let len = elf[start..].iter().position(|b| *b == 0).unwrap();
+            String::from_utf8_lossy(&elf[start..start + len]).into_owned()
+        })
+        .collect()
+}
+
+/// What we ship is stripped and small: the leg FMU's library carries no `.debug_*` section
+/// (line tables stay in the build, for backtraces, not in the FMU) and is under 2 MB.
+#[test]
+fn the_shipped_leg_library_is_stripped_and_small() {
+    let file = std::fs::File::open(fmu_path()).unwrap();
+    let mut archive = zip::ZipArchive::new(file).unwrap();
+    let mut so = Vec::new();
+    std::io::Read::read_to_end(
+        &mut archive.by_name("binaries/linux64/MRDamperLeg.so").unwrap(),
+        &mut so,
+    )
+    .unwrap();
+    let names = elf_section_names(&so);
+    assert!(names.iter().any(|n| n == ".dynsym"), "no dynamic symbols: {names:?}");
+    let debug: Vec<_> = names.iter().filter(|n| n.starts_with(".debug")).collect();
+    assert!(debug.is_empty(), "MRDamperLeg.so carries debug sections {debug:?}");
+    assert!(so.len() < 2_000_000, "MRDamperLeg.so is {} bytes, not under 2 MB", so.len());
+}
