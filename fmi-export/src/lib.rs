@@ -4,6 +4,7 @@
 //!   the GUID and the documentation's table are derived.
 //! - [`lifecycle`]: the allowed-state table of the FMI 2.0 state machine.
 //! - [`slave`]: the [`Slave`] trait an instance implements in safe Rust.
+//! - [`guard`]: every call checked against the allowed-state table before the [`Slave`] sees it.
 //! - [`ffi`]: the C API over any [`Slave`] (the crate's unsafe code), exported under the FMI
 //!   names by [`export_fmi2!`] in the FMU's own cdylib.
 //! - [`error`]: [`FmiError`] and the resource-location URI.
@@ -13,6 +14,7 @@ pub mod description;
 pub mod error;
 #[allow(unsafe_code)]
 pub mod ffi;
+pub mod guard;
 pub mod lifecycle;
 pub mod slave;
 

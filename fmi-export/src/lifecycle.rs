@@ -20,7 +20,7 @@ pub enum Phase {
     Error,
 }
 
-/// The FMI calls whose phase an instance checks.
+/// The FMI calls whose phase [`crate::guard`] checks before a [`crate::Slave`] sees them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Call {
     /// fmi2SetupExperiment.
@@ -77,22 +77,4 @@ impl Call {
             )))
         }
     }
-}
-
-/// Checks a communication step (FMI 2.0, fmi2DoStep): finite, positive in size, and starting
-/// where the last one ended at `now` (importers accumulate their clock in their own arithmetic,
-/// hence the round-off allowance).
-#[inline]
-pub fn check_step(now: f64, t: f64, h: f64) -> Result<(), FmiError> {
-    if !(t.is_finite() && h.is_finite() && h > 0.0) {
-        return Err(FmiError::error(format!(
-            "fmi2DoStep: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite and the step positive"
-        )));
-    }
-    if (t - now).abs() > 1e-9 * (1.0 + now.abs()) {
-        return Err(FmiError::error(format!(
-            "fmi2DoStep: currentCommunicationPoint = {t} s is not the instance's time {now} s (a step must start where the last one ended)"
-        )));
-    }
-    Ok(())
 }

@@ -2,11 +2,14 @@
 
 use crate::description::Interface;
 use crate::error::FmiError;
+use crate::lifecycle::Phase;
 use std::path::PathBuf;
 
-/// One FMU instance as safe Rust. Every method checks its call against the allowed-state table
-/// ([`crate::lifecycle::Call::allowed`]) and returns an [`FmiError`] naming any misuse; the C
-/// API turns it into a logged fmi2Error or fmi2Discard.
+/// One FMU instance as safe Rust: its physics, its phase and its variables. The C API calls it
+/// through [`crate::guard`], which checks each call against the allowed-state table
+/// ([`crate::lifecycle::Call::allowed`]) in [`Slave::phase`] first, so a method may assume its
+/// call is allowed and checks only its arguments; an [`FmiError`] it returns becomes a logged
+/// fmi2Error or fmi2Discard.
 pub trait Slave: Sized {
     /// Everything an FMU state (get/set/serialize) restores.
     type Snapshot;
@@ -16,9 +19,11 @@ pub trait Slave: Sized {
     fn interface() -> &'static Interface;
     /// fmi2Instantiate; `resources` is the decoded resources folder, if the importer gave one.
     fn instantiate(name: String, resources: Option<PathBuf>) -> Self;
+    /// The phase of the FMI 2.0 state machine the instance is in.
+    fn phase(&self) -> Phase;
     /// Moves the instance to its error phase: a call returned fmi2Error (FMI 2.0, 2.1.3).
     fn fail(&mut self);
-    /// fmi2SetupExperiment.
+    /// fmi2SetupExperiment, with a finite start time.
     fn setup_experiment(&mut self, start_time: f64) -> Result<(), FmiError>;
     /// fmi2EnterInitializationMode.
     fn enter_initialization(&mut self) -> Result<(), FmiError>;
@@ -30,7 +35,7 @@ pub trait Slave: Sized {
     fn reset(&mut self);
     /// Time reached by the last step.
     fn time(&self) -> f64;
-    /// fmi2DoStep.
+    /// fmi2DoStep, from the instance's time and of a positive size ([`crate::guard::check_step`]).
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError>;
     /// fmi2GetReal.
     fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError>;

@@ -1,5 +1,7 @@
-//! One FMU instance as safe Rust: the FMI 2.0 Co-Simulation state machine around a
-//! [`models::leg::DamperLeg`]. Every misuse is an [`FmiError`] naming the problem.
+//! One FMU instance as safe Rust: the FMI 2.0 Co-Simulation phases around a
+//! [`models::leg::DamperLeg`]. The C API checks every call against the allowed-state table
+//! ([`fmi_export::guard`]) before it reaches this model; what is left here is the model's own
+//! misuse (unknown variables, bad values), each an [`FmiError`] naming the problem.
 
 use crate::variables::{self, Causality, ControlModeValue, Kind, SMC_BOUNDS, Variable, vr};
 use fmi_export::{Interface, Slave};
@@ -210,16 +212,6 @@ impl Instance {
         }
     }
 
-    /// The current phase.
-    pub fn phase(&self) -> Phase {
-        self.state.phase()
-    }
-
-    /// Checks that `call` is allowed in the current phase; `what` names it in the error.
-    fn require(&self, call: Call, what: impl FnOnce() -> String) -> Result<(), FmiError> {
-        call.require(self.phase(), what)
-    }
-
     /// The leg the parameters describe, with the data set read once per `dataset` value.
     fn build_leg(&mut self) -> Result<DamperLeg, FmiError> {
         let spec = &self.parameters.dataset;
@@ -288,6 +280,10 @@ impl Slave for Instance {
         Self::new(name, resources)
     }
 
+    fn phase(&self) -> Phase {
+        self.state.phase()
+    }
+
     /// Moves the instance to its error phase: a call returned fmi2Error (FMI 2.0, 2.1.3).
     fn fail(&mut self) {
         let leg = std::mem::replace(&mut self.state, State::Instantiated).take_leg();
@@ -296,24 +292,18 @@ impl Slave for Instance {
 
     /// fmi2SetupExperiment.
     fn setup_experiment(&mut self, start_time: f64) -> Result<(), FmiError> {
-        self.require(Call::SetupExperiment, || "fmi2SetupExperiment".into())?;
-        if !start_time.is_finite() {
-            return Err(FmiError::error("fmi2SetupExperiment: startTime is not finite"));
-        }
         self.time = start_time;
         Ok(())
     }
 
     /// fmi2EnterInitializationMode.
     fn enter_initialization(&mut self) -> Result<(), FmiError> {
-        self.require(Call::EnterInitializationMode, || "fmi2EnterInitializationMode".into())?;
         self.state = State::Initialization { leg: None };
         Ok(())
     }
 
     /// fmi2ExitInitializationMode: checks every parameter and builds the leg.
     fn exit_initialization(&mut self) -> Result<(), FmiError> {
-        self.require(Call::ExitInitializationMode, || "fmi2ExitInitializationMode".into())?;
         let leg = match std::mem::replace(&mut self.state, State::Initialization { leg: None }) {
             State::Initialization { leg: Some(leg) } => leg,
             _ => self.build_leg()?,
@@ -324,7 +314,6 @@ impl Slave for Instance {
 
     /// fmi2Terminate.
     fn terminate(&mut self) -> Result<(), FmiError> {
-        self.require(Call::Terminate, || "fmi2Terminate".into())?;
         let State::StepComplete { leg } = std::mem::replace(&mut self.state, State::Instantiated)
         else {
             unreachable!("fmi2Terminate is allowed in StepComplete only")
@@ -347,8 +336,6 @@ impl Slave for Instance {
 
     /// fmi2DoStep.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
-        self.require(Call::DoStep, || "fmi2DoStep".into())?;
-        fmi_export::lifecycle::check_step(self.time, t, h)?;
         let State::StepComplete { leg } = &mut self.state else {
             unreachable!("fmi2DoStep is allowed in StepComplete only")
         };
@@ -360,7 +347,6 @@ impl Slave for Instance {
 
     /// fmi2GetReal for several variables; the outputs are evaluated once for the whole call.
     fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
-        self.require(Call::Get, || "fmi2GetReal".into())?;
         let mut outputs = None;
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
             let v = real_variable("fmi2GetReal", vr)?;
@@ -398,13 +384,7 @@ impl Slave for Instance {
                     v.name
                 )));
             }
-            // The message is formatted only on failure: inputs are set on every step.
-            Causality::Parameter => {
-                self.require(Call::SetParameter, || format!("setting parameter `{}`", v.name))?
-            }
-            Causality::Input => {
-                self.require(Call::SetInput, || format!("setting input `{}`", v.name))?
-            }
+            Causality::Parameter | Causality::Input => {}
         }
         if !value.is_finite() {
             return Err(FmiError::error(format!(
@@ -424,7 +404,6 @@ impl Slave for Instance {
 
     /// fmi2GetInteger.
     fn get_integer(&mut self, vr: u32) -> Result<i32, FmiError> {
-        self.require(Call::Get, || "fmi2GetInteger".into())?;
         if vr == vr::CONTROL_MODE {
             Ok(self.parameters.control_mode)
         } else {
@@ -441,7 +420,6 @@ impl Slave for Instance {
                 "fmi2SetInteger: no Integer variable has value reference {vr}"
             )));
         }
-        self.require(Call::SetParameter, || "setting parameter `control_mode`".into())?;
         ControlModeValue::try_from(value).map_err(invalid_mode)?;
         self.parameters.control_mode = value;
         self.parameters_changed();
@@ -450,7 +428,6 @@ impl Slave for Instance {
 
     /// fmi2GetString.
     fn get_string(&self, vr: u32) -> Result<&str, FmiError> {
-        self.require(Call::Get, || "fmi2GetString".into())?;
         if vr == vr::DATASET {
             Ok(&self.parameters.dataset)
         } else {
@@ -467,7 +444,6 @@ impl Slave for Instance {
                 "fmi2SetString: no String variable has value reference {vr}"
             )));
         }
-        self.require(Call::SetParameter, || "setting parameter `dataset`".into())?;
         if value.is_empty() {
             return Err(FmiError::error("dataset must not be empty"));
         }
@@ -478,7 +454,6 @@ impl Slave for Instance {
 
     /// fmi2GetFMUstate.
     fn snapshot(&self) -> Result<Snapshot, FmiError> {
-        self.require(Call::GetFmuState, || "fmi2GetFMUstate".into())?;
         Ok(Snapshot {
             phase: self.phase(),
             time: self.time,
@@ -490,7 +465,6 @@ impl Slave for Instance {
 
     /// fmi2SetFMUstate.
     fn restore(&mut self, s: &Snapshot) -> Result<(), FmiError> {
-        self.require(Call::SetFmuState, || "fmi2SetFMUstate".into())?;
         self.parameters = s.parameters.clone();
         self.inputs = s.inputs;
         self.time = s.time;

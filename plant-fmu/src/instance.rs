@@ -1,11 +1,13 @@
-//! One SuspensionPlant instance as safe Rust: the FMI 2.0 Co-Simulation state machine around a
-//! [`Simulation`]. Every misuse is an [`FmiError`] naming the problem.
+//! One SuspensionPlant instance as safe Rust: the FMI 2.0 Co-Simulation phases around a
+//! [`Simulation`]. The C API checks every call against the allowed-state table
+//! ([`fmi_export::guard`]) before it reaches this model; what is left here is the model's own
+//! misuse (unknown variables, bad values), each an [`FmiError`] naming the problem.
 
 use crate::parameters::Parameters;
 use crate::simulation::Simulation;
 use crate::variables::{self, MAX_LEGS, vr};
-use fmi_export::lifecycle::check_step;
-use fmi_export::{Call, Causality, FmiError, Interface, Kind, Phase, Slave, Variable};
+use fmi_export::guard::check_step;
+use fmi_export::{Causality, FmiError, Interface, Kind, Phase, Slave, Variable};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -76,20 +78,9 @@ impl Instance {
         }
     }
 
-    /// The current phase.
-    pub fn phase(&self) -> Phase {
-        self.phase
-    }
-
-    fn require(&self, call: Call, what: impl FnOnce() -> String) -> Result<(), FmiError> {
-        call.require(self.phase, what)
-    }
-
-    /// Checks that a parameter may be set now and drops a plant built from the old values.
-    fn parameter_changes(&mut self, v: &Variable) -> Result<(), FmiError> {
-        self.require(Call::SetParameter, || format!("setting parameter `{}`", v.name))?;
+    /// A parameter changes: a plant built from the old values no longer describes them.
+    fn parameter_changes(&mut self) {
         self.sim = None;
-        Ok(())
     }
 
     /// The plant, built from the parameters during initialization if not yet.
@@ -123,36 +114,33 @@ impl Slave for Instance {
         Self::new(name, resources)
     }
 
+    fn phase(&self) -> Phase {
+        self.phase
+    }
+
     fn fail(&mut self) {
         self.phase = Phase::Error;
     }
 
     fn setup_experiment(&mut self, start_time: f64) -> Result<(), FmiError> {
-        self.require(Call::SetupExperiment, || "fmi2SetupExperiment".into())?;
-        if !start_time.is_finite() {
-            return Err(FmiError::error("fmi2SetupExperiment: startTime is not finite"));
-        }
         self.start_time = start_time;
         self.time = start_time;
         Ok(())
     }
 
     fn enter_initialization(&mut self) -> Result<(), FmiError> {
-        self.require(Call::EnterInitializationMode, || "fmi2EnterInitializationMode".into())?;
         self.phase = Phase::Initialization;
         Ok(())
     }
 
     /// Checks every parameter and builds the plant at equilibrium.
     fn exit_initialization(&mut self) -> Result<(), FmiError> {
-        self.require(Call::ExitInitializationMode, || "fmi2ExitInitializationMode".into())?;
         self.simulation()?;
         self.phase = Phase::StepComplete;
         Ok(())
     }
 
     fn terminate(&mut self) -> Result<(), FmiError> {
-        self.require(Call::Terminate, || "fmi2Terminate".into())?;
         self.phase = Phase::Terminated;
         Ok(())
     }
@@ -166,8 +154,6 @@ impl Slave for Instance {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
-        self.require(Call::DoStep, || "fmi2DoStep".into())?;
-        check_step(self.time, t, h)?;
         let forces = self.leg_forces();
         let sim = self.sim.as_mut().expect("a plant exists in StepComplete");
         sim.step(&forces, h)?;
@@ -177,7 +163,6 @@ impl Slave for Instance {
     }
 
     fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
-        self.require(Call::Get, || "fmi2GetReal".into())?;
         for (&r, value) in vrs.iter().zip(values.iter_mut()) {
             let v = variable(r, |k| matches!(k, Kind::Real { .. }))?;
             *value = match v.causality {
@@ -200,10 +185,8 @@ impl Slave for Instance {
                     v.name
                 )));
             }
-            Causality::Parameter => self.parameter_changes(v)?,
-            Causality::Input => {
-                self.require(Call::SetInput, || format!("setting input `{}`", v.name))?
-            }
+            Causality::Parameter => self.parameter_changes(),
+            Causality::Input => {}
         }
         if !value.is_finite() {
             return Err(FmiError::error(format!("`{}` = {value} is not a finite number", v.name)));
@@ -216,7 +199,6 @@ impl Slave for Instance {
     }
 
     fn get_integer(&mut self, vr: u32) -> Result<i32, FmiError> {
-        self.require(Call::Get, || "fmi2GetInteger".into())?;
         let v = variable(vr, |k| matches!(k, Kind::Integer { .. }))?;
         if v.causality == Causality::Parameter {
             return Ok(self.parameters.integer(vr));
@@ -230,7 +212,7 @@ impl Slave for Instance {
         if v.causality != Causality::Parameter {
             return Err(FmiError::error(format!("`{}` is an output and cannot be set", v.name)));
         }
-        self.parameter_changes(v)?;
+        self.parameter_changes();
         if let Kind::Integer { range: Some((lo, hi)), .. } = v.kind
             && !(lo..=hi).contains(&value)
         {
@@ -241,14 +223,13 @@ impl Slave for Instance {
     }
 
     fn get_string(&self, vr: u32) -> Result<&str, FmiError> {
-        self.require(Call::Get, || "fmi2GetString".into())?;
         variable(vr, |k| matches!(k, Kind::String { .. }))?;
         Ok(self.parameters.string(vr))
     }
 
     fn set_string(&mut self, vr: u32, value: &str) -> Result<(), FmiError> {
         let v = variable(vr, |k| matches!(k, Kind::String { .. }))?;
-        self.parameter_changes(v)?;
+        self.parameter_changes();
         // Only the record may be empty (no record: synthesize the floor).
         if value.is_empty() && vr != vr::FLOOR_RECORD {
             return Err(FmiError::error(format!("`{}` must not be empty", v.name)));
@@ -258,7 +239,6 @@ impl Slave for Instance {
     }
 
     fn snapshot(&self) -> Result<Snapshot, FmiError> {
-        self.require(Call::GetFmuState, || "fmi2GetFMUstate".into())?;
         Ok(Snapshot {
             phase: self.phase,
             time: self.time,
@@ -273,7 +253,6 @@ impl Slave for Instance {
     /// Checks the snapshot (a deserialized one may come from anywhere), rebuilds the plant from
     /// its parameters and replays its steps.
     fn restore(&mut self, s: &Snapshot) -> Result<(), FmiError> {
-        self.require(Call::SetFmuState, || "fmi2SetFMUstate".into())?;
         let forces = s.check()?;
         let sim = match s.built {
             false => None,

@@ -110,9 +110,8 @@ pub unsafe fn fmi2SetDebugLogging<M: Slave>(
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `categories` is read only through `slice` and `c_str`,
+    // which reject null.
     unsafe {
         with::<M>(c, "fmi2SetDebugLogging", |comp| {
             let mut names = Vec::new();
@@ -139,51 +138,41 @@ pub unsafe fn fmi2SetupExperiment<M: Slave>(
     _stop_defined: fmi2Boolean,
     _stop: fmi2Real,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; no pointer argument besides.
     unsafe {
-        with::<M>(c, "fmi2SetupExperiment", |comp| comp.inst.setup_experiment(start).map(|_| OK))
+        with::<M>(c, "fmi2SetupExperiment", |comp| guard::setup_experiment(&mut comp.inst, start).map(|_| OK))
     }
 }
 
 /// fmi2EnterInitializationMode.
 pub unsafe fn fmi2EnterInitializationMode<M: Slave>(c: fmi2Component) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; no other argument.
     unsafe {
         with::<M>(c, "fmi2EnterInitializationMode", |comp| {
-            comp.inst.enter_initialization().map(|_| OK)
+            guard::enter_initialization(&mut comp.inst).map(|_| OK)
         })
     }
 }
 
 /// fmi2ExitInitializationMode.
 pub unsafe fn fmi2ExitInitializationMode<M: Slave>(c: fmi2Component) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; no other argument.
     unsafe {
         with::<M>(c, "fmi2ExitInitializationMode", |comp| {
-            comp.inst.exit_initialization().map(|_| OK)
+            guard::exit_initialization(&mut comp.inst).map(|_| OK)
         })
     }
 }
 
 /// fmi2Terminate.
 pub unsafe fn fmi2Terminate<M: Slave>(c: fmi2Component) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
-    unsafe { with::<M>(c, "fmi2Terminate", |comp| comp.inst.terminate().map(|_| OK)) }
+    // SAFETY: `c` as `with` requires; no other argument.
+    unsafe { with::<M>(c, "fmi2Terminate", |comp| guard::terminate(&mut comp.inst).map(|_| OK)) }
 }
 
 /// fmi2Reset.
 pub unsafe fn fmi2Reset<M: Slave>(c: fmi2Component) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; no other argument.
     unsafe {
         with::<M>(c, "fmi2Reset", |comp| {
             comp.inst.reset();
@@ -199,8 +188,6 @@ pub unsafe fn fmi2DoStep<M: Slave>(
     h: fmi2Real,
     _no_prior: fmi2Boolean,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
-    unsafe { with::<M>(c, "fmi2DoStep", |comp| comp.inst.do_step(t, h).map(|_| OK)) }
+    // SAFETY: `c` as `with` requires; no pointer argument besides.
+    unsafe { with::<M>(c, "fmi2DoStep", |comp| guard::do_step(&mut comp.inst, t, h).map(|_| OK)) }
 }

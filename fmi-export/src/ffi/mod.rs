@@ -1,7 +1,8 @@
 //! The FMI 2.0 C API over any [`Slave`]: the functions [`crate::export_fmi2!`] exports under
-//! their C names. Every entry point checks its pointers, runs the safe [`Slave`] code
-//! inside `catch_unwind` so that no panic crosses the boundary, and reports each failure through
-//! the importer's logger with the reason.
+//! their C names. Every entry point checks its pointers, runs the safe [`Slave`] code through
+//! [`crate::guard`] (the call checked against the allowed-state table first) inside
+//! `catch_unwind` so that no panic crosses the boundary, and reports each failure through the
+//! importer's logger with the reason.
 //!
 //! # Safety
 //! These functions are called by FMI importers with the pointers the FMI 2.0 standard defines:
@@ -20,6 +21,7 @@ pub use status::*;
 pub use values::*;
 
 use crate::error::{FmiError, Severity, resource_path};
+use crate::guard;
 use crate::slave::Slave;
 pub use fmi_sys::fmi2 as sys;
 use std::ffi::{CStr, CString, c_char};
@@ -126,6 +128,11 @@ fn status_of(e: &FmiError) -> fmi2Status {
 }
 
 /// Runs `f` on the component behind `c`, turning errors and panics into a logged status.
+///
+/// # Safety
+/// `c` is null (rejected here) or a component this library returned from fmi2Instantiate and
+/// the importer has not freed, used from one thread at a time (FMI 2.0): what every entry point
+/// passes on. Each entry point's own SAFETY comment says what it does with its other pointers.
 unsafe fn with<M: Slave>(
     c: fmi2Component,
     call: &str,

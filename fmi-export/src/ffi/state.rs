@@ -5,15 +5,14 @@ use super::*;
 
 /// fmi2GetFMUstate: a snapshot, new or overwriting `*state`.
 pub unsafe fn fmi2GetFMUstate<M: Slave>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `state` is checked for null before it is read or written,
+    // and a non-null `*state` must pass `issued` before it is overwritten.
     unsafe {
         with::<M>(c, "fmi2GetFMUstate", |comp| {
             if state.is_null() {
                 return Err(FmiError::error("FMUstate is a null pointer"));
             }
-            let snap = comp.inst.snapshot()?;
+            let snap = guard::snapshot(&comp.inst)?;
             if (*state).is_null() {
                 *state = comp.issue(snap);
             } else {
@@ -26,22 +25,20 @@ pub unsafe fn fmi2GetFMUstate<M: Slave>(c: fmi2Component, state: *mut fmi2FMUsta
 
 /// fmi2SetFMUstate.
 pub unsafe fn fmi2SetFMUstate<M: Slave>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `state` is dereferenced only after `issued` found it
+    // among this instance's live states.
     unsafe {
         with::<M>(c, "fmi2SetFMUstate", |comp| {
             let snap = comp.issued(state)?;
-            comp.inst.restore(&*snap).map(|_| OK)
+            guard::restore(&mut comp.inst, &*snap).map(|_| OK)
         })
     }
 }
 
 /// fmi2FreeFMUstate.
 pub unsafe fn fmi2FreeFMUstate<M: Slave>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `state` and `*state` are checked for null, and `*state`
+    // must pass `issued` before it is freed.
     unsafe {
         with::<M>(c, "fmi2FreeFMUstate", |comp| {
             if !state.is_null() && !(*state).is_null() {
@@ -60,9 +57,8 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: Slave>(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `size` is checked for null before the write, `state` must
+    // pass `issued`.
     unsafe {
         with::<M>(c, "fmi2SerializedFMUstateSize", |comp| {
             if size.is_null() {
@@ -81,9 +77,8 @@ pub unsafe fn fmi2SerializeFMUstate<M: Slave>(
     out: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `state` must pass `issued`; `out` is written through
+    // `slice_mut` (null rejected) for no more than the `size` bytes the importer gave.
     unsafe {
         with::<M>(c, "fmi2SerializeFMUstate", |comp| {
             let bytes = M::serialize(&*comp.issued(state)?);
@@ -107,9 +102,9 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Slave>(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `data` is read through `slice` (null rejected) for the
+    // `size` bytes given, `state` is checked for null, and a non-null `*state` must pass
+    // `issued`.
     unsafe {
         with::<M>(c, "fmi2DeSerializeFMUstate", |comp| {
             if state.is_null() {

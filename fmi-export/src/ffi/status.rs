@@ -5,9 +5,7 @@ use super::*;
 
 /// fmi2CancelStep: steps complete synchronously, so there is nothing to cancel.
 pub unsafe fn fmi2CancelStep<M: Slave>(c: fmi2Component) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; no other argument.
     unsafe {
         with::<M>(c, "fmi2CancelStep", |_| {
             Err(FmiError::error("not supported: fmi2DoStep never returns fmi2Pending"))
@@ -21,9 +19,7 @@ pub unsafe fn fmi2GetStatus<M: Slave>(
     _kind: fmi2StatusKind,
     _value: *mut fmi2Status,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `value` is never touched.
     unsafe {
         with::<M>(c, "fmi2GetStatus", |_| {
             Err(FmiError::discard("no status is available: steps never return fmi2Pending"))
@@ -37,9 +33,7 @@ pub unsafe fn fmi2GetRealStatus<M: Slave>(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `value` is checked for null before the write.
     unsafe {
         with::<M>(c, "fmi2GetRealStatus", |comp| {
             if kind != fmi2StatusKind_fmi2LastSuccessfulTime || value.is_null() {
@@ -57,9 +51,7 @@ pub unsafe fn fmi2GetIntegerStatus<M: Slave>(
     _kind: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `value` is never touched.
     unsafe {
         with::<M>(c, "fmi2GetIntegerStatus", |_| {
             Err(FmiError::discard("no Integer status is available"))
@@ -73,9 +65,7 @@ pub unsafe fn fmi2GetBooleanStatus<M: Slave>(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `value` is never touched.
     unsafe {
         with::<M>(c, "fmi2GetBooleanStatus", |_| {
             if kind != fmi2StatusKind_fmi2Terminated || value.is_null() {
@@ -93,9 +83,7 @@ pub unsafe fn fmi2GetStringStatus<M: Slave>(
     _kind: fmi2StatusKind,
     _value: *mut fmi2String,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `value` is never touched.
     unsafe {
         with::<M>(c, "fmi2GetStringStatus", |_| {
             Err(FmiError::discard("no String status is available"))
@@ -105,7 +93,6 @@ pub unsafe fn fmi2GetStringStatus<M: Slave>(
 
 /// An entry point this FMU does not support (`why`): fmi2Error with the reason logged.
 pub unsafe fn unsupported<M: Slave>(c: fmi2Component, call: &str, why: &str) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null.
+    // SAFETY: `c` as `with` requires; no other argument.
     unsafe { with::<M>(c, call, |_| Err(FmiError::error(format!("not supported: {why}")))) }
 }

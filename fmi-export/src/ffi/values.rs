@@ -10,13 +10,12 @@ pub unsafe fn fmi2GetReal<M: Slave>(
     n: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `vr` and `value` are used only through
+    // `slice`/`slice_mut` of `n` elements, which reject null.
     unsafe {
         with::<M>(c, "fmi2GetReal", |comp| {
             let (vr, value) = (slice(vr, n, "vr")?, slice_mut(value, n, "value")?);
-            comp.inst.get_reals(vr, value)?;
+            guard::get_reals(&mut comp.inst, vr, value)?;
             Ok(OK)
         })
     }
@@ -29,13 +28,12 @@ pub unsafe fn fmi2SetReal<M: Slave>(
     n: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `vr` and `value` are read only through `slice` of `n`
+    // elements, which rejects null.
     unsafe {
         with::<M>(c, "fmi2SetReal", |comp| {
             for (r, v) in slice(vr, n, "vr")?.iter().zip(slice(value, n, "value")?) {
-                comp.inst.set_real(*r, *v)?;
+                guard::set_real(&mut comp.inst, *r, *v)?;
             }
             Ok(OK)
         })
@@ -49,14 +47,13 @@ pub unsafe fn fmi2GetInteger<M: Slave>(
     n: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `vr` and `value` are used only through
+    // `slice`/`slice_mut` of `n` elements, which reject null.
     unsafe {
         with::<M>(c, "fmi2GetInteger", |comp| {
             let (vr, value) = (slice(vr, n, "vr")?, slice_mut(value, n, "value")?);
             for (r, v) in vr.iter().zip(value.iter_mut()) {
-                *v = comp.inst.get_integer(*r)?;
+                *v = guard::get_integer(&mut comp.inst, *r)?;
             }
             Ok(OK)
         })
@@ -70,13 +67,12 @@ pub unsafe fn fmi2SetInteger<M: Slave>(
     n: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `vr` and `value` are read only through `slice` of `n`
+    // elements, which rejects null.
     unsafe {
         with::<M>(c, "fmi2SetInteger", |comp| {
             for (r, v) in slice(vr, n, "vr")?.iter().zip(slice(value, n, "value")?) {
-                comp.inst.set_integer(*r, *v)?;
+                guard::set_integer(&mut comp.inst, *r, *v)?;
             }
             Ok(OK)
         })
@@ -90,9 +86,7 @@ pub unsafe fn fmi2GetBoolean<M: Slave>(
     n: usize,
     _value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `vr` and `value` are never touched.
     unsafe {
         with::<M>(c, "fmi2GetBoolean", |_| {
             if n == 0 { Ok(OK) } else { Err(FmiError::error("this FMU has no Boolean variables")) }
@@ -107,9 +101,7 @@ pub unsafe fn fmi2SetBoolean<M: Slave>(
     n: usize,
     _value: *const fmi2Boolean,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `vr` and `value` are never touched.
     unsafe {
         with::<M>(c, "fmi2SetBoolean", |_| {
             if n == 0 { Ok(OK) } else { Err(FmiError::error("this FMU has no Boolean variables")) }
@@ -124,15 +116,15 @@ pub unsafe fn fmi2GetString<M: Slave>(
     n: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `vr` and `value` are used only through
+    // `slice`/`slice_mut` of `n` elements, which reject null; the strings written stay owned by
+    // the component until its next call.
     unsafe {
         with::<M>(c, "fmi2GetString", |comp| {
             let (vr, value) = (slice(vr, n, "vr")?, slice_mut(value, n, "value")?);
             comp.strings.clear();
             for r in vr {
-                let s = CString::new(comp.inst.get_string(*r)?)
+                let s = CString::new(guard::get_string(&comp.inst, *r)?)
                     .map_err(|_| FmiError::error("string contains NUL"))?;
                 comp.strings.push(s);
             }
@@ -151,13 +143,12 @@ pub unsafe fn fmi2SetString<M: Slave>(
     n: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and the
-    // importer has not freed (FMI 2.0); `with` rejects null, and the pointer arguments are
-    // checked before use inside.
+    // SAFETY: `c` as `with` requires; `vr` and `value` are read through `slice` of `n`
+    // elements, each string through `c_str`; both reject null.
     unsafe {
         with::<M>(c, "fmi2SetString", |comp| {
             for (r, v) in slice(vr, n, "vr")?.iter().zip(slice(value, n, "value")?) {
-                comp.inst.set_string(*r, c_str(*v, "value")?)?;
+                guard::set_string(&mut comp.inst, *r, c_str(*v, "value")?)?;
             }
             Ok(OK)
         })

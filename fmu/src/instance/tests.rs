@@ -1,6 +1,7 @@
 //! The leg FMU's state machine, its steps and its states.
 
 use super::*;
+use fmi_export::guard;
 
 fn data_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../models/data")
@@ -9,15 +10,15 @@ fn data_dir() -> PathBuf {
 /// An initialized instance reading the built-in data sets from `models/data`.
 fn ready() -> Instance {
     let mut inst = Instance::new("leg".into(), Some(data_dir()));
-    inst.setup_experiment(0.0).unwrap();
-    inst.enter_initialization().unwrap();
-    inst.exit_initialization().unwrap();
+    guard::setup_experiment(&mut inst, 0.0).unwrap();
+    guard::enter_initialization(&mut inst).unwrap();
+    guard::exit_initialization(&mut inst).unwrap();
     inst
 }
 
 fn force(inst: &mut Instance) -> f64 {
     let mut v = [0.0];
-    inst.get_reals(&[vr::FORCE], &mut v).unwrap();
+    guard::get_reals(inst, &[vr::FORCE], &mut v).unwrap();
     v[0]
 }
 
@@ -27,48 +28,48 @@ fn force(inst: &mut Instance) -> f64 {
 #[test]
 fn do_step_starts_where_the_last_step_ended() {
     let mut inst = ready();
-    inst.do_step(0.0, 1e-3).unwrap();
-    let wrong = inst.do_step(0.5, 1e-3).unwrap_err();
+    guard::do_step(&mut inst, 0.0, 1e-3).unwrap();
+    let wrong = guard::do_step(&mut inst, 0.5, 1e-3).unwrap_err();
     assert_eq!(wrong.severity, Severity::Error);
     assert!(wrong.message.contains("is not the instance's time"), "{}", wrong.message);
     for h in [0.0, -1e-3, f64::NAN] {
-        let e = inst.do_step(1e-3, h).unwrap_err();
+        let e = guard::do_step(&mut inst, 1e-3, h).unwrap_err();
         assert!(e.message.contains("step positive"), "{}", e.message);
     }
     assert_eq!(inst.time(), 1e-3);
     // An importer's own clock (k · h) differs from the accumulated one by round-off only.
     for k in 1..1000 {
-        inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        guard::do_step(&mut inst, k as f64 * 1e-3, 1e-3).unwrap();
     }
 }
 
-/// The allowed-state table: in each phase, every call outside the phase's row is refused
-/// with a message naming the allowed phases, and the refusal does not move the phase by
-/// itself (the FFI layer moves it to Error).
+/// The allowed-state table, as the C API applies it (fmi_export::guard) to this model: in each
+/// phase, every call outside the phase's row is refused with a message naming the allowed
+/// phases, and the refusal does not move the phase by itself (the FFI layer moves it to Error).
 #[test]
 fn every_call_outside_its_phases_is_refused() {
     type Attempt = fn(&mut Instance) -> Result<(), FmiError>;
     let calls: [(Call, Attempt); 8] = [
-        (Call::SetupExperiment, |i| i.setup_experiment(0.0)),
-        (Call::EnterInitializationMode, |i| i.enter_initialization()),
-        (Call::ExitInitializationMode, |i| i.exit_initialization()),
-        (Call::SetParameter, |i| i.set_real(vr::SKYHOOK_GAIN, 5000.0)),
-        (Call::SetInput, |i| i.set_real(vr::STROKE, -0.07)),
-        (Call::Get, |i| i.get_integer(vr::CONTROL_MODE).map(|_| ())),
-        (Call::DoStep, |i| i.do_step(i.time(), 1e-3)),
-        (Call::Terminate, |i| i.terminate()),
+        (Call::SetupExperiment, |i| guard::setup_experiment(i, 0.0)),
+        (Call::EnterInitializationMode, |i| guard::enter_initialization(i)),
+        (Call::ExitInitializationMode, |i| guard::exit_initialization(i)),
+        (Call::SetParameter, |i| guard::set_real(i, vr::SKYHOOK_GAIN, 5000.0)),
+        (Call::SetInput, |i| guard::set_real(i, vr::STROKE, -0.07)),
+        (Call::Get, |i| guard::get_integer(i, vr::CONTROL_MODE).map(|_| ())),
+        (Call::DoStep, |i| guard::do_step(i, i.time(), 1e-3)),
+        (Call::Terminate, |i| guard::terminate(i)),
     ];
     let instances: [(Phase, fn() -> Instance); 4] = [
         (Phase::Instantiated, || Instance::new("leg".into(), Some(data_dir()))),
         (Phase::Initialization, || {
             let mut i = Instance::new("leg".into(), Some(data_dir()));
-            i.enter_initialization().unwrap();
+            guard::enter_initialization(&mut i).unwrap();
             i
         }),
         (Phase::StepComplete, ready),
         (Phase::Terminated, || {
             let mut i = ready();
-            i.terminate().unwrap();
+            guard::terminate(&mut i).unwrap();
             i
         }),
     ];
@@ -94,19 +95,19 @@ fn every_call_outside_its_phases_is_refused() {
 #[test]
 fn an_error_ends_the_instance_until_restored_or_reset() {
     let mut inst = ready();
-    let saved = inst.snapshot().unwrap();
+    let saved = guard::snapshot(&inst).unwrap();
     inst.fail();
     assert_eq!(inst.phase(), Phase::Error);
-    assert!(inst.do_step(0.0, 1e-3).is_err());
-    assert!(inst.snapshot().is_err());
-    assert!(inst.get_integer(vr::CONTROL_MODE).is_ok());
-    inst.restore(&saved).unwrap();
+    assert!(guard::do_step(&mut inst, 0.0, 1e-3).is_err());
+    assert!(guard::snapshot(&inst).is_err());
+    assert!(guard::get_integer(&mut inst, vr::CONTROL_MODE).is_ok());
+    guard::restore(&mut inst, &saved).unwrap();
     assert_eq!(inst.phase(), Phase::StepComplete);
     let mut fresh = ready();
     for inst in [&mut inst, &mut fresh] {
-        inst.set_real(vr::STROKE_VELOCITY, 0.05).unwrap();
-        inst.set_real(vr::UPPER_VELOCITY_Z, 0.05).unwrap();
-        inst.do_step(0.0, 1e-3).unwrap();
+        guard::set_real(inst, vr::STROKE_VELOCITY, 0.05).unwrap();
+        guard::set_real(inst, vr::UPPER_VELOCITY_Z, 0.05).unwrap();
+        guard::do_step(inst, 0.0, 1e-3).unwrap();
     }
     assert_eq!(force(&mut inst).to_bits(), force(&mut fresh).to_bits());
     inst.fail();
@@ -120,20 +121,20 @@ fn an_error_ends_the_instance_until_restored_or_reset() {
 #[test]
 fn parameters_set_after_an_initialization_read_take_effect() {
     let mut inst = Instance::new("leg".into(), Some(data_dir()));
-    inst.enter_initialization().unwrap();
-    inst.set_real(vr::STROKE_VELOCITY, 0.1).unwrap();
-    inst.set_integer(vr::CONTROL_MODE, ControlModeValue::PassiveOn as i32).unwrap();
-    inst.set_real(vr::PHI_MAX, 2.5).unwrap();
-    inst.do_step(0.0, 1e-3).unwrap_err();
+    guard::enter_initialization(&mut inst).unwrap();
+    guard::set_real(&mut inst, vr::STROKE_VELOCITY, 0.1).unwrap();
+    guard::set_integer(&mut inst, vr::CONTROL_MODE, ControlModeValue::PassiveOn as i32).unwrap();
+    guard::set_real(&mut inst, vr::PHI_MAX, 2.5).unwrap();
+    guard::do_step(&mut inst, 0.0, 1e-3).unwrap_err();
     let first = force(&mut inst);
-    inst.set_string(vr::DATASET, "efv").unwrap();
+    guard::set_string(&mut inst, vr::DATASET, "efv").unwrap();
     let second = force(&mut inst);
     assert_ne!(first, second, "the EFV damper's force differs from the GSE damper's (4.22)");
     // A Real parameter too: an invalid φ_max set after a read fails the next read.
-    inst.set_real(vr::PHI_MAX, -1.0).unwrap();
-    assert!(inst.get_reals(&[vr::FORCE], &mut [0.0]).is_err());
-    inst.set_real(vr::PHI_MAX, 2.5).unwrap();
-    inst.exit_initialization().unwrap();
+    guard::set_real(&mut inst, vr::PHI_MAX, -1.0).unwrap();
+    assert!(guard::get_reals(&mut inst, &[vr::FORCE], &mut [0.0]).is_err());
+    guard::set_real(&mut inst, vr::PHI_MAX, 2.5).unwrap();
+    guard::exit_initialization(&mut inst).unwrap();
     assert_eq!(force(&mut inst).to_bits(), second.to_bits());
 }
 
@@ -145,12 +146,12 @@ fn a_restore_does_not_read_the_data_set_again() {
     let file = dir.join("copy.toml");
     std::fs::copy(data_dir().join("gse.toml"), &file).unwrap();
     let mut inst = Instance::new("leg".into(), None);
-    inst.set_string(vr::DATASET, file.to_str().unwrap()).unwrap();
-    inst.enter_initialization().unwrap();
-    inst.exit_initialization().unwrap();
-    let saved = inst.snapshot().unwrap();
+    guard::set_string(&mut inst, vr::DATASET, file.to_str().unwrap()).unwrap();
+    guard::enter_initialization(&mut inst).unwrap();
+    guard::exit_initialization(&mut inst).unwrap();
+    let saved = guard::snapshot(&inst).unwrap();
     std::fs::remove_file(&file).unwrap();
-    inst.restore(&saved).unwrap();
-    inst.do_step(0.0, 1e-3).unwrap();
+    guard::restore(&mut inst, &saved).unwrap();
+    guard::do_step(&mut inst, 0.0, 1e-3).unwrap();
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -1,6 +1,7 @@
 //! The plant FMU's state machine, physics at the start, and state restore.
 
 use super::*;
+use fmi_export::guard;
 use models::leg::defaults;
 
 fn resources() -> PathBuf {
@@ -10,17 +11,17 @@ fn resources() -> PathBuf {
 /// An initialized instance on the reference engine (fast) with a short floor.
 fn ready(engine: &str) -> Instance {
     let mut inst = Instance::new("plant".into(), Some(resources()));
-    inst.setup_experiment(0.0).unwrap();
-    inst.enter_initialization().unwrap();
-    inst.set_string(vr::ENGINE, engine).unwrap();
-    inst.set_real(vr::DURATION, 2.0).unwrap();
-    inst.exit_initialization().unwrap();
+    guard::setup_experiment(&mut inst, 0.0).unwrap();
+    guard::enter_initialization(&mut inst).unwrap();
+    guard::set_string(&mut inst, vr::ENGINE, engine).unwrap();
+    guard::set_real(&mut inst, vr::DURATION, 2.0).unwrap();
+    guard::exit_initialization(&mut inst).unwrap();
     inst
 }
 
 fn reals(inst: &mut Instance, vrs: &[u32]) -> Vec<f64> {
     let mut v = vec![0.0; vrs.len()];
-    inst.get_reals(vrs, &mut v).unwrap();
+    guard::get_reals(inst, vrs, &mut v).unwrap();
     v
 }
 
@@ -41,7 +42,7 @@ fn all_outputs() -> Vec<u32> {
 fn the_plant_starts_at_equilibrium() {
     for engine in ["reference", "scene"] {
         let mut inst = ready(engine);
-        assert_eq!(inst.get_integer(vr::LEG_COUNT).unwrap(), 4);
+        assert_eq!(guard::get_integer(&mut inst, vr::LEG_COUNT).unwrap(), 4);
         for n in 1..=MAX_LEGS {
             let base = variables::leg_force_vr(n);
             let v = reals(&mut inst, &[base + 1, base + 2, base + 6]);
@@ -65,19 +66,19 @@ fn a_restored_state_continues_bit_for_bit() {
     let force = |k: usize| 300.0 * (k as f64 * 0.05).sin();
     let step = |inst: &mut Instance, k: usize| {
         for n in 1..=4 {
-            inst.set_real(variables::leg_force_vr(n), force(k + n)).unwrap();
+            guard::set_real(inst, variables::leg_force_vr(n), force(k + n)).unwrap();
         }
-        inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        guard::do_step(inst, k as f64 * 1e-3, 1e-3).unwrap();
     };
     for k in 0..100 {
         step(&mut inst, k);
     }
-    let saved = Instance::deserialize(&Instance::serialize(&inst.snapshot().unwrap())).unwrap();
+    let saved = Instance::deserialize(&Instance::serialize(&guard::snapshot(&inst).unwrap())).unwrap();
     for k in 100..200 {
         step(&mut inst, k);
     }
     let first = reals(&mut inst, &outputs);
-    inst.restore(&saved).unwrap();
+    guard::restore(&mut inst, &saved).unwrap();
     assert_eq!(inst.time(), 0.1);
     for k in 100..200 {
         step(&mut inst, k);
@@ -91,22 +92,22 @@ fn a_restored_state_continues_bit_for_bit() {
 #[test]
 fn misuse_is_named() {
     let mut inst = ready("reference");
-    let e = inst.set_real(vr::MASS, 300.0).unwrap_err();
+    let e = guard::set_real(&mut inst, vr::MASS, 300.0).unwrap_err();
     assert!(e.message.contains("not allowed in state StepComplete"), "{}", e.message);
-    let e = inst.set_real(variables::leg_force_vr(1), f64::NAN).unwrap_err();
+    let e = guard::set_real(&mut inst, variables::leg_force_vr(1), f64::NAN).unwrap_err();
     assert!(e.message.contains("leg1_damper_force_n") && e.message.contains("not a finite"));
-    let e = inst.set_real(vr::BODY, 1.0).unwrap_err();
+    let e = guard::set_real(&mut inst, vr::BODY, 1.0).unwrap_err();
     assert!(e.message.contains("is an output"), "{}", e.message);
-    let e = inst.do_step(0.0, 2.5).unwrap_err();
+    let e = guard::do_step(&mut inst, 0.0, 2.5).unwrap_err();
     assert!(e.message.contains("past the floor's end"), "{}", e.message);
 
     let mut bad = Instance::new("plant".into(), None);
-    bad.setup_experiment(0.0).unwrap();
-    bad.enter_initialization().unwrap();
-    bad.set_string(vr::CONFIG, "tripod").unwrap();
-    let e = bad.exit_initialization().unwrap_err();
+    guard::setup_experiment(&mut bad, 0.0).unwrap();
+    guard::enter_initialization(&mut bad).unwrap();
+    guard::set_string(&mut bad, vr::CONFIG, "tripod").unwrap();
+    let e = guard::exit_initialization(&mut bad).unwrap_err();
     assert!(e.message.contains("tripod") && e.message.contains("pyramid"), "{}", e.message);
-    assert!(bad.set_integer(vr::FLOOR_SEED, -1).unwrap_err().message.contains("outside"));
+    assert!(guard::set_integer(&mut bad, vr::FLOOR_SEED, -1).unwrap_err().message.contains("outside"));
 }
 
 /// fmi2DeSerializeFMUstate accepts bytes from anywhere: a state this FMU could not have issued
@@ -116,9 +117,9 @@ fn misuse_is_named() {
 fn a_forged_state_is_refused() {
     let mut inst = ready("reference");
     for k in 0..3 {
-        inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        guard::do_step(&mut inst, k as f64 * 1e-3, 1e-3).unwrap();
     }
-    let good = inst.snapshot().unwrap();
+    let good = guard::snapshot(&inst).unwrap();
     let json = String::from_utf8(Instance::serialize(&good)).unwrap();
     let forged = [
         json.replace("\"built\":true", "\"built\":false"),
@@ -130,7 +131,7 @@ fn a_forged_state_is_refused() {
     for (k, text) in forged.iter().enumerate() {
         assert_ne!(text, &json, "forgery {k} changed nothing");
         let e = Instance::deserialize(text.as_bytes())
-            .and_then(|s| fresh.restore(&s))
+            .and_then(|s| guard::restore(&mut fresh, &s))
             .expect_err(&format!("forgery {k} was accepted"));
         assert!(
             e.message.contains("fmi2SetFMUstate") || e.message.contains("fmi2DoStep"),
@@ -138,6 +139,6 @@ fn a_forged_state_is_refused() {
             e.message
         );
     }
-    fresh.restore(&good).unwrap();
+    guard::restore(&mut fresh, &good).unwrap();
     assert_eq!(fresh.time(), inst.time());
 }

@@ -1,0 +1,147 @@
+//! Every FMI call a [`Slave`] serves, checked against the allowed-state table before the model
+//! sees it (Reference-FMUs' `BEGIN_FUNCTION`): the C API of [`crate::ffi`] calls these, never
+//! the [`Slave`] methods directly, so a model implements only its physics and may assume that
+//! its call is allowed in its phase.
+//!
+//! Setting a variable is checked by its causality in the model's [`Interface`]
+//! ([`crate::Slave::interface`]): a parameter by [`Call::SetParameter`], an input by
+//! [`Call::SetInput`]. A value reference that names no variable of the call's type, or an
+//! output, passes here: the model's own error names it.
+
+use crate::description::{Causality, Kind};
+use crate::error::FmiError;
+use crate::lifecycle::Call;
+use crate::slave::Slave;
+
+/// Checks `call`, named `name` in the error, in the instance's phase.
+#[inline]
+fn require<M: Slave>(m: &M, call: Call, name: &'static str) -> Result<(), FmiError> {
+    call.require(m.phase(), || name.into())
+}
+
+/// Checks that the variable `vr`, if it is one of the type `kind` accepts, may be set now.
+#[inline]
+fn require_set<M: Slave>(m: &M, vr: u32, kind: fn(&Kind) -> bool) -> Result<(), FmiError> {
+    match M::interface().by_vr(vr).filter(|v| kind(&v.kind)) {
+        // The message is formatted only on failure: inputs are set on every step.
+        Some(v) if v.causality == Causality::Parameter => {
+            Call::SetParameter.require(m.phase(), || format!("setting parameter `{}`", v.name))
+        }
+        Some(v) if v.causality == Causality::Input => {
+            Call::SetInput.require(m.phase(), || format!("setting input `{}`", v.name))
+        }
+        _ => Ok(()),
+    }
+}
+
+fn is_real(k: &Kind) -> bool {
+    matches!(k, Kind::Real { .. })
+}
+
+fn is_integer(k: &Kind) -> bool {
+    matches!(k, Kind::Integer { .. })
+}
+
+fn is_string(k: &Kind) -> bool {
+    matches!(k, Kind::String { .. })
+}
+
+/// Checks a communication step (FMI 2.0, fmi2DoStep): finite, positive in size, and starting
+/// where the last one ended at `now` (importers accumulate their clock in their own arithmetic,
+/// hence the round-off allowance).
+#[inline]
+pub fn check_step(now: f64, t: f64, h: f64) -> Result<(), FmiError> {
+    if !(t.is_finite() && h.is_finite() && h > 0.0) {
+        return Err(FmiError::error(format!(
+            "fmi2DoStep: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite and the step positive"
+        )));
+    }
+    if (t - now).abs() > 1e-9 * (1.0 + now.abs()) {
+        return Err(FmiError::error(format!(
+            "fmi2DoStep: currentCommunicationPoint = {t} s is not the instance's time {now} s (a step must start where the last one ended)"
+        )));
+    }
+    Ok(())
+}
+
+/// fmi2SetupExperiment.
+pub fn setup_experiment<M: Slave>(m: &mut M, start_time: f64) -> Result<(), FmiError> {
+    require(m, Call::SetupExperiment, "fmi2SetupExperiment")?;
+    if !start_time.is_finite() {
+        return Err(FmiError::error("fmi2SetupExperiment: startTime is not finite"));
+    }
+    m.setup_experiment(start_time)
+}
+
+/// fmi2EnterInitializationMode.
+pub fn enter_initialization<M: Slave>(m: &mut M) -> Result<(), FmiError> {
+    require(m, Call::EnterInitializationMode, "fmi2EnterInitializationMode")?;
+    m.enter_initialization()
+}
+
+/// fmi2ExitInitializationMode.
+pub fn exit_initialization<M: Slave>(m: &mut M) -> Result<(), FmiError> {
+    require(m, Call::ExitInitializationMode, "fmi2ExitInitializationMode")?;
+    m.exit_initialization()
+}
+
+/// fmi2Terminate.
+pub fn terminate<M: Slave>(m: &mut M) -> Result<(), FmiError> {
+    require(m, Call::Terminate, "fmi2Terminate")?;
+    m.terminate()
+}
+
+/// fmi2DoStep: in its phase, and a step that [`check_step`] accepts.
+pub fn do_step<M: Slave>(m: &mut M, t: f64, h: f64) -> Result<(), FmiError> {
+    require(m, Call::DoStep, "fmi2DoStep")?;
+    check_step(m.time(), t, h)?;
+    m.do_step(t, h)
+}
+
+/// fmi2GetReal.
+pub fn get_reals<M: Slave>(m: &mut M, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
+    require(m, Call::Get, "fmi2GetReal")?;
+    m.get_reals(vrs, values)
+}
+
+/// fmi2SetReal of one variable.
+pub fn set_real<M: Slave>(m: &mut M, vr: u32, value: f64) -> Result<(), FmiError> {
+    require_set(m, vr, is_real)?;
+    m.set_real(vr, value)
+}
+
+/// fmi2GetInteger of one variable.
+pub fn get_integer<M: Slave>(m: &mut M, vr: u32) -> Result<i32, FmiError> {
+    require(m, Call::Get, "fmi2GetInteger")?;
+    m.get_integer(vr)
+}
+
+/// fmi2SetInteger of one variable.
+pub fn set_integer<M: Slave>(m: &mut M, vr: u32, value: i32) -> Result<(), FmiError> {
+    require_set(m, vr, is_integer)?;
+    m.set_integer(vr, value)
+}
+
+/// fmi2GetString of one variable.
+pub fn get_string<M: Slave>(m: &M, vr: u32) -> Result<&str, FmiError> {
+    require(m, Call::Get, "fmi2GetString")?;
+    m.get_string(vr)
+}
+
+/// fmi2SetString of one variable.
+pub fn set_string<M: Slave>(m: &mut M, vr: u32, value: &str) -> Result<(), FmiError> {
+    require_set(m, vr, is_string)?;
+    m.set_string(vr, value)
+}
+
+/// fmi2GetFMUstate.
+pub fn snapshot<M: Slave>(m: &M) -> Result<M::Snapshot, FmiError> {
+    require(m, Call::GetFmuState, "fmi2GetFMUstate")?;
+    m.snapshot()
+}
+
+/// fmi2SetFMUstate.
+pub fn restore<M: Slave>(m: &mut M, s: &M::Snapshot) -> Result<(), FmiError> {
+    require(m, Call::SetFmuState, "fmi2SetFMUstate")?;
+    m.restore(s)
+}
