@@ -78,7 +78,7 @@ impl Scenario {
 /// What a running co-simulation reports to: progress, recorded frames, limit events. Every method has a
 /// default that ignores the report, so an observer implements only what it needs.
 pub trait Observer {
-    /// Every this many steps the run builds a [`viewer::Frame`] and calls [`Observer::frame`]
+    /// Every this many steps the run builds a [`models::frame::Frame`] and calls [`Observer::frame`]
     /// (0: never, the default: no frame is built).
     fn frame_every(&self) -> usize {
         0
@@ -88,7 +88,7 @@ pub trait Observer {
     fn progress(&mut self, _step: usize, _steps: usize) {}
 
     /// A recorded state; an error ends the run with it.
-    fn frame(&mut self, _frame: &viewer::Frame) -> Result<()> {
+    fn frame(&mut self, _frame: &models::frame::Frame) -> Result<()> {
         Ok(())
     }
 

@@ -5,6 +5,7 @@ use models::damper::DataSetError;
 use models::leg::LegError;
 use models::suspension::SuspensionError;
 use scene::SceneError;
+#[cfg(feature = "viewer")]
 use viewer::ViewerError;
 
 /// What can go wrong setting up or running a co-simulation or a study.
@@ -52,6 +53,7 @@ pub enum CoSimError {
     #[error(transparent)]
     Control(#[from] ControlError),
     /// A recording that cannot be written.
+    #[cfg(feature = "viewer")]
     #[error(transparent)]
     Viewer(#[from] ViewerError),
     /// An FMU that cannot be loaded or serve as a leg, or an FMI call that failed.

@@ -8,6 +8,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::schema::Causality;
 use fmi::traits::FmiImport;
 use models::leg::{LegInputs, LegOutputs};
+use models::suspension::DamperLink;
 use std::collections::HashMap;
 use std::path::Path;
 
@@ -38,6 +39,29 @@ pub struct LegParameters {
 }
 
 impl DamperFmu {
+    /// An instance of this FMU as the leg of damper `d`: its static stroke, current limit and
+    /// coil lag, the control law `mode_value` (models::control::mode_value) and the temperature
+    /// the controller's inverse model was characterized at [°C].
+    pub(crate) fn leg_unit(
+        &self,
+        d: &DamperLink,
+        mode_value: i32,
+        characterization_c: f64,
+    ) -> Result<Box<dyn LegUnit>> {
+        let set = &d.dataset;
+        let params = LegParameters {
+            reals: vec![
+                ("q_star_m".into(), d.q_star_m),
+                ("phi_max_a".into(), set.phi_max_a),
+                ("coil_lag_s".into(), set.coil_lag_s),
+                ("characterization_temperature_c".into(), characterization_c),
+            ],
+            control_mode: Some(mode_value),
+            dataset: Some(d.dataset_source.clone()),
+        };
+        Ok(Box::new(self.instantiate(&d.name, &params)?))
+    }
+
     /// Loads the FMU at `path` and checks that it declares every documented input and output with
     /// the right causality; the error lists everything missing or wrong.
     pub fn load(path: &Path) -> Result<Self> {

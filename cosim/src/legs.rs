@@ -1,11 +1,39 @@
 //! The co-simulation master's damper legs: each leg is driven through [`LegUnit`], either as an
-//! FMU loaded with the `fmi` crate exactly as any FMI importer would ([`FmuLeg`]), or — only to
-//! cross-check the FMU — by calling the library in process ([`InProcessLeg`]).
+//! FMU loaded with the `fmi` crate exactly as any FMI importer would (`FmuLeg`, with the
+//! `fmi-import` feature), or — only to cross-check the FMU — by calling the library in process
+//! ([`InProcessLeg`]).
 
+#[cfg(feature = "fmi-import")]
 pub use crate::fmu_leg::{DamperFmu, FmuLeg, LegParameters};
 
 use crate::error::Result;
 use models::leg::{DamperLeg, LegInputs, LegOutputs};
+
+/// Without the `fmi-import` feature this crate loads no FMU: [`DamperFmu::load`] refuses every
+/// path with the reason, so no value of this type exists.
+#[cfg(not(feature = "fmi-import"))]
+#[derive(Debug)]
+pub enum DamperFmu {}
+
+#[cfg(not(feature = "fmi-import"))]
+impl DamperFmu {
+    /// Refuses `path`: this build has no FMU importer.
+    pub fn load(path: &std::path::Path) -> Result<Self> {
+        Err(crate::CoSimError::Fmu(format!(
+            "cannot load the FMU {}: mrsim-cosim was built without its `fmi-import` feature",
+            path.display()
+        )))
+    }
+
+    pub(crate) fn leg_unit(
+        &self,
+        _d: &models::suspension::DamperLink,
+        _mode_value: i32,
+        _characterization_c: f64,
+    ) -> Result<Box<dyn LegUnit>> {
+        match *self {}
+    }
+}
 
 /// A damper leg as the master drives it at each communication point: set the inputs, read the
 /// outputs (direct feedthrough), then step.

@@ -25,6 +25,11 @@
 //!
 //! Errors are [`CoSimError`]s, each naming what is at fault.
 //!
+//! Features (both default): `viewer` (a run's Rerun recording, `observers::Recording`) and
+//! `fmi-import` (FMU legs and the SSP master through the `fmi` crate). Without them the crate is
+//! the plant layer alone — what the SuspensionPlant FMU links, with no Rerun, async runtime or
+//! FMU importer in its dependency tree.
+//!
 //! Modules: [`builder`] (the [`CoSim`] builder, [`Scenario`], [`Observer`]), [`run`] (the step
 //! loop), [`plant`] (the Rapier scene and the reference plant behind one trait), [`legs`] (a leg
 //! as an FMU through the `fmi` crate or in process), [`observers`] (a run's Rerun recording, the limit watch), [`error`] ([`CoSimError`]),
@@ -35,11 +40,13 @@ pub mod builder;
 pub mod configurations;
 pub mod error;
 pub mod floor_csv;
+#[cfg(feature = "fmi-import")]
 mod fmu_leg;
 pub mod legs;
 pub mod observers;
 pub mod plant;
 pub mod run;
+#[cfg(feature = "fmi-import")]
 pub mod ssp;
 pub mod study;
 pub mod sweep;

@@ -4,7 +4,7 @@
 
 use crate::builder::{Observer, Scenario};
 use crate::error::{CoSimError, Result};
-use crate::legs::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
+use crate::legs::{DamperFmu, InProcessLeg, LegUnit};
 use crate::observers::Limits;
 use crate::plant::{Engine, Plant, ReferencePlant, ScenePlant};
 use crate::study::{Control, CornerRecord};
@@ -93,7 +93,7 @@ pub fn make_plant(
 
 /// The recording layout of a suspension (colours saturate at the largest φ_max of its dampers
 /// and at the payload's weight shared by the legs).
-pub fn layout(sus: &Suspension) -> Result<viewer::RunLayout> {
+pub fn layout(sus: &Suspension) -> Result<models::frame::RunLayout> {
     let mut phi_max: f64 = 0.0;
     for d in &sus.dampers {
         phi_max = phi_max.max(d.dataset.phi_max_a);
@@ -107,7 +107,7 @@ pub fn layout(sus: &Suspension) -> Result<viewer::RunLayout> {
         .chain(sus.springs.iter().map(|s| s.free_end()));
     let footprint_half_m =
         ends.fold([0.0f64; 2], |h, p| [h[0].max(p.x.abs()), h[1].max(p.y.abs())]);
-    Ok(viewer::RunLayout {
+    Ok(models::frame::RunLayout {
         name: sus.name.clone(),
         cabinet_size_m: sus.payload_size_m,
         cabinet_box_center_m: sus.payload_box_center_m,
@@ -180,19 +180,7 @@ fn leg_units(scenario: &Scenario, fmu: Option<&DamperFmu>) -> Result<Vec<Box<dyn
                     d.name
                 )));
             }
-            Some(f) => {
-                let params = LegParameters {
-                    reals: vec![
-                        ("q_star_m".into(), d.q_star_m),
-                        ("phi_max_a".into(), set.phi_max_a),
-                        ("coil_lag_s".into(), set.coil_lag_s),
-                        ("characterization_temperature_c".into(), scenario.characterization_c),
-                    ],
-                    control_mode: Some(mode_value),
-                    dataset: Some(d.dataset_source.clone()),
-                };
-                Box::new(f.instantiate(&d.name, &params)?)
-            }
+            Some(f) => f.leg_unit(d, mode_value, scenario.characterization_c)?,
             None => Box::new(InProcessLeg::new(DamperLeg::new(LegConfig {
                 dataset: set.clone(),
                 q_star_m: d.q_star_m,
@@ -277,11 +265,11 @@ impl Stepper for Coupled<'_> {
 
 impl Coupled<'_> {
     /// The recorded state: bodies, leg forces and currents, and the corner acceleration `a`.
-    fn frame(&self, a: &Vector3<f64>) -> viewer::Frame {
+    fn frame(&self, a: &Vector3<f64>) -> models::frame::Frame {
         let (plant, floor) = (self.plant.as_ref(), self.floor);
         let g = plant.geometry(floor);
         let q = g.cabinet.rotation.quaternion();
-        let legs = g.legs.iter().enumerate().map(|(i, (d, p))| viewer::LegFrame {
+        let legs = g.legs.iter().enumerate().map(|(i, (d, p))| models::frame::LegFrame {
             pivot_m: (*d).into(),
             pin_m: (*p).into(),
             force_n: self.forces[i],
@@ -289,12 +277,12 @@ impl Coupled<'_> {
             stroke_m: plant.leg_inputs(i, floor, self.temperature_c).stroke_m
                 - self.sus.dampers[i].q_star_m,
         });
-        let springs = g.springs.iter().map(|(a, c, f)| viewer::SpringFrame {
+        let springs = g.springs.iter().map(|(a, c, f)| models::frame::SpringFrame {
             free_end_m: (*a).into(),
             seat_m: (*c).into(),
             force_n: *f,
         });
-        viewer::Frame {
+        models::frame::Frame {
             time_s: plant.time(),
             cabinet_translation_m: g.cabinet.translation.vector.into(),
             cabinet_quaternion_xyzw: [q.i, q.j, q.k, q.w],

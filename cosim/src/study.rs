@@ -258,7 +258,7 @@ impl CornerRecord {
     /// The spectra for the recording's PSD plot: Welch estimates (as table 5.1's metrics take
     /// them) of the top corner's and the floor's acceleration per axis, for samples `dt` apart,
     /// and the bands of m1–m7 centred on `freqs`.
-    pub fn spectra(&self, dt: f64, freqs: &ModeFrequencies) -> viewer::Spectra {
+    pub fn spectra(&self, dt: f64, freqs: &ModeFrequencies) -> models::frame::Spectra {
         let o = MetricOptions::default();
         let psd = |x: &[f64]| models::signals::welch(x, 1.0 / dt, &o.welch);
         let top = self.acc.each_ref().map(|x| psd(x));
@@ -268,7 +268,7 @@ impl CornerRecord {
             .enumerate()
             .map(|(k, (lo, hi))| (format!("m{}", k + 1), *lo, *hi))
             .collect();
-        viewer::Spectra {
+        models::frame::Spectra {
             frequency_hz,
             top_corner: top.map(|s| s.value),
             floor: self.flo.each_ref().map(|x| psd(x).value),

@@ -9,6 +9,8 @@
 //!   sensor signals real hardware measures (4.58, 4.89).
 //! - [`rig`]: the damper test rig of 2.3 and 5.2.1.2, built on [`leg::DamperLeg`].
 //! - [`suspension`]: the small-angle 6-DOF reference model of chapter 4 (4.9–4.20, 4.24, 4.33, 4.44).
+//! - [`frame`]: a run's recorded instants and spectra as plain numbers, what a co-simulation hands
+//!   its observers and the viewer.
 //!
 //! Everything is in SI units; the dissertation's inches and g appear only at display edges
 //! ([`units`]).
@@ -25,6 +27,7 @@
 
 pub mod control;
 pub mod damper;
+pub mod frame;
 pub mod leg;
 pub mod metrics;
 pub mod rig;

@@ -33,8 +33,8 @@ mod run;
 mod spectra;
 
 pub use modes::{ModeShape, ModesLayout, mode_entity, record_modes};
-pub use run::{Frame, LegFrame, RunLayout, RunRecorder, SpringFrame};
-pub use spectra::Spectra;
+pub use models::frame::{Frame, LegFrame, RunLayout, Spectra, SpringFrame};
+pub use run::RunRecorder;
 
 /// Entity paths of the recordings, the contract the tests and users rely on.
 pub mod paths {

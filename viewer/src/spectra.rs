@@ -4,21 +4,9 @@
 //! frequency axis is drawn as geometry: curves, band boxes, decade grid lines and their labels.
 
 use crate::{ViewerError, paths};
+use models::frame::Spectra;
 use re_sdk::{RecordingStream, RecordingStreamError};
 use re_sdk_types::archetypes::{Boxes2D, LineStrips2D, Points2D};
-
-/// The spectra of a run, in SI.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Spectra {
-    /// Bin frequencies [Hz], shared by every spectrum.
-    pub frequency_hz: Vec<f64>,
-    /// Top-corner acceleration PSD per axis x, y, z [(m/s²)²/Hz].
-    pub top_corner: [Vec<f64>; 3],
-    /// Floor acceleration PSD per axis x, y, z [(m/s²)²/Hz].
-    pub floor: [Vec<f64>; 3],
-    /// The metric bands: name (`m1` …) and range [Hz].
-    pub bands: Vec<(String, f64, f64)>,
-}
 
 /// The plotted frequency range [Hz].
 const F_RANGE: (f64, f64) = (0.2, 20.0);

@@ -343,17 +343,23 @@ pub fn run_case(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> R
             row.first_event_time_s = o.events.iter().map(|e| e.time_s).fold(f64::NAN, f64::min);
             row.left_working_range = !o.events.is_empty();
         }
-        // The tool failing (an FMU that does not load, a file that cannot be read) is no
-        // result of the case: it fails the sweep, and a rerun (or Dask's retry) resumes it.
-        Err(
-            e @ (CoSimError::Fmu(_)
-            | CoSimError::Read { .. }
-            | CoSimError::Options(_)
-            | CoSimError::Observer(_)
-            | CoSimError::Viewer(_)),
-        ) => return Err(e),
+        Err(e) if is_tool_failure(&e) => return Err(e),
         Err(e) => row.error = error_chain(&e),
     }
     row.wall_time_s = start.elapsed().as_secs_f64();
     Ok(row)
+}
+
+/// The tool failing (an FMU that does not load, a file that cannot be read) is no result of the
+/// case: it fails the sweep, and a rerun (or Dask's retry) resumes it.
+fn is_tool_failure(e: &CoSimError) -> bool {
+    match e {
+        CoSimError::Fmu(_)
+        | CoSimError::Read { .. }
+        | CoSimError::Options(_)
+        | CoSimError::Observer(_) => true,
+        #[cfg(feature = "viewer")]
+        CoSimError::Viewer(_) => true,
+        _ => false,
+    }
 }
