@@ -24,7 +24,7 @@ fn main() -> Result<()> {
     let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), seconds, 1e-3, 1);
     let scenario = Scenario::new("pyramid", Control::Skyhook)?;
     let sus = &scenario.suspension;
-    let mut recorder = viewer::RunRecorder::create(&rrd, &cosim::run::layout(sus)?)?;
+    let mut recorder = viewer::RunRecorder::create(&rrd, &cosim::observers::layout(sus)?)?;
     let sim = CoSim::builder(&scenario)
         .legs(Legs::Fmu(&fmu))
         .plant(Engine::Scene)

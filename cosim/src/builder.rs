@@ -8,99 +8,11 @@
 //! type.
 
 use crate::error::{CoSimError, Result};
+use crate::observers::Observer;
 use crate::plant::Engine;
 use crate::run::{Legs, RunOutcome, run};
-use crate::study::Control;
-use models::leg::defaults;
+use crate::scenario::Scenario;
 use models::signals::FloorRecord;
-use models::suspension::Suspension;
-use models::suspension::limits::Event;
-
-/// What a co-simulation simulates: a resolved suspension (its URDF read once, its dampers' data
-/// sets at the operating temperature, its payload), the control law, and the temperature the
-/// controller's inverse model was characterized at.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Scenario {
-    /// The suspension, its dampers resolved at [`Scenario::temperature_c`].
-    pub suspension: Suspension,
-    /// The control law.
-    pub control: Control,
-    /// Damper operating temperature [°C].
-    pub temperature_c: f64,
-    /// Temperature the controller's inverse model was characterized at [°C] (3.5.3).
-    pub characterization_c: f64,
-}
-
-impl Scenario {
-    /// `config` (a built-in name such as `pyramid`, or a URDF path) under `control` with the
-    /// dissertation's defaults: 544 kg, CG at 1/3, dampers at 25 °C characterized at 50 °C
-    /// (5.5.2, 3.5.3).
-    pub fn new(config: &str, control: Control) -> Result<Self> {
-        let temperature_c = defaults::TEMPERATURE_C;
-        let suspension = crate::configurations::suspension(config, temperature_c)?;
-        Ok(Self::from_suspension(suspension, control, temperature_c))
-    }
-
-    /// `suspension` (resolved at `temperature_c`) under `control`, the controller characterized
-    /// at 50 °C (3.5.3).
-    pub fn from_suspension(suspension: Suspension, control: Control, temperature_c: f64) -> Self {
-        Self {
-            suspension,
-            control,
-            temperature_c,
-            characterization_c: defaults::CHARACTERIZATION_TEMPERATURE_C,
-        }
-    }
-
-    /// The same scenario at another damper temperature [°C] (the dampers re-resolved from the
-    /// data sets they own).
-    pub fn with_temperature(mut self, temperature_c: f64) -> Result<Self> {
-        self.suspension = self.suspension.at_temperature(temperature_c)?;
-        self.temperature_c = temperature_c;
-        Ok(self)
-    }
-
-    /// The same scenario with the controller characterized at `characterization_c` [°C].
-    pub fn with_characterization(mut self, characterization_c: f64) -> Self {
-        self.characterization_c = characterization_c;
-        self
-    }
-
-    /// The same scenario with another payload: mass [kg], CG height as a fraction of the
-    /// cabinet height, inertia diagonal about the CG [kg m²] (6.4).
-    pub fn with_payload(mut self, mass_kg: f64, cg_fraction: f64, inertia: [f64; 3]) -> Self {
-        let height = cg_fraction * self.suspension.payload_size_m[2];
-        self.suspension = self.suspension.with_payload(mass_kg, height, inertia);
-        self
-    }
-}
-
-/// What a running co-simulation reports to: progress, recorded frames, limit events. Every method has a
-/// default that ignores the report, so an observer implements only what it needs.
-pub trait Observer {
-    /// Every this many steps the run builds a [`models::frame::Frame`] and calls [`Observer::frame`]
-    /// (0: never, the default: no frame is built).
-    fn frame_every(&self) -> usize {
-        0
-    }
-
-    /// Called after step `step` (from 0) of `steps`.
-    fn progress(&mut self, _step: usize, _steps: usize) {}
-
-    /// A recorded state; an error ends the run with it.
-    fn frame(&mut self, _frame: &models::frame::Frame) -> Result<()> {
-        Ok(())
-    }
-
-    /// A working limit crossed for the first time (5.5.3, 5.2.1.1), as it happens; an error
-    /// ends the run with it.
-    fn event(&mut self, _event: &Event) -> Result<()> {
-        Ok(())
-    }
-}
-
-/// The observer that ignores everything.
-impl Observer for () {}
 
 /// Builds a [`CoSim`].
 #[derive(Clone, Copy)]

@@ -93,37 +93,3 @@ pub fn payload_inertia(mass_kg: f64, cg_fraction: f64) -> [f64; 3] {
         base[k] + per_kg * (mass_kg - 544.0) + per_fraction * (cg_fraction - 1.0 / 3.0)
     })
 }
-
-/// The scenario of a plant given by parameters, as the SuspensionPlant FMU and `mrsim run
-/// --ssp` read them: `config` (a built-in name or a URDF path) at `temperature_c`, with the
-/// payload's mass [kg] and CG height fraction where given and different from the
-/// configuration's own (the inertia then from [`payload_inertia`], reconstructed off the
-/// dissertation's variants, as the sweeps take it). The control law is the legs' business: the
-/// scenario carries Control Off.
-pub fn plant_scenario(
-    config: &str,
-    temperature_c: f64,
-    mass_kg: Option<f64>,
-    cg_fraction: Option<f64>,
-) -> Result<crate::Scenario> {
-    let sus = suspension(config, temperature_c)?;
-    let mass = mass_kg.unwrap_or(sus.payload.mass_kg);
-    let fraction = cg_fraction.unwrap_or(sus.cg_fraction());
-    if !(mass > 0.0 && (0.0..=1.0).contains(&fraction)) {
-        return Err(CoSimError::Options(format!(
-            "mass_kg = {mass} must be positive and cg_fraction = {fraction} between 0 and 1"
-        )));
-    }
-    let same = mass == sus.payload.mass_kg && (fraction - sus.cg_fraction()).abs() < 1e-12;
-    let scenario = crate::Scenario::from_suspension(sus, crate::study::Control::Off, temperature_c);
-    if same {
-        return Ok(scenario);
-    }
-    let inertia = payload_inertia(mass, fraction);
-    if !inertia.iter().all(|i| *i > 0.0) {
-        return Err(CoSimError::Options(format!(
-            "no positive inertia follows for {mass} kg with the CG at {fraction} of the height"
-        )));
-    }
-    Ok(scenario.with_payload(mass, fraction, inertia))
-}

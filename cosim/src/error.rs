@@ -85,3 +85,13 @@ pub enum CoSimError {
 
 /// A result of the engine.
 pub type Result<T, E = CoSimError> = std::result::Result<T, E>;
+
+/// The error of a configuration without the table 5.1 accelerometer.
+pub(crate) fn no_top_corner() -> CoSimError {
+    CoSimError::Configuration("the configuration has no `top_corner` accelerometer".into())
+}
+
+/// The error of a configuration whose mass matrix cannot be inverted.
+pub(crate) fn singular_mass() -> CoSimError {
+    CoSimError::Configuration("the mass matrix is singular".into())
+}

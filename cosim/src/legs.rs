@@ -4,7 +4,9 @@
 //! ([`InProcessLeg`]).
 
 #[cfg(feature = "fmi-import")]
-pub use crate::fmu_leg::{DamperFmu, FmuLeg, LegParameters};
+pub(crate) mod fmu;
+#[cfg(feature = "fmi-import")]
+pub use fmu::{DamperFmu, FmuLeg, LegParameters};
 
 use crate::error::Result;
 use models::leg::{DamperLeg, LegInputs, LegOutputs};

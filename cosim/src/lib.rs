@@ -7,8 +7,7 @@
 //! ```no_run
 //! use cosim::plant::Engine;
 //! use cosim::run::Legs;
-//! use cosim::study::Control;
-//! use cosim::{CoSim, Scenario};
+//! use cosim::{CoSim, Control, Scenario};
 //! use models::signals::{DisturbanceKind, synthesize};
 //!
 //! let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), 10.0, 1e-3, 1);
@@ -30,26 +29,44 @@
 //! the plant layer alone — what the SuspensionPlant FMU links, with no Rerun, async runtime or
 //! FMU importer in its dependency tree.
 //!
-//! Modules: [`builder`] (the [`CoSim`] builder, [`Scenario`], [`Observer`]), [`run`] (the step
-//! loop), [`plant`] (the Rapier scene and the reference plant behind one trait), [`legs`] (a leg
-//! as an FMU through the `fmi` crate or in process), [`observers`] (a run's Rerun recording, the limit watch), [`error`] ([`CoSimError`]),
-//! [`study`] (the chapter 6 studies on the
-//! reference model) and [`configurations`] (the built-in URDFs and damper data sets).
+//! Modules: [`scenario`] ([`Scenario`]: what is simulated), [`control`] ([`Control`]: the law),
+//! [`builder`] (the [`CoSim`] builder), [`run`] (the step loop), [`plant`] (the Rapier scene and
+//! the reference plant behind one trait), [`legs`] (a leg as an FMU through the `fmi` crate or
+//! in process), [`record`] (the table 5.1 top corner and its series), [`observers`]
+//! ([`Observer`], a run's Rerun recording, the limit watch), [`error`] ([`CoSimError`]),
+//! [`study`] (the chapter 6 studies on the reference model), [`configurations`] (the built-in
+//! URDFs and damper data sets), [`floor_csv`] (floor records as CSV), [`sweep`] (robustness
+//! sweeps) and `ssp` (the SSP master).
+
+// In layers, each module using only those above it in this list (ARCHITECTURE.md draws them):
+// the errors; the control law, the configurations, the floor records; the scenario; the plants,
+// the legs and the corner record; the observers; the step loop; the co-simulation builder and
+// the studies; the sweeps and the SSP master.
+pub mod error;
+
+pub mod configurations;
+pub mod control;
+pub mod floor_csv;
+
+pub mod scenario;
+
+pub mod legs;
+pub mod plant;
+pub mod record;
+
+pub mod observers;
+
+pub mod run;
 
 pub mod builder;
-pub mod configurations;
-pub mod error;
-pub mod floor_csv;
-#[cfg(feature = "fmi-import")]
-mod fmu_leg;
-pub mod legs;
-pub mod observers;
-pub mod plant;
-pub mod run;
+pub mod study;
+
 #[cfg(feature = "fmi-import")]
 pub mod ssp;
-pub mod study;
 pub mod sweep;
 
-pub use builder::{CoSim, CoSimBuilder, Observer, Scenario};
+pub use builder::{CoSim, CoSimBuilder};
+pub use control::Control;
 pub use error::{CoSimError, Result};
+pub use observers::Observer;
+pub use scenario::Scenario;

@@ -2,7 +2,8 @@
 //! (`scene`, the default) and the small-angle reference plant of chapter 4 (`reference`). Both
 //! take held axial damper forces and give the sensor readings of 4.58/4.89 and table 5.1.
 
-use crate::error::Result;
+use crate::error::{Result, singular_mass};
+use crate::scenario::Scenario;
 use models::leg::LegInputs;
 use models::suspension::Suspension;
 use models::suspension::limits::LimitSample;
@@ -93,7 +94,7 @@ impl ReferencePlant {
         let chain = scene::SceneOptions::default().leg_chain;
         let (springs, _) = scene::statics::balanced_springs(sus, &rest_forces, chain)?;
         Ok(Self {
-            plant: RigidPlant::new(sus, rest_forces, true).ok_or_else(crate::run::singular_mass)?,
+            plant: RigidPlant::new(sus, rest_forces, true).ok_or_else(singular_mass)?,
             sus: sus.clone(),
             springs,
         })
@@ -278,4 +279,33 @@ impl Plant for ScenePlant {
                 .collect(),
         }
     }
+}
+
+/// Each damper's zero-field static force at q* at the temperature `sus` was resolved at, which
+/// the springs' preload balances.
+pub fn rest_forces(sus: &Suspension) -> Vec<f64> {
+    sus.dampers
+        .iter()
+        .map(|d| models::damper::LumpedDamper::new(d.model, d.q_star_m).rest_force(0.0))
+        .collect()
+}
+
+/// The reference plant of `scenario` (for the benchmark's export of its matrices).
+pub fn plant_for(scenario: &Scenario) -> Result<RigidPlant> {
+    let sus = &scenario.suspension;
+    RigidPlant::new(sus, rest_forces(sus), false).ok_or_else(singular_mass)
+}
+
+/// The plant of `scenario` on `engine`, a scene built with `options`.
+pub fn make_plant(
+    engine: Engine,
+    scenario: &Scenario,
+    options: scene::SceneOptions,
+) -> Result<Box<dyn Plant>> {
+    let sus = &scenario.suspension;
+    let rest = rest_forces(sus);
+    Ok(match engine {
+        Engine::Scene => Box::new(ScenePlant::new(sus, &rest, options)?),
+        Engine::Reference => Box::new(ReferencePlant::new(sus, rest)?),
+    })
 }

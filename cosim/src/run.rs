@@ -2,19 +2,19 @@
 //! each leg's inputs, reads its force (direct feedthrough), steps the legs, applies the forces to
 //! the plant and steps it. Centralized Skyhook runs here and drives the legs in force-command mode.
 
-use crate::builder::{Observer, Scenario};
+use crate::control::Control;
 use crate::error::{CoSimError, Result};
 use crate::legs::{DamperFmu, InProcessLeg, LegUnit};
-use crate::observers::Limits;
-use crate::plant::{Engine, Plant, ReferencePlant, ScenePlant};
-use crate::study::{Control, CornerRecord};
+use crate::observers::{Limits, Observer};
+use crate::plant::{Engine, Plant, make_plant};
+use crate::record::{CornerRecord, band_centres, top_corner};
+use crate::scenario::Scenario;
 use models::control::{CentralizedSkyhook, Skyhook, sensors::CentralSignals};
 use models::leg::{DamperLeg, LegConfig, LegInputs};
 use models::metrics::{Metrics, ModeFrequencies};
 use models::signals::FloorRecord;
 use models::suspension::Suspension;
 use models::suspension::limits::Event;
-use models::suspension::plant::RigidPlant;
 use nalgebra::Vector3;
 use std::path::Path;
 use std::time::Instant;
@@ -60,65 +60,6 @@ pub struct RunOutcome {
     /// The top corner's and the floor's series the metrics were computed from (one sample per
     /// step), e.g. for their spectra ([`CornerRecord::spectra`]).
     pub record: CornerRecord,
-}
-
-/// Each damper's zero-field static force at q* at the temperature `sus` was resolved at, which
-/// the springs' preload balances.
-pub fn rest_forces(sus: &Suspension) -> Vec<f64> {
-    sus.dampers
-        .iter()
-        .map(|d| models::damper::LumpedDamper::new(d.model, d.q_star_m).rest_force(0.0))
-        .collect()
-}
-
-/// The reference plant of `scenario` (for the benchmark's export of its matrices).
-pub fn plant_for(scenario: &Scenario) -> Result<RigidPlant> {
-    let sus = &scenario.suspension;
-    RigidPlant::new(sus, rest_forces(sus), false).ok_or_else(singular_mass)
-}
-
-/// The plant of `scenario` on `engine`, a scene built with `options`.
-pub fn make_plant(
-    engine: Engine,
-    scenario: &Scenario,
-    options: scene::SceneOptions,
-) -> Result<Box<dyn Plant>> {
-    let sus = &scenario.suspension;
-    let rest = rest_forces(sus);
-    Ok(match engine {
-        Engine::Scene => Box::new(ScenePlant::new(sus, &rest, options)?),
-        Engine::Reference => Box::new(ReferencePlant::new(sus, rest)?),
-    })
-}
-
-/// The recording layout of a suspension (colours saturate at the largest φ_max of its dampers
-/// and at the payload's weight shared by the legs).
-pub fn layout(sus: &Suspension) -> Result<models::frame::RunLayout> {
-    let mut phi_max: f64 = 0.0;
-    for d in &sus.dampers {
-        phi_max = phi_max.max(d.dataset.phi_max_a);
-    }
-    let floor_z = sus.dampers.iter().map(|d| d.floor_point[2]).fold(f64::INFINITY, f64::min);
-    let weight = sus.payload.mass_kg * models::units::G;
-    let ends = sus
-        .dampers
-        .iter()
-        .map(|d| d.floor_point.coords)
-        .chain(sus.springs.iter().map(|s| s.free_end()));
-    let footprint_half_m =
-        ends.fold([0.0f64; 2], |h, p| [h[0].max(p.x.abs()), h[1].max(p.y.abs())]);
-    Ok(models::frame::RunLayout {
-        name: sus.name.clone(),
-        cabinet_size_m: sus.payload_size_m,
-        cabinet_box_center_m: sus.payload_box_center_m,
-        floor_z_m: if floor_z.is_finite() { floor_z } else { 0.0 },
-        footprint_half_m,
-        legs: sus.dampers.iter().map(|d| d.name.clone()).collect(),
-        springs: sus.springs.len(),
-        max_force_n: (weight / sus.dampers.len().max(1) as f64).max(1.0),
-        max_current_a: phi_max,
-        trail_scale: 10.0,
-    })
 }
 
 /// What the one step loop ([`drive`]) advances: the plant coupled to its legs, or the
@@ -386,38 +327,4 @@ pub(crate) fn run(
         central_gains: system.central.as_ref().map(|law| law.gains),
         record,
     })
-}
-
-/// The centres of table 5.1's bands for `sus`: the modes of the plant's physics, which includes
-/// the gravity (preload) stiffness on both engines.
-pub fn band_centres(sus: &Suspension) -> Result<ModeFrequencies> {
-    let modes = sus.modes_with(true).ok_or_else(singular_mass)?;
-    ModeFrequencies::from_modes(&modes).ok_or_else(|| {
-        CoSimError::Configuration(if modes.len() < 6 {
-            // A mode whose stiffness the weight's lost lever arm outweighs has no oscillation:
-            // the cabinet would tip over.
-            format!(
-                "the suspension is statically unstable: with the gravity (preload) stiffness only {} of its 6 modes oscillate (the CG is too high for the springs' spread)",
-                modes.len()
-            )
-        } else {
-            "the configuration lacks a mode of table 5.1".into()
-        })
-    })
-}
-
-/// The table 5.1 top-corner accelerometer of `sus`, in the cabinet frame [m].
-pub fn top_corner(sus: &Suspension) -> Result<Vector3<f64>> {
-    let corner = sus.accelerometers.iter().find(|(n, _)| n == "top_corner");
-    Ok(corner.ok_or_else(no_top_corner)?.1.coords)
-}
-
-/// The error of a configuration without the table 5.1 accelerometer.
-pub(crate) fn no_top_corner() -> CoSimError {
-    CoSimError::Configuration("the configuration has no `top_corner` accelerometer".into())
-}
-
-/// The error of a configuration whose mass matrix cannot be inverted.
-pub(crate) fn singular_mass() -> CoSimError {
-    CoSimError::Configuration("the mass matrix is singular".into())
 }

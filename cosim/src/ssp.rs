@@ -10,8 +10,8 @@
 //! inputs of the previous communication point (Jacobi), one step of delay on every connection.
 
 use crate::error::{CoSimError, Result};
-use crate::fmu_leg::fmu_error;
-use crate::study::CornerRecord;
+use crate::legs::fmu::fmu_error;
+use crate::record::CornerRecord;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::schema::ScalarVariableElement;
@@ -325,7 +325,7 @@ impl SspArchive {
             for (name, value) in &c.parameters {
                 unit.set(name, value)?;
             }
-            crate::fmu_leg::initialize(&mut unit.inst, &c.name)?;
+            crate::legs::fmu::initialize(&mut unit.inst, &c.name)?;
             units.push(unit);
         }
         let links = self.links(&units)?;
@@ -470,12 +470,7 @@ fn plant_suspension(plant: &Component) -> Result<crate::Scenario> {
         return Err(missing("config"));
     };
     let temperature_c = real("temperature_c").ok_or_else(|| missing("temperature_c"))?;
-    crate::configurations::plant_scenario(
-        config,
-        temperature_c,
-        real("mass_kg"),
-        real("cg_fraction"),
-    )
+    crate::scenario::plant_scenario(config, temperature_c, real("mass_kg"), real("cg_fraction"))
 }
 
 /// Runs the default experiment of the archive at `path` (its stop time at its step) with our
@@ -487,7 +482,7 @@ pub fn run_archive(path: &Path) -> Result<SspOutcome> {
     let plant = system.component("plant").ok_or_else(|| {
         ssp_error(path, "the system has no component named `plant` (the SuspensionPlant FMU)")
     })?;
-    let freqs = crate::run::band_centres(&plant_suspension(plant)?.suspension)?;
+    let freqs = crate::record::band_centres(&plant_suspension(plant)?.suspension)?;
     let (step_s, stop) = (system.step_s, system.stop_time_s);
     let steps = (stop / step_s).round();
     // A whole number of steps (no silent rounding), and a bound on the recorded series' memory.

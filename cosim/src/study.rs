@@ -4,49 +4,18 @@
 //! the metric set of table 5.1 at the cabinet top corner.
 
 use crate::configurations as config;
-use crate::error::{CoSimError, Result};
+pub use crate::control::Control;
+use crate::error::{CoSimError, Result, no_top_corner, singular_mass};
 use crate::run::{Stepper, Timings, drive};
-use crate::run::{no_top_corner, singular_mass};
-use models::control::{CentralizedSkyhook, ControlMode, LegController, Skyhook, SlidingMode};
+use models::control::{CentralizedSkyhook, LegController, Skyhook};
 use models::damper::{DamperDataSet, LumpedDamper};
 use models::leg::defaults;
-use models::metrics::{MetricOptions, Metrics, ModeFrequencies, compute};
+use models::metrics::{Metrics, ModeFrequencies};
 use models::signals::{FloorRecord, synthesize};
 use models::suspension::Suspension;
 use models::suspension::reference::{Controllers, ReferenceSimulation};
 use nalgebra::Vector3;
 use serde::Serialize;
-
-/// Control of a case.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
-#[serde(rename_all = "kebab-case")]
-pub enum Control {
-    /// Control Off (0 A).
-    Off,
-    /// Passive On (φ_max).
-    On,
-    /// Decentralized Skyhook (4.64–4.65), G = 7000 N s/m (5.4).
-    Skyhook,
-    /// Decentralized Sliding Mode (4.79, 4.88), G = 7.5 1/s (5.4).
-    Smc,
-    /// Centralized Skyhook (4.104–4.111).
-    CentralSkyhook,
-}
-
-impl Control {
-    /// The law each leg runs: its own for the decentralized laws (gains of 5.4), a force
-    /// command for centralized Skyhook.
-    pub fn leg_mode(self) -> ControlMode {
-        match self {
-            Control::Off => ControlMode::Off,
-            Control::On => ControlMode::PassiveOn,
-            Control::Skyhook => ControlMode::Skyhook(Skyhook::default()),
-            Control::Smc => ControlMode::SlidingMode(SlidingMode::default()),
-            Control::CentralSkyhook => ControlMode::ForceCommand,
-        }
-    }
-}
 
 /// One case of a study.
 #[derive(Debug, Clone, Serialize)]
@@ -220,65 +189,6 @@ impl Stepper for Reference<'_> {
 
     fn corner(&self) -> (Vector3<f64>, Vector3<f64>) {
         (self.sim.point_acceleration(&self.corner), self.sim.point_displacement(&self.corner))
-    }
-}
-
-/// The top corner's series that table 5.1's metrics are computed from, one sample per step:
-/// absolute acceleration, displacement relative to the floor, and the floor's acceleration.
-pub struct CornerRecord {
-    acc: [Vec<f64>; 3],
-    rel: [Vec<f64>; 3],
-    flo: [Vec<f64>; 3],
-}
-
-impl CornerRecord {
-    /// Room for `steps` samples.
-    pub fn new(steps: usize) -> Self {
-        let axes = || [vec![0.0; steps], vec![0.0; steps], vec![0.0; steps]];
-        Self { acc: axes(), rel: axes(), flo: axes() }
-    }
-
-    /// Sample `k`: the corner's acceleration `a` and displacement `d`, the floor's displacement
-    /// `w` and acceleration `wa`.
-    pub fn record(
-        &mut self,
-        k: usize,
-        a: &Vector3<f64>,
-        d: &Vector3<f64>,
-        w: &[f64; 3],
-        wa: &[f64; 3],
-    ) {
-        for ax in 0..3 {
-            self.acc[ax][k] = a[ax];
-            self.rel[ax][k] = d[ax] - w[ax];
-            self.flo[ax][k] = wa[ax];
-        }
-    }
-
-    /// The spectra for the recording's PSD plot: Welch estimates (as table 5.1's metrics take
-    /// them) of the top corner's and the floor's acceleration per axis, for samples `dt` apart,
-    /// and the bands of m1–m7 centred on `freqs`.
-    pub fn spectra(&self, dt: f64, freqs: &ModeFrequencies) -> models::frame::Spectra {
-        let o = MetricOptions::default();
-        let psd = |x: &[f64]| models::signals::welch(x, 1.0 / dt, &o.welch);
-        let top = self.acc.each_ref().map(|x| psd(x));
-        let frequency_hz = top[0].frequency_hz.clone();
-        let bands = models::metrics::metric_bands(freqs, &o)
-            .iter()
-            .enumerate()
-            .map(|(k, (lo, hi))| (format!("m{}", k + 1), *lo, *hi))
-            .collect();
-        models::frame::Spectra {
-            frequency_hz,
-            top_corner: top.map(|s| s.value),
-            floor: self.flo.each_ref().map(|x| psd(x).value),
-            bands,
-        }
-    }
-
-    /// The metrics of table 5.1 for samples `dt` apart, bands centred on `freqs`.
-    pub fn metrics(&self, dt: f64, freqs: &ModeFrequencies) -> Metrics {
-        compute(&self.acc, &self.rel, Some(&self.flo), 1.0 / dt, freqs, &MetricOptions::default())
     }
 }
 

@@ -57,7 +57,7 @@ fn configuration(spec: &str, resources: Option<&PathBuf>) -> Result<String, FmiE
 /// The scenario the parameters describe.
 fn scenario(p: &Parameters, resources: Option<&PathBuf>) -> Result<Scenario, FmiError> {
     let spec = configuration(p.string(vr::CONFIG), resources)?;
-    let scenario = cosim::configurations::plant_scenario(
+    let scenario = cosim::scenario::plant_scenario(
         &spec,
         p.real(vr::TEMPERATURE),
         p.given_real(vr::MASS),
@@ -139,9 +139,9 @@ impl Simulation {
         let scenario = scenario(p, resources)?;
         let (floor, duration_s) = floor(p, resources)?;
         let sus = &scenario.suspension;
-        let corner = cosim::run::top_corner(sus).map_err(|e| FmiError::error(e.to_string()))?;
+        let corner = cosim::record::top_corner(sus).map_err(|e| FmiError::error(e.to_string()))?;
         let options = scene::SceneOptions::default();
-        let mut plant = cosim::run::make_plant(engine, &scenario, options)
+        let mut plant = cosim::plant::make_plant(engine, &scenario, options)
             .map_err(|e| FmiError::error(format!("building the {engine:?} plant: {e}")))?;
         plant.start_on(&floor);
         let mut sim = Self {

@@ -328,7 +328,7 @@ fn time_scene_cosim(e: &Experiment, fmu_path: &Path, dir: &Path) -> Result<Scene
     {
         let rrd = dir.join(format!("bench{k}.rrd"));
         let start = Instant::now();
-        let mut recorder = viewer::RunRecorder::create(&rrd, &cosim::run::layout(&e.sus)?)?;
+        let mut recorder = viewer::RunRecorder::create(&rrd, &cosim::observers::layout(&e.sus)?)?;
         let sim = e.cosim(legs, cosim::plant::Engine::Scene)?;
         let outcome = sim.run(&mut Recording::new(&mut recorder, 10))?;
         let finish = Instant::now();
@@ -347,7 +347,7 @@ fn time_scene_cosim(e: &Experiment, fmu_path: &Path, dir: &Path) -> Result<Scene
 /// Seconds per simulated second of the experiment's 4-leg co-simulation driven by fmpy with a
 /// NumPy plant (exported into `dir`).
 fn time_fmpy_cosim(python: &Path, e: &Experiment, fmu_path: &Path, dir: &Path) -> Result<f64> {
-    let mut plant_json = cosim::run::plant_for(&e.scenario)?.export();
+    let mut plant_json = cosim::plant::plant_for(&e.scenario)?.export();
     plant_json["dt"] = json!(1e-3);
     plant_json["floor"] = json!({"disp": e.floor.disp, "vel": e.floor.vel, "acc": e.floor.acc});
     let plant_path = dir.join("plant.json");

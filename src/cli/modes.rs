@@ -97,7 +97,7 @@ fn compute_modes(a: &ModesArgs, sus: &Suspension) -> Result<Vec<Mode>> {
                 !a.gravity_stiffness,
                 "--gravity-stiffness applies to the reference model; the scene always has gravity"
             );
-            let rest = cosim::run::rest_forces(sus);
+            let rest = cosim::plant::rest_forces(sus);
             let scene = scene::Scene::new(sus, &rest, scene::SceneOptions::default())
                 .with_context(|| format!("the Rapier scene of {}", a.config))?;
             let a =

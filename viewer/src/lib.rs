@@ -32,8 +32,8 @@ mod modes;
 mod run;
 mod spectra;
 
-pub use modes::{ModeShape, ModesLayout, mode_entity, record_modes};
 pub use models::frame::{Frame, LegFrame, RunLayout, Spectra, SpringFrame};
+pub use modes::{ModeShape, ModesLayout, mode_entity, record_modes};
 pub use run::RunRecorder;
 
 /// Entity paths of the recordings, the contract the tests and users rely on.

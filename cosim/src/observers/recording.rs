@@ -1,6 +1,6 @@
 //! A run's Rerun recording as an [`Observer`] (the `viewer` feature).
 
-use crate::builder::Observer;
+use super::Observer;
 use crate::error::Result;
 use models::suspension::limits::Event;
 
@@ -15,7 +15,7 @@ use models::suspension::limits::Event;
 ///
 /// let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), 5.0, 1e-3, 1);
 /// let scenario = Scenario::new("pyramid", Control::Skyhook)?;
-/// let layout = cosim::run::layout(&scenario.suspension)?;
+/// let layout = cosim::observers::layout(&scenario.suspension)?;
 /// let mut recorder = viewer::RunRecorder::create("run.rrd", &layout)?;
 /// let sim = CoSim::builder(&scenario).floor(&floor).build()?;
 /// sim.run(&mut Recording::new(&mut recorder, 10))?;

@@ -3,9 +3,10 @@
 use super::design::CaseSpec;
 use super::factor::{self, FactorName, Value};
 use super::plan::Plan;
-use crate::builder::{CoSim, Scenario};
+use crate::builder::CoSim;
 use crate::error::{CoSimError, Result};
 use crate::run::Legs;
+use crate::scenario::Scenario;
 use models::signals::{FloorRecord, synthesize};
 use std::path::Path;
 use std::time::Instant;

@@ -1,11 +1,23 @@
 //! The factors a sweep varies, how a plan spreads each one (a value, levels, a range, a
 //! distribution), and the value a case takes.
 
-use super::plan::Design;
+use crate::control::Control;
 use crate::plant::Engine;
-use crate::study::Control;
 use models::signals::DisturbanceKind;
 use statrs::distribution::{ContinuousCDF, Normal};
+
+/// How the cases are drawn from the factors.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Design {
+    /// Every combination of the factors' levels.
+    Factorial,
+    /// `samples` cases by Latin hypercube: each factor's range cut into `samples` equally
+    /// likely strata, each stratum drawn once.
+    LatinHypercube,
+    /// `samples` independent random cases.
+    Random,
+}
 
 /// The factors a plan may name, in their canonical order (the order of the result table's
 /// columns and of the factorial design's nesting, the first varying slowest).

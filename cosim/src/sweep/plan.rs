@@ -2,22 +2,10 @@
 //! value, a list of levels, a range or a distribution) and the damper-to-damper scatter. Every
 //! problem is found before any case runs and reported with the line it is on.
 
+pub use super::factor::Design;
 use super::factor::{Factor, FactorName, Spread};
 use std::collections::BTreeMap;
 use toml::Spanned;
-
-/// How the cases are drawn from the factors.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Design {
-    /// Every combination of the factors' levels.
-    Factorial,
-    /// `samples` cases by Latin hypercube: each factor's range cut into `samples` equally
-    /// likely strata, each stratum drawn once.
-    LatinHypercube,
-    /// `samples` independent random cases.
-    Random,
-}
 
 /// A bad plan: what is wrong and the line it is on (1-based).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -140,7 +140,9 @@ pub unsafe fn fmi2SetupExperiment<M: Slave>(
 ) -> fmi2Status {
     // SAFETY: `c` as `with` requires; no pointer argument besides.
     unsafe {
-        with::<M>(c, "fmi2SetupExperiment", |comp| guard::setup_experiment(&mut comp.inst, start).map(|_| OK))
+        with::<M>(c, "fmi2SetupExperiment", |comp| {
+            guard::setup_experiment(&mut comp.inst, start).map(|_| OK)
+        })
     }
 }
 

@@ -73,7 +73,8 @@ fn a_restored_state_continues_bit_for_bit() {
     for k in 0..100 {
         step(&mut inst, k);
     }
-    let saved = Instance::deserialize(&Instance::serialize(&guard::snapshot(&inst).unwrap())).unwrap();
+    let saved =
+        Instance::deserialize(&Instance::serialize(&guard::snapshot(&inst).unwrap())).unwrap();
     for k in 100..200 {
         step(&mut inst, k);
     }
@@ -107,7 +108,9 @@ fn misuse_is_named() {
     guard::set_string(&mut bad, vr::CONFIG, "tripod").unwrap();
     let e = guard::exit_initialization(&mut bad).unwrap_err();
     assert!(e.message.contains("tripod") && e.message.contains("pyramid"), "{}", e.message);
-    assert!(guard::set_integer(&mut bad, vr::FLOOR_SEED, -1).unwrap_err().message.contains("outside"));
+    assert!(
+        guard::set_integer(&mut bad, vr::FLOOR_SEED, -1).unwrap_err().message.contains("outside")
+    );
 }
 
 /// fmi2DeSerializeFMUstate accepts bytes from anywhere: a state this FMU could not have issued

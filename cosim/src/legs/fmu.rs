@@ -1,8 +1,8 @@
 //! A damper-leg FMU loaded through the `fmi` crate: ours or any third-party FMU with the
 //! documented inputs and outputs.
 
+use super::LegUnit;
 use crate::error::{CoSimError, Result};
-use crate::legs::LegUnit;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::schema::Causality;

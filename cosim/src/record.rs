@@ -1,0 +1,91 @@
+//! The top corner of table 5.1: where its accelerometer sits ([`top_corner`]), the series its
+//! metrics are computed from ([`CornerRecord`]) and the centres of their bands
+//! ([`band_centres`]).
+
+use crate::error::{CoSimError, Result, no_top_corner, singular_mass};
+use models::metrics::{MetricOptions, Metrics, ModeFrequencies, compute};
+use models::suspension::Suspension;
+use nalgebra::Vector3;
+
+/// The top corner's series that table 5.1's metrics are computed from, one sample per step:
+/// absolute acceleration, displacement relative to the floor, and the floor's acceleration.
+pub struct CornerRecord {
+    acc: [Vec<f64>; 3],
+    rel: [Vec<f64>; 3],
+    flo: [Vec<f64>; 3],
+}
+
+impl CornerRecord {
+    /// Room for `steps` samples.
+    pub fn new(steps: usize) -> Self {
+        let axes = || [vec![0.0; steps], vec![0.0; steps], vec![0.0; steps]];
+        Self { acc: axes(), rel: axes(), flo: axes() }
+    }
+
+    /// Sample `k`: the corner's acceleration `a` and displacement `d`, the floor's displacement
+    /// `w` and acceleration `wa`.
+    pub fn record(
+        &mut self,
+        k: usize,
+        a: &Vector3<f64>,
+        d: &Vector3<f64>,
+        w: &[f64; 3],
+        wa: &[f64; 3],
+    ) {
+        for ax in 0..3 {
+            self.acc[ax][k] = a[ax];
+            self.rel[ax][k] = d[ax] - w[ax];
+            self.flo[ax][k] = wa[ax];
+        }
+    }
+
+    /// The spectra for the recording's PSD plot: Welch estimates (as table 5.1's metrics take
+    /// them) of the top corner's and the floor's acceleration per axis, for samples `dt` apart,
+    /// and the bands of m1–m7 centred on `freqs`.
+    pub fn spectra(&self, dt: f64, freqs: &ModeFrequencies) -> models::frame::Spectra {
+        let o = MetricOptions::default();
+        let psd = |x: &[f64]| models::signals::welch(x, 1.0 / dt, &o.welch);
+        let top = self.acc.each_ref().map(|x| psd(x));
+        let frequency_hz = top[0].frequency_hz.clone();
+        let bands = models::metrics::metric_bands(freqs, &o)
+            .iter()
+            .enumerate()
+            .map(|(k, (lo, hi))| (format!("m{}", k + 1), *lo, *hi))
+            .collect();
+        models::frame::Spectra {
+            frequency_hz,
+            top_corner: top.map(|s| s.value),
+            floor: self.flo.each_ref().map(|x| psd(x).value),
+            bands,
+        }
+    }
+
+    /// The metrics of table 5.1 for samples `dt` apart, bands centred on `freqs`.
+    pub fn metrics(&self, dt: f64, freqs: &ModeFrequencies) -> Metrics {
+        compute(&self.acc, &self.rel, Some(&self.flo), 1.0 / dt, freqs, &MetricOptions::default())
+    }
+}
+
+/// The centres of table 5.1's bands for `sus`: the modes of the plant's physics, which includes
+/// the gravity (preload) stiffness on both engines.
+pub fn band_centres(sus: &Suspension) -> Result<ModeFrequencies> {
+    let modes = sus.modes_with(true).ok_or_else(singular_mass)?;
+    ModeFrequencies::from_modes(&modes).ok_or_else(|| {
+        CoSimError::Configuration(if modes.len() < 6 {
+            // A mode whose stiffness the weight's lost lever arm outweighs has no oscillation:
+            // the cabinet would tip over.
+            format!(
+                "the suspension is statically unstable: with the gravity (preload) stiffness only {} of its 6 modes oscillate (the CG is too high for the springs' spread)",
+                modes.len()
+            )
+        } else {
+            "the configuration lacks a mode of table 5.1".into()
+        })
+    })
+}
+
+/// The table 5.1 top-corner accelerometer of `sus`, in the cabinet frame [m].
+pub fn top_corner(sus: &Suspension) -> Result<Vector3<f64>> {
+    let corner = sus.accelerometers.iter().find(|(n, _)| n == "top_corner");
+    Ok(corner.ok_or_else(no_top_corner)?.1.coords)
+}
