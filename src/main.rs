@@ -22,6 +22,8 @@ use clap::{CommandFactory, FromArgMatches};
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
+    // FMUs log why a call failed; their messages go into the errors that report the failure.
+    cosim::legs::fmu_log::install();
     let matches = cli::Cli::command().get_matches();
     let args = cli::Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
     match cli::run(args, &matches) {

@@ -70,6 +70,18 @@ fn skyhook_beats_control_off_on_the_vertical_mode() {
     );
 }
 
+/// An FMU's failure is reported with the FMU's own reason: a floor scaled to 1e308 drives the
+/// plant to non-finite signals, which the leg FMU refuses (fmi2SetReal), and the error mrsim
+/// prints carries the message the FMU logged, naming the input.
+#[test]
+fn an_fmu_failure_carries_the_fmus_own_message() {
+    let out = mrsim(&["run", "--scale", "1e308", "--duration", "2", "--no-rrd"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "{err}");
+    assert!(err.contains("fmi2SetReal") && err.contains("the FMU says:"), "{err}");
+    assert!(err.contains("is not a finite number"), "{err}");
+}
+
 /// The default experiment (`scripts/run`: the Pyramid on the delivered Colored floor, Skyhook,
 /// 60 s, seed 1, the scene with the leg FMUs) stays inside the suspension's working range: no
 /// end-stop, spring-deflection or CG-perimeter event of 5.5.3. The limits are reported as events

@@ -72,9 +72,14 @@ fn disturbance_errors() {
     let nan = scratch("nan.csv");
     std::fs::write(&nan, "time_s,acc_x_g,acc_y_g,acc_z_g\n0,0,0,0\n0.001,0,NaN,0\n0.002,0,0,0\n0.003,0,0,0\n0.004,0,0,0\n").unwrap();
     let plain = scratch("plain.csv");
-    std::fs::write(&plain, "time_s,x,y,z\n0,0,0,0\n0.001,0,0,0\n0.002,0,0,0\n0.003,0,0,0\n")
-        .unwrap();
-    let cases: [(Vec<&str>, &str); 6] = [
+    std::fs::write(&plain, "time_s,x,y,z\n0,0,0,0\n0.001,0,0,0\n0.5,0,0,0\n1.0,0,0,0\n").unwrap();
+    let brief = scratch("brief.csv");
+    std::fs::write(
+        &brief,
+        "time_s,disp_x_m,disp_y_m,disp_z_m\n0,0,0,0\n0.0005,0,0,0\n0.001,0,0,0\n0.0015,0,0,0\n",
+    )
+    .unwrap();
+    let cases: [(Vec<&str>, &str); 8] = [
         (
             vec!["disturbance", "--record", unsorted.to_str().unwrap()],
             "times must increase strictly: row 3",
@@ -84,6 +89,8 @@ fn disturbance_errors() {
         (vec!["disturbance", "--record", plain.to_str().unwrap()], "--record-units"),
         (vec!["disturbance", "--duration", "0.1"], "--duration must be at least 1 s"),
         (vec!["disturbance", "--plot", "x.png"], "must end in .svg"),
+        (vec!["disturbance", "--record", brief.to_str().unwrap()], "must span at least 1 s"),
+        (vec!["disturbance", "--record", "/dev/zero"], "/dev/zero is not a regular file"),
     ];
     for (args, needle) in cases {
         let out = mrsim(&args);

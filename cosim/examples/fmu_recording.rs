@@ -16,6 +16,8 @@ use models::signals::{DisturbanceKind, synthesize};
 use std::path::PathBuf;
 
 fn main() -> Result<()> {
+    // The FMUs' own messages in the errors that report their failures.
+    cosim::legs::fmu_log::install();
     let mut args = std::env::args().skip(1);
     let usage = "usage: fmu_recording FMU OUT.rrd [SECONDS]";
     let fmu = PathBuf::from(args.next().context(usage)?);

@@ -9,6 +9,8 @@ use anyhow::{Context, Result};
 use cosim::ssp::{SspArchive, run_archive};
 
 fn main() -> Result<()> {
+    // The FMUs' own messages in the errors that report their failures.
+    cosim::legs::fmu_log::install();
     let path = std::env::args().nth(1).context("usage: ssp_master PATH.ssp")?;
     let path = std::path::Path::new(&path);
     let archive = SspArchive::open(path)?;

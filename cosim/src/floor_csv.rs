@@ -11,6 +11,28 @@ fn record_error(message: impl Into<String>) -> CoSimError {
     CoSimError::Record(message.into())
 }
 
+/// The largest floor CSV read [bytes]: about ten million rows, far more than the longest floor
+/// ([`models::signals::MAX_SAMPLES`]) needs, so that a wrong path (a device, a huge file) is
+/// refused instead of read into memory.
+pub const MAX_BYTES: u64 = 256 << 20;
+
+/// Checks that `path` is a regular file of at most [`MAX_BYTES`] before it is read.
+fn check_file(path: &Path) -> Result<()> {
+    let file = path.display();
+    let meta =
+        std::fs::metadata(path).map_err(|e| record_error(format!("cannot read {file}: {e}")))?;
+    if !meta.is_file() {
+        return Err(record_error(format!("{file} is not a regular file")));
+    }
+    if meta.len() > MAX_BYTES {
+        return Err(record_error(format!(
+            "{file} is {} bytes, more than the {MAX_BYTES} a floor record may have",
+            meta.len()
+        )));
+    }
+    Ok(())
+}
+
 /// The columns of a floor CSV, in order.
 pub const COLUMNS: [&str; 10] = [
     "time_s",
@@ -141,6 +163,7 @@ pub fn read(
     units: Option<RecordUnits>,
     highpass_hz: f64,
 ) -> Result<FloorRecord> {
+    check_file(path)?;
     let file = path.display();
     let unreadable = |e: csv::Error| record_error(format!("cannot read {file}: {e}"));
     let mut r = csv::Reader::from_path(path).map_err(unreadable)?;
@@ -176,4 +199,21 @@ pub fn read(
     let cols = [names[0].as_str(), names[1].as_str(), names[2].as_str()];
     FloorRecord::from_samples(&times, &values, quantity, dt, cols)
         .map_err(|e| record_error(format!("{file}: {e}")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Only a regular file is read: a device (an endless stream) or a folder is refused by name
+    /// before any byte is read.
+    #[test]
+    fn only_regular_files_are_read() {
+        for path in ["/dev/zero", "/"] {
+            let e = read(Path::new(path), 1e-3, None, 0.1).unwrap_err().to_string();
+            assert!(e.contains(path) && e.contains("not a regular file"), "{e}");
+        }
+        let e = read(Path::new("/nonexistent/floor.csv"), 1e-3, None, 0.1).unwrap_err();
+        assert!(e.to_string().contains("cannot read /nonexistent/floor.csv"), "{e}");
+    }
 }

@@ -6,6 +6,8 @@
 #[cfg(feature = "fmi-import")]
 pub(crate) mod fmu;
 #[cfg(feature = "fmi-import")]
+pub mod fmu_log;
+#[cfg(feature = "fmi-import")]
 pub use fmu::{DamperFmu, FmuLeg, LegParameters};
 
 use crate::error::Result;

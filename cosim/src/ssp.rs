@@ -11,6 +11,7 @@
 
 use crate::error::{CoSimError, Result};
 use crate::legs::fmu::fmu_error;
+use crate::legs::fmu_log::call_error;
 use crate::record::CornerRecord;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
@@ -255,7 +256,8 @@ impl Unit {
     fn set(&mut self, name: &str, value: &ParameterValue) -> Result<()> {
         let (vr, ty) = self.var(name)?;
         let who = format!("{}.{name} = {value:?}", self.name);
-        let failed = |e: &dyn std::fmt::Debug| fmu_error(format!("setting {who}: {e:?}"));
+        let failed =
+            |e: &dyn std::fmt::Debug| call_error(&self.name, format!("setting {who}: {e:?}"));
         match (ty, value) {
             (VarType::Real, ParameterValue::Real(v)) => {
                 Common::set_real(&mut self.inst, &[vr], &[*v]).map_err(|e| failed(&e))?;
@@ -318,9 +320,9 @@ impl SspArchive {
                     (v.name.clone(), (v.value_reference, ty))
                 })
                 .collect();
-            let inst = import
-                .instantiate_cs(&c.name, false, false)
-                .map_err(|e| fmu_error(format!("{}: fmi2Instantiate failed: {e}", c.name)))?;
+            let inst = import.instantiate_cs(&c.name, false, false).map_err(|e| {
+                call_error(&c.name, format!("{}: fmi2Instantiate failed: {e}", c.name))
+            })?;
             let mut unit = Unit { name: c.name.clone(), inst, vars };
             for (name, value) in &c.parameters {
                 unit.set(name, value)?;
@@ -392,15 +394,16 @@ impl SspRun {
             let (from, to) = (link.from, link.to);
             let src = &mut self.units[from.0];
             Common::get_real(&mut src.inst, &[from.1], &mut v)
-                .map_err(|e| fmu_error(format!("{}: fmi2GetReal: {e:?}", src.name)))?;
+                .map_err(|e| call_error(&src.name, format!("{}: fmi2GetReal: {e:?}", src.name)))?;
             let dst = &mut self.units[to.0];
             Common::set_real(&mut dst.inst, &[to.1], &v)
-                .map_err(|e| fmu_error(format!("{}: fmi2SetReal: {e:?}", dst.name)))?;
+                .map_err(|e| call_error(&dst.name, format!("{}: fmi2SetReal: {e:?}", dst.name)))?;
         }
         let (t, h) = (self.time, self.step_s);
         for u in &mut self.units {
-            CoSimulation::do_step(&u.inst, t, h, true)
-                .map_err(|e| fmu_error(format!("{}: fmi2DoStep at t = {t}: {e:?}", u.name)))?;
+            CoSimulation::do_step(&u.inst, t, h, true).map_err(|e| {
+                call_error(&u.name, format!("{}: fmi2DoStep at t = {t}: {e:?}", u.name))
+            })?;
         }
         self.time = t + h;
         Ok(())

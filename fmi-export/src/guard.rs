@@ -47,8 +47,11 @@ fn is_string(k: &Kind) -> bool {
 }
 
 /// Checks a communication step (FMI 2.0, fmi2DoStep): finite, positive in size, and starting
-/// where the last one ended at `now` (importers accumulate their clock in their own arithmetic,
-/// hence the round-off allowance).
+/// where the last one ended at `now`. The instance's time is the importer's last `t` plus its
+/// `h`, so an importer whose clock is `k · h` or a sum in its own arithmetic differs from it
+/// by a few roundings of `t`, never more: the allowance is 8 ulps of the time plus 1e-6 of the
+/// step, absolute, so that it does not grow with the time (at t = 1e9 s a relative allowance
+/// accepted steps half a second off).
 #[inline]
 pub fn check_step(now: f64, t: f64, h: f64) -> Result<(), FmiError> {
     if !(t.is_finite() && h.is_finite() && h > 0.0) {
@@ -56,7 +59,9 @@ pub fn check_step(now: f64, t: f64, h: f64) -> Result<(), FmiError> {
             "fmi2DoStep: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite and the step positive"
         )));
     }
-    if (t - now).abs() > 1e-9 * (1.0 + now.abs()) {
+    let ulp = |x: f64| (f64::from_bits(x.abs().to_bits() + 1) - x.abs()).max(f64::MIN_POSITIVE);
+    let allowed = 8.0 * ulp(now.abs().max(t.abs())) + 1e-6 * h;
+    if (t - now).abs() > allowed {
         return Err(FmiError::error(format!(
             "fmi2DoStep: currentCommunicationPoint = {t} s is not the instance's time {now} s (a step must start where the last one ended)"
         )));
@@ -144,4 +149,34 @@ pub fn snapshot<M: Slave>(m: &M) -> Result<M::Snapshot, FmiError> {
 pub fn restore<M: Slave>(m: &mut M, s: &M::Snapshot) -> Result<(), FmiError> {
     require(m, Call::SetFmuState, "fmi2SetFMUstate")?;
     m.restore(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::check_step;
+
+    /// An importer's clock (k · h, or a running sum) is accepted for a million steps; a step
+    /// off by a thousandth of itself is refused at t = 60 s, by half of itself at t = 1e9 s.
+    #[test]
+    fn a_step_starts_where_the_last_one_ended_to_a_few_roundings() {
+        let h = 1e-3;
+        // Each instance's time is its importer's last t plus h.
+        let (mut now_a, mut now_b, mut sum) = (0.0f64, 0.0f64, 0.0f64);
+        for k in 0..1_000_000u32 {
+            let t = f64::from(k) * h;
+            check_step(now_a, t, h).unwrap();
+            check_step(now_b, sum, h).unwrap();
+            now_a = t + h;
+            now_b = sum + h;
+            sum += h;
+        }
+        // At 60 s a thousandth of the step is 70 000 ulps of the time; at 1e9 s the time's
+        // own resolution is 1.2e-7 s, so half a step is what a relative allowance let through.
+        assert!(check_step(60.0, 60.0 + 1e-3 * h, h).is_err());
+        for t0 in [60.0, 1e9] {
+            assert!(check_step(t0, t0 + 0.5 * h, h).is_err(), "t = {t0}");
+            assert!(check_step(t0, t0 + 0.5, h).is_err(), "t = {t0}");
+            assert!(check_step(t0, t0, h).is_ok(), "t = {t0}");
+        }
+    }
 }

@@ -199,6 +199,41 @@ fn measured_records() {
     assert!(err.to_string().contains("row 6, column `disp_z_m`"), "{err}");
 }
 
+/// A record is bounded where it enters, before anything is allocated: a span under
+/// MIN_SPAN_S (4 rows over 1.5 ms once panicked in the second difference), a span that would
+/// need more than MAX_SAMPLES (a last time of 1e7 s once allocated 80 GB and aborted), a step
+/// that is not a positive number or so small that the samples overflow, and values whose
+/// differences overflow f64 are each an error naming the problem.
+#[test]
+fn a_record_is_bounded_where_it_enters() {
+    use models::signals::{MAX_SAMPLES, MIN_SPAN_S};
+    let cols = ["x", "y", "z"];
+    let values = |n: usize, x: f64| vec![[x, -x, x]; n];
+    let rec = |t: &[f64], v: &[[f64; 3]], dt: f64| {
+        FloorRecord::from_samples(t, v, RecordQuantity::Displacement, dt, cols)
+    };
+    let brief = rec(&[0.0, 0.0005, 0.001, 0.0015], &values(4, 0.0), 1e-3).unwrap_err();
+    assert!(matches!(brief, RecordError::TooBrief { .. }), "{brief}");
+    assert!(brief.to_string().contains(&format!("at least {MIN_SPAN_S} s")), "{brief}");
+    let long = rec(&[0.0, 1.0, 2.0, 1e7], &values(4, 0.0), 1e-3).unwrap_err();
+    assert!(matches!(long, RecordError::TooLong { .. }), "{long}");
+    assert!(long.to_string().contains(&MAX_SAMPLES.to_string()), "{long}");
+    let t = [0.0, 1.0, 2.0, 3.0];
+    for dt in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
+        let e = rec(&t, &values(4, 0.0), dt).unwrap_err();
+        assert!(matches!(e, RecordError::BadStep(_)), "dt = {dt}: {e}");
+    }
+    assert!(matches!(rec(&t, &values(4, 0.0), 1e-300), Err(RecordError::TooLong { .. })));
+    let mut huge = values(4, 1e308);
+    huge[2] = [-1e308, 1e308, -1e308];
+    let e = rec(&t, &huge, 1e-3).unwrap_err();
+    assert!(matches!(e, RecordError::NotFiniteMotion { .. }), "{e}");
+    // The bounds themselves are accepted: one second, and a grid of exactly MAX_SAMPLES.
+    assert_eq!(rec(&[0.0, 0.4, 0.7, 1.0], &values(4, 0.0), 1e-3).unwrap().len(), 1001);
+    let span = (MAX_SAMPLES - 1) as f64 * 1e-3;
+    assert!(rec(&[0.0, 1.0, 2.0, span], &values(4, 0.0), 1e-3).is_ok());
+}
+
 /// H1 recovers a known linear path: y = 0.4 x delayed by 3 samples has |H1| = 0.4 at every
 /// frequency with input power (the delay only turns the phase).
 #[test]

@@ -30,8 +30,8 @@ pub struct Simulation {
     body: [f64; BODY_OUTPUTS.len()],
 }
 
-/// The most samples a floor may have: 2000 s at 1 ms (about 150 MB).
-const MAX_FLOOR_SAMPLES: f64 = 2e6;
+/// The most samples a floor may have, as for every floor (models::signals::MAX_SAMPLES).
+const MAX_FLOOR_SAMPLES: f64 = models::signals::MAX_SAMPLES as f64;
 
 /// The configuration `spec` names: a built-in URDF under `resources/`, or an absolute path.
 fn configuration(spec: &str, resources: Option<&PathBuf>) -> Result<String, FmiError> {

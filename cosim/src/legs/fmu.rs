@@ -2,6 +2,7 @@
 //! documented inputs and outputs.
 
 use super::LegUnit;
+use super::fmu_log::call_error;
 use crate::error::{CoSimError, Result};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
@@ -118,7 +119,7 @@ impl DamperFmu {
         let mut inst = self
             .import
             .instantiate_cs(name, false, false)
-            .map_err(|e| fmu_error(format!("{name}: fmi2Instantiate failed: {e}")))?;
+            .map_err(|e| call_error(name, format!("{name}: fmi2Instantiate failed: {e}")))?;
         let vr = |n: &str| {
             self.parameters
                 .get(n)
@@ -127,17 +128,17 @@ impl DamperFmu {
         };
         for (n, v) in &params.reals {
             Common::set_real(&mut inst, &[vr(n)?], &[*v])
-                .map_err(|e| fmu_error(format!("{name}: setting `{n}` = {v}: {e:?}")))?;
+                .map_err(|e| call_error(name, format!("{name}: setting `{n}` = {v}: {e:?}")))?;
         }
         if let Some(mode) = params.control_mode {
             Common::set_integer(&mut inst, &[vr("control_mode")?], &[mode])
-                .map_err(|e| fmu_error(format!("{name}: control_mode = {mode}: {e:?}")))?;
+                .map_err(|e| call_error(name, format!("{name}: control_mode = {mode}: {e:?}")))?;
         }
         if let Some(ds) = &params.dataset {
             let value = std::ffi::CString::new(ds.as_str())
                 .map_err(|_| fmu_error(format!("{name}: dataset `{ds}` contains a NUL byte")))?;
             Common::set_string(&mut inst, &[vr("dataset")?], &[value])
-                .map_err(|e| fmu_error(format!("{name}: dataset = {ds}: {e:?}")))?;
+                .map_err(|e| call_error(name, format!("{name}: dataset = {ds}: {e:?}")))?;
         }
         initialize(&mut inst, name)?;
         Ok(FmuLeg { inst, name: name.into(), inputs: self.inputs, outputs: self.outputs })
@@ -155,20 +156,21 @@ pub struct FmuLeg {
 impl LegUnit for FmuLeg {
     fn set_inputs(&mut self, u: &LegInputs) -> Result<()> {
         Common::set_real(&mut self.inst, &self.inputs, &u.to_array())
-            .map_err(|e| fmu_error(format!("{}: fmi2SetReal: {e:?}", self.name)))?;
+            .map_err(|e| call_error(&self.name, format!("{}: fmi2SetReal: {e:?}", self.name)))?;
         Ok(())
     }
 
     fn outputs(&mut self) -> Result<LegOutputs> {
         let mut v = [0.0; 5];
         Common::get_real(&mut self.inst, &self.outputs, &mut v)
-            .map_err(|e| fmu_error(format!("{}: fmi2GetReal: {e:?}", self.name)))?;
+            .map_err(|e| call_error(&self.name, format!("{}: fmi2GetReal: {e:?}", self.name)))?;
         Ok(LegOutputs::from_array(v))
     }
 
     fn step(&mut self, t: f64, h: f64) -> Result<()> {
-        CoSimulation::do_step(&self.inst, t, h, true)
-            .map_err(|e| fmu_error(format!("{}: fmi2DoStep at t = {t}: {e:?}", self.name)))?;
+        CoSimulation::do_step(&self.inst, t, h, true).map_err(|e| {
+            call_error(&self.name, format!("{}: fmi2DoStep at t = {t}: {e:?}", self.name))
+        })?;
         Ok(())
     }
 }
@@ -176,12 +178,11 @@ impl LegUnit for FmuLeg {
 /// fmi2SetupExperiment at 0 and the initialization mode of instance `name`, each failure named.
 pub(crate) fn initialize(inst: &mut InstanceCS, name: &str) -> Result<()> {
     Common::setup_experiment(inst, None, 0.0, None)
-        .map_err(|e| fmu_error(format!("{name}: fmi2SetupExperiment: {e:?}")))?;
+        .map_err(|e| call_error(name, format!("{name}: fmi2SetupExperiment: {e:?}")))?;
     Common::enter_initialization_mode(inst)
-        .map_err(|e| fmu_error(format!("{name}: fmi2EnterInitializationMode: {e:?}")))?;
-    Common::exit_initialization_mode(inst).map_err(|e| {
-        fmu_error(format!("{name}: fmi2ExitInitializationMode (see the FMU's log above): {e:?}"))
-    })?;
+        .map_err(|e| call_error(name, format!("{name}: fmi2EnterInitializationMode: {e:?}")))?;
+    Common::exit_initialization_mode(inst)
+        .map_err(|e| call_error(name, format!("{name}: fmi2ExitInitializationMode: {e:?}")))?;
     Ok(())
 }
 

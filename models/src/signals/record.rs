@@ -3,6 +3,16 @@
 
 use serde::{Deserialize, Serialize};
 
+/// The most samples a floor record may have: 2000 s at 1 ms (nine series of f64, about 150 MB).
+/// Every path that builds a floor (a measured record, a synthesized floor, the plant FMU's)
+/// refuses more, so that an allocation past memory, which aborts the process instead of
+/// returning an error, never happens.
+pub const MAX_SAMPLES: usize = 2_000_000;
+
+/// The shortest span a measured record may cover [s]: the metrics of table 5.1 need its lowest
+/// bands (about 0.2 Hz) spanned at least once.
+pub const MIN_SPAN_S: f64 = 1.0;
+
 /// A floor motion record on a uniform grid of step `dt`, starting at t = 0.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FloorRecord {
@@ -45,6 +55,34 @@ pub enum RecordError {
         t: f64,
         /// The previous time.
         previous: f64,
+    },
+    /// A sample period that is not a positive finite number.
+    #[error("the sample period dt = {0} s must be a positive finite number")]
+    BadStep(f64),
+    /// A record spanning less than [`MIN_SPAN_S`].
+    #[error("the record spans {span_s} s; it must span at least {MIN_SPAN_S} s for the metrics")]
+    TooBrief {
+        /// Last time minus first time [s].
+        span_s: f64,
+    },
+    /// A record that would need more than [`MAX_SAMPLES`] at the step.
+    #[error(
+        "the record spans {span_s} s, {samples:.0} samples at dt = {dt} s: more than the {MAX_SAMPLES} a floor may have"
+    )]
+    TooLong {
+        /// Last time minus first time [s].
+        span_s: f64,
+        /// The step [s].
+        dt: f64,
+        /// Samples it would need.
+        samples: f64,
+    },
+    /// Values whose resampled, differentiated or integrated motion is not finite (they are too
+    /// large for f64 arithmetic).
+    #[error("the record's {quantity} is not finite after resampling (values too large)")]
+    NotFiniteMotion {
+        /// Displacement, velocity or acceleration.
+        quantity: &'static str,
     },
     /// A NaN or infinite value.
     #[error("row {row}, column `{column}`: {value} is not a finite number")]
@@ -137,7 +175,7 @@ impl FloorRecord {
             }
         }
         let t0 = times[0];
-        let n = ((times[times.len() - 1] - t0) / dt).floor() as usize + 1;
+        let n = grid_samples(times[times.len() - 1] - t0, dt)?;
         let mut grid = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
         let mut j = 0;
         for k in 0..n {
@@ -150,7 +188,7 @@ impl FloorRecord {
                 axis[k] = values[j][a] + s * (values[j + 1][a] - values[j][a]);
             }
         }
-        Ok(match quantity {
+        let record = match quantity {
             RecordQuantity::Displacement => {
                 let diff = |x: &Vec<f64>| -> Vec<f64> {
                     (0..x.len())
@@ -176,8 +214,38 @@ impl FloorRecord {
                 FloorRecord { dt, disp: grid, vel, acc }
             }
             RecordQuantity::Acceleration { highpass_hz } => integrate(grid, dt, highpass_hz),
-        })
+        };
+        record.check_finite()?;
+        Ok(record)
     }
+
+    /// Refuses a motion with a non-finite sample (large values overflow in the differences).
+    fn check_finite(&self) -> Result<(), RecordError> {
+        for (quantity, series) in
+            [("displacement", &self.disp), ("velocity", &self.vel), ("acceleration", &self.acc)]
+        {
+            if !series.iter().flatten().all(|v| v.is_finite()) {
+                return Err(RecordError::NotFiniteMotion { quantity });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The samples a record spanning `span_s` takes at step `dt`, checked against [`MIN_SPAN_S`]
+/// and [`MAX_SAMPLES`] before anything is allocated.
+fn grid_samples(span_s: f64, dt: f64) -> Result<usize, RecordError> {
+    if !(dt.is_finite() && dt > 0.0) {
+        return Err(RecordError::BadStep(dt));
+    }
+    if span_s < MIN_SPAN_S {
+        return Err(RecordError::TooBrief { span_s });
+    }
+    let samples = (span_s / dt).floor() + 1.0;
+    if samples > MAX_SAMPLES as f64 {
+        return Err(RecordError::TooLong { span_s, dt, samples });
+    }
+    Ok(samples as usize)
 }
 
 /// Frequency-domain integration of acceleration to velocity and displacement, removing content
