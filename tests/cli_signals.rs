@@ -79,7 +79,7 @@ fn disturbance_errors() {
         "time_s,disp_x_m,disp_y_m,disp_z_m\n0,0,0,0\n0.0005,0,0,0\n0.001,0,0,0\n0.0015,0,0,0\n",
     )
     .unwrap();
-    let cases: [(Vec<&str>, &str); 8] = [
+    let cases: [(Vec<&str>, &str); 10] = [
         (
             vec!["disturbance", "--record", unsorted.to_str().unwrap()],
             "times must increase strictly: row 3",
@@ -91,6 +91,9 @@ fn disturbance_errors() {
         (vec!["disturbance", "--plot", "x.png"], "must end in .svg"),
         (vec!["disturbance", "--record", brief.to_str().unwrap()], "must span at least 1 s"),
         (vec!["disturbance", "--record", "/dev/zero"], "/dev/zero is not a regular file"),
+        // A duration or step whose floor would not fit memory (they aborted on allocation).
+        (vec!["disturbance", "--duration", "1e9"], "more than the 2000000 a floor may have"),
+        (vec!["disturbance", "--dt", "1e-300"], "more than the 2000000 a floor may have"),
     ];
     for (args, needle) in cases {
         let out = mrsim(&args);

@@ -375,6 +375,8 @@ fn bad_plans_are_refused_naming_the_line_before_any_case_runs() {
             ":2:",
             "runs only in process",
         ),
+        ("[factors]\nduration_s = 1e9\n", ":2:", "more than the 2000000 a floor may have"),
+        ("[factors]\ndt_s = 1e-300\n", ":2:", "more than the 2000000 a floor may have"),
     ];
     for (i, (plan, line, message)) in cases.iter().enumerate() {
         let path = scratch("sweep", &format!("bad{i}.toml"));

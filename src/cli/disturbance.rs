@@ -106,6 +106,9 @@ impl FloorArgs {
             "--duration must be at least 1 s, got {}",
             self.duration
         );
+        models::signals::grid_samples(self.duration, self.dt).map_err(|e| {
+            anyhow::anyhow!("--duration {:?} at --dt {:?}: {e}", self.duration, self.dt)
+        })?;
         let spec = self.kind.model().spectrum();
         let rec = synthesize(&spec, self.duration, self.dt, self.seed);
         Ok((rec, Some(spec.clone()), spec.name))

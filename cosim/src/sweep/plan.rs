@@ -150,6 +150,7 @@ impl Plan {
             .collect::<Vec<_>>();
         check_physical(&factors, &given, inertia_kg_m2, configuration, &err)?;
         check_case_count(&factors, &given, design, &err)?;
+        check_run_length(&factors, &given, &err)?;
         Ok(Self {
             design,
             samples,
@@ -214,6 +215,31 @@ fn check_case_count(
         span,
         format!("the factorial plan has more than the {MAX_CASES} cases a plan may have"),
     ))
+}
+
+/// The longest run at the smallest step must fit a floor (models::signals::grid_samples, the
+/// check every floor passes); the error names the duration's line.
+fn check_run_length(
+    factors: &[Factor],
+    given: &BTreeMap<FactorName, (Factor, std::ops::Range<usize>)>,
+    err: &dyn Fn(std::ops::Range<usize>, String) -> PlanError,
+) -> Result<(), PlanError> {
+    let bounds = |name: FactorName| match &factors[name as usize].spread {
+        Spread::Number(n) => n.bounds(),
+        _ => None,
+    };
+    let (Some((_, longest)), Some((smallest, _))) =
+        (bounds(FactorName::DurationS), bounds(FactorName::DtS))
+    else {
+        return Ok(());
+    };
+    models::signals::grid_samples(longest, smallest).map(|_| ()).map_err(|e| {
+        let span = given
+            .get(&FactorName::DurationS)
+            .or_else(|| given.get(&FactorName::DtS))
+            .map_or(0..0, |(_, s)| s.clone());
+        err(span, format!("duration_s up to {longest:?} s at dt_s down to {smallest:?} s: {e}"))
+    })
 }
 
 /// FMU legs take no scatter: a plan must not ask for both.

@@ -7,5 +7,5 @@ mod record;
 mod spectrum;
 
 pub use disturbance::{DisturbanceKind, FloorSpectrum, synthesize};
-pub use record::{FloorRecord, MAX_SAMPLES, MIN_SPAN_S, RecordError, RecordQuantity};
+pub use record::{FloorRecord, MAX_SAMPLES, MIN_SPAN_S, RecordError, RecordQuantity, grid_samples};
 pub use spectrum::{Spectrum, WelchOptions, band_rms, cross_spectrum, h1_transmissibility, welch};

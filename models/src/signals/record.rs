@@ -57,17 +57,17 @@ pub enum RecordError {
         previous: f64,
     },
     /// A sample period that is not a positive finite number.
-    #[error("the sample period dt = {0} s must be a positive finite number")]
+    #[error("the sample period dt = {0:?} s must be a positive finite number")]
     BadStep(f64),
     /// A record spanning less than [`MIN_SPAN_S`].
-    #[error("the record spans {span_s} s; it must span at least {MIN_SPAN_S} s for the metrics")]
+    #[error("the record spans {span_s:?} s; it must span at least {MIN_SPAN_S} s for the metrics")]
     TooBrief {
         /// Last time minus first time [s].
         span_s: f64,
     },
     /// A record that would need more than [`MAX_SAMPLES`] at the step.
     #[error(
-        "the record spans {span_s} s, {samples:.0} samples at dt = {dt} s: more than the {MAX_SAMPLES} a floor may have"
+        "a floor of {span_s:?} s at dt = {dt:?} s needs {samples:.3e} samples, more than the {MAX_SAMPLES} a floor may have"
     )]
     TooLong {
         /// Last time minus first time [s].
@@ -232,9 +232,10 @@ impl FloorRecord {
     }
 }
 
-/// The samples a record spanning `span_s` takes at step `dt`, checked against [`MIN_SPAN_S`]
-/// and [`MAX_SAMPLES`] before anything is allocated.
-fn grid_samples(span_s: f64, dt: f64) -> Result<usize, RecordError> {
+/// The samples a floor spanning `span_s` takes at step `dt`, checked against [`MIN_SPAN_S`]
+/// and [`MAX_SAMPLES`] before anything is allocated: the one check of a floor's length, for a
+/// measured record and for a run's duration and step alike.
+pub fn grid_samples(span_s: f64, dt: f64) -> Result<usize, RecordError> {
     if !(dt.is_finite() && dt > 0.0) {
         return Err(RecordError::BadStep(dt));
     }
