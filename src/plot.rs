@@ -186,6 +186,8 @@ pub fn boxplots(
             .map(|&i| &rows[i])
             .filter(|r| r.error.is_empty())
             .map(|r| r.metrics[column] / unit)
+            // A non-finite metric has no place on an axis (the summary counts it).
+            .filter(|v| v.is_finite())
             .collect()
     };
     let root = SVGBackend::new(path, (180 + 140 * labels.len() as u32, 760)).into_drawing_area();

@@ -196,6 +196,45 @@ fn a_killed_sweep_resumed_gives_the_same_table() {
     assert_identical(&[&clean.join("cases.parquet"), &dir.join("cases.parquet")]);
 }
 
+/// A journal row whose m8 is NaN (an edited or damaged journal) is flagged in the summary and
+/// left out of the percentiles and box plots; it once made the box plots panic on every rerun.
+#[test]
+fn a_non_finite_journal_metric_is_flagged_not_a_panic() {
+    let plan = root().join(PLAN);
+    let plan = plan.to_str().unwrap();
+    let dir = fresh_dir("nan-journal");
+    let journal = dir.join("cases.journal.csv");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_mrsim"))
+        .args(["sweep", plan, "--out", dir.to_str().unwrap(), "--threads", "1"])
+        .spawn()
+        .expect("start mrsim");
+    let lines = || std::fs::read_to_string(&journal).map_or(0, |t| t.lines().count());
+    while lines() < 4 {
+        assert!(child.try_wait().unwrap().is_none(), "the sweep ended before it could be killed");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let text = std::fs::read_to_string(&journal).unwrap();
+    let mut rows: Vec<String> = text.lines().map(String::from).collect();
+    let header = rows.iter().position(|l| l.starts_with("case_index")).expect("a header");
+    let m8 = rows[header].split(',').position(|c| c == "m8_mps2").expect("an m8 column");
+    let mut cells: Vec<String> = rows[header + 1].split(',').map(String::from).collect();
+    cells[m8] = "NaN".into();
+    rows[header + 1] = cells.join(",");
+    std::fs::write(&journal, rows.join("\n") + "\n").unwrap();
+    let text = ok(&["sweep", plan, "--out", dir.to_str().unwrap(), "--threads", "1"]);
+    assert!(text.contains("non-finite m8 or m10"), "{text}");
+    let summary = read_json(&dir.join("summary.json"));
+    let flagged: u64 = summary["groups"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|g| g["non_finite"].as_u64().unwrap())
+        .sum();
+    assert_eq!(flagged, 1, "{summary}");
+}
+
 #[test]
 fn a_case_run_alone_equals_its_row() {
     let plan = root().join(PLAN);

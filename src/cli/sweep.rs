@@ -480,6 +480,12 @@ fn write_summary(out: &Path, rows: &[CaseRow], origin: &TableOrigin) -> Result<(
     if let Some(r) = rows.iter().find(|r| !r.error.is_empty()) {
         say!("  {failed} cases failed; the first, case {}: {}", r.case_index, r.error);
     }
+    let non_finite: usize = groups.iter().map(|g| g.non_finite).sum();
+    if non_finite > 0 {
+        say!(
+            "  {non_finite} cases have a non-finite m8 or m10: left out of the percentiles and plots"
+        );
+    }
     let wall: f64 = rows.iter().map(|r| r.wall_time_s).sum();
     let summary = serde_json::json!({
         "plan_fingerprint": origin.plan,

@@ -36,6 +36,9 @@ pub struct GroupSummary {
     pub probability_left_working_range: f64,
     /// Share of the cases whose co-simulation failed (e.g. a statically unstable payload).
     pub probability_failed: f64,
+    /// Cases that ran but whose m8 or m10 is not a finite number (flagged, left out of the
+    /// percentiles: a row read back from an edited journal, say).
+    pub non_finite: usize,
     /// The group's rows: indices into the rows summarized.
     #[serde(skip)]
     pub rows: Vec<usize>,
@@ -82,11 +85,16 @@ fn group(rows: &[CaseRow], control: String, config: String, members: Vec<usize>)
         members.iter().map(|&i| &rows[i]).filter(|r| r.error.is_empty()).collect();
     let left = ran.iter().filter(|r| r.left_working_range).count();
     let failed = members.len() - ran.len();
+    let finite =
+        |column: usize| ran.iter().map(move |r| r.metrics[column]).filter(|v| v.is_finite());
+    let non_finite =
+        ran.iter().filter(|r| !(r.metrics[7].is_finite() && r.metrics[9].is_finite())).count();
     GroupSummary {
         cases: members.len(),
         failed,
-        m8_mps2: spread(ran.iter().map(|r| r.metrics[7]).collect()),
-        m10_m: spread(ran.iter().map(|r| r.metrics[9]).collect()),
+        non_finite,
+        m8_mps2: spread(finite(7).collect()),
+        m10_m: spread(finite(9).collect()),
         probability_left_working_range: if ran.is_empty() {
             f64::NAN
         } else {
