@@ -242,3 +242,60 @@ fn a_measured_floor_record_travels_in_the_archive() {
         assert!((got - want).abs() < 0.05 * want.abs(), "libcosim {key} = {got}, mrsim run {want}");
     }
 }
+
+/// A copy of the archive `ssp` at `out` with its SSD passed through `edit`.
+fn with_ssd(ssp: &Path, out: &Path, edit: impl Fn(&str) -> String) {
+    use std::io::{Read, Write};
+    let mut src = zip::ZipArchive::new(std::fs::File::open(ssp).unwrap()).unwrap();
+    let mut dst = zip::ZipWriter::new(std::fs::File::create(out).unwrap());
+    for i in 0..src.len() {
+        let mut entry = src.by_index(i).unwrap();
+        let name = entry.name().unwrap().to_string();
+        let mut bytes = Vec::new();
+        entry.read_to_end(&mut bytes).unwrap();
+        if name == "SystemStructure.ssd" {
+            bytes = edit(&String::from_utf8(bytes).unwrap()).into_bytes();
+        }
+        dst.start_file(name, zip::write::SimpleFileOptions::default()).unwrap();
+        dst.write_all(&bytes).unwrap();
+    }
+    dst.finish().unwrap();
+}
+
+/// Our master checks the graph before it steps: a base step coarser than `mrsim ssp` writes, a
+/// connection that starts at an input, and an input fed by two connections are each refused
+/// with the reason (each once ran and printed numbers: m8 = 8.9 million g, m10 doubled).
+#[test]
+fn run_ssp_refuses_a_graph_it_cannot_couple() {
+    let first = r#"<ssd:Connection startElement="plant" startConnector="leg1_stroke_m" endElement="leg1" endConnector="stroke_m"/>"#;
+    let reversed = r#"<ssd:Connection startElement="leg1" startConnector="stroke_m" endElement="plant" endConnector="leg1_stroke_m"/>"#;
+    let twice = format!(
+        "{first}\n      {}",
+        first.replace("leg1_stroke_m\" endElement", "leg2_stroke_m\" endElement")
+    );
+    type Edit = Box<dyn Fn(&str) -> String>;
+    let cases: [(&str, Edit, &str); 3] = [
+        (
+            "coarse",
+            Box::new(|s: &str| s.replace("baseStepSize=\"0.001\"", "baseStepSize=\"0.5\"")),
+            "baseStepSize = 0.5 s must lie in (0, 0.05] s",
+        ),
+        ("reversed", Box::new(move |s: &str| s.replace(first, reversed)), "which is not an output"),
+        (
+            "twice",
+            Box::new(move |s: &str| s.replace(first, &twice)),
+            "the input leg1.stroke_m is fed by two connections",
+        ),
+    ];
+    for (name, edit, needle) in cases {
+        let tampered = scratch("ssp", &format!("{name}.ssp"));
+        with_ssd(default_ssp(), &tampered, |s| {
+            let t = edit(s);
+            assert_ne!(t, s, "{name}: the edit changed nothing");
+            t
+        });
+        let out = mrsim(&["run", "--ssp", tampered.to_str().unwrap(), "--no-rrd"]);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(!out.status.success() && err.contains(needle), "{name}: {err}");
+    }
+}

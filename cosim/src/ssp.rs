@@ -15,7 +15,7 @@ use crate::legs::fmu_log::call_error;
 use crate::record::CornerRecord;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::fmi2::schema::ScalarVariableElement;
+use fmi::fmi2::schema::{Causality, ScalarVariableElement};
 use fmi::traits::FmiImport;
 use nalgebra::Vector3;
 use std::collections::HashMap;
@@ -149,14 +149,23 @@ fn parse(
             _ => Err(format!("`{a}` = `{text}` is not a finite number")),
         }
     };
+    let step_s = number(step, "baseStepSize")?;
+    // What `mrsim ssp` writes (its --dt): a coarser step leaves the legs' control and the
+    // plant's dynamics unresolved (a 0.5 s step printed m8 = 8.9 million g).
+    if !(step_s > 0.0 && step_s <= MAX_STEP_S) {
+        return Err(format!("baseStepSize = {step_s:?} s must lie in (0, {MAX_STEP_S}] s"));
+    }
     Ok(SystemStructure {
         name: attribute(system, "name")?.into(),
         components: components(system, files)?,
         connections: connections(system)?,
         stop_time_s: number(experiment, "stopTime")?,
-        step_s: number(step, "baseStepSize")?,
+        step_s,
     })
 }
+
+/// The largest communication step an archive may give [s], the bound `mrsim ssp --dt` has.
+pub const MAX_STEP_S: f64 = 0.05;
 
 /// The system's components with the parameters of their bindings.
 fn components(
@@ -225,6 +234,9 @@ struct Unit {
     name: String,
     inst: InstanceCS,
     vars: HashMap<String, (u32, VarType)>,
+    /// The value references of its inputs and of its outputs.
+    inputs: std::collections::HashSet<u32>,
+    outputs: std::collections::HashSet<u32>,
 }
 
 /// A connection resolved to (unit, value reference) at both ends.
@@ -320,10 +332,21 @@ impl SspArchive {
                     (v.name.clone(), (v.value_reference, ty))
                 })
                 .collect();
+            let of = |want: Causality| {
+                import
+                    .model_description()
+                    .model_variables
+                    .variables
+                    .iter()
+                    .filter(|v| v.causality == want)
+                    .map(|v| v.value_reference)
+                    .collect()
+            };
+            let (inputs, outputs) = (of(Causality::Input), of(Causality::Output));
             let inst = import.instantiate_cs(&c.name, false, false).map_err(|e| {
                 call_error(&c.name, format!("{}: fmi2Instantiate failed: {e}", c.name))
             })?;
-            let mut unit = Unit { name: c.name.clone(), inst, vars };
+            let mut unit = Unit { name: c.name.clone(), inst, vars, inputs, outputs };
             for (name, value) in &c.parameters {
                 unit.set(name, value)?;
             }
@@ -347,11 +370,38 @@ impl SspArchive {
                 ))),
             }
         };
-        self.system
-            .connections
-            .iter()
-            .map(|c| Ok(Link { from: end(&c.from)?, to: end(&c.to)? }))
-            .collect()
+        // A connection runs from an output to an input, and no input is fed twice (either
+        // once ran silently with a wrong coupling).
+        let mut fed = std::collections::HashSet::new();
+        let named = |(e, c): &(String, String)| format!("{e}.{c}");
+        let mut links = Vec::with_capacity(self.system.connections.len());
+        for c in &self.system.connections {
+            let (from, to) = (end(&c.from)?, end(&c.to)?);
+            if !units[from.0].outputs.contains(&from.1) {
+                return Err(fmu_error(format!(
+                    "the connection {} -> {} starts at `{}`, which is not an output",
+                    named(&c.from),
+                    named(&c.to),
+                    named(&c.from)
+                )));
+            }
+            if !units[to.0].inputs.contains(&to.1) {
+                return Err(fmu_error(format!(
+                    "the connection {} -> {} ends at `{}`, which is not an input",
+                    named(&c.from),
+                    named(&c.to),
+                    named(&c.to)
+                )));
+            }
+            if !fed.insert(to) {
+                return Err(fmu_error(format!(
+                    "the input {} is fed by two connections",
+                    named(&c.to)
+                )));
+            }
+            links.push(Link { from, to });
+        }
+        Ok(links)
     }
 }
 

@@ -281,9 +281,11 @@ fn check(a: &SspArgs) -> Result<()> {
             "the SSP covers the decentralized laws (off, on, skyhook, smc): centralized Skyhook would need a controller FMU between the plant and the legs, which a Jacobi master (libcosim, FMPy) would delay by a second communication step (see the README)"
         );
     }
+    // The step bound is the one `run --ssp` reads archives with, so each accepts the other.
+    let max_dt = cosim::ssp::MAX_STEP_S;
     ensure!(
-        a.duration >= 1.0 && a.duration.is_finite() && a.dt > 0.0 && a.dt <= 0.05,
-        "--duration must be a finite number of seconds, at least 1, and --dt in (0, 0.05] s"
+        a.duration >= 1.0 && a.duration.is_finite() && a.dt > 0.0 && a.dt <= max_dt,
+        "--duration must be a finite number of seconds, at least 1, and --dt in (0, {max_dt}] s"
     );
     ensure!(
         a.scale > 0.0 && a.scale.is_finite(),
