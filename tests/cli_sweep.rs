@@ -145,6 +145,19 @@ fn merging_refuses_missing_and_duplicated_cases() {
         mrsim(&["sweep", "merge", &part(1), &part(2), &part(1), "--out", dir.to_str().unwrap()]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success() && err.contains("appears in more than one part"), "{err}");
+    // A part with a row beyond the plan's cases (its other rows complete): refused by index.
+    let extra = dir.join("part-extra.parquet");
+    let script = "import sys, pyarrow as pa, pyarrow.parquet as pq\n\
+                  t = pq.read_table(sys.argv[1]); row = t.slice(0, 1)\n\
+                  i = row.schema.get_field_index('case_index')\n\
+                  row = row.set_column(i, row.schema.field(i), pa.array([99], row.schema.field(i).type))\n\
+                  kv = {k: v for k, v in pq.ParquetFile(sys.argv[1]).metadata.metadata.items() if k.startswith(b'mrsim.')}\n\
+                  pq.write_table(pa.concat_tables([t, row]).replace_schema_metadata(kv), sys.argv[2], compression='none')";
+    run_tool(Command::new(python()).arg("-c").arg(script).arg(part(2)).arg(&extra), "pyarrow");
+    let extra = extra.display().to_string();
+    let out = mrsim(&["sweep", "merge", &part(1), &extra, "--out", dir.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && err.contains("case 99 is outside the plan"), "{err}");
 }
 
 #[test]

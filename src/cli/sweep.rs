@@ -427,6 +427,12 @@ fn merge(m: &MergeArgs) -> Result<()> {
     rows.sort_by_key(|r| r.case_index);
     let mut seen = BTreeSet::new();
     for r in &rows {
+        ensure!(
+            r.case_index < origin.plan_cases as u64,
+            "case {} is outside the plan, whose cases are 0 to {}",
+            r.case_index,
+            origin.plan_cases.saturating_sub(1)
+        );
         ensure!(seen.insert(r.case_index), "case {} appears in more than one part", r.case_index);
     }
     let missing: Vec<usize> =
