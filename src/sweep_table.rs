@@ -155,7 +155,8 @@ fn cell(c: &dyn Array, i: usize) -> Result<Cell> {
 }
 
 /// The journal of a running sweep: an identity line (plan fingerprint, shard, cases), the
-/// header, then one CSV line per finished case, flushed as it is written.
+/// header, then one CSV line per finished case, flushed as it is written, each ending in the
+/// CRC-32 of its other fields, so that an edited or damaged line is found on resume.
 pub struct Journal {
     file: std::fs::File,
 }
@@ -195,7 +196,9 @@ impl Journal {
     /// header; an existing one must belong to `origin` and loses a last line that a killed run
     /// left unfinished.
     pub fn open(path: &Path, origin: &TableOrigin) -> Result<Self> {
-        let header = CaseRow::columns().iter().map(|c| c.0.clone()).collect::<Vec<_>>().join(",");
+        let mut header = CaseRow::columns().into_iter().map(|c| c.0).collect::<Vec<_>>();
+        header.push(CHECKSUM_COLUMN.into());
+        let header = header.join(",");
         let kept = match journal_lines(path, origin)? {
             Some(lines) if lines.len() >= 2 => lines.concat(),
             _ => format!("{}{header}\n", identity(origin)),
@@ -214,11 +217,26 @@ impl Journal {
     /// Appends `row` and flushes it to the file.
     pub fn append(&mut self, row: &CaseRow) -> Result<()> {
         let mut w = csv::WriterBuilder::new().has_headers(false).from_writer(Vec::new());
-        w.write_record(row.cells().iter().map(journal_text))?;
+        let mut fields: Vec<String> = row.cells().iter().map(journal_text).collect();
+        fields.push(checksum(&fields));
+        w.write_record(&fields)?;
         let line = w.into_inner().map_err(|e| anyhow::anyhow!("journal: {e}"))?;
         self.file.write_all(&line)?;
         self.file.sync_data().context("flushing the sweep journal")
     }
+}
+
+/// The journal's last column: the CRC-32 of a line's other fields.
+const CHECKSUM_COLUMN: &str = "row_crc32";
+
+/// The CRC-32 (hexadecimal) of `fields`, separated by a byte no field holds.
+fn checksum(fields: &[String]) -> String {
+    let mut h = crc32fast::Hasher::new();
+    for f in fields {
+        h.update(f.as_bytes());
+        h.update(&[0x1f]);
+    }
+    format!("{:08x}", h.finalize())
 }
 
 fn journal_text(c: &Cell) -> String {
@@ -230,29 +248,59 @@ fn journal_text(c: &Cell) -> String {
     }
 }
 
+/// What a journal holds: the rows that pass their checks, and why each other line was refused
+/// (its line number and the reason), so that its case runs again.
+#[derive(Debug, Default)]
+pub struct JournalRows {
+    /// The verified rows, each case once.
+    pub rows: Vec<CaseRow>,
+    /// The refused lines: "line N: why".
+    pub refused: Vec<String>,
+}
+
 /// The rows of the journal of `origin` at `path` (none if it does not exist), without an
-/// unfinished last line, each case once.
-pub fn read_journal(path: &Path, origin: &TableOrigin) -> Result<Vec<CaseRow>> {
-    let Some(lines) = journal_lines(path, origin)? else { return Ok(Vec::new()) };
+/// unfinished last line, each case once; a line whose checksum does not match its content, or
+/// that is no case row, is refused, not trusted.
+pub fn read_journal(path: &Path, origin: &TableOrigin) -> Result<JournalRows> {
+    let Some(lines) = journal_lines(path, origin)? else { return Ok(JournalRows::default()) };
     let body = lines[1..].concat();
-    let mut reader = csv::ReaderBuilder::new().has_headers(true).from_reader(body.as_bytes());
+    let mut reader =
+        csv::ReaderBuilder::new().has_headers(true).flexible(true).from_reader(body.as_bytes());
     let types: Vec<ColumnType> = CaseRow::columns().iter().map(|c| c.1).collect();
-    let mut rows: Vec<CaseRow> = Vec::new();
+    let mut out = JournalRows::default();
     for (n, record) in reader.records().enumerate() {
-        let record = record.with_context(|| format!("{}: line {}", path.display(), n + 3))?;
-        let cells = record
-            .iter()
-            .zip(&types)
-            .map(|(s, t)| parse_cell(s, *t))
-            .collect::<Option<Vec<_>>>()
-            .with_context(|| format!("{}: line {} is not a case row", path.display(), n + 3))?;
-        let row =
-            CaseRow::from_cells(&cells).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
-        if !rows.iter().any(|r| r.case_index == row.case_index) {
-            rows.push(row);
+        let line = n + 3;
+        match journal_row(record, &types) {
+            Ok(row) if !out.rows.iter().any(|r| r.case_index == row.case_index) => {
+                out.rows.push(row)
+            }
+            Ok(_) => {}
+            Err(why) => out.refused.push(format!("line {line}: {why}")),
         }
     }
-    Ok(rows)
+    Ok(out)
+}
+
+/// One journal line as a row, checked against its checksum.
+fn journal_row(
+    record: csv::Result<csv::StringRecord>,
+    types: &[ColumnType],
+) -> std::result::Result<CaseRow, String> {
+    let record = record.map_err(|e| e.to_string())?;
+    let fields: Vec<String> = record.iter().map(str::to_string).collect();
+    let Some((sum, fields)) = fields.split_last().filter(|(_, f)| f.len() == types.len()) else {
+        return Err(format!("{} fields, not the {} of a case row", fields.len(), types.len() + 1));
+    };
+    if *sum != checksum(fields) {
+        return Err("its checksum does not match its content".into());
+    }
+    let cells = fields
+        .iter()
+        .zip(types)
+        .map(|(s, t)| parse_cell(s, *t))
+        .collect::<Option<Vec<_>>>()
+        .ok_or("a field is not of its column's type")?;
+    CaseRow::from_cells(&cells).map_err(|e| e.to_string())
 }
 
 fn parse_cell(s: &str, t: ColumnType) -> Option<Cell> {

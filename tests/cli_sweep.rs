@@ -209,42 +209,93 @@ fn a_killed_sweep_resumed_gives_the_same_table() {
     assert_identical(&[&clean.join("cases.parquet"), &dir.join("cases.parquet")]);
 }
 
-/// A journal row whose m8 is NaN (an edited or damaged journal) is flagged in the summary and
-/// left out of the percentiles and box plots; it once made the box plots panic on every rerun.
-#[test]
-fn a_non_finite_journal_metric_is_flagged_not_a_panic() {
+/// The journal of a sweep killed after three cases, its lines (identity, header, rows).
+fn killed_journal(name: &str) -> (PathBuf, Vec<String>) {
     let plan = root().join(PLAN);
-    let plan = plan.to_str().unwrap();
-    let dir = fresh_dir("nan-journal");
+    let dir = fresh_dir(name);
     let journal = dir.join("cases.journal.csv");
     let mut child = Command::new(env!("CARGO_BIN_EXE_mrsim"))
-        .args(["sweep", plan, "--out", dir.to_str().unwrap(), "--threads", "1"])
+        .args(["sweep", plan.to_str().unwrap(), "--out", dir.to_str().unwrap(), "--threads", "1"])
         .spawn()
         .expect("start mrsim");
     let lines = || std::fs::read_to_string(&journal).map_or(0, |t| t.lines().count());
-    while lines() < 4 {
+    while lines() < 5 {
         assert!(child.try_wait().unwrap().is_none(), "the sweep ended before it could be killed");
         std::thread::sleep(std::time::Duration::from_millis(5));
     }
     child.kill().unwrap();
     child.wait().unwrap();
     let text = std::fs::read_to_string(&journal).unwrap();
-    let mut rows: Vec<String> = text.lines().map(String::from).collect();
-    let header = rows.iter().position(|l| l.starts_with("case_index")).expect("a header");
-    let m8 = rows[header].split(',').position(|c| c == "m8_mps2").expect("an m8 column");
-    let mut cells: Vec<String> = rows[header + 1].split(',').map(String::from).collect();
-    cells[m8] = "NaN".into();
-    rows[header + 1] = cells.join(",");
-    std::fs::write(&journal, rows.join("\n") + "\n").unwrap();
+    (dir, text.lines().map(String::from).collect())
+}
+
+/// A resumed sweep verifies its journal: a row whose metric was edited (its checksum no longer
+/// matches) and a row relabelled to another case (its seed is not that case's) are each run
+/// again, and the resume says so; the table then equals an unkilled run's.
+#[test]
+fn an_edited_or_relabelled_journal_row_is_rerun_not_trusted() {
+    let plan = root().join(PLAN);
+    let plan = plan.to_str().unwrap();
+    let clean = fresh_dir("verify-clean");
+    ok(&["sweep", plan, "--out", clean.to_str().unwrap()]);
+    let (dir, mut rows) = killed_journal("verify-killed");
+    let header: Vec<&str> = rows[1].split(',').collect();
+    let column = |name: &str| header.iter().position(|c| *c == name).expect(name);
+    let (m8, index) = (column("m8_mps2"), column("case_index"));
+    let mut edited: Vec<String> = rows[2].split(',').map(String::from).collect();
+    edited[m8] = "0.123".into();
+    rows[2] = edited.join(",");
+    // Relabelled with a checksum made to match (as a careful forger would): the seed check
+    // catches it.
+    let mut relabelled: Vec<String> = rows[3].split(',').map(String::from).collect();
+    relabelled[index] = "9".into();
+    let mut crc = crc32fast::Hasher::new();
+    for f in &relabelled[..relabelled.len() - 1] {
+        crc.update(f.as_bytes());
+        crc.update(&[0x1f]);
+    }
+    *relabelled.last_mut().unwrap() = format!("{:08x}", crc.finalize());
+    rows[3] = relabelled.join(",");
+    std::fs::write(dir.join("cases.journal.csv"), rows.join("\n") + "\n").unwrap();
     let text = ok(&["sweep", plan, "--out", dir.to_str().unwrap(), "--threads", "1"]);
+    assert!(text.contains("2 journal row(s) failed verification and run again"), "{text}");
+    assert!(text.contains("its checksum does not match its content"), "{text}");
+    assert!(text.contains("case 9: its seed"), "{text}");
+    assert_identical(&[&clean.join("cases.parquet"), &dir.join("cases.parquet")]);
+}
+
+/// A table whose m8 is NaN (edited outside mrsim) is merged with the row flagged in the
+/// summary and left out of the percentiles and box plots, which once panicked on it.
+#[test]
+fn a_non_finite_metric_is_flagged_not_a_panic() {
+    let plan = root().join(PLAN);
+    let dir = fresh_dir("nan-merge");
+    for i in [1, 2] {
+        let shard = format!("{i}/2");
+        ok(&["sweep", plan.to_str().unwrap(), "--shard", &shard, "--out", dir.to_str().unwrap()]);
+    }
+    let part = |i: usize| dir.join(format!("part-{i}-of-2.parquet"));
+    let nan = dir.join("part-nan.parquet");
+    let script = "import sys, pyarrow as pa, pyarrow.parquet as pq\n\
+                  t = pq.read_table(sys.argv[1]); i = t.schema.get_field_index('m8_mps2')\n\
+                  m8 = t.column(i).to_pylist(); m8[0] = float('nan')\n\
+                  t = t.set_column(i, t.schema.field(i), pa.array(m8, pa.float64()))\n\
+                  kv = {k: v for k, v in pq.ParquetFile(sys.argv[1]).metadata.metadata.items() if k.startswith(b'mrsim.')}\n\
+                  pq.write_table(t.replace_schema_metadata(kv), sys.argv[2], compression='none')";
+    run_tool(Command::new(python()).arg("-c").arg(script).arg(part(1)).arg(&nan), "pyarrow");
+    let out_dir = dir.join("merged");
+    let text = ok(&[
+        "sweep",
+        "merge",
+        nan.to_str().unwrap(),
+        part(2).to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
     assert!(text.contains("non-finite m8 or m10"), "{text}");
-    let summary = read_json(&dir.join("summary.json"));
-    let flagged: u64 = summary["groups"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|g| g["non_finite"].as_u64().unwrap())
-        .sum();
+    let summary = read_json(&out_dir.join("summary.json"));
+    let groups = summary["groups"].as_array().unwrap();
+    let flagged: u64 = groups.iter().map(|g| g["non_finite"].as_u64().unwrap()).sum();
     assert_eq!(flagged, 1, "{summary}");
 }
 

@@ -140,7 +140,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         Some((i, n)) => cases.into_iter().filter(|c| c.index % n == i - 1).collect(),
         None => cases,
     };
-    let mut done = previous_rows(&table_path, &journal_path, &origin)?;
+    let mut done = previous_rows(&table_path, &journal_path, &origin, &mine)?;
     let wanted: BTreeSet<u64> = mine.iter().map(|c| c.index as u64).collect();
     done.retain(|r| wanted.contains(&r.case_index));
     let finished: BTreeSet<u64> = done.iter().map(|r| r.case_index).collect();
@@ -226,8 +226,15 @@ fn needs_fmu(cases: &[CaseSpec], a: &SweepArgs) -> Result<Option<TemporaryFmu>> 
     Ok(if wants && a.damper_fmu.is_none() { Some(TemporaryFmu::package()?) } else { None })
 }
 
-/// The rows a previous run of the same plan left: its table and its journal.
-fn previous_rows(table_path: &Path, journal: &Path, origin: &TableOrigin) -> Result<Vec<CaseRow>> {
+/// The rows a previous run of the same plan left: its table and its journal, whose rows are
+/// verified (checksum, and the case's seed against the plan's case of that index, `cases`)
+/// and run again where they fail, with the reason said.
+fn previous_rows(
+    table_path: &Path,
+    journal: &Path,
+    origin: &TableOrigin,
+    cases: &[CaseSpec],
+) -> Result<Vec<CaseRow>> {
     let mut rows = Vec::new();
     if table_path.exists() {
         let (old, old_origin) = table::read_parquet(table_path)?;
@@ -245,9 +252,31 @@ fn previous_rows(table_path: &Path, journal: &Path, origin: &TableOrigin) -> Res
         rows = old;
     }
     let have: BTreeSet<u64> = rows.iter().map(|r| r.case_index).collect();
-    rows.extend(
-        table::read_journal(journal, origin)?.into_iter().filter(|r| !have.contains(&r.case_index)),
-    );
+    let mut read = table::read_journal(journal, origin)?;
+    let seed_of: std::collections::BTreeMap<u64, u64> =
+        cases.iter().map(|c| (c.index as u64, c.seed)).collect();
+    read.rows.retain(|r| match seed_of.get(&r.case_index) {
+        Some(seed) if *seed == r.case_seed => true,
+        Some(seed) => {
+            read.refused.push(format!(
+                "case {}: its seed {} is not the plan's {seed}",
+                r.case_index, r.case_seed
+            ));
+            false
+        }
+        None => {
+            read.refused.push(format!("case {} is not a case of this run", r.case_index));
+            false
+        }
+    });
+    if !read.refused.is_empty() {
+        let shown = read.refused.iter().take(5).cloned().collect::<Vec<_>>().join("; ");
+        say!(
+            "sweep: {} journal row(s) failed verification and run again ({shown})",
+            read.refused.len()
+        );
+    }
+    rows.extend(read.rows.into_iter().filter(|r| !have.contains(&r.case_index)));
     Ok(rows)
 }
 
