@@ -42,17 +42,14 @@
 // the errors; the control law, the configurations, the floor records; the scenario; the plants,
 // the legs and the corner record; the observers; the step loop; the co-simulation builder and
 // the studies; the sweeps and the SSP master.
-pub mod error;
+pub use ::plant::{configurations, control, error, floor_csv, record, scenario};
 
-pub mod configurations;
-pub mod control;
-pub mod floor_csv;
-
-pub mod scenario;
+/// The plants behind one trait: the `plant` crate's [`::plant::engine`].
+pub mod plant {
+    pub use ::plant::engine::*;
+}
 
 pub mod legs;
-pub mod plant;
-pub mod record;
 
 pub mod observers;
 

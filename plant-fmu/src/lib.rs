@@ -3,7 +3,7 @@
 //! beside the leg FMU).
 //!
 //! One instance is one suspension without its dampers' forces: a configuration URDF as the Rapier
-//! scene or the reference plant of chapter 4 (both from [`cosim::plant`]), on a floor synthesized
+//! scene or the reference plant of chapter 4 (both from [`plant::engine`]), on a floor synthesized
 //! as `mrsim disturbance` does. Its inputs are each leg's damper force; its outputs are each leg's
 //! sensor signals — exactly the inputs of the MRDamperLeg FMU — the cabinet pose, the table 5.1
 //! top-corner response and the limit events.

@@ -3,13 +3,13 @@
 
 use crate::parameters::Parameters;
 use crate::variables::{BODY_OUTPUTS, LEG_OUTPUTS, MAX_LEGS, vr};
-use cosim::plant::Plant;
-use cosim::{Scenario, observers::Limits};
 use fmi_export::FmiError;
 use models::leg::LegInputs;
 use models::signals::{FloorRecord, synthesize};
 use models::suspension::limits::Limit;
 use nalgebra::Vector3;
+use plant::engine::Plant;
+use plant::{Scenario, limits::Limits};
 use std::path::{Path, PathBuf};
 
 /// A plant on its floor, and its outputs at the current time.
@@ -38,9 +38,9 @@ fn configuration(spec: &str, resources: Option<&PathBuf>) -> Result<String, FmiE
     if Path::new(spec).is_absolute() {
         return Ok(spec.to_string());
     }
-    let builtin = cosim::configurations::BUILTIN.iter().any(|(n, _)| *n == spec);
+    let builtin = plant::configurations::BUILTIN.iter().any(|(n, _)| *n == spec);
     if !builtin {
-        let names: Vec<&str> = cosim::configurations::BUILTIN.iter().map(|(n, _)| *n).collect();
+        let names: Vec<&str> = plant::configurations::BUILTIN.iter().map(|(n, _)| *n).collect();
         return Err(FmiError::error(format!(
             "config `{spec}` is neither a built-in configuration ({}) nor an absolute URDF path",
             names.join(", ")
@@ -57,7 +57,7 @@ fn configuration(spec: &str, resources: Option<&PathBuf>) -> Result<String, FmiE
 /// The scenario the parameters describe.
 fn scenario(p: &Parameters, resources: Option<&PathBuf>) -> Result<Scenario, FmiError> {
     let spec = configuration(p.string(vr::CONFIG), resources)?;
-    let scenario = cosim::scenario::plant_scenario(
+    let scenario = plant::scenario::plant_scenario(
         &spec,
         p.real(vr::TEMPERATURE),
         p.given_real(vr::MASS),
@@ -95,8 +95,8 @@ fn floor(p: &Parameters, resources: Option<&PathBuf>) -> Result<(FloorRecord, f6
     let (record, duration) = match p.string(vr::FLOOR_RECORD) {
         "" => {
             let name = p.string(vr::FLOOR_KIND);
-            let kind = cosim::sweep::floor(name).ok_or_else(|| {
-                let names = cosim::sweep::FLOORS.map(|(n, _)| n).join(", ");
+            let kind = plant::names::floor(name).ok_or_else(|| {
+                let names = plant::names::FLOORS.map(|(n, _)| n).join(", ");
                 FmiError::error(format!("floor_kind `{name}` is none of {names}"))
             })?;
             let seed = u64::try_from(p.integer(vr::FLOOR_SEED))
@@ -105,7 +105,7 @@ fn floor(p: &Parameters, resources: Option<&PathBuf>) -> Result<(FloorRecord, f6
         }
         file => {
             let path = resource(file, resources, "floor_record")?;
-            let record = cosim::floor_csv::read(&path, dt, None, 0.1)
+            let record = plant::floor_csv::read(&path, dt, None, 0.1)
                 .map_err(|e| FmiError::error(format!("floor_record: {e}")))?;
             let length = record.duration();
             (record, length)
@@ -130,7 +130,7 @@ fn resource(spec: &str, resources: Option<&PathBuf>, what: &str) -> Result<PathB
 impl Simulation {
     /// The plant the parameters describe, at equilibrium at the floor's start.
     pub fn new(p: &Parameters, resources: Option<&PathBuf>) -> Result<Self, FmiError> {
-        let engine = cosim::sweep::engine(p.string(vr::ENGINE)).ok_or_else(|| {
+        let engine = plant::names::engine(p.string(vr::ENGINE)).ok_or_else(|| {
             FmiError::error(format!(
                 "engine `{}` is neither scene nor reference",
                 p.string(vr::ENGINE)
@@ -139,9 +139,9 @@ impl Simulation {
         let scenario = scenario(p, resources)?;
         let (floor, duration_s) = floor(p, resources)?;
         let sus = &scenario.suspension;
-        let corner = cosim::record::top_corner(sus).map_err(|e| FmiError::error(e.to_string()))?;
+        let corner = plant::record::top_corner(sus).map_err(|e| FmiError::error(e.to_string()))?;
         let options = scene::SceneOptions::default();
-        let mut plant = cosim::plant::make_plant(engine, &scenario, options)
+        let mut plant = plant::engine::make_plant(engine, &scenario, options)
             .map_err(|e| FmiError::error(format!("building the {engine:?} plant: {e}")))?;
         plant.start_on(&floor);
         let mut sim = Self {

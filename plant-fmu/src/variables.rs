@@ -174,7 +174,7 @@ fn plant_parameters() -> Vec<Variable> {
 /// The floor's parameters (the delivered Colored floor of 60 s at 1 ms, seed 1).
 fn floor_parameters() -> Vec<Variable> {
     use Causality::Parameter;
-    let floors = cosim::sweep::FLOORS.map(|(n, _)| n).join(", ");
+    let floors = plant::names::FLOORS.map(|(n, _)| n).join(", ");
     vec![
         Variable::real(
             "floor_scale",

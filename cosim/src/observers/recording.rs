@@ -9,8 +9,7 @@ use models::suspension::limits::Event;
 ///
 /// ```no_run
 /// use cosim::observers::Recording;
-/// use cosim::study::Control;
-/// use cosim::{CoSim, Scenario};
+/// use cosim::{CoSim, Control, Scenario};
 /// use models::signals::{DisturbanceKind, synthesize};
 ///
 /// let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), 5.0, 1e-3, 1);
@@ -20,7 +19,7 @@ use models::suspension::limits::Event;
 /// let sim = CoSim::builder(&scenario).floor(&floor).build()?;
 /// sim.run(&mut Recording::new(&mut recorder, 10))?;
 /// recorder.finish("metrics")?;
-/// # Ok::<(), cosim::CoSimError>(())
+/// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub struct Recording<'r> {
     recorder: &'r mut viewer::RunRecorder,
@@ -40,10 +39,15 @@ impl Observer for Recording<'_> {
     }
 
     fn frame(&mut self, frame: &models::frame::Frame) -> Result<()> {
-        Ok(self.recorder.log_frame(frame)?)
+        self.recorder.log_frame(frame).map_err(viewer_error)
     }
 
     fn event(&mut self, event: &Event) -> Result<()> {
-        Ok(self.recorder.log_event(event.time_s, &event.element, &event.kind)?)
+        self.recorder.log_event(event.time_s, &event.element, &event.kind).map_err(viewer_error)
     }
+}
+
+/// A recording failure as the engine's error.
+fn viewer_error(e: viewer::ViewerError) -> crate::CoSimError {
+    crate::CoSimError::Viewer(Box::new(e))
 }

@@ -354,13 +354,12 @@ pub fn run_case(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> R
 /// The tool failing (an FMU that does not load, a file that cannot be read) is no result of the
 /// case: it fails the sweep, and a rerun (or Dask's retry) resumes it.
 fn is_tool_failure(e: &CoSimError) -> bool {
-    match e {
+    matches!(
+        e,
         CoSimError::Fmu(_)
-        | CoSimError::Read { .. }
-        | CoSimError::Options(_)
-        | CoSimError::Observer(_) => true,
-        #[cfg(feature = "viewer")]
-        CoSimError::Viewer(_) => true,
-        _ => false,
-    }
+            | CoSimError::Read { .. }
+            | CoSimError::Options(_)
+            | CoSimError::Observer(_)
+            | CoSimError::Viewer(_)
+    )
 }

@@ -1,9 +1,6 @@
 //! The factors a sweep varies, how a plan spreads each one (a value, levels, a range, a
 //! distribution), and the value a case takes.
 
-use crate::control::Control;
-use crate::plant::Engine;
-use models::signals::DisturbanceKind;
 use statrs::distribution::{ContinuousCDF, Normal};
 
 /// How the cases are drawn from the factors.
@@ -157,41 +154,7 @@ impl FactorName {
     }
 }
 
-/// The control laws by plan name.
-pub const CONTROLS: [(&str, Control); 5] = [
-    ("off", Control::Off),
-    ("on", Control::On),
-    ("skyhook", Control::Skyhook),
-    ("smc", Control::Smc),
-    ("central-skyhook", Control::CentralSkyhook),
-];
-
-/// The built-in floors by plan name (the names of `mrsim disturbance --kind`).
-pub const FLOORS: [(&str, DisturbanceKind); 4] = [
-    ("colored", DisturbanceKind::Colored),
-    ("colored-measured", DisturbanceKind::ColoredMeasured),
-    ("colored-delivered", DisturbanceKind::ColoredDelivered),
-    ("launch", DisturbanceKind::Launch),
-];
-
-/// The control law named `name`.
-pub fn control(name: &str) -> Option<Control> {
-    CONTROLS.iter().find(|c| c.0 == name).map(|c| c.1)
-}
-
-/// The floor named `name`.
-pub fn floor(name: &str) -> Option<DisturbanceKind> {
-    FLOORS.iter().find(|c| c.0 == name).map(|c| c.1)
-}
-
-/// The engine named `name`.
-pub fn engine(name: &str) -> Option<Engine> {
-    match name {
-        "scene" => Some(Engine::Scene),
-        "reference" => Some(Engine::Reference),
-        _ => None,
-    }
-}
+pub use ::plant::names::{CONTROLS, FLOORS, control, engine, floor};
 
 /// How a plan spreads a numeric factor.
 #[derive(Debug, Clone, PartialEq)]

@@ -5,8 +5,6 @@ use models::damper::DataSetError;
 use models::leg::LegError;
 use models::suspension::SuspensionError;
 use scene::SceneError;
-#[cfg(feature = "viewer")]
-use viewer::ViewerError;
 
 /// What can go wrong setting up or running a co-simulation or a study.
 #[derive(Debug, thiserror::Error)]
@@ -52,10 +50,9 @@ pub enum CoSimError {
     /// A centralized control law that cannot be built or evaluated.
     #[error(transparent)]
     Control(#[from] ControlError),
-    /// A recording that cannot be written.
-    #[cfg(feature = "viewer")]
+    /// A recording that cannot be written (the viewer's error; this crate records nothing).
     #[error(transparent)]
-    Viewer(#[from] ViewerError),
+    Viewer(Box<dyn std::error::Error + Send + Sync>),
     /// An FMU that cannot be loaded or serve as a leg, or an FMI call that failed.
     #[error("{0}")]
     Fmu(String),
@@ -87,11 +84,11 @@ pub enum CoSimError {
 pub type Result<T, E = CoSimError> = std::result::Result<T, E>;
 
 /// The error of a configuration without the table 5.1 accelerometer.
-pub(crate) fn no_top_corner() -> CoSimError {
+pub fn no_top_corner() -> CoSimError {
     CoSimError::Configuration("the configuration has no `top_corner` accelerometer".into())
 }
 
 /// The error of a configuration whose mass matrix cannot be inverted.
-pub(crate) fn singular_mass() -> CoSimError {
+pub fn singular_mass() -> CoSimError {
     CoSimError::Configuration("the mass matrix is singular".into())
 }
