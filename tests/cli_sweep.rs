@@ -188,28 +188,19 @@ fn a_killed_sweep_resumed_gives_the_same_table() {
     let plan = plan.to_str().unwrap();
     let clean = fresh_dir("resume-clean");
     ok(&["sweep", plan, "--out", clean.to_str().unwrap()]);
-    let dir = fresh_dir("resume-killed");
-    let journal = dir.join("cases.journal.csv");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_mrsim"))
-        .args(["sweep", plan, "--out", dir.to_str().unwrap(), "--threads", "1"])
-        .spawn()
-        .expect("start mrsim");
-    // Kill it once the journal holds three finished cases (header + 3 lines).
-    let finished_lines = || std::fs::read_to_string(&journal).map_or(0, |t| t.lines().count());
-    while finished_lines() < 4 {
-        assert!(child.try_wait().unwrap().is_none(), "the sweep ended before it could be killed");
-        std::thread::sleep(std::time::Duration::from_millis(5));
-    }
-    child.kill().unwrap();
-    child.wait().unwrap();
+    let (dir, _) = killed_journal("resume-killed");
     assert!(!dir.join("cases.parquet").exists(), "a killed sweep leaves no table");
     let text = ok(&["sweep", plan, "--out", dir.to_str().unwrap(), "--threads", "1"]);
     assert!(text.contains("resuming,"), "{text}");
-    assert!(!journal.exists(), "the journal is removed once the table is written");
+    assert!(
+        !dir.join("cases.journal.csv").exists(),
+        "the journal is removed once the table is written"
+    );
     assert_identical(&[&clean.join("cases.parquet"), &dir.join("cases.parquet")]);
 }
 
-/// The journal of a sweep killed after three cases, its lines (identity, header, rows).
+/// The folder of a sweep of the test plan killed once its journal holds three finished cases
+/// (after its identity line and header), and the journal's lines.
 fn killed_journal(name: &str) -> (PathBuf, Vec<String>) {
     let plan = root().join(PLAN);
     let dir = fresh_dir(name);
