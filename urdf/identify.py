@@ -287,14 +287,6 @@ def identify():
     return report
 
 
-def interior_std(jac, columns):
-    """Each listed column's standard deviation from (J^T J)^-1 over those columns (see
-    identifiability), in units of its bound width."""
-    j = jac[:, columns]
-    cov = np.linalg.pinv(j.T @ j, rcond=1e-12)
-    return [float(np.sqrt(max(cov[i, i], 0.0))) for i in range(len(columns))]
-
-
 def check_data(committed):
     """Check 1 (module doc): the file's parameters, bounds and held values are generate.py's."""
     failures = []
@@ -352,21 +344,14 @@ def check_refit(problem, committed, values, start_offset, x_scale):
     return failures
 
 
-def check_identifiability(model, committed, values):
-    """Check 4: bounds that bind, standard deviations and held parameters as recorded."""
+def check_identifiability(problem, committed, values):
+    """Check 4: bounds that bind and standard deviations as recorded, at the committed point."""
     failures = []
-    ident = committed["identifiability"]
-    free, held = ident["free"], ident["held"]
-    every = Problem(model, free, {n: values[n] for n in held})
-    x = every.scaled(values)
-    _, jac = jacobian(every, x)
-    on_bound = [n for n, xi in zip(every.free, x) if xi < 1e-3 or xi > 1 - 1e-3]
-    if sorted(on_bound) != sorted(ident["on_bound"]):
-        failures.append(f"on their bounds: {sorted(on_bound)}, the file says "
-                        f"{sorted(ident['on_bound'])}")
-    interior = [k for k, n in enumerate(every.free) if n not in on_bound]
-    for k, sd in zip(interior, interior_std(jac, interior)):
-        n = every.free[k]
+    recorded_bound = committed["identifiability"]["on_bound"]
+    on_bound, _, _, std = identifiability(problem, problem.scaled(values))
+    if sorted(on_bound) != sorted(recorded_bound):
+        failures.append(f"on their bounds: {sorted(on_bound)}, the file says {sorted(recorded_bound)}")
+    for n, sd in std.items():
         old = committed["parameters"][n].get("std_of_bound_width")
         if sd > UNDETERMINED_STD:
             failures.append(f"{n}: standard deviation {sd:.4g} of its bound width exceeds "
@@ -388,7 +373,7 @@ def check(path, start_offset, x_scale):
     problem = Problem(model, ident["free"], {n: values[n] for n in ident["held"]})
     failures += check_targets(model, committed, values)
     failures += check_refit(problem, committed, values, start_offset, x_scale)
-    failures += check_identifiability(model, committed, values)
+    failures += check_identifiability(problem, committed, values)
     return failures
 
 

@@ -377,21 +377,15 @@ impl SspArchive {
         let mut links = Vec::with_capacity(self.system.connections.len());
         for c in &self.system.connections {
             let (from, to) = (end(&c.from)?, end(&c.to)?);
+            let wrong = |at: &str, point: &(String, String), kind: &str| {
+                let (a, b, p) = (named(&c.from), named(&c.to), named(point));
+                fmu_error(format!("the connection {a} -> {b} {at} `{p}`, which is not an {kind}"))
+            };
             if !units[from.0].outputs.contains(&from.1) {
-                return Err(fmu_error(format!(
-                    "the connection {} -> {} starts at `{}`, which is not an output",
-                    named(&c.from),
-                    named(&c.to),
-                    named(&c.from)
-                )));
+                return Err(wrong("starts at", &c.from, "output"));
             }
             if !units[to.0].inputs.contains(&to.1) {
-                return Err(fmu_error(format!(
-                    "the connection {} -> {} ends at `{}`, which is not an input",
-                    named(&c.from),
-                    named(&c.to),
-                    named(&c.to)
-                )));
+                return Err(wrong("ends at", &c.to, "input"));
             }
             if !fed.insert(to) {
                 return Err(fmu_error(format!(

@@ -30,9 +30,6 @@ pub struct Simulation {
     body: [f64; BODY_OUTPUTS.len()],
 }
 
-/// The most samples a floor may have, as for every floor (models::signals::MAX_SAMPLES).
-const MAX_FLOOR_SAMPLES: f64 = models::signals::MAX_SAMPLES as f64;
-
 /// The configuration `spec` names: a built-in URDF under `resources/`, or an absolute path.
 fn configuration(spec: &str, resources: Option<&PathBuf>) -> Result<String, FmiError> {
     if Path::new(spec).is_absolute() {
@@ -84,14 +81,10 @@ fn floor(p: &Parameters, resources: Option<&PathBuf>) -> Result<(FloorRecord, f6
             "duration_s = {duration} must be at least 1 s, floor_dt_s = {dt} in (0, 0.05] s and floor_scale = {scale} positive"
         )));
     }
-    // A bound on the floor's memory (nine series of f64): past it an importer's process would
-    // abort on allocation, which no error status could report.
-    if duration / dt > MAX_FLOOR_SAMPLES {
-        return Err(FmiError::error(format!(
-            "duration_s / floor_dt_s = {:.0} samples is more than the {MAX_FLOOR_SAMPLES:.0} a floor may have",
-            duration / dt
-        )));
-    }
+    // The one floor-length check (a bound on the floor's memory): past it an importer's process
+    // would abort on allocation, which no error status could report.
+    models::signals::grid_samples(duration, dt)
+        .map_err(|e| FmiError::error(format!("duration_s and floor_dt_s: {e}")))?;
     let (record, duration) = match p.string(vr::FLOOR_RECORD) {
         "" => {
             let name = p.string(vr::FLOOR_KIND);
