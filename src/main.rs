@@ -15,8 +15,6 @@ mod cli;
 mod config;
 mod floor;
 mod metrics_table;
-mod plot;
-mod sweep_table;
 
 use clap::{CommandFactory, FromArgMatches};
 use std::process::ExitCode;

@@ -8,7 +8,11 @@ pub(crate) mod fmu;
 #[cfg(feature = "fmi-import")]
 pub mod fmu_log;
 #[cfg(feature = "fmi-import")]
+pub mod package;
+#[cfg(feature = "fmi-import")]
 pub use fmu::{DamperFmu, FmuLeg, LegParameters};
+#[cfg(feature = "fmi-import")]
+pub use package::{TemporaryFmu, cross_check};
 
 use crate::error::Result;
 use models::leg::{DamperLeg, LegInputs, LegOutputs};

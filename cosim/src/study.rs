@@ -3,6 +3,10 @@
 //! configuration, payload, damper temperature, control law and floor disturbance; its result is
 //! the metric set of table 5.1 at the cabinet top corner.
 
+mod catalog;
+
+pub use catalog::{CONFIGURATIONS, StudyKind, central_gains_json};
+
 use crate::configurations as config;
 pub use crate::control::Control;
 use crate::error::{CoSimError, Result, no_top_corner, singular_mass};

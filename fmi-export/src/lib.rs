@@ -8,6 +8,7 @@
 //! - [`ffi`]: the C API over any [`Slave`] (the crate's unsafe code), exported under the FMI
 //!   names by [`export_fmi2!`] in the FMU's own cdylib.
 //! - [`error`]: [`FmiError`] and the resource-location URI.
+//! - `package` (feature `package`): the FMU archive written from its contents.
 #![deny(unsafe_code)]
 
 pub mod description;
@@ -16,6 +17,8 @@ pub mod error;
 pub mod ffi;
 pub mod guard;
 pub mod lifecycle;
+#[cfg(feature = "package")]
+pub mod package;
 pub mod slave;
 
 pub use description::{Causality, Interface, Kind, Variable};

@@ -16,6 +16,10 @@
 //! for m̂7). The earlier reading, the band RMS √((1/B)∫_B T df) (1 per axis for a rigid path), is
 //! kept as [`Metrics::m_hat_band_rms`].
 //!
+pub mod table;
+
+pub use table::Metric;
+
 use crate::signals::{Spectrum, WelchOptions, band_rms, welch};
 use crate::suspension::{Mode, ModeKind};
 use serde::{Deserialize, Serialize};

@@ -4,6 +4,10 @@
 //! damping ratio (3.15)–(3.17) are measured on the steady-state cycle, which is detected, not
 //! assumed.
 
+pub mod study;
+
+pub use study::{SeatCase, SeatControl, SeatStudy, SeatStudyError};
+
 use crate::control::{ControlMode, LegController, Skyhook, sensors::LegSignals};
 use crate::damper::{CoilLag, CurrentQuadratic, LumpedDamper, StrokeState};
 use serde::{Deserialize, Serialize};
@@ -11,12 +15,16 @@ use std::f64::consts::PI;
 
 /// The three occupants of 3.4.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum Occupant {
     /// 5th percentile female, 46.5 kg.
+    #[cfg_attr(feature = "clap", value(name = "5th-female"))]
     Female5th,
     /// 50th percentile male, 77.5 kg.
+    #[cfg_attr(feature = "clap", value(name = "50th-male"))]
     Male50th,
     /// 95th percentile male, 96.0 kg.
+    #[cfg_attr(feature = "clap", value(name = "95th-male"))]
     Male95th,
 }
 

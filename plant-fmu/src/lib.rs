@@ -12,6 +12,7 @@
 //! - [`parameters`]: the parameter values of an instance.
 //! - [`simulation`]: the plant on its floor and its outputs.
 //! - [`instance`]: the FMI state machine, a [`fmi_export::Slave`].
+//! - `package` (feature `package`): the archive, `SuspensionPlant.fmu`.
 //!
 //! ```
 //! let xml = suspension_plant::variables::model_description();
@@ -20,6 +21,8 @@
 //! ```
 
 pub mod instance;
+#[cfg(feature = "package")]
+pub mod package;
 pub mod parameters;
 pub mod simulation;
 pub mod variables;

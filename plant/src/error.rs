@@ -67,6 +67,10 @@ pub enum CoSimError {
     /// A floor record (CSV) that cannot be read or written, naming the file, row and column.
     #[error("{0}")]
     Record(String),
+    /// A sweep's result table or journal that cannot be read, written or trusted, naming the
+    /// file.
+    #[error("{0}")]
+    Sweep(String),
     /// The simulation produced a non-finite state.
     #[error("{what} diverged at t = {time_s} s")]
     Diverged {

@@ -40,3 +40,16 @@ pub fn engine(name: &str) -> Option<Engine> {
         _ => None,
     }
 }
+
+/// The plan name of the floor `kind`.
+pub fn floor_name(kind: DisturbanceKind) -> &'static str {
+    FLOORS.iter().find(|c| c.1 == kind).map_or("colored-delivered", |c| c.0)
+}
+
+/// The name of `engine` (`scene`, `reference`).
+pub fn engine_name(engine: Engine) -> &'static str {
+    match engine {
+        Engine::Scene => "scene",
+        Engine::Reference => "reference",
+    }
+}

@@ -3,10 +3,10 @@
 //! shape of table 6.2, with radar plots; the cases run in parallel over the cores.
 
 use crate::cli::disturbance::FloorArgs;
-use crate::cli::fmu::TemporaryFmu;
-use crate::{metrics_table, plot};
+use crate::metrics_table::{self, Metric};
 use anyhow::{Context, Result, ensure};
 use clap::Args;
+use cosim::legs::TemporaryFmu;
 use cosim::plant::Engine;
 use cosim::run::Legs;
 use cosim::study::Control;
@@ -14,6 +14,7 @@ use cosim::{CoSim, Scenario};
 use models::signals::FloorRecord;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
+use viewer::plot;
 
 /// Options of `mrsim compare`.
 #[derive(Debug, Args)]
@@ -122,11 +123,10 @@ fn print_control(a: &CompareArgs, control: Control, rows: &[Row]) -> Result<()> 
         head.push_str(&format!(" {:>10}", r.config));
     }
     say!("{head}");
-    for (k, (name, _)) in metrics_table::NAMES.iter().enumerate() {
-        let unit = if k == 9 { "in" } else { "g" };
-        let mut line = format!("  {name:<5}{unit:<3}");
+    for k in Metric::ALL {
+        let mut line = format!("  {:<5}{:<3}", k.name(), k.units().0);
         for r in &block {
-            line.push_str(&format!(" {:>10.3}", r.outcome.metrics.display()[k]));
+            line.push_str(&format!(" {:>10.3}", r.outcome.metrics.shown(k)));
         }
         say!("{line}");
     }
@@ -136,7 +136,7 @@ fn print_control(a: &CompareArgs, control: Control, rows: &[Row]) -> Result<()> 
     }
     say!("{line}");
     if let Some(base) = &a.radar {
-        let labels: Vec<&str> = metrics_table::NAMES.iter().map(|(n, _)| *n).collect();
+        let labels = metrics_table::names();
         let sets: Vec<(&str, Vec<f64>)> = block
             .iter()
             .map(|r| (r.config.as_str(), r.outcome.metrics.display().to_vec()))
@@ -167,8 +167,8 @@ fn write_results(
                 "config": r.config,
                 "control": r.control,
                 "mode_frequencies_hz": r.outcome.mode_frequencies,
-                "metrics": metrics_table::si(&r.outcome.metrics),
-                "metrics_display": metrics_table::display(&r.outcome.metrics),
+                "metrics": models::metrics::table::si_json(&r.outcome.metrics),
+                "metrics_display": models::metrics::table::display_json(&r.outcome.metrics),
                 "events": r.outcome.events,
                 "wall_time_s": r.wall_s,
             })

@@ -1,7 +1,6 @@
 //! `mrsim damper`: one damper on a test rig (2.3, 5.2.1.2) under the stroke
 //! q(t) = q* + X sin(2π f t), at a constant current or under a control law.
 
-use crate::plot::{self, Series};
 use anyhow::{Context, Result, bail, ensure};
 use clap::{Args, ValueEnum};
 use models::control::{ControlMode, Skyhook, SlidingMode};
@@ -9,6 +8,7 @@ use models::damper::{DamperDataSet, loop_energy};
 use models::rig::{Rig, RigDrive, RigSample, RigStroke};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
+use viewer::plot::{self, Series};
 
 /// Control laws selectable on the rig.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

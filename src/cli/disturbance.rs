@@ -2,7 +2,6 @@
 //! print its RMS and peaks, write it as CSV and plot its PSD against the target.
 
 use crate::floor::{self, RecordUnits};
-use crate::plot::{self, Series};
 use anyhow::{Result, ensure};
 use clap::{Args, ValueEnum};
 use models::signals::{
@@ -10,6 +9,7 @@ use models::signals::{
 };
 use models::units::G;
 use std::path::PathBuf;
+use viewer::plot::{self, Series};
 
 /// The built-in disturbances.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

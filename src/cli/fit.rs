@@ -2,7 +2,6 @@
 //! force/displacement record by constrained least squares (2.22), per cycle and per
 //! (temperature, current), and write a damper data set every command can load.
 
-use crate::plot::{self, Series};
 use anyhow::{Context, Result, bail, ensure};
 use clap::Args;
 use models::damper::identify::{Cycle, Fit, fit_cycles, split_cycles};
@@ -11,6 +10,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use viewer::plot::{self, Series};
 
 /// Options of `mrsim fit`.
 #[derive(Debug, Args)]
@@ -354,7 +354,13 @@ fn plot_loops(
     }
     let series: Vec<Series> =
         labels.iter().zip(points).map(|(l, p)| Series { label: l, points: p }).collect();
-    plot::xy(path, "measured and model force loops (2.16)", "velocity [m/s]", "force [N]", &series)
+    Ok(plot::xy(
+        path,
+        "measured and model force loops (2.16)",
+        "velocity [m/s]",
+        "force [N]",
+        &series,
+    )?)
 }
 
 /// Runs `mrsim fit`.

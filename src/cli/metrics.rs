@@ -1,11 +1,12 @@
 //! `mrsim metrics`: the performance metrics of table 5.1 (and m̂ of 6.4) from a recorded response
 //! at the cabinet top corner, with bands centred on a configuration's modal frequencies.
 
-use crate::{config, floor, metrics_table, plot};
+use crate::{config, floor, metrics_table};
 use anyhow::{Context, Result, bail, ensure};
 use clap::Args;
 use models::metrics::{MetricOptions, ModeFrequencies, compute};
 use std::path::{Path, PathBuf};
+use viewer::plot;
 
 /// Options of `mrsim metrics`.
 #[derive(Debug, Args)]
@@ -167,7 +168,7 @@ pub fn run(a: &MetricsArgs) -> Result<()> {
     }
     if let Some(path) = &a.radar {
         super::ensure_svg(path)?;
-        let labels: Vec<&str> = metrics_table::NAMES.iter().map(|(n, _)| *n).collect();
+        let labels = metrics_table::names();
         plot::radar(
             path,
             "performance metrics (table 5.1)",

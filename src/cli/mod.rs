@@ -1,9 +1,5 @@
 //! Command-line parsing and dispatch.
 
-mod bench;
-mod bench_scaling;
-mod bench_ssp;
-mod bench_sweep;
 mod compare;
 mod damper;
 pub mod disturbance;
@@ -11,7 +7,6 @@ mod fit;
 pub mod fmu;
 mod metrics;
 mod modes;
-mod report;
 mod run;
 pub mod seat;
 pub mod ssp;
@@ -51,10 +46,6 @@ enum Command {
     /// The 6-DOF studies of chapter 6 on the reference model.
     #[command(subcommand)]
     Study(study::Study),
-    /// Speed figures measured side by side: the default experiment as `mrsim run` makes it (with
-    /// its breakdown), FMU steps from Rust and fmpy, the fmpy-driven co-simulation, the seat sweep
-    /// against SciPy and over threads.
-    Bench(bench::BenchArgs),
     /// Package the MR damper + leg controller as an FMI 2.0 Co-Simulation FMU.
     Fmu(fmu::FmuArgs),
     /// The whole suspension as an SSP 1.0 archive: the SuspensionPlant FMU, one MRDamperLeg FMU
@@ -72,9 +63,6 @@ enum Command {
     /// damper scatter, …): one co-simulation per case, parallel, resumable and shardable; the
     /// table as Parquet, its summary as JSON and box plots.
     Sweep(sweep::SweepArgs),
-    /// Regenerate docs/validation.md from the studies: the dissertation's tables beside ours,
-    /// with every difference explained (`--check` compares instead of writing).
-    Report(report::ReportArgs),
 }
 
 /// Runs the parsed command.
@@ -95,9 +83,7 @@ pub fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
         Command::Seat(args) => seat::run(&args),
         Command::Fit(args) => fit::run(&args),
         Command::Study(s) => study::run(&s),
-        Command::Bench(args) => bench::run(&args),
         Command::Compare(args) => compare::run(&args),
-        Command::Report(args) => report::run(&args),
         Command::Sweep(args) => sweep::run(&args),
     }
 }

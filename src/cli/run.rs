@@ -2,10 +2,10 @@
 //! the `fmi` crate) coupled to the plant — with the metrics of table 5.1 as table and JSON.
 
 use crate::cli::disturbance::FloorArgs;
-use crate::cli::fmu::TemporaryFmu;
 use crate::{config, metrics_table};
 use anyhow::{Context, Result, ensure};
 use clap::Args;
+use cosim::legs::TemporaryFmu;
 use cosim::observers::layout;
 use cosim::plant::Engine;
 use cosim::run::{Legs, RunOutcome};
@@ -365,7 +365,7 @@ fn write_partial_json(
     "trajectory": trajectory,
     "mode_frequencies_hz": outcome.mode_frequencies,
     "events": outcome.events,
-    "central_gains": outcome.central_gains.as_ref().map(crate::cli::study::central_gains_json),
+    "central_gains": outcome.central_gains.as_ref().map(cosim::study::central_gains_json),
     "wall_time_s": wall,
     "timings": outcome.timings,
     "sim_time_s": duration,

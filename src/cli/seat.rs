@@ -3,37 +3,11 @@
 //! temperature and friction (figs. 3.9–3.17), in parallel over the cores.
 
 use crate::config;
-use crate::plot::{self, Series};
-use anyhow::{Context, Result, ensure};
+use anyhow::Result;
 use clap::{Args, ValueEnum};
-use models::damper::DamperDataSet;
-use models::seat::{HarmonicResponse, Occupant, SeatModel};
-use rayon::prelude::*;
-use serde::Serialize;
+use models::seat::{Occupant, SeatCase as Case, SeatControl, SeatStudy};
 use std::path::PathBuf;
-
-/// Occupants of 3.4.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum OccupantArg {
-    /// 5th percentile female (46.5 kg).
-    #[value(name = "5th-female")]
-    Female5th,
-    /// 50th percentile male (77.5 kg).
-    #[value(name = "50th-male")]
-    Male50th,
-    /// 95th percentile male (96.0 kg).
-    #[value(name = "95th-male")]
-    Male95th,
-}
-
-/// Control of the seat damper.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum SeatControl {
-    /// Control Off (0 A).
-    Off,
-    /// Skyhook with C_sky for ζ = 1 (3.4.2).
-    Skyhook,
-}
+use viewer::plot::{self, Series};
 
 /// Friction cases (figs. 3.11–3.12).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -54,8 +28,8 @@ cycle RMS acceleration repeating to 1e-3 twice in a row. Sprung mass: 71 % of th
 )]
 pub struct SeatArgs {
     /// Occupants.
-    #[arg(long, value_enum, value_delimiter = ',', default_values_t = [OccupantArg::Female5th, OccupantArg::Male50th, OccupantArg::Male95th])]
-    pub occupants: Vec<OccupantArg>,
+    #[arg(long, value_enum, value_delimiter = ',', default_values_t = [Occupant::Female5th, Occupant::Male50th, Occupant::Male95th])]
+    pub occupants: Vec<Occupant>,
     /// Operating temperatures of the damper [°C].
     #[arg(long, value_delimiter = ',', default_values_t = [0.0, 100.0], value_name = "DEGC,…")]
     pub temperatures: Vec<f64>,
@@ -97,160 +71,22 @@ pub struct SeatArgs {
     pub plot_zeta: Option<PathBuf>,
 }
 
-/// One case of the study, as in the JSON contract.
-#[derive(Debug, Clone, Serialize)]
-pub struct Case {
-    pub(crate) occupant: String,
-    pub(crate) temperature_c: f64,
-    pub(crate) control: String,
-    pub(crate) characterization_c: f64,
-    friction: bool,
-    sprung_mass_kg: f64,
-    skyhook_gain_n_s_per_m: Option<f64>,
-    pub(crate) resonance_hz: f64,
-    pub(crate) peak_transmissibility: f64,
-    pub(crate) steady_state_reached: bool,
-    frequencies_hz: Vec<f64>,
-    transmissibility: Vec<f64>,
-    zeta_eq: Vec<f64>,
-    rms_current_a: Vec<f64>,
-    cycles: Vec<usize>,
-}
-
-impl Case {
-    /// The transmissibility at the study's highest frequency (the isolation far above resonance).
-    pub(crate) fn transmissibility_at_highest_frequency(&self) -> f64 {
-        self.transmissibility.last().copied().unwrap_or(f64::NAN)
-    }
-}
-
-/// The study's cases, computed in parallel; also used by the benchmarks.
-pub fn cases(a: &SeatArgs) -> Result<Vec<Case>> {
-    ensure!(a.freq_min > 0.0 && a.freq_max > a.freq_min, "need 0 < --freq-min < --freq-max");
-    ensure!(a.points >= 2, "--points must be at least 2");
-    ensure!(a.max_cycles >= 3, "--max-cycles must be at least 3");
-    let set = config::dataset(&a.dataset)?;
-    let freqs = frequencies(a);
-    let prepared: Vec<(Case, SeatModel)> = case_specs(a)
-        .into_iter()
-        .map(|spec| prepare_case(&set, &freqs, spec))
-        .collect::<Result<_>>()?;
-    let responses = sweep_responses(a, &prepared, &freqs)?;
-    let mut out = Vec::with_capacity(prepared.len());
-    for (c, (mut case, _)) in prepared.into_iter().enumerate() {
-        let rs = &responses[c * freqs.len()..(c + 1) * freqs.len()];
-        fill_results(&mut case, rs, &freqs, a.max_cycles);
-        out.push(case);
-    }
-    Ok(out)
-}
-
-/// One case of the study: occupant, temperature, control, characterization temperature and
-/// friction.
-type CaseSpec = (OccupantArg, f64, SeatControl, f64, FrictionArg);
-
-/// The sweep's log-spaced frequencies [Hz].
-fn frequencies(a: &SeatArgs) -> Vec<f64> {
-    (0..a.points)
-        .map(|k| a.freq_min * (a.freq_max / a.freq_min).powf(k as f64 / (a.points - 1) as f64))
-        .collect()
-}
-
-/// Every case of the study in table order; Control Off only at the first characterization
-/// temperature, which it does not use.
-fn case_specs(a: &SeatArgs) -> Vec<CaseSpec> {
-    let mut specs = Vec::new();
-    for &o in &a.occupants {
-        for &t in &a.temperatures {
-            for &c in &a.controls {
-                let chars: &[f64] = if c == SeatControl::Skyhook {
-                    &a.characterization
-                } else {
-                    &a.characterization[..1]
-                };
-                for &ch in chars {
-                    for &fr in &a.friction {
-                        specs.push((o, t, c, ch, fr));
-                    }
-                }
-            }
+impl SeatArgs {
+    /// The study these options ask for.
+    pub fn study(&self) -> SeatStudy {
+        SeatStudy {
+            occupants: self.occupants.clone(),
+            temperatures_c: self.temperatures.clone(),
+            controls: self.controls.clone(),
+            characterization_c: self.characterization.clone(),
+            friction: self.friction.iter().map(|f| *f == FrictionArg::On).collect(),
+            freq_min_hz: self.freq_min,
+            freq_max_hz: self.freq_max,
+            points: self.points,
+            max_cycles: self.max_cycles,
+            threads: self.threads,
         }
     }
-    specs
-}
-
-/// The seat model of one case and its row, still without the sweep's results.
-fn prepare_case(
-    set: &DamperDataSet,
-    freqs: &[f64],
-    (o, t, c, ch, fr): CaseSpec,
-) -> Result<(Case, SeatModel)> {
-    let occupant = match o {
-        OccupantArg::Female5th => Occupant::Female5th,
-        OccupantArg::Male50th => Occupant::Male50th,
-        OccupantArg::Male95th => Occupant::Male95th,
-    };
-    let skyhook = c == SeatControl::Skyhook;
-    let model = SeatModel::for_occupant(occupant, set, t, ch, skyhook, fr == FrictionArg::On)?;
-    let (m, gain) = (model.mass_kg, model.skyhook_gain);
-    let case = Case {
-        occupant: occupant.name().into(),
-        temperature_c: t,
-        control: if gain.is_some() { "skyhook".into() } else { "off".into() },
-        characterization_c: ch,
-        friction: model.friction,
-        sprung_mass_kg: m,
-        skyhook_gain_n_s_per_m: gain,
-        resonance_hz: 0.0,
-        peak_transmissibility: 0.0,
-        steady_state_reached: true,
-        frequencies_hz: freqs.to_vec(),
-        transmissibility: vec![],
-        zeta_eq: vec![],
-        rms_current_a: vec![],
-        cycles: vec![],
-    };
-    Ok((case, model))
-}
-
-/// The harmonic response of every case at every frequency (case-major), on `--threads`
-/// workers (default: the global pool).
-fn sweep_responses(
-    a: &SeatArgs,
-    prepared: &[(Case, SeatModel)],
-    freqs: &[f64],
-) -> Result<Vec<HarmonicResponse>> {
-    // Every (case, frequency) pair is independent: spread them all over the pool.
-    let jobs: Vec<(usize, f64)> =
-        (0..prepared.len()).flat_map(|c| freqs.iter().map(move |&f| (c, f))).collect();
-    let run = || -> Vec<HarmonicResponse> {
-        jobs.par_iter().map(|&(c, f)| prepared[c].1.harmonic_response(f, a.max_cycles)).collect()
-    };
-    Ok(match a.threads {
-        Some(n) => rayon::ThreadPoolBuilder::new()
-            .num_threads(n.max(1))
-            .build()
-            .context("cannot start the worker threads")?
-            .install(run),
-        None => run(),
-    })
-}
-
-/// Fills a case's row from its responses `rs` at `freqs`: the curves, whether every frequency
-/// settled within `max_cycles`, and the resonance.
-fn fill_results(case: &mut Case, rs: &[HarmonicResponse], freqs: &[f64], max_cycles: usize) {
-    case.transmissibility = rs.iter().map(|r| r.transmissibility).collect();
-    case.zeta_eq = rs.iter().map(|r| r.zeta_eq).collect();
-    case.rms_current_a = rs.iter().map(|r| r.rms_current_a).collect();
-    case.cycles = rs.iter().map(|r| r.cycles).collect();
-    case.steady_state_reached = rs.iter().all(|r| r.cycles < max_cycles);
-    let (k, peak) = case
-        .transmissibility
-        .iter()
-        .enumerate()
-        .fold((0, 0.0), |b, (k, &v)| if v > b.1 { (k, v) } else { b });
-    case.resonance_hz = freqs[k];
-    case.peak_transmissibility = peak;
 }
 
 fn label(c: &Case) -> String {
@@ -269,7 +105,7 @@ pub fn run(a: &SeatArgs) -> Result<()> {
     for p in [&a.plot_transmissibility, &a.plot_zeta].into_iter().flatten() {
         super::ensure_svg(p)?;
     }
-    let cases = cases(a)?;
+    let cases = a.study().cases(&config::dataset(&a.dataset)?)?;
     say!("1-DOF MR seat suspension (chapter 3), damper `{}`, |w'| = 0.5 m/s", a.dataset);
     say!("  {:<48} {:>14} {:>12}", "case", "resonance [Hz]", "peak Tr");
     for c in &cases {
@@ -306,7 +142,7 @@ pub fn run(a: &SeatArgs) -> Result<()> {
                     points: c.frequencies_hz.iter().copied().zip(pick(c).iter().copied()).collect(),
                 })
                 .collect();
-            plot::log_log(path, title, "frequency [Hz]", y, &series)
+            Ok(plot::log_log(path, title, "frequency [Hz]", y, &series)?)
         };
     if let Some(p) = &a.plot_transmissibility {
         draw(

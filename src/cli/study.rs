@@ -3,12 +3,12 @@
 //! temperature perturbations (tables 6.4–6.6) and the passive baseline (table 6.3).
 
 use crate::cli::disturbance::Kind;
-use crate::{config, metrics_table, plot};
-use anyhow::{Context, Result, ensure};
+use crate::metrics_table::Metric;
+use anyhow::Result;
 use clap::{Args, Subcommand};
-use cosim::study::{self, Case, CaseResult, Control, Settings};
-use rayon::prelude::*;
+use cosim::study::{CaseResult, Settings, StudyKind};
 use std::path::{Path, PathBuf};
+use viewer::plot;
 
 /// The studies.
 #[derive(Debug, Subcommand)]
@@ -46,125 +46,37 @@ pub struct StudyArgs {
     pub radar: Option<PathBuf>,
 }
 
-/// The cases of a study.
-pub fn cases(study: &Study) -> Result<Vec<Case>> {
-    Ok(match study {
-        Study::Configurations(_) => ["pyramid", "vertical", "trapezoid", "vee", "hexapod"]
-            .iter()
-            .map(|c| {
-                let mut case = Case::new(*c, c, Control::Skyhook);
-                // 6.2.3: the Hexapod's forces are scaled by 4/6 against the four-damper layouts.
-                if *c == "hexapod" {
-                    case.force_scale = 4.0 / 6.0;
-                }
-                case
-            })
-            .collect(),
-        Study::Control(_) => vec![
-            Case::new("decentralized Skyhook", "trapezoid", Control::Skyhook),
-            Case::new("centralized Skyhook", "trapezoid", Control::CentralSkyhook),
-        ],
-        Study::Perturbations(_) => {
-            let mut v = Vec::new();
-            for control in [Control::Off, Control::Skyhook] {
-                let name = if control == Control::Off { "Control Off" } else { "Skyhook" };
-                for (label, mass, frac) in [
-                    ("1200 lb, CG 1/3", 544.0, 1.0 / 3.0),
-                    ("600 lb, CG 1/3", 272.0, 1.0 / 3.0),
-                    ("1200 lb, CG 1/2", 544.0, 0.5),
-                ] {
-                    let mut c = Case::new(format!("{name}, {label}"), "trapezoid", control);
-                    let inertia = config::dissertation_inertia(mass, frac)
-                        .expect("the dissertation's variants");
-                    c.payload = Some((mass, frac, inertia));
-                    v.push(c);
-                }
-                for t in [0.0, 100.0] {
-                    let mut c = Case::new(format!("{name}, {t} °C"), "trapezoid", control);
-                    c.temperature_c = t;
-                    v.push(c);
-                }
-            }
-            v
+impl Study {
+    /// The study of the library this subcommand runs.
+    pub fn kind(&self) -> StudyKind {
+        match self {
+            Study::Configurations(_) => StudyKind::Configurations,
+            Study::Control(_) => StudyKind::Control,
+            Study::Perturbations(_) => StudyKind::Perturbations,
+            Study::Baseline(_) => StudyKind::Baseline,
         }
-        Study::Baseline(_) => {
-            // Klembczyk–Mosher (6.2.3, [47]): vertical 3.5 Hz and ζ = 0.22 adapted to this cabinet,
-            // built here on the Trapezoid geometry with linear viscous dampers and stiffer springs.
-            let base = config::suspension("trapezoid", 25.0)?;
-            let m = base.payload.mass_kg;
-            let k_springs: f64 = base
-                .springs
-                .iter()
-                .map(|s| {
-                    s.axial_n_per_m * s.axis[2].powi(2)
-                        + s.lateral_n_per_m * (1.0 - s.axis[2].powi(2))
-                })
-                .sum();
-            let wn = 2.0 * std::f64::consts::PI * 3.5;
-            let scale = m * wn * wn / k_springs;
-            let uz2: f64 = base.dampers.iter().map(|d| d.axis().z.powi(2)).sum();
-            let c = 2.0 * 0.22 * (m * wn * wn * m).sqrt() / uz2;
-            let mut k = Case::new("Klembczyk, Control Off", "trapezoid", Control::Off);
-            k.spring_scale = scale;
-            k.damper_override = Some(study::linear_damper(0.0, c)?);
-            vec![
-                k,
-                Case::new("Trapezoid, Control Off", "trapezoid", Control::Off),
-                Case::new("Trapezoid, Skyhook", "trapezoid", Control::Skyhook),
-                Case::new("Trapezoid, SMC", "trapezoid", Control::Smc),
-            ]
-        }
-    })
-}
+    }
 
-fn args(study: &Study) -> &StudyArgs {
-    match study {
-        Study::Configurations(a)
-        | Study::Control(a)
-        | Study::Perturbations(a)
-        | Study::Baseline(a) => a,
+    fn args(&self) -> &StudyArgs {
+        match self {
+            Study::Configurations(a)
+            | Study::Control(a)
+            | Study::Perturbations(a)
+            | Study::Baseline(a) => a,
+        }
     }
 }
 
-fn name(study: &Study) -> &'static str {
-    match study {
-        Study::Configurations(_) => "configurations",
-        Study::Control(_) => "control",
-        Study::Perturbations(_) => "perturbations",
-        Study::Baseline(_) => "baseline",
+impl StudyArgs {
+    /// The settings these options give.
+    pub fn settings(&self) -> Settings {
+        Settings {
+            duration_s: self.duration,
+            dt: self.dt,
+            seed: self.seed,
+            disturbance: self.disturbance.model(),
+        }
     }
-}
-
-/// Runs every case of `study` (in parallel) and returns the results.
-pub fn results(study: &Study) -> Result<(Settings, Vec<CaseResult>)> {
-    let a = args(study);
-    ensure!(a.duration.is_finite() && a.duration >= 5.0, "--duration must be at least 5 s");
-    ensure!(a.dt > 0.0 && a.dt <= 5e-3, "--dt must be positive and at most 5 ms");
-    let settings = Settings {
-        duration_s: a.duration,
-        dt: a.dt,
-        seed: a.seed,
-        disturbance: a.disturbance.model(),
-    };
-    let floor = study::floor(&settings);
-    let cases = cases(study)?;
-    let results = cases
-        .par_iter()
-        .map(|c| study::run_case(c, &settings, &floor).with_context(|| c.label.clone()))
-        .collect::<Result<Vec<_>>>()?;
-    Ok((settings, results))
-}
-
-/// The centralized Skyhook gain diagonal (4.111) as JSON, each key naming its unit.
-pub fn central_gains_json(g: &[f64; 6]) -> serde_json::Value {
-    serde_json::json!({
-        "x_n_s_per_m": g[0],
-        "y_n_s_per_m": g[1],
-        "z_n_s_per_m": g[2],
-        "phi_n_m_s_per_rad": g[3],
-        "theta_n_m_s_per_rad": g[4],
-        "psi_n_m_s_per_rad": g[5],
-    })
 }
 
 /// The metric rows of the table and radar plot: m1…m7 as m̂ and m8…m10 for the perturbation
@@ -179,21 +91,14 @@ fn metric_rows(results: &[CaseResult], hats: bool) -> Vec<(String, Vec<f64>)> {
                 )
             })
             .collect();
-        v.extend((7..10).map(|k| {
-            (
-                metrics_table::NAMES[k].0.to_string(),
-                results.iter().map(|r| r.metrics.display()[k]).collect(),
-            )
+        v.extend(Metric::ALL[7..].iter().map(|&k| {
+            (k.name().to_string(), results.iter().map(|r| r.metrics.shown(k)).collect())
         }));
         v
     } else {
-        (0..10)
-            .map(|k| {
-                (
-                    metrics_table::NAMES[k].0.to_string(),
-                    results.iter().map(|r| r.metrics.display()[k]).collect(),
-                )
-            })
+        Metric::ALL
+            .iter()
+            .map(|&k| (k.name().to_string(), results.iter().map(|r| r.metrics.shown(k)).collect()))
             .collect()
     }
 }
@@ -247,37 +152,27 @@ fn print_rows(results: &[CaseResult], rows: &[(String, Vec<f64>)], width: usize)
 /// Writes the study's settings and every case's metrics as JSON to `path`.
 fn write_results(
     path: &Path,
-    study: &Study,
+    kind: StudyKind,
     settings: &Settings,
     results: &[CaseResult],
 ) -> Result<()> {
-    let cases: Vec<serde_json::Value> = results
-        .iter()
-        .map(|r| {
-            let case = serde_json::json!({
-                "label": r.label,
-                "mode_frequencies_hz": r.mode_frequencies_hz,
-                "effectiveness_mean": r.effectiveness_mean,
-                "central_gains": r.central_gains.as_ref().map(central_gains_json),
-            });
-            metrics_table::with_metrics(case, &r.metrics)
-        })
-        .collect();
-    let v = serde_json::json!({"study": name(study), "engine": "reference", "settings": settings, "cases": cases});
+    let cases: Vec<serde_json::Value> = results.iter().map(CaseResult::to_json).collect();
+    let v = serde_json::json!({"study": kind.name(), "engine": "reference", "settings": settings, "cases": cases});
     super::write_json(path, &v)
 }
 
 /// Runs `mrsim study …`.
 pub fn run(study: &Study) -> Result<()> {
-    let a = args(study);
+    let (a, kind) = (study.args(), study.kind());
     if let Some(p) = &a.radar {
         super::ensure_svg(p)?;
     }
-    let (settings, results) = results(study)?;
-    let hats = matches!(study, Study::Perturbations(_));
+    let settings = a.settings();
+    let results = kind.run(&settings)?;
+    let hats = kind.compares_shifted_modes();
     say!(
         "study `{}` on the reference model: {} disturbance, {} s at {} s steps, seed {}",
-        name(study),
+        kind.name(),
         a.disturbance.model().spectrum().name,
         settings.duration_s,
         settings.dt,
@@ -288,7 +183,7 @@ pub fn run(study: &Study) -> Result<()> {
     let rows = metric_rows(&results, hats);
     print_rows(&results, &rows, width);
     if let Some(path) = &a.json {
-        write_results(path, study, &settings, &results)?;
+        write_results(path, kind, &settings, &results)?;
     }
     if let Some(path) = &a.radar {
         let labels: Vec<&str> = rows.iter().map(|(l, _)| l.as_str()).collect();
@@ -297,7 +192,7 @@ pub fn run(study: &Study) -> Result<()> {
             .enumerate()
             .map(|(i, r)| (r.label.as_str(), rows.iter().map(|(_, v)| v[i]).collect()))
             .collect();
-        plot::radar(path, &format!("study: {}", name(study)), &labels, &sets)?;
+        plot::radar(path, &format!("study: {}", kind.name()), &labels, &sets)?;
     }
     Ok(())
 }

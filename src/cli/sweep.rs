@@ -2,11 +2,13 @@
 //! the library engine (`cosim::sweep`), parallel over the cores, resumable, shardable; the
 //! result table as Parquet, its summary as JSON and box plots.
 
-use crate::cli::fmu::TemporaryFmu;
-use crate::sweep_table::{self as table, Journal, TableOrigin};
-use anyhow::{Context, Result, bail, ensure};
+use anyhow::{Context, Result, ensure};
 use clap::{Args, Subcommand};
-use cosim::sweep::{CaseResources, CaseRow, CaseSpec, FactorName, Plan, Value};
+use cosim::legs::TemporaryFmu;
+use cosim::sweep::{
+    CaseResources, CaseRow, CaseSpec, FactorName, FloorRecords, Journal, Plan, TableOrigin, Value,
+    merge_parts, previous_rows, row_json, write_parquet,
+};
 use std::collections::BTreeSet;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -93,21 +95,13 @@ fn parse_shard(s: &str) -> Result<(usize, usize), String> {
     Ok((i, n))
 }
 
-/// Reads and checks a plan file; errors name the file and line.
-pub fn load_plan(path: &Path) -> Result<Plan> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read the plan {}", path.display()))?;
-    Plan::parse(&text, &cosim::sweep::configuration_facts)
-        .map_err(|e| anyhow::anyhow!("{}:{}: {}", path.display(), e.line, e.message))
-}
-
 /// Runs `mrsim sweep`.
 pub fn run(a: &SweepArgs) -> Result<()> {
     if let Some(SweepCommand::Merge(m)) = &a.command {
         return merge(m);
     }
     let plan_path = a.plan.as_ref().expect("clap requires the plan");
-    let plan = load_plan(plan_path)?;
+    let plan = Plan::load(plan_path)?;
     let cases = plan.cases();
     ensure!(!cases.is_empty(), "{}: the plan has no cases", plan_path.display());
     let records = FloorRecords::load(&cases)?;
@@ -140,7 +134,15 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         Some((i, n)) => cases.into_iter().filter(|c| c.index % n == i - 1).collect(),
         None => cases,
     };
-    let mut done = previous_rows(&table_path, &journal_path, &origin, &mine)?;
+    let previous = previous_rows(&table_path, &journal_path, &origin, &mine)?;
+    if !previous.refused.is_empty() {
+        let shown = previous.refused.iter().take(5).cloned().collect::<Vec<_>>().join("; ");
+        say!(
+            "sweep: {} journal row(s) failed verification and run again ({shown})",
+            previous.refused.len()
+        );
+    }
+    let mut done = previous.rows;
     let wanted: BTreeSet<u64> = mine.iter().map(|c| c.index as u64).collect();
     done.retain(|r| wanted.contains(&r.case_index));
     let finished: BTreeSet<u64> = done.iter().map(|r| r.case_index).collect();
@@ -153,7 +155,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     let fresh = run_journaled(&plan, &todo, legs, a.threads, &journal_path, &origin)?;
     done.extend(fresh);
     done.sort_by_key(|r| r.case_index);
-    table::write_parquet(&table_path, &done, &origin)?;
+    write_parquet(&table_path, &done, &origin)?;
     std::fs::remove_file(&journal_path)
         .with_context(|| format!("cannot remove {}", journal_path.display()))?;
     let wall = start.elapsed().as_secs_f64();
@@ -182,102 +184,10 @@ fn print_check(plan_path: &Path, plan: &Plan, cases: usize) -> Result<()> {
     Ok(())
 }
 
-/// The measured floor records the plan names, read once per record and sample period before
-/// any case runs (a malformed file fails the sweep before it starts).
-struct FloorRecords {
-    records: std::collections::HashMap<(PathBuf, u64), models::signals::FloorRecord>,
-}
-
-impl FloorRecords {
-    fn load(cases: &[CaseSpec]) -> Result<Self> {
-        let mut records = std::collections::HashMap::new();
-        for c in cases {
-            let (Value::Text(path), Value::Number(dt)) =
-                (c.value(FactorName::FloorRecord), c.value(FactorName::DtS))
-            else {
-                continue;
-            };
-            let key = (PathBuf::from(path), dt.to_bits());
-            if path.is_empty() || records.contains_key(&key) {
-                continue;
-            }
-            let record = crate::floor::read(&key.0, *dt, None, 0.1)
-                .with_context(|| format!("floor_record {path}"))?;
-            records.insert(key, record);
-        }
-        Ok(Self { records })
-    }
-
-    fn get(
-        &self,
-        path: &Path,
-        dt: f64,
-    ) -> std::result::Result<models::signals::FloorRecord, String> {
-        self.records
-            .get(&(path.to_path_buf(), dt.to_bits()))
-            .cloned()
-            .ok_or_else(|| format!("floor record {} at {dt} s was not read", path.display()))
-    }
-}
-
 /// Packages our leg FMU when a case asks for FMU legs and no other FMU is given.
 fn needs_fmu(cases: &[CaseSpec], a: &SweepArgs) -> Result<Option<TemporaryFmu>> {
     let wants = cases.iter().any(|c| *c.value(FactorName::Legs) == Value::Text("fmu".into()));
     Ok(if wants && a.damper_fmu.is_none() { Some(TemporaryFmu::package()?) } else { None })
-}
-
-/// The rows a previous run of the same plan left: its table and its journal, whose rows are
-/// verified (checksum, and the case's seed against the plan's case of that index, `cases`)
-/// and run again where they fail, with the reason said.
-fn previous_rows(
-    table_path: &Path,
-    journal: &Path,
-    origin: &TableOrigin,
-    cases: &[CaseSpec],
-) -> Result<Vec<CaseRow>> {
-    let mut rows = Vec::new();
-    if table_path.exists() {
-        let (old, old_origin) = table::read_parquet(table_path)?;
-        if old_origin.plan != origin.plan || old_origin.shard != origin.shard {
-            bail!(
-                "{} holds the results of another plan or shard (plan {} shard {}, this run plan {} shard {}): \
-                 remove it or give another --out",
-                table_path.display(),
-                old_origin.plan,
-                old_origin.shard,
-                origin.plan,
-                origin.shard
-            );
-        }
-        rows = old;
-    }
-    let have: BTreeSet<u64> = rows.iter().map(|r| r.case_index).collect();
-    let mut read = table::read_journal(journal, origin)?;
-    let seed_of: std::collections::BTreeMap<u64, u64> =
-        cases.iter().map(|c| (c.index as u64, c.seed)).collect();
-    read.rows.retain(|r| match seed_of.get(&r.case_index) {
-        Some(seed) if *seed == r.case_seed => true,
-        Some(seed) => {
-            read.refused.push(format!(
-                "case {}: its seed {} is not the plan's {seed}",
-                r.case_index, r.case_seed
-            ));
-            false
-        }
-        None => {
-            read.refused.push(format!("case {} is not a case of this run", r.case_index));
-            false
-        }
-    });
-    if !read.refused.is_empty() {
-        let shown = read.refused.iter().take(5).cloned().collect::<Vec<_>>().join("; ");
-        say!(
-            "sweep: {} journal row(s) failed verification and run again ({shown})",
-            read.refused.len()
-        );
-    }
-    rows.extend(read.rows.into_iter().filter(|r| !have.contains(&r.case_index)));
-    Ok(rows)
 }
 
 /// Runs `todo` in parallel, appending each finished row to the journal at `path`, under a
@@ -300,7 +210,7 @@ fn run_journaled(
     } else {
         indicatif::ProgressBar::hidden()
     };
-    let failure: Mutex<Option<anyhow::Error>> = Mutex::new(None);
+    let failure: Mutex<Option<cosim::CoSimError>> = Mutex::new(None);
     let finished = |row: CaseRow| -> cosim::Result<()> {
         let mut j = journal.lock().expect("no thread panics holding the journal");
         if let Err(e) = j.append(&row) {
@@ -314,7 +224,7 @@ fn run_journaled(
     let outcome = cosim::sweep::run_cases(plan, todo, legs, threads, &finished);
     bar.finish_and_clear();
     if let Some(e) = failure.into_inner().expect("not poisoned") {
-        return Err(e);
+        return Err(e.into());
     }
     outcome.context("sweep")?;
     Ok(rows.into_inner().expect("not poisoned"))
@@ -415,69 +325,14 @@ fn run_one(
     Ok(())
 }
 
-/// A row as a JSON object keyed by the table's column names (NaN as null).
-pub fn row_json(row: &CaseRow) -> serde_json::Value {
-    use cosim::sweep::Cell;
-    let mut m = serde_json::Map::new();
-    for ((name, _), cell) in CaseRow::columns().into_iter().zip(row.cells()) {
-        let v = match cell {
-            Cell::U64(v) => serde_json::json!(v),
-            Cell::F64(v) => serde_json::json!(v),
-            Cell::Text(s) => serde_json::json!(s),
-            Cell::Bool(b) => serde_json::json!(b),
-        };
-        m.insert(name, v);
-    }
-    serde_json::Value::Object(m)
-}
-
 /// `mrsim sweep merge`: joins part files, refusing parts of different plans, duplicates and
 /// gaps.
 fn merge(m: &MergeArgs) -> Result<()> {
-    let mut rows: Vec<CaseRow> = Vec::new();
-    let mut origin: Option<TableOrigin> = None;
-    for p in &m.parts {
-        let (part, o) = table::read_parquet(p)?;
-        if let Some(first) = &origin {
-            ensure!(
-                first.plan == o.plan && first.plan_cases == o.plan_cases,
-                "{} belongs to another plan (fingerprint {}) than {} (fingerprint {})",
-                p.display(),
-                o.plan,
-                m.parts[0].display(),
-                first.plan
-            );
-        }
-        origin.get_or_insert(o);
-        rows.extend(part);
-    }
-    let origin = origin.expect("clap requires a part");
-    // The summary and plots follow case order, whatever the order of the parts.
-    rows.sort_by_key(|r| r.case_index);
-    let mut seen = BTreeSet::new();
-    for r in &rows {
-        ensure!(
-            r.case_index < origin.plan_cases as u64,
-            "case {} is outside the plan, whose cases are 0 to {}",
-            r.case_index,
-            origin.plan_cases.saturating_sub(1)
-        );
-        ensure!(seen.insert(r.case_index), "case {} appears in more than one part", r.case_index);
-    }
-    let missing: Vec<usize> =
-        (0..origin.plan_cases).filter(|i| !seen.contains(&(*i as u64))).collect();
-    ensure!(
-        missing.is_empty(),
-        "{} of the plan's {} cases are missing from the parts (first: {:?})",
-        missing.len(),
-        origin.plan_cases,
-        &missing[..missing.len().min(10)]
-    );
+    let (rows, origin) = merge_parts(&m.parts)?;
     std::fs::create_dir_all(&m.out)
         .with_context(|| format!("cannot create {}", m.out.display()))?;
-    let origin = TableOrigin { shard: "all".into(), ..origin };
     let path = m.out.join("cases.parquet");
-    table::write_parquet(&path, &rows, &origin)?;
+    write_parquet(&path, &rows, &origin)?;
     say!("sweep merge: {} parts, {} cases → {}", m.parts.len(), rows.len(), path.display());
     write_summary(&m.out, &rows, &origin)
 }
@@ -530,11 +385,26 @@ fn write_summary(out: &Path, rows: &[CaseRow], origin: &TableOrigin) -> Result<(
         "groups": groups,
     });
     super::write_json(&out.join("summary.json"), &summary)?;
-    crate::plot::boxplots(&out.join("boxplots.svg"), rows, &groups)?;
+    boxplots(&out.join("boxplots.svg"), rows, &groups)?;
     say!(
         "  summary: {}, box plots: {}",
         out.join("summary.json").display(),
         out.join("boxplots.svg").display()
     );
     Ok(())
+}
+
+/// Box plots of m8 [g] above and m10 [in] below, one box per control law and configuration.
+fn boxplots(path: &Path, rows: &[CaseRow], groups: &[cosim::sweep::GroupSummary]) -> Result<()> {
+    let labels: Vec<String> =
+        groups.iter().map(|g| format!("{} {}", g.control, g.config)).collect();
+    let panel = |caption, column, unit| viewer::plot::BoxPanel {
+        caption,
+        sets: groups.iter().map(|g| g.finite_values(rows, column, unit)).collect(),
+    };
+    let panels = [
+        panel("m8, overall RMS [g]", 7, models::units::G),
+        panel("m10, peak relative displacement [in]", 9, models::units::INCH_M),
+    ];
+    Ok(viewer::plot::boxplots(path, &labels, &panels)?)
 }

@@ -29,6 +29,7 @@
 mod blueprint;
 mod color;
 mod modes;
+pub mod plot;
 mod run;
 mod spectra;
 

@@ -19,8 +19,11 @@
 mod case;
 mod design;
 mod factor;
+mod journal;
 mod plan;
+mod resume;
 mod summary;
+mod table;
 
 pub use case::{
     CaseResources, CaseRow, Cell, ColumnType, FloorReader, METRIC_COLUMNS, prepare_row, run_case,
@@ -30,8 +33,11 @@ pub use factor::{
     CONTROLS, FLOORS, Factor, FactorName, NumberSpread, SeedSpread, Spread, Value, control, engine,
     floor,
 };
+pub use journal::{Journal, JournalRows, read_journal};
 pub use plan::{ConfigurationFacts, Design, Plan, PlanError, SCATTER_NAMES};
+pub use resume::{FloorRecords, PreviousRows, merge_parts, previous_rows, row_json};
 pub use summary::{GroupSummary, Percentiles, quantile, summarize};
+pub use table::{CASES_KEY, PLAN_KEY, SHARD_KEY, TableOrigin, read_parquet, write_parquet};
 
 use crate::error::Result;
 use rayon::prelude::*;
@@ -67,4 +73,40 @@ pub fn run_cases(
         crate::error::CoSimError::Options(format!("cannot start {threads} threads: {e}"))
     })?;
     pool.install(|| cases.par_iter().try_for_each(|c| finished(run_case(plan, c, legs)?)))
+}
+
+impl Plan {
+    /// Reads and checks the plan file at `path` against the built-in and URDF configurations it
+    /// names; an error names the file and line.
+    pub fn load(path: &std::path::Path) -> crate::Result<Plan> {
+        let text = std::fs::read_to_string(path).map_err(|source| crate::CoSimError::Read {
+            path: format!("the plan {}", path.display()),
+            source,
+        })?;
+        Plan::parse(&text, &configuration_facts).map_err(|e| {
+            crate::CoSimError::Options(format!("{}:{}: {}", path.display(), e.line, e.message))
+        })
+    }
+}
+
+/// A sweep's table or journal error with its message.
+fn sweep_error(message: String) -> crate::CoSimError {
+    crate::CoSimError::Sweep(message)
+}
+
+/// What failed, before why, for the errors of the table and the journal (as `anyhow`'s
+/// context prints them).
+trait Context<T> {
+    fn context(self, what: &str) -> Result<T>;
+    fn with_context(self, what: impl FnOnce() -> String) -> Result<T>;
+}
+
+impl<T, E: std::fmt::Display> Context<T> for std::result::Result<T, E> {
+    fn context(self, what: &str) -> Result<T> {
+        self.map_err(|e| sweep_error(format!("{what}: {e}")))
+    }
+
+    fn with_context(self, what: impl FnOnce() -> String) -> Result<T> {
+        self.map_err(|e| sweep_error(format!("{}: {e}", what())))
+    }
 }

@@ -106,3 +106,17 @@ fn group(rows: &[CaseRow], control: String, config: String, members: Vec<usize>)
         rows: members,
     }
 }
+
+impl GroupSummary {
+    /// The finite values of metric column `column` (m1 is 0) over the group's cases that ran,
+    /// each divided by `unit`: what a box plot of the group draws.
+    pub fn finite_values(&self, rows: &[CaseRow], column: usize, unit: f64) -> Vec<f64> {
+        self.rows
+            .iter()
+            .map(|&i| &rows[i])
+            .filter(|r| r.error.is_empty())
+            .map(|r| r.metrics[column] / unit)
+            .filter(|v| v.is_finite())
+            .collect()
+    }
+}

@@ -1,10 +1,14 @@
-//! `mrsim bench`: speed measured side by side in one run — the FMU step from Rust (through the
+//! `xtask bench`: speed measured side by side in one run — the FMU step from Rust (through the
 //! `fmi` crate) and from fmpy's Python master, the in-process leg, the seat sweep against a SciPy
 //! `solve_ivp` implementation of the same model and its scaling from 1 to 2 threads, and the
 //! reference model's real-time factor. Figures, not assertions: the machine is shared and noisy,
 //! so ratios measured in the same run are what to compare.
 
-use crate::cli::seat::{self, FrictionArg, OccupantArg, SeatArgs, SeatControl};
+use models::seat::{Occupant, SeatStudy};
+mod scaling;
+mod ssp;
+mod sweep;
+
 use anyhow::{Context, Result, ensure};
 use clap::Args;
 use cosim::legs::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
@@ -18,7 +22,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Instant;
 
-/// Options of `mrsim bench`.
+/// Options of `xtask bench`.
 #[derive(Debug, Args)]
 #[command(
     after_help = "Example:\n  ./scripts/bench        (installs SciPy, fmpy and Drake into .venv, then runs\n                          `mrsim bench --json out/bench.json --scaling-svg out/bench_scaling.svg`)\n\n\
@@ -79,32 +83,36 @@ fn python_figure(python: &Path, args: &[&std::ffi::OsStr], what: &str) -> Result
         .with_context(|| format!("{what}: no figure in its output:\n{text}"))
 }
 
-fn seat_args(threads: usize) -> SeatArgs {
-    SeatArgs {
-        occupants: vec![OccupantArg::Male50th],
-        temperatures: vec![0.0, 100.0],
-        controls: vec![SeatControl::Off, SeatControl::Skyhook],
-        characterization: vec![50.0],
-        friction: vec![FrictionArg::On],
-        dataset: "efv".into(),
-        freq_min: 0.5,
-        freq_max: 15.0,
+/// The seat sweep timed: the 50th male at 0 and 100 °C, Off and Skyhook, 30 frequencies.
+fn seat_study(threads: usize) -> SeatStudy {
+    SeatStudy {
+        occupants: vec![Occupant::Male50th],
         points: 30,
-        max_cycles: 400,
         threads: Some(threads),
-        json: None,
-        plot_transmissibility: None,
-        plot_zeta: None,
+        ..SeatStudy::default()
     }
 }
 
-/// Runs `mrsim bench`.
+/// The `mrsim` binary of the same build, next to this one: the figures of the user's commands
+/// are timed on it.
+fn mrsim_exe() -> Result<PathBuf> {
+    let exe = std::env::current_exe().context("cannot locate the xtask executable")?;
+    let mrsim = exe.with_file_name("mrsim");
+    ensure!(
+        mrsim.exists(),
+        "{} is missing: build the workspace first (`cargo build --workspace`)",
+        mrsim.display()
+    );
+    Ok(mrsim)
+}
+
+/// Runs `xtask bench`.
 pub fn run(a: &BenchArgs) -> Result<()> {
     ensure!(a.steps >= 1000, "--steps must be at least 1000");
     let python = python_path(a);
     // The archive `mrsim run` packages for itself; its folder (removed on drop, also when a
     // figure fails) takes the benchmark's other scratch files.
-    let packaged = crate::cli::fmu::TemporaryFmu::package()?;
+    let packaged = cosim::legs::TemporaryFmu::package()?;
     let (dir, fmu_path) = (packaged.dir(), &packaged.path);
     // The importer stays loaded while the later benchmarks run.
     let fmu = DamperFmu::load(fmu_path)?;
@@ -117,12 +125,16 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let fmpy_s_per_s = time_fmpy_cosim(&python, &experiment, fmu_path, dir)?;
     let reference_rtf = time_reference_model(&experiment)?;
     let drake_step_s = time_drake_scene(&python, &experiment)?;
-    let scaling = super::bench_scaling::measure(&python, dir)?;
-    let sweep = super::bench_sweep::measure(&python, dir)?;
-    let ssp = super::bench_ssp::measure(&python, dir)?;
+    let scaling = scaling::measure(&python, dir)?;
+    let sweep = sweep::measure(&python, dir)?;
+    let ssp = ssp::measure(&python, dir)?;
     if let Some(path) = &a.scaling_svg {
-        super::ensure_svg(path)?;
-        super::bench_scaling::plot(&scaling, path)?;
+        anyhow::ensure!(
+            path.extension().is_some_and(|e| e == "svg"),
+            "plots are written as SVG: {} must end in .svg",
+            path.display()
+        );
+        scaling::plot(&scaling, path)?;
     }
     let figures = Figures {
         step,
@@ -140,7 +152,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let json = figures.json();
     figures.print();
     if let Some(path) = &a.json {
-        super::write_json(path, &json)?;
+        crate::write_json(path, &json)?;
     }
     Ok(())
 }
@@ -202,11 +214,12 @@ fn time_seat_sweep() -> Result<SeatSweepFigures> {
     let mut seat_rate = [0.0; 2];
     let mut per_case_frequency_s = 0.0;
     for (k, threads) in [1usize, 2].iter().enumerate() {
-        let args = seat_args(*threads);
+        let study = seat_study(*threads);
+        let efv = cosim::configurations::dataset("efv")?;
         let start = Instant::now();
-        let cases = seat::cases(&args)?;
+        let cases = study.cases(&efv)?;
         let secs = start.elapsed().as_secs_f64();
-        let n = (cases.len() * args.points) as f64;
+        let n = (cases.len() * study.points) as f64;
         seat_rate[k] = n / secs;
         if k == 0 {
             per_case_frequency_s = secs / n;
@@ -332,7 +345,7 @@ fn time_scene_cosim(e: &Experiment, fmu_path: &Path, dir: &Path) -> Result<Scene
         let sim = e.cosim(legs, cosim::plant::Engine::Scene)?;
         let outcome = sim.run(&mut Recording::new(&mut recorder, 10))?;
         let finish = Instant::now();
-        recorder.finish(&crate::metrics_table::markdown(&outcome.metrics, &outcome.events))?;
+        recorder.finish(&models::metrics::table::markdown(&outcome.metrics, &outcome.events))?;
         let finish_s = finish.elapsed().as_secs_f64();
         let total = start.elapsed().as_secs_f64();
         scene_rtf[k] = 60.0 / total;
@@ -392,7 +405,7 @@ fn time_reference_model(e: &Experiment) -> Result<f64> {
     Ok(60.0 / start.elapsed().as_secs_f64())
 }
 
-/// Every figure of one `mrsim bench` run.
+/// Every figure of one `xtask bench` run.
 struct Figures {
     step: StepFigures,
     seat_sweep: SeatSweepFigures,
@@ -404,11 +417,11 @@ struct Figures {
     /// Drake's seconds per step on the same URDF at the same step.
     drake_step_s: f64,
     /// The cost against the number of legs.
-    scaling: super::bench_scaling::Scaling,
+    scaling: scaling::Scaling,
     /// Sweep throughput, local and on Dask.
-    sweep: super::bench_sweep::SweepFigures,
+    sweep: sweep::SweepFigures,
     /// The SSP archive in libcosim, FMPy and our master against `mrsim run`.
-    ssp: super::bench_ssp::SspFigures,
+    ssp: ssp::SspFigures,
 }
 
 impl Figures {
@@ -469,7 +482,7 @@ impl Figures {
             (self.reference_rtf, self.cosim_rtf, self.fmpy_s_per_s);
         let SceneFigures { rtf: scene_rtf, timings: tm, finish_s, total_s: scene_total_s } =
             self.scene;
-        say!("mrsim bench (ratios measured side by side in this run)");
+        say!("xtask bench (ratios measured side by side in this run)");
         say!("  FMU step cycle from Rust (fmi crate)   {fmu_ns:>12.0} ns");
         say!(
             "  same leg in process                    {in_process_ns:>12.0} ns   (FMU/in-process {:.2}×)",

@@ -1,8 +1,24 @@
-//! Line plots written as SVG with plotters.
+//! Static plots of results written as SVG with plotters: curves, log-log spectra, radar plots
+//! of the metric sets and box plots of a sweep.
 
-use anyhow::{Result, anyhow};
 use plotters::prelude::*;
 use std::path::Path;
+
+/// A plot that could not be drawn.
+#[derive(Debug, thiserror::Error)]
+#[error("cannot draw {path}: {message}")]
+pub struct PlotError {
+    /// The SVG file.
+    pub path: String,
+    /// What the drawing backend said.
+    pub message: String,
+}
+
+type Result<T> = std::result::Result<T, PlotError>;
+
+fn plot_error(path: &Path, e: &dyn std::fmt::Display) -> PlotError {
+    PlotError { path: path.display().to_string(), message: e.to_string() }
+}
 
 /// One named curve of (x, y) points.
 pub struct Series<'a> {
@@ -20,7 +36,7 @@ pub fn xy(
     y_label: &str,
     series: &[Series],
 ) -> Result<()> {
-    let err = |e: &dyn std::fmt::Display| anyhow!("cannot draw {}: {e}", path.display());
+    let err = |e: &dyn std::fmt::Display| plot_error(path, e);
     let all = series.iter().flat_map(|s| s.points.iter());
     let (mut x0, mut x1, mut y0, mut y1) =
         (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
@@ -51,7 +67,7 @@ pub fn xy(
 fn lines_with_legend<'a, X, Y>(
     chart: &mut ChartContext<'a, SVGBackend<'a>, Cartesian2d<X, Y>>,
     lines: impl Iterator<Item = (&'a str, Vec<(f64, f64)>)>,
-) -> Result<(), String>
+) -> std::result::Result<(), String>
 where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
@@ -82,17 +98,14 @@ pub fn log_log(
     y_label: &str,
     series: &[Series],
 ) -> Result<()> {
-    let err = |e: &dyn std::fmt::Display| anyhow!("cannot draw {}: {e}", path.display());
+    let err = |e: &dyn std::fmt::Display| plot_error(path, e);
     let pts = || series.iter().flat_map(|s| s.points.iter()).filter(|(x, y)| *x > 0.0 && *y > 0.0);
     let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, 0.0f64, f64::INFINITY, 0.0f64);
     for &(x, y) in pts() {
         (x0, x1, y0, y1) = (x0.min(x), x1.max(x), y0.min(y), y1.max(y));
     }
     if !(x1 > x0 && y1 > y0) {
-        return Err(anyhow!(
-            "cannot draw {}: nothing positive to plot on log axes",
-            path.display()
-        ));
+        return Err(plot_error(path, &"nothing positive to plot on log axes"));
     }
     // Six decades below the largest value are enough; leakage far below would flatten the rest.
     let y0 = y0.max(y1 * 1e-6);
@@ -123,7 +136,7 @@ pub fn log_log(
 /// A radar (spider) plot of metric sets as in figs. 5.34 and 6.6: one spoke per metric, each
 /// spoke scaled to the largest value of any set on it, the value written at the spoke's end.
 pub fn radar(path: &Path, caption: &str, labels: &[&str], sets: &[(&str, Vec<f64>)]) -> Result<()> {
-    let err = |e: &dyn std::fmt::Display| anyhow!("cannot draw {}: {e}", path.display());
+    let err = |e: &dyn std::fmt::Display| plot_error(path, e);
     let n = labels.len();
     let max: Vec<f64> = (0..n)
         .map(|k| sets.iter().map(|(_, v)| v[k].abs()).fold(0.0, f64::max).max(1e-300))
@@ -170,47 +183,37 @@ pub fn radar(path: &Path, caption: &str, labels: &[&str], sets: &[(&str, Vec<f64
     Ok(())
 }
 
-/// Box plots of a sweep: m8 [g] above, m10 [in] below, one box (quartiles, whiskers at 1.5 IQR)
-/// per control law and configuration of `groups`, over the cases of `rows` that ran.
-pub fn boxplots(
-    path: &Path,
-    rows: &[cosim::sweep::CaseRow],
-    groups: &[cosim::sweep::GroupSummary],
-) -> Result<()> {
-    let err = |e: &dyn std::fmt::Display| anyhow!("cannot draw {}: {e}", path.display());
-    let labels: Vec<String> =
-        groups.iter().map(|g| format!("{} {}", g.control, g.config)).collect();
-    let values = |g: &cosim::sweep::GroupSummary, column: usize, unit: f64| -> Vec<f64> {
-        g.rows
-            .iter()
-            .map(|&i| &rows[i])
-            .filter(|r| r.error.is_empty())
-            .map(|r| r.metrics[column] / unit)
-            // A non-finite metric has no place on an axis (the summary counts it).
-            .filter(|v| v.is_finite())
-            .collect()
-    };
-    let root = SVGBackend::new(path, (180 + 140 * labels.len() as u32, 760)).into_drawing_area();
+/// One panel of box plots: its caption and one set of values per label (an empty set draws
+/// no box).
+pub struct BoxPanel<'a> {
+    /// The panel's caption, with its unit.
+    pub caption: &'a str,
+    /// The values of each label, in label order.
+    pub sets: Vec<Vec<f64>>,
+}
+
+/// Box plots (quartiles, whiskers at 1.5 IQR) of `panels` stacked one above the other, one box
+/// per label in each: a sweep's m8 and m10 per control law and configuration.
+pub fn boxplots(path: &Path, labels: &[String], panels: &[BoxPanel]) -> Result<()> {
+    let err = |e: &dyn std::fmt::Display| plot_error(path, e);
+    let root = SVGBackend::new(path, (180 + 140 * labels.len() as u32, 380 * panels.len() as u32))
+        .into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
-    let panels = root.split_evenly((2, 1));
-    let metrics = [
-        (7, models::units::G, "m8, overall RMS [g]"),
-        (9, models::units::INCH_M, "m10, peak relative displacement [in]"),
-    ];
-    for (area, (column, unit, caption)) in panels.iter().zip(metrics) {
-        let sets: Vec<Vec<f64>> = groups.iter().map(|g| values(g, column, unit)).collect();
-        let top = sets.iter().flatten().fold(0.0f64, |m, v| m.max(*v)).max(1e-9) as f32;
+    let areas = root.split_evenly((panels.len(), 1));
+    for (area, panel) in areas.iter().zip(panels) {
+        let top = panel.sets.iter().flatten().fold(0.0f64, |m, v| m.max(*v)).max(1e-9) as f32;
         let mut chart = ChartBuilder::on(area)
-            .caption(caption, ("sans-serif", 20))
+            .caption(panel.caption, ("sans-serif", 20))
             .margin(14)
             .x_label_area_size(36)
             .y_label_area_size(64)
-            .build_cartesian_2d(labels[..].into_segmented(), 0.0f32..1.1 * top)
+            .build_cartesian_2d(labels.into_segmented(), 0.0f32..1.1 * top)
             .map_err(|e| err(&e))?;
         chart.configure_mesh().disable_x_mesh().draw().map_err(|e| err(&e))?;
-        let boxes = labels.iter().zip(&sets).filter(|(_, v)| !v.is_empty()).map(|(label, v)| {
-            Boxplot::new_vertical(SegmentValue::CenterOf(label), &Quartiles::new(v)).width(30)
-        });
+        let boxes =
+            labels.iter().zip(&panel.sets).filter(|(_, v)| !v.is_empty()).map(|(label, v)| {
+                Boxplot::new_vertical(SegmentValue::CenterOf(label), &Quartiles::new(v)).width(30)
+            });
         chart.draw_series(boxes).map_err(|e| err(&e))?;
     }
     root.present().map_err(|e| err(&e))?;

@@ -1,4 +1,4 @@
-//! `mrsim report --check`: the committed document against a fresh render, piece by piece — words
+//! `xtask report --check`: the committed document against a fresh render, piece by piece — words
 //! and numbers as printed — so that a difference is reported as the number or sentence it is.
 //!
 //! Exact, because the document is the same on every x86-64 CPU: its numbers come from our code on
@@ -77,12 +77,20 @@ fn tokens(s: &str) -> Vec<Token<'_>> {
 
 /// The first piece where `old` (the committed document) differs from `new` (the fresh render):
 /// its line in `old` and what differs.
-pub fn first_difference(old: &str, new: &str) -> Option<(usize, String)> {
+pub fn first_difference<'a>(old: &'a str, new: &'a str) -> Option<(usize, String)> {
     let (a, b) = (tokens(old), tokens(new));
     let mut line = 1;
     for k in 0..a.len().max(b.len()) {
         let (x, y) = (a.get(k), b.get(k));
         if x != y {
+            // Two texts: point at their first differing line, not at where the texts begin.
+            if let (Some(Token::Text(p)), Some(Token::Text(q))) = (x, y) {
+                let same = p.split_inclusive('\n').zip(q.split_inclusive('\n'));
+                let skipped = same.take_while(|(l, m)| l == m).count();
+                let nth = |t: &'a str| t.split_inclusive('\n').nth(skipped).unwrap_or("").trim();
+                let what = format!("the file has `{}`, the code computes `{}`", nth(p), nth(q));
+                return Some((line + skipped, what));
+            }
             let shown = |t: Option<&Token>| match t {
                 Some(Token::Number(n)) => format!("the number {n}"),
                 Some(Token::Text(s)) => format!("`{}`", s.lines().next().unwrap_or("").trim()),
@@ -142,5 +150,11 @@ mod tests {
         let (line, what) = first_difference(doc, &doc.replace("−0.001", "0.002")).unwrap();
         assert_eq!(line, 2, "{what}");
         assert!(what.contains("number −0.001") && what.contains("number 0.002"), "{what}");
+        // A changed line deep inside a text piece is named by its own line and content.
+        let prose = "# Title\nfirst line\nsecond line\n";
+        let (line, what) =
+            first_difference(prose, &prose.replace("second line", "other line")).unwrap();
+        assert_eq!(line, 3, "{what}");
+        assert!(what.contains("`second line`") && what.contains("`other line`"), "{what}");
     }
 }

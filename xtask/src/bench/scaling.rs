@@ -1,8 +1,7 @@
-//! The cost-scaling part of `mrsim bench`: wall time per simulated second against the number of
+//! The cost-scaling part of `xtask bench`: wall time per simulated second against the number of
 //! legs, on the Rapier scene and on the reference plant, for the Pyramid (4), the Hexapod (6)
 //! and synthetic layouts of 8, 12 and 16 legs (`benches/synthetic_legs.py`).
 
-use crate::plot::{self, Series};
 use anyhow::{Context, Result, ensure};
 use cosim::plant::Engine;
 use cosim::run::Legs;
@@ -13,6 +12,7 @@ use serde::Serialize;
 use std::path::Path;
 use std::process::Command;
 use std::time::Instant;
+use viewer::plot::{self, Series};
 
 /// Simulated time of each timed run [s].
 const SECONDS: f64 = 10.0;
@@ -111,7 +111,7 @@ pub fn plot(scaling: &Scaling, path: &Path) -> Result<()> {
     };
     let scene = format!("Rapier scene (exponent {:.2})", scaling.scene_exponent);
     let reference = format!("reference plant (exponent {:.2})", scaling.reference_exponent);
-    plot::log_log(
+    Ok(plot::log_log(
         path,
         "Cost of a simulated second against the number of legs (Skyhook, legs in process, 1 ms)",
         "damper legs",
@@ -120,5 +120,5 @@ pub fn plot(scaling: &Scaling, path: &Path) -> Result<()> {
             Series { label: &scene, points: series(|r| r.scene_s_per_s) },
             Series { label: &reference, points: series(|r| r.reference_s_per_s) },
         ],
-    )
+    )?)
 }

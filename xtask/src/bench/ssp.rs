@@ -1,8 +1,8 @@
-//! `mrsim bench`'s SSP figures: the default experiment's archive (`mrsim ssp`) run for 60 s in
+//! `xtask bench`'s SSP figures: the default experiment's archive (`mrsim ssp`) run for 60 s in
 //! libcosim and in FMPy (the README's scripts), and by our master (`mrsim run --ssp`), against
 //! `mrsim run` on the same experiment without a recording, measured side by side in one run.
 
-use super::bench_sweep::timed;
+use super::sweep::timed;
 use anyhow::{Context, Result};
 use serde_json::json;
 use std::path::Path;
@@ -22,7 +22,7 @@ pub struct SspFigures {
 }
 
 impl SspFigures {
-    /// Prints the figures as a line of `mrsim bench`.
+    /// Prints the figures as a line of `xtask bench`.
     pub fn print(&self) {
         say!(
             "  SSP, 60 s: mrsim run {:.2} s, mrsim run --ssp {:.2} s ({:.2}×), libcosim {:.2} s ({:.1}×), FMPy {:.2} s ({:.1}×)",
@@ -77,7 +77,7 @@ fn tool_wall(python: &Path, tool: &str, ssp: &Path, dir: &Path) -> Result<f64> {
 
 /// Measures the four runs, writing the archive and the tools' responses under `dir`.
 pub fn measure(python: &Path, dir: &Path) -> Result<SspFigures> {
-    let mrsim = std::env::current_exe().context("locating the mrsim binary")?;
+    let mrsim = super::mrsim_exe()?;
     let ssp = dir.join("suspension.ssp");
     timed(Command::new(&mrsim).args(["ssp", "--out"]).arg(&ssp), "mrsim ssp")?;
     let mrsim_run_s = timed(Command::new(&mrsim).args(["run", "--no-rrd"]), "mrsim run")?;

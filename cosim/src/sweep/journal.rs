@@ -1,162 +1,21 @@
-//! The sweep's result table on disk: a Parquet file (arrow-rs) with one row per case, and the
-//! journal a running sweep appends each finished case to, which makes a killed sweep resumable.
+//! The journal a running sweep appends each finished case to, which makes a killed sweep
+//! resumable: every line carries the CRC-32 of its fields, so that an edited or damaged line is
+//! found on resume and its case run again.
 //!
 //! Numbers go through the journal as Rust's shortest round-trip decimal and come back with
 //! `str::parse`, which is correctly rounded: a resumed table is bit-identical.
 
-use anyhow::{Context, Result, bail, ensure};
-use arrow_array::{
-    Array, ArrayRef, BooleanArray, Float64Array, RecordBatch, StringArray, UInt64Array,
-};
-use arrow_schema::{DataType, Field, Schema};
-use cosim::sweep::{CaseRow, Cell, ColumnType};
-use parquet::arrow::ArrowWriter;
-use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
-use parquet::file::metadata::KeyValue;
-use parquet::file::properties::WriterProperties;
+use super::case::{CaseRow, Cell, ColumnType};
+use super::table::TableOrigin;
+use super::{Context, sweep_error};
+use crate::error::Result;
 use std::io::Write;
 use std::path::Path;
-use std::sync::Arc;
-
-/// Metadata key: the plan's fingerprint.
-pub const PLAN_KEY: &str = "mrsim.plan_fingerprint";
-/// Metadata key: the number of cases of the whole plan.
-pub const CASES_KEY: &str = "mrsim.plan_cases";
-/// Metadata key: the shard (`I/N`, or `all`).
-pub const SHARD_KEY: &str = "mrsim.shard";
-
-/// What a result file says of its origin.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct TableOrigin {
-    /// The plan's fingerprint.
-    pub plan: String,
-    /// Cases in the whole plan.
-    pub plan_cases: usize,
-    /// The shard, `I/N` or `all`.
-    pub shard: String,
-}
-
-fn schema() -> Arc<Schema> {
-    let fields: Vec<Field> = CaseRow::columns()
-        .into_iter()
-        .map(|(name, t)| {
-            let dt = match t {
-                ColumnType::U64 => DataType::UInt64,
-                ColumnType::F64 => DataType::Float64,
-                ColumnType::Text => DataType::Utf8,
-                ColumnType::Bool => DataType::Boolean,
-            };
-            Field::new(name, dt, false)
-        })
-        .collect();
-    Arc::new(Schema::new(fields))
-}
-
-/// Writes `rows` (sorted by case index here) to `path` as Parquet, through `PATH.partial`.
-pub fn write_parquet(path: &Path, rows: &[CaseRow], origin: &TableOrigin) -> Result<()> {
-    let mut rows: Vec<&CaseRow> = rows.iter().collect();
-    rows.sort_by_key(|r| r.case_index);
-    let cells: Vec<Vec<Cell>> = rows.iter().map(|r| r.cells()).collect();
-    let columns: Vec<ArrayRef> =
-        CaseRow::columns().iter().enumerate().map(|(k, (_, t))| column(&cells, k, *t)).collect();
-    let batch = RecordBatch::try_new(schema(), columns).context("building the result table")?;
-    let props = WriterProperties::builder()
-        .set_key_value_metadata(Some(vec![
-            KeyValue::new(PLAN_KEY.into(), origin.plan.clone()),
-            KeyValue::new(CASES_KEY.into(), origin.plan_cases.to_string()),
-            KeyValue::new(SHARD_KEY.into(), origin.shard.clone()),
-        ]))
-        .build();
-    let partial = path.with_extension("parquet.partial");
-    let file = std::fs::File::create(&partial)
-        .with_context(|| format!("cannot create {}", partial.display()))?;
-    let mut w = ArrowWriter::try_new(file, schema(), Some(props))?;
-    w.write(&batch)?;
-    w.close()?;
-    std::fs::rename(&partial, path).with_context(|| format!("cannot write {}", path.display()))
-}
-
-fn column(cells: &[Vec<Cell>], k: usize, t: ColumnType) -> ArrayRef {
-    let at = |r: &Vec<Cell>| r[k].clone();
-    match t {
-        ColumnType::U64 => {
-            Arc::new(UInt64Array::from_iter_values(cells.iter().map(|r| match at(r) {
-                Cell::U64(v) => v,
-                _ => unreachable!("the row's cells follow the columns"),
-            })))
-        }
-        ColumnType::F64 => {
-            Arc::new(Float64Array::from_iter_values(cells.iter().map(|r| match at(r) {
-                Cell::F64(v) => v,
-                _ => unreachable!("the row's cells follow the columns"),
-            })))
-        }
-        ColumnType::Text => {
-            Arc::new(StringArray::from_iter_values(cells.iter().map(|r| match at(r) {
-                Cell::Text(v) => v,
-                _ => unreachable!("the row's cells follow the columns"),
-            })))
-        }
-        ColumnType::Bool => Arc::new(BooleanArray::from_iter(cells.iter().map(|r| match at(r) {
-            Cell::Bool(v) => Some(v),
-            _ => unreachable!("the row's cells follow the columns"),
-        }))),
-    }
-}
-
-/// Reads a result file written by [`write_parquet`].
-pub fn read_parquet(path: &Path) -> Result<(Vec<CaseRow>, TableOrigin)> {
-    let file =
-        std::fs::File::open(path).with_context(|| format!("cannot open {}", path.display()))?;
-    let builder = ParquetRecordBatchReaderBuilder::try_new(file)
-        .with_context(|| format!("{} is not a Parquet file", path.display()))?;
-    let kv = builder.metadata().file_metadata().key_value_metadata().cloned().unwrap_or_default();
-    let get = |k: &str| kv.iter().find(|e| e.key == k).and_then(|e| e.value.clone());
-    let (Some(plan), Some(cases), Some(shard)) = (get(PLAN_KEY), get(CASES_KEY), get(SHARD_KEY))
-    else {
-        bail!("{} is not an mrsim sweep table (its plan metadata is missing)", path.display());
-    };
-    let origin = TableOrigin { plan, plan_cases: cases.parse().context("plan_cases")?, shard };
-    ensure!(
-        builder.schema().fields().len() == CaseRow::columns().len(),
-        "{}: the table's columns differ from this mrsim's",
-        path.display()
-    );
-    let mut rows = Vec::new();
-    for batch in builder.build()? {
-        let batch = batch?;
-        for i in 0..batch.num_rows() {
-            let cells: Vec<Cell> =
-                batch.columns().iter().map(|c| cell(c.as_ref(), i)).collect::<Result<_>>()?;
-            rows.push(
-                CaseRow::from_cells(&cells)
-                    .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?,
-            );
-        }
-    }
-    Ok((rows, origin))
-}
-
-fn cell(c: &dyn Array, i: usize) -> Result<Cell> {
-    let any = c.as_any();
-    if let Some(a) = any.downcast_ref::<UInt64Array>() {
-        return Ok(Cell::U64(a.value(i)));
-    }
-    if let Some(a) = any.downcast_ref::<Float64Array>() {
-        return Ok(Cell::F64(a.value(i)));
-    }
-    if let Some(a) = any.downcast_ref::<StringArray>() {
-        return Ok(Cell::Text(a.value(i).to_string()));
-    }
-    if let Some(a) = any.downcast_ref::<BooleanArray>() {
-        return Ok(Cell::Bool(a.value(i)));
-    }
-    bail!("a column of unexpected type {:?}", c.data_type())
-}
 
 /// The journal of a running sweep: an identity line (plan fingerprint, shard, cases), the
 /// header, then one CSV line per finished case, flushed as it is written, each ending in the
 /// CRC-32 of its other fields, so that an edited or damaged line is found on resume.
+#[derive(Debug)]
 pub struct Journal {
     file: std::fs::File,
 }
@@ -182,12 +41,12 @@ fn journal_lines(path: &Path, origin: &TableOrigin) -> Result<Option<Vec<String>
     match lines.first() {
         None => Ok(None),
         Some(first) if *first == identity(origin) => Ok(Some(lines)),
-        Some(first) => bail!(
+        Some(first) => Err(sweep_error(format!(
             "{} is the journal of another plan or shard ({}), not of this run ({}): remove it or give another --out",
             path.display(),
             first.trim_end(),
             identity(origin).trim_end()
-        ),
+        ))),
     }
 }
 
@@ -219,9 +78,9 @@ impl Journal {
         let mut w = csv::WriterBuilder::new().has_headers(false).from_writer(Vec::new());
         let mut fields: Vec<String> = row.cells().iter().map(journal_text).collect();
         fields.push(checksum(&fields));
-        w.write_record(&fields)?;
-        let line = w.into_inner().map_err(|e| anyhow::anyhow!("journal: {e}"))?;
-        self.file.write_all(&line)?;
+        w.write_record(&fields).context("writing the sweep journal")?;
+        let line = w.into_inner().map_err(|e| sweep_error(format!("sweep journal: {e}")))?;
+        self.file.write_all(&line).context("writing the sweep journal")?;
         self.file.sync_data().context("flushing the sweep journal")
     }
 }

@@ -1,22 +1,22 @@
-//! `mrsim report`: regenerates docs/validation.md from the studies. The document's prose — the
+//! `xtask report`: regenerates docs/validation.md from the studies. The document's prose — the
 //! dissertation's tables and the explanation of every difference — is a template compiled into
-//! the binary (`src/cli/report/report.md`); every number of ours in it is a `{{key:decimals}}`
+//! the binary (`xtask/src/report/report.md`); every number of ours in it is a `{{key:decimals}}`
 //! placeholder filled from a fresh computation: modes and effectiveness (chapter 6), the seat
 //! study (chapter 3), the 6-DOF studies, and co-simulations on both engines (table 5.4, the
 //! scene against the reference model).
 
-use crate::cli::disturbance::{FloorArgs, Kind};
-use crate::cli::seat::{FrictionArg, OccupantArg, SeatArgs, SeatControl};
-use crate::cli::study::{self, Study, StudyArgs};
-use crate::config;
 use anyhow::{Context, Result, bail};
 use clap::Args;
+use cosim::configurations as config;
 use cosim::plant::Engine;
 use cosim::plant::rest_forces;
 use cosim::run::Legs;
 use cosim::study::{Case, Control};
+use cosim::study::{Settings, StudyKind};
 use cosim::{CoSim, Scenario};
 use models::control::Skyhook;
+use models::seat::{Occupant, SeatControl, SeatStudy};
+use models::signals::DisturbanceKind as Kind;
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -25,13 +25,13 @@ mod check;
 mod conclusions;
 
 const TEMPLATE: &str = include_str!("report.md");
-const CONFIGS: [&str; 5] = ["pyramid", "vertical", "trapezoid", "vee", "hexapod"];
+use cosim::study::CONFIGURATIONS as CONFIGS;
 
-/// Options of `mrsim report`.
+/// Options of `xtask report`.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Example:\n  mrsim report                 (rewrites docs/validation.md)\n  \
-mrsim report --check         (fails if docs/validation.md is not what the code computes)\n\n\
+    after_help = "Example:\n  xtask report                 (rewrites docs/validation.md)\n  \
+xtask report --check         (fails if docs/validation.md is not what the code computes)\n\n\
 Runs everything the document reports — about fifteen seconds on two cores — with the defaults of\n\
 each command (seed 1, 60 s, 1 ms). Deterministic on every x86-64 CPU: the same code gives the same\n\
 file. The report re-runs itself with glibc's libm on its baseline kernels (GLIBC_TUNABLES), which\n\
@@ -146,36 +146,26 @@ fn modes(v: &mut Values) -> Result<()> {
 }
 
 fn seat(v: &mut Values) -> Result<()> {
-    let args = SeatArgs {
-        occupants: vec![OccupantArg::Male50th],
-        temperatures: vec![0.0, 100.0],
-        controls: vec![SeatControl::Off, SeatControl::Skyhook],
-        characterization: vec![50.0, 0.0],
-        friction: vec![FrictionArg::On],
-        dataset: "efv".into(),
-        freq_min: 0.5,
-        freq_max: 15.0,
-        points: 60,
-        max_cycles: 400,
-        threads: None,
-        json: None,
-        plot_transmissibility: None,
-        plot_zeta: None,
+    let efv = config::dataset("efv")?;
+    let study = SeatStudy {
+        occupants: vec![Occupant::Male50th],
+        characterization_c: vec![50.0, 0.0],
+        ..SeatStudy::default()
     };
-    let cases = crate::cli::seat::cases(&args)?;
+    let cases = study.cases(&efv)?;
     for c in &cases {
         let key = format!("seat.{}.{}.{}", c.control, c.temperature_c, c.characterization_c);
         v.set(format!("{key}.f"), c.resonance_hz);
         v.set(format!("{key}.peak"), c.peak_transmissibility);
     }
     // 3.5.2: the lightest and heaviest occupants under Skyhook, characterized at 50 °C.
-    let occupants = SeatArgs {
-        occupants: vec![OccupantArg::Female5th, OccupantArg::Male95th],
+    let occupants = SeatStudy {
+        occupants: vec![Occupant::Female5th, Occupant::Male95th],
         controls: vec![SeatControl::Skyhook],
-        characterization: vec![50.0],
-        ..args
+        characterization_c: vec![50.0],
+        ..study
     };
-    for c in &crate::cli::seat::cases(&occupants)? {
+    for c in &occupants.cases(&efv)? {
         let who = c.occupant.replace(' ', "-");
         let key = format!("seat.{who}.{}.{}.{}", c.control, c.temperature_c, c.characterization_c);
         v.set(format!("{key}.f"), c.resonance_hz);
@@ -207,8 +197,8 @@ fn control_pair(
 /// Fig. 6.8 beyond seed 1: the centralized / decentralized ratios on further floor realizations
 /// (worst case over the seeds, so the document shows the conclusion is not one seed's), the
 /// sized gains, and the same comparison under the other sizing rules considered.
-fn control_study(v: &mut Values, args: &dyn Fn() -> StudyArgs) -> Result<()> {
-    let (settings, r) = study::results(&Study::Control(args()))?;
+fn control_study(v: &mut Values, settings: &Settings) -> Result<()> {
+    let r = StudyKind::Control.run(settings)?;
     for (i, c) in r.iter().enumerate() {
         v.metrics(&format!("study.control.{i}"), &c.metrics);
     }
@@ -220,7 +210,7 @@ fn control_study(v: &mut Values, args: &dyn Fn() -> StudyArgs) -> Result<()> {
     let mut worst_rotation = f64::NEG_INFINITY;
     let mut spread = [(f64::INFINITY, f64::NEG_INFINITY); 3];
     for seed in CONTROL_SEEDS {
-        let (_, r) = study::results(&Study::Control(StudyArgs { seed, ..args() }))?;
+        let r = StudyKind::Control.run(&Settings { seed, ..*settings })?;
         let (d, c) = control_pair(&r)?;
         let (d, c) = (d.metrics.display(), c.metrics.display());
         for k in [0, 1, 2, 3, 5] {
@@ -254,13 +244,13 @@ fn control_study(v: &mut Values, args: &dyn Fn() -> StudyArgs) -> Result<()> {
         ("zeta_one", [sized[0], sized[1], sized[2], c[3], c[4], c[5]]),
         ("xy_at_zeta", [zeta_z * c[0], zeta_z * c[1], sized[2], sized[3], sized[4], sized[5]]),
     ];
-    let floor = cosim::study::floor(&settings);
+    let floor = cosim::study::floor(settings);
     let results: Vec<_> = variants
         .par_iter()
         .map(|(name, gains)| {
             let mut case = Case::new(*name, "trapezoid", Control::CentralSkyhook);
             case.central_gains = Some(*gains);
-            cosim::study::run_case(&case, &settings, &floor).with_context(|| name.to_string())
+            cosim::study::run_case(&case, settings, &floor).with_context(|| name.to_string())
         })
         .collect::<Result<_>>()?;
     let base = dec.metrics.display();
@@ -276,25 +266,19 @@ fn control_study(v: &mut Values, args: &dyn Fn() -> StudyArgs) -> Result<()> {
 }
 
 fn studies(v: &mut Values) -> Result<()> {
-    let args = || StudyArgs {
-        disturbance: Kind::ColoredDelivered,
-        duration: 60.0,
-        dt: 1e-3,
-        seed: 1,
-        json: None,
-        radar: None,
-    };
-    for (name, s) in [
-        ("configurations", Study::Configurations(args())),
-        ("perturbations", Study::Perturbations(args())),
-        ("baseline", Study::Baseline(args())),
+    let settings =
+        Settings { duration_s: 60.0, dt: 1e-3, seed: 1, disturbance: Kind::ColoredDelivered };
+    for (name, kind) in [
+        ("configurations", StudyKind::Configurations),
+        ("perturbations", StudyKind::Perturbations),
+        ("baseline", StudyKind::Baseline),
     ] {
-        let (_, results) = study::results(&s)?;
+        let results = kind.run(&settings)?;
         for (i, r) in results.iter().enumerate() {
             v.metrics(&format!("study.{name}.{i}"), &r.metrics);
         }
     }
-    control_study(v, &args)?;
+    control_study(v, &settings)?;
     // Perturbations: cases 0–4 Control Off (1200 lb, 600 lb, CG 1/2, 0 °C, 100 °C), 5–9 Skyhook.
     let rise = |v: &Values, cold: usize, hot: usize| -> Result<f64> {
         Ok(100.0
@@ -315,18 +299,10 @@ fn floor(kind: Kind, scale: f64) -> Result<models::signals::FloorRecord> {
     floor_seeded(kind, scale, 1)
 }
 
+/// The built-in floor `kind` as `mrsim run` synthesizes it by default (60 s at 1 ms), scaled.
 fn floor_seeded(kind: Kind, scale: f64, seed: u64) -> Result<models::signals::FloorRecord> {
-    let args = FloorArgs {
-        kind,
-        record: None,
-        record_units: None,
-        record_highpass: 0.1,
-        duration: 60.0,
-        seed,
-        dt: 1e-3,
-        scale,
-    };
-    Ok(args.load()?.0)
+    let rec = models::signals::synthesize(&kind.spectrum(), 60.0, 1e-3, seed);
+    Ok(if scale == 1.0 { rec } else { rec.scaled(scale) })
 }
 
 /// A co-simulation of `scenario` over the whole of `floor` on `engine`, legs in process (which
@@ -356,7 +332,7 @@ fn default_runs(v: &mut Values) -> Result<()> {
         + results.iter().map(|r| r.events.len() as f64).sum::<f64>();
     let m10 = results
         .iter()
-        .map(|r| r.metrics.display()[9])
+        .map(|r| r.metrics.shown(models::metrics::Metric::M10))
         .fold(v.get("t54.scene.skyhook.m10")?, f64::max);
     v.set("default.events", events);
     v.set("default.m10_max", m10);
@@ -609,7 +585,7 @@ fn on_baseline_libm() -> Result<()> {
     if std::env::var("GLIBC_TUNABLES").is_ok_and(|t| t == BASELINE_LIBM) {
         return Ok(());
     }
-    let exe = std::env::current_exe().context("cannot locate the mrsim executable")?;
+    let exe = std::env::current_exe().context("cannot locate the xtask executable")?;
     let status = std::process::Command::new(&exe)
         .args(std::env::args_os().skip(1))
         .env("GLIBC_TUNABLES", BASELINE_LIBM)
@@ -618,7 +594,7 @@ fn on_baseline_libm() -> Result<()> {
     std::process::exit(status.code().unwrap_or(1));
 }
 
-/// Runs `mrsim report`.
+/// Runs `xtask report`.
 pub fn run(a: &ReportArgs) -> Result<()> {
     on_baseline_libm()?;
     let mut v = Values::default();
@@ -636,7 +612,7 @@ pub fn run(a: &ReportArgs) -> Result<()> {
             .with_context(|| format!("cannot read {}", a.out.display()))?;
         if let Some((line, what)) = check::first_difference(&old, &text) {
             bail!(
-                "{} is not what the code computes (first difference at line {line}: {what}): run `mrsim report`",
+                "{} is not what the code computes (first difference at line {line}: {what}): run `xtask report`",
                 a.out.display(),
             );
         }

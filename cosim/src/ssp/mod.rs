@@ -1,5 +1,6 @@
-//! An SSP 1.0 system as `mrsim ssp` writes it — any FMUs, their parameter sets and connections —
-//! stepped by our master through the `fmi` crate, as any importer would.
+//! An SSP 1.0 system as `mrsim ssp` writes it ([`SspExperiment::write`]) — any FMUs, their
+//! parameter sets and connections — stepped by our master through the `fmi` crate, as any
+//! importer would.
 //!
 //! The master evaluates the connections in the order the SSD lists them, each reading its source
 //! output at that moment, and then steps every component over the communication step. With the
@@ -8,6 +9,10 @@
 //! plant steps with the force the leg gives for those inputs (direct feedthrough), so the run
 //! reproduces `mrsim run` bit for bit. libcosim and FMPy instead step every component with the
 //! inputs of the previous communication point (Jacobi), one step of delay on every connection.
+
+mod write;
+
+pub use write::{SspBinaries, SspExperiment, SspFloor, SspWritten};
 
 use crate::error::{CoSimError, Result};
 use crate::legs::fmu::fmu_error;

@@ -1,4 +1,4 @@
-//! `mrsim bench`'s sweep throughput: the 16-case plan of `docs/sweeps/qualification.toml` as
+//! `xtask bench`'s sweep throughput: the 16-case plan of `docs/sweeps/qualification.toml` as
 //! `mrsim sweep` runs it on 1 and 2 threads, and through the Dask runner on a 2-worker
 //! LocalCluster, measured side by side in one run.
 
@@ -31,7 +31,7 @@ impl SweepFigures {
         (1.0 / self.dask - 1.0 / self.two_threads).max(0.0)
     }
 
-    /// Prints the figures as a line of `mrsim bench`.
+    /// Prints the figures as a line of `xtask bench`.
     pub fn print(&self) {
         say!(
             "  sweep of {} cases: 1 thread {:.1}, 2 threads {:.1} ({:.2}×), Dask 2 workers {:.1} cases/s (+{:.3} s per case)",
@@ -67,8 +67,8 @@ pub fn timed(cmd: &mut Command, what: &str) -> Result<f64> {
 
 /// Measures the plan's throughput, writing its tables under `dir`.
 pub fn measure(python: &Path, dir: &Path) -> Result<SweepFigures> {
-    let mrsim = std::env::current_exe().context("locating the mrsim binary")?;
-    let plan = crate::cli::sweep::load_plan(Path::new(PLAN))?;
+    let mrsim = super::mrsim_exe()?;
+    let plan = cosim::sweep::Plan::load(Path::new(PLAN))?;
     let cases = plan.case_count();
     let local = |threads: &str| -> Result<f64> {
         let out = dir.join(format!("sweep-{threads}"));
