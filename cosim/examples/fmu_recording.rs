@@ -29,7 +29,7 @@ fn main() -> Result<()> {
     let mut recorder = viewer::RunRecorder::create(&rrd, &cosim::observers::layout(sus)?)?;
     let sim = CoSim::builder(&scenario)
         .legs(Legs::Fmu(&fmu))
-        .plant(Engine::Scene)
+        .engine(Engine::Scene)
         .floor(&floor)
         .build()?;
     let outcome = sim.run(&mut Recording::new(&mut recorder, 10))?;

@@ -10,7 +10,7 @@
 use crate::error::{CoSimError, Result};
 use crate::observers::Observer;
 use crate::plant::Engine;
-use crate::run::{Legs, RunOutcome, run};
+use crate::run::{Legs, RunOutcome, Running, run};
 use crate::scenario::Scenario;
 use models::signals::FloorRecord;
 
@@ -49,7 +49,7 @@ impl<'a> CoSim<'a> {
     /// let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), 10.0, 1e-3, 1);
     /// let scenario = Scenario::new("pyramid", Control::Skyhook)?;
     /// let outcome = CoSim::builder(&scenario).floor(&floor).build()?.run(&mut ())?;
-    /// println!("m8 = {:.3} g", outcome.metrics.display()[7]);
+    /// println!("m8 = {:.3} g", outcome.metrics.shown(models::metrics::Metric::M8));
     /// # Ok::<(), cosim::CoSimError>(())
     /// ```
     pub fn builder(scenario: &'a Scenario) -> CoSimBuilder<'a> {
@@ -70,8 +70,33 @@ impl<'a> CoSim<'a> {
 
     /// Runs the co-simulation, reporting to `observer`.
     pub fn run(&self, observer: &mut dyn Observer) -> Result<RunOutcome> {
+        run(self.start()?, observer)
+    }
+
+    /// Starts the co-simulation for a caller that drives the loop itself: its legs loaded and
+    /// its plant on the floor, ready for [`Running::step`]. [`CoSim::run`] is this, stepped to
+    /// the end with an observer, to the bit.
+    ///
+    /// ```no_run
+    /// use cosim::prelude::*;
+    /// use models::signals::{DisturbanceKind, synthesize};
+    ///
+    /// let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), 10.0, 1e-3, 1);
+    /// let scenario = Scenario::new("pyramid", Control::Skyhook)?;
+    /// let sim = CoSim::builder(&scenario).floor(&floor).build()?;
+    /// let mut running = sim.start()?;
+    /// while running.taken() < running.steps() {
+    ///     let step = running.step()?;
+    ///     for e in &step.events {
+    ///         println!("{:.3} s: {} {}", e.time_s, e.element, e.kind);
+    ///     }
+    /// }
+    /// println!("m8 = {:.3} g", running.finish().metrics.shown(Metric::M8));
+    /// # Ok::<(), cosim::CoSimError>(())
+    /// ```
+    pub fn start(&self) -> Result<Running<'a>> {
         let plant = (self.engine, self.scene_options);
-        run(self.scenario, self.floor, self.steps, self.legs, plant, observer)
+        Running::start(self.scenario, self.floor, self.steps, self.legs, plant)
     }
 }
 
@@ -82,8 +107,8 @@ impl<'a> CoSimBuilder<'a> {
         self
     }
 
-    /// The plant: the Rapier scene or the reference plant of chapter 4.
-    pub fn plant(mut self, engine: Engine) -> Self {
+    /// The engine of the plant: the Rapier scene or the reference plant of chapter 4.
+    pub fn engine(mut self, engine: Engine) -> Self {
         self.engine = engine;
         self
     }
@@ -150,4 +175,31 @@ impl<'a> CoSimBuilder<'a> {
 /// An options error.
 fn options(message: impl Into<String>) -> CoSimError {
     CoSimError::Options(message.into())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::Control;
+    use models::signals::{DisturbanceKind, synthesize};
+
+    /// Two paths through the one loop: `run` with an observer and `start` stepped by the caller
+    /// give the same metrics and events to the bit, and a step past the end is an error.
+    #[test]
+    fn stepping_by_hand_is_running() {
+        let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), 3.0, 1e-3, 1);
+        let scenario = Scenario::new("pyramid", Control::Skyhook).unwrap();
+        let sim =
+            CoSim::builder(&scenario).engine(Engine::Reference).floor(&floor).build().unwrap();
+        let whole = sim.run(&mut ()).unwrap();
+        let mut running = sim.start().unwrap();
+        let mut events = Vec::new();
+        while running.taken() < running.steps() {
+            events.extend(running.step().unwrap().events);
+        }
+        assert!(running.step().is_err(), "a step past the end");
+        let stepped = running.finish();
+        assert_eq!(stepped.metrics, whole.metrics);
+        assert_eq!(events.len(), whole.events.len());
+    }
 }

@@ -5,20 +5,18 @@
 //! crate; the binary only parses arguments and prints.
 //!
 //! ```no_run
-//! use cosim::plant::Engine;
-//! use cosim::run::Legs;
-//! use cosim::{CoSim, Control, Scenario};
+//! use cosim::prelude::*;
 //! use models::signals::{DisturbanceKind, synthesize};
 //!
 //! let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), 10.0, 1e-3, 1);
 //! let scenario = Scenario::new("pyramid", Control::Skyhook)?;
 //! let sim = CoSim::builder(&scenario)
 //!     .legs(Legs::InProcess)
-//!     .plant(Engine::Scene)
+//!     .engine(Engine::Scene)
 //!     .floor(&floor)
 //!     .build()?;
 //! let outcome = sim.run(&mut ())?;
-//! println!("m8 = {:.3} g", outcome.metrics.display()[7]);
+//! println!("m8 = {:.3} g", outcome.metrics.shown(Metric::M8));
 //! # Ok::<(), cosim::CoSimError>(())
 //! ```
 //!
@@ -30,7 +28,7 @@
 //! FMU importer in its dependency tree.
 //!
 //! Modules: [`scenario`] ([`Scenario`]: what is simulated), [`control`] ([`Control`]: the law),
-//! [`builder`] (the [`CoSim`] builder), [`run`] (the step loop), [`plant`] (the Rapier scene and
+//! [`builder`] (the [`CoSim`] builder; [`CoSim::start`] for a caller who steps it), [`run`] (the step loop, [`run::Running`]), [`plant`] (the Rapier scene and
 //! the reference plant behind one trait), [`legs`] (a leg as an FMU through the `fmi` crate or
 //! in process), [`record`] (the table 5.1 top corner and its series), [`observers`]
 //! ([`Observer`], a run's Rerun recording, the limit watch), [`error`] ([`CoSimError`]),
@@ -61,6 +59,18 @@ pub mod study;
 #[cfg(feature = "fmi-import")]
 pub mod ssp;
 pub mod sweep;
+
+/// What a co-simulation user needs in one import: `use cosim::prelude::*;`.
+pub mod prelude {
+    pub use crate::builder::{CoSim, CoSimBuilder};
+    pub use crate::control::Control;
+    pub use crate::error::{CoSimError, Result};
+    pub use crate::observers::Observer;
+    pub use crate::plant::Engine;
+    pub use crate::run::{Legs, RunOutcome, Running, StepReport};
+    pub use crate::scenario::Scenario;
+    pub use models::metrics::{Metric, Metrics};
+}
 
 pub use builder::{CoSim, CoSimBuilder};
 pub use control::Control;

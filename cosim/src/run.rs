@@ -74,10 +74,9 @@ pub(crate) trait Stepper {
     fn corner(&self) -> (Vector3<f64>, Vector3<f64>);
 }
 
-/// The one step loop under every co-simulation and study: advance, record the top corner for
-/// table 5.1 against the floor, stop on divergence (`what` names the simulation), then hand the
-/// step to `after` (frames, progress) with the corner's acceleration. Its own wall time goes to
-/// `timings`.
+/// The one step loop under every co-simulation and study: [`record_step`] after step, then the
+/// step goes to `after` (frames, progress) with the corner's acceleration. Its own wall time goes
+/// to `timings`.
 pub(crate) fn drive<S: Stepper>(
     system: &mut S,
     floor: &FloorRecord,
@@ -88,21 +87,36 @@ pub(crate) fn drive<S: Stepper>(
 ) -> Result<CornerRecord> {
     let mut record = CornerRecord::new(steps);
     for k in 0..steps {
-        system.advance()?;
+        let a = record_step(system, floor, k, &mut record, what, timings)?;
         let clock = Instant::now();
-        let t = system.time();
-        let (w, _, wa) = floor.at(t);
-        let (a, d) = system.corner();
-        record.record(k, &a, &d, &w, &wa);
-        if !a.iter().all(|v| v.is_finite()) {
-            return Err(CoSimError::Diverged { what: what(), time_s: t });
-        }
-        let recorded = Instant::now();
-        timings.sensors_s += (recorded - clock).as_secs_f64();
         after(k, system, &a)?;
-        timings.recording_s += recorded.elapsed().as_secs_f64();
+        timings.recording_s += clock.elapsed().as_secs_f64();
     }
     Ok(record)
+}
+
+/// One step of every loop: advance, record the top corner for table 5.1 against the floor as
+/// step `k`, stop on divergence (`what` names the simulation); returns the corner's
+/// acceleration [m/s²].
+fn record_step<S: Stepper>(
+    system: &mut S,
+    floor: &FloorRecord,
+    k: usize,
+    record: &mut CornerRecord,
+    what: &dyn Fn() -> String,
+    timings: &mut Timings,
+) -> Result<Vector3<f64>> {
+    system.advance()?;
+    let clock = Instant::now();
+    let t = system.time();
+    let (w, _, wa) = floor.at(t);
+    let (a, d) = system.corner();
+    record.record(k, &a, &d, &w, &wa);
+    if !a.iter().all(|v| v.is_finite()) {
+        return Err(CoSimError::Diverged { what: what(), time_s: t });
+    }
+    timings.sensors_s += clock.elapsed().as_secs_f64();
+    Ok(a)
 }
 
 /// The leg units of `sus` under `scenario`'s control law: FMU instances of `fmu`, or the library in
@@ -282,49 +296,142 @@ fn couple<'a>(
     })
 }
 
-/// Runs `scenario` under `floor` for `steps` steps of `dt` on `plant`, reporting progress,
-/// every `observer.frame_every()`-th state and each limit event to `observer`: the engine under
-/// [`crate::CoSim::run`], which every caller goes through.
-pub(crate) fn run(
-    scenario: &Scenario,
-    floor: &FloorRecord,
+/// What one [`Running::step`] did: the time reached, the top corner's acceleration and the limits
+/// crossed for the first time in it.
+#[derive(Debug, Clone)]
+pub struct StepReport {
+    /// Time reached [s].
+    pub time_s: f64,
+    /// The top-corner accelerometer's reading, in the cabinet's axes [m/s²] (5.3).
+    pub corner_acceleration_in_cabinet_mps2: [f64; 3],
+    /// The limits crossed in this step (5.5.3).
+    pub events: Vec<Event>,
+}
+
+/// A co-simulation being stepped by its caller ([`crate::CoSim::start`]): one
+/// [`Running::step`] per communication step, the state at any time ([`Running::frame`]), and the
+/// metrics at the end ([`Running::finish`]) — what [`crate::CoSim::run`] does in one call.
+pub struct Running<'a> {
+    system: Coupled<'a>,
+    record: CornerRecord,
+    limits: Limits,
+    freqs: ModeFrequencies,
+    floor: &'a FloorRecord,
     steps: usize,
-    legs: Legs,
-    plant: (Engine, scene::SceneOptions),
-    observer: &mut dyn Observer,
-) -> Result<RunOutcome> {
-    let (sus, dt) = (&scenario.suspension, floor.dt);
-    let freqs = band_centres(sus)?;
-    let mut system = couple(scenario, floor, dt, legs, plant)?;
-    let mut limits = Limits::new(sus);
-    let mut timings = Timings::default();
-    let started = Instant::now();
-    let every = observer.frame_every();
-    if every > 0 {
-        observer.frame(&system.frame(&Vector3::zeros()))?;
+    taken: usize,
+    corner: Vector3<f64>,
+    timings: Timings,
+    started: Instant,
+}
+
+impl<'a> Running<'a> {
+    /// `scenario` under `floor` for `steps` steps of the floor's period on `plant` (engine, scene
+    /// options), its legs loaded and its plant started on the floor.
+    pub(crate) fn start(
+        scenario: &'a Scenario,
+        floor: &'a FloorRecord,
+        steps: usize,
+        legs: Legs,
+        plant: (Engine, scene::SceneOptions),
+    ) -> Result<Self> {
+        let started = Instant::now();
+        let sus = &scenario.suspension;
+        let freqs = band_centres(sus)?;
+        let system = couple(scenario, floor, floor.dt, legs, plant)?;
+        Ok(Self {
+            system,
+            record: CornerRecord::new(steps),
+            limits: Limits::new(sus),
+            freqs,
+            floor,
+            steps,
+            taken: 0,
+            corner: Vector3::zeros(),
+            timings: Timings::default(),
+            started,
+        })
     }
-    timings.recording_s += started.elapsed().as_secs_f64();
-    let what = || "the co-simulation".to_string();
-    let record = drive(&mut system, floor, steps, &what, &mut timings, |k, s, a| {
-        for event in limits.check(s.plant.as_ref(), floor) {
+
+    /// The steps the run takes in all.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// The steps taken so far.
+    pub fn taken(&self) -> usize {
+        self.taken
+    }
+
+    /// Advances one communication step: the legs and the plant, the corner record, the limit
+    /// watch. An error once every step is taken, or when the simulation diverges.
+    pub fn step(&mut self) -> Result<StepReport> {
+        if self.taken >= self.steps {
+            return Err(CoSimError::Options(format!(
+                "the co-simulation has taken all of its {} steps",
+                self.steps
+            )));
+        }
+        let what = || "the co-simulation".to_string();
+        let (k, floor) = (self.taken, self.floor);
+        let a =
+            record_step(&mut self.system, floor, k, &mut self.record, &what, &mut self.timings)?;
+        self.taken += 1;
+        self.corner = a;
+        let events = self.limits.check(self.system.plant.as_ref(), floor).to_vec();
+        Ok(StepReport {
+            time_s: self.system.time(),
+            corner_acceleration_in_cabinet_mps2: a.into(),
+            events,
+        })
+    }
+
+    /// The state now: bodies, leg forces and currents, and the corner acceleration of the last
+    /// step (zero before the first).
+    pub fn frame(&self) -> models::frame::Frame {
+        self.system.frame(&self.corner)
+    }
+
+    /// The outcome: the metrics of table 5.1 over the steps taken (all of them after a whole
+    /// run), the band centres, every event and where the wall time went.
+    pub fn finish(self) -> RunOutcome {
+        let mut timings = self.timings;
+        timings.sensors_s += self.system.timings.sensors_s;
+        timings.legs_s = self.system.timings.legs_s;
+        timings.plant_step_s = self.system.timings.plant_step_s;
+        timings.total_s = self.started.elapsed().as_secs_f64();
+        RunOutcome {
+            metrics: self.record.metrics(self.floor.dt, &self.freqs),
+            mode_frequencies: self.freqs,
+            events: self.limits.into_events(),
+            timings,
+            central_gains: self.system.central.as_ref().map(|law| law.gains),
+            record: self.record,
+        }
+    }
+}
+
+/// Runs `running` to its end, reporting progress, every `observer.frame_every()`-th state and
+/// each limit event to `observer`: the engine under [`crate::CoSim::run`].
+pub(crate) fn run(mut running: Running, observer: &mut dyn Observer) -> Result<RunOutcome> {
+    let every = observer.frame_every();
+    let clock = Instant::now();
+    if every > 0 {
+        observer.frame(&running.frame())?;
+    }
+    let steps = running.steps();
+    let mut recording_s = clock.elapsed().as_secs_f64();
+    for k in 0..steps {
+        let report = running.step()?;
+        let clock = Instant::now();
+        for event in &report.events {
             observer.event(event)?;
         }
         if every > 0 && (k + 1) % every == 0 {
-            observer.frame(&s.frame(a))?;
+            observer.frame(&running.frame())?;
         }
         observer.progress(k, steps);
-        Ok(())
-    })?;
-    timings.sensors_s += system.timings.sensors_s;
-    timings.legs_s = system.timings.legs_s;
-    timings.plant_step_s = system.timings.plant_step_s;
-    timings.total_s = started.elapsed().as_secs_f64();
-    Ok(RunOutcome {
-        metrics: record.metrics(dt, &freqs),
-        mode_frequencies: freqs,
-        events: limits.into_events(),
-        timings,
-        central_gains: system.central.as_ref().map(|law| law.gains),
-        record,
-    })
+        recording_s += clock.elapsed().as_secs_f64();
+    }
+    running.timings.recording_s += recording_s;
+    Ok(running.finish())
 }

@@ -97,7 +97,7 @@ fn run_cases(
             let start = std::time::Instant::now();
             let outcome = CoSim::builder(&scenario)
                 .legs(legs)
-                .plant(a.engine)
+                .engine(a.engine)
                 .floor(floor)
                 .duration(steps as f64 * dt)
                 .build()

@@ -462,7 +462,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
     let start = Instant::now();
     let sim = CoSim::builder(&scenario)
         .legs(legs)
-        .plant(a.engine)
+        .engine(a.engine)
         .floor(&floor)
         .duration(steps as f64 * dt)
         .build()?;

@@ -329,7 +329,7 @@ pub fn run_case(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> R
     let dt = floor.dt;
     let outcome = CoSim::builder(&scenario)
         .legs(leg_units)
-        .plant(engine)
+        .engine(engine)
         .floor(&floor)
         .duration(steps as f64 * dt)
         .build()?

@@ -298,7 +298,7 @@ impl Experiment {
         legs: cosim::run::Legs<'a>,
         engine: cosim::plant::Engine,
     ) -> Result<CoSim<'a>> {
-        let sim = CoSim::builder(&self.scenario).legs(legs).plant(engine).floor(&self.floor);
+        let sim = CoSim::builder(&self.scenario).legs(legs).engine(engine).floor(&self.floor);
         Ok(sim.duration(60.0).build()?)
     }
 }

@@ -65,7 +65,7 @@ fn cost(config: &str, engine: Engine) -> Result<(usize, f64)> {
     let floor = synthesize(&DisturbanceKind::ColoredDelivered.spectrum(), SECONDS, 1e-3, 1);
     let scenario = Scenario::new(config, Control::Skyhook)?;
     let sim =
-        CoSim::builder(&scenario).legs(Legs::InProcess).plant(engine).floor(&floor).build()?;
+        CoSim::builder(&scenario).legs(Legs::InProcess).engine(engine).floor(&floor).build()?;
     let start = Instant::now();
     sim.run(&mut ())?;
     Ok((scenario.suspension.dampers.len(), start.elapsed().as_secs_f64() / SECONDS))

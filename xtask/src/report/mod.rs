@@ -312,7 +312,7 @@ fn run_in_process(
     floor: &models::signals::FloorRecord,
     engine: Engine,
 ) -> Result<cosim::run::RunOutcome> {
-    let sim = CoSim::builder(scenario).legs(Legs::InProcess).plant(engine).floor(floor).build()?;
+    let sim = CoSim::builder(scenario).legs(Legs::InProcess).engine(engine).floor(floor).build()?;
     Ok(sim.run(&mut ())?)
 }
 
