@@ -208,17 +208,27 @@ pub fn floor(settings: &Settings) -> FloorRecord {
 
 /// A linear passive damper data set (k_d, c only), for the Klembczyk–Mosher baseline.
 pub fn linear_damper(k_d: f64, c: f64) -> Result<DamperDataSet> {
-    let table = |t: f64| {
-        format!(
-            "[[table]]\ntemperature_c = {t:?}\ncurrents_a = [0.0, 1.0, 2.0]\nf0_n = [0.0, 0.0, 0.0]\nk_d_n_per_m = [{k_d:?}, {k_d:?}, {k_d:?}]\n\
-             c_po_n_s_per_m = [{c:?}, {c:?}, {c:?}]\nm_f_kg = [0.0, 0.0, 0.0]\nf_y_n = [0.0, 0.0, 0.0]\nlambda1_per_s = [1.0, 1.0, 1.0]\n\
-             lambda2_s_per_m = [100.0, 100.0, 100.0]\n"
-        )
+    use models::damper::{DataSetLimits, TemperatureTable};
+    // The same parameters at every current and at both ends of the temperature range: no field
+    // dependence and no temperature dependence; λ1, λ2 keep the friction term (zero here) finite.
+    let table = |temperature_c: f64| TemperatureTable {
+        temperature_c,
+        currents_a: vec![0.0, 1.0, 2.0],
+        f0_n: vec![0.0; 3],
+        k_d_n_per_m: vec![k_d; 3],
+        c_po_n_s_per_m: vec![c; 3],
+        m_f_kg: vec![0.0; 3],
+        f_y_n: vec![0.0; 3],
+        lambda1_per_s: vec![1.0; 3],
+        lambda2_s_per_m: vec![100.0; 3],
     };
-    let text = format!(
-        "name = \"linear\"\ndescription = \"linear passive damper\"\nphi_max_a = 2.0\ncoil_lag_s = 0.025\nstroke_m = 0.1524\nextended_length_m = 0.5969\n{}{}",
-        table(0.0),
-        table(100.0)
-    );
-    Ok(DamperDataSet::from_toml("linear passive damper", &text)?)
+    let limits = DataSetLimits {
+        name: "linear".into(),
+        description: "linear passive damper".into(),
+        phi_max_a: 2.0,
+        coil_lag_s: 0.025,
+        stroke_m: 0.1524,
+        extended_length_m: 0.5969,
+    };
+    Ok(DamperDataSet::new(limits, vec![table(0.0), table(100.0)])?)
 }

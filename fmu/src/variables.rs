@@ -220,13 +220,30 @@ fn controller_parameters() -> Vec<Variable> {
     ]
 }
 
+/// The names of the leg's parameters, as importers set them (`mrsim run`'s legs, the SSP's
+/// parameter sets): the variable table and every importer of ours spell them here.
+pub mod parameter {
+    /// Largest coil current φ_max [A] (4.56).
+    pub const PHI_MAX_A: &str = "phi_max_a";
+    /// Coil and power-supply time constant τ [s] (4.42).
+    pub const COIL_LAG_S: &str = "coil_lag_s";
+    /// Static stroke q* [m] (4.22).
+    pub const Q_STAR_M: &str = "q_star_m";
+    /// Temperature of the controller's damper model [°C] (3.5.3).
+    pub const CHARACTERIZATION_TEMPERATURE_C: &str = "characterization_temperature_c";
+    /// The control law, an Integer (`models::control::mode_value`).
+    pub const CONTROL_MODE: &str = "control_mode";
+    /// The damper data set: a resource name or an absolute path.
+    pub const DATASET: &str = "dataset";
+}
+
 /// The leg parameters: largest current, coil lag, static stroke and characterization temperature.
 fn leg_parameters() -> Vec<Variable> {
     use Causality::*;
     use models::leg::defaults;
     vec![
         real(
-            "phi_max_a",
+            parameter::PHI_MAX_A,
             vr::PHI_MAX,
             Parameter,
             "A",
@@ -234,7 +251,7 @@ fn leg_parameters() -> Vec<Variable> {
             "largest coil current (4.56)",
         ),
         real(
-            "coil_lag_s",
+            parameter::COIL_LAG_S,
             vr::COIL_LAG,
             Parameter,
             "s",
@@ -242,7 +259,7 @@ fn leg_parameters() -> Vec<Variable> {
             "coil and power-supply time constant tau (4.42), 25 ms from 5.4",
         ),
         real(
-            "q_star_m",
+            parameter::Q_STAR_M,
             vr::Q_STAR,
             Parameter,
             "m",
@@ -250,7 +267,7 @@ fn leg_parameters() -> Vec<Variable> {
             "static stroke q* (4.22), mid-stroke of the 6 in gse damper",
         ),
         real(
-            "characterization_temperature_c",
+            parameter::CHARACTERIZATION_TEMPERATURE_C,
             vr::CHARACTERIZATION_TEMPERATURE,
             Parameter,
             "degC",
@@ -320,7 +337,7 @@ fn output_variables() -> Vec<Variable> {
         // An Integer rather than an FMI Enumeration: libcosim drops Enumeration variables (it
         // could neither set the law nor read it), while every importer handles an Integer.
         Variable {
-            name: "control_mode".into(),
+            name: parameter::CONTROL_MODE.into(),
             vr: vr::CONTROL_MODE,
             causality: Parameter,
             kind: Kind::Integer {
@@ -330,7 +347,7 @@ fn output_variables() -> Vec<Variable> {
             description: format!("control law: {}", ControlModeValue::list()),
         },
         Variable {
-            name: "dataset".into(),
+            name: parameter::DATASET.into(),
             vr: vr::DATASET,
             causality: Parameter,
             kind: Kind::String { start: defaults::DATASET },

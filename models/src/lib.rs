@@ -30,6 +30,7 @@ pub mod damper;
 pub mod frame;
 pub mod leg;
 pub mod metrics;
+pub mod names;
 pub mod rig;
 pub mod seat;
 pub mod signals;

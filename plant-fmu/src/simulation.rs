@@ -88,10 +88,10 @@ fn floor(p: &Parameters, resources: Option<&PathBuf>) -> Result<(FloorRecord, f6
     let (record, duration) = match p.string(vr::FLOOR_RECORD) {
         "" => {
             let name = p.string(vr::FLOOR_KIND);
-            let kind = plant::names::floor(name).ok_or_else(|| {
-                let names = plant::names::FLOORS.map(|(n, _)| n).join(", ");
-                FmiError::error(format!("floor_kind `{name}` is none of {names}"))
-            })?;
+            let kind: models::signals::DisturbanceKind =
+                name.parse().map_err(|e: models::names::UnknownName| {
+                    FmiError::error(format!("floor_kind: {e}"))
+                })?;
             let seed = u64::try_from(p.integer(vr::FLOOR_SEED))
                 .map_err(|_| FmiError::error("floor_seed must not be negative"))?;
             (synthesize(&kind.spectrum(), duration, dt, seed), duration)
@@ -123,12 +123,10 @@ fn resource(spec: &str, resources: Option<&PathBuf>, what: &str) -> Result<PathB
 impl Simulation {
     /// The plant the parameters describe, at equilibrium at the floor's start.
     pub fn new(p: &Parameters, resources: Option<&PathBuf>) -> Result<Self, FmiError> {
-        let engine = plant::names::engine(p.string(vr::ENGINE)).ok_or_else(|| {
-            FmiError::error(format!(
-                "engine `{}` is neither scene nor reference",
-                p.string(vr::ENGINE)
-            ))
-        })?;
+        let engine: plant::engine::Engine = p
+            .string(vr::ENGINE)
+            .parse()
+            .map_err(|e: models::names::UnknownName| FmiError::error(format!("engine: {e}")))?;
         let scenario = scenario(p, resources)?;
         let (floor, duration_s) = floor(p, resources)?;
         let sus = &scenario.suspension;

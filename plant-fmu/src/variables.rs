@@ -174,7 +174,9 @@ fn plant_parameters() -> Vec<Variable> {
 /// The floor's parameters (the delivered Colored floor of 60 s at 1 ms, seed 1).
 fn floor_parameters() -> Vec<Variable> {
     use Causality::Parameter;
-    let floors = plant::names::FLOORS.map(|(n, _)| n).join(", ");
+    let floors: Vec<&str> =
+        models::signals::DisturbanceKind::ALL.iter().map(|k| k.name()).collect();
+    let floors = floors.join(", ");
     vec![
         Variable::real(
             "floor_scale",

@@ -4,7 +4,7 @@
 use crate::error::{CoSimError, Result};
 use models::damper::DamperDataSet;
 use models::suspension::{Suspension, SuspensionSpec};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The configurations of chapters 5–6, compiled in from `urdf/`.
 pub const BUILTIN: [(&str, &str); 5] = [
@@ -15,36 +15,103 @@ pub const BUILTIN: [(&str, &str); 5] = [
     ("hexapod", include_str!("../../urdf/hexapod.urdf")),
 ];
 
-/// Whether a data-set spec names a TOML file rather than a built-in data set.
-fn is_dataset_path(spec: &str) -> bool {
-    spec.ends_with(".toml") || spec.contains('/')
+/// Where a damper data set comes from: a built-in one by name, or a TOML file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum DataSetSource {
+    /// A built-in data set (`gse`, `efv`).
+    Builtin(String),
+    /// A data-set file.
+    File(PathBuf),
 }
 
-/// A damper data set: a built-in name, or the path of a TOML file.
-pub fn dataset(spec: &str) -> Result<DamperDataSet> {
-    if !is_dataset_path(spec) {
-        return Ok(DamperDataSet::builtin(spec)?);
+impl std::str::FromStr for DataSetSource {
+    type Err = CoSimError;
+
+    /// A built-in name, else a path: one ending in `.toml`, holding a `/`, or naming a file
+    /// that exists; anything else is an unknown name, with the built-in names in the error.
+    fn from_str(spec: &str) -> Result<Self> {
+        if DamperDataSet::builtin_names().any(|n| n == spec) {
+            return Ok(Self::Builtin(spec.into()));
+        }
+        if spec.ends_with(".toml") || spec.contains('/') || Path::new(spec).is_file() {
+            return Ok(Self::File(spec.into()));
+        }
+        Err(models::damper::DataSetError::Unknown(spec.into()).into())
     }
-    let text = std::fs::read_to_string(spec)
-        .map_err(|source| CoSimError::Read { path: format!("damper data set {spec}"), source })?;
-    Ok(DamperDataSet::from_toml(spec, &text)?)
+}
+
+impl std::fmt::Display for DataSetSource {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Builtin(name) => f.write_str(name),
+            Self::File(path) => write!(f, "{}", path.display()),
+        }
+    }
+}
+
+impl DataSetSource {
+    /// Reads the data set.
+    pub fn load(&self) -> Result<DamperDataSet> {
+        match self {
+            Self::Builtin(name) => Ok(DamperDataSet::builtin(name)?),
+            Self::File(path) => {
+                let text = std::fs::read_to_string(path).map_err(|source| CoSimError::Read {
+                    path: format!("damper data set {}", path.display()),
+                    source,
+                })?;
+                Ok(DamperDataSet::from_toml(&path.display().to_string(), &text)?)
+            }
+        }
+    }
+}
+
+/// A damper data set: a built-in name, or the path of a TOML file ([`DataSetSource`]).
+pub fn dataset(spec: &str) -> Result<DamperDataSet> {
+    spec.parse::<DataSetSource>()?.load()
+}
+
+/// Where a suspension configuration comes from: a built-in URDF by name, or a URDF file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ConfigSource {
+    /// One of [`BUILTIN`]: its name and text.
+    Builtin(&'static str, &'static str),
+    /// A URDF file.
+    File(PathBuf),
+}
+
+impl std::str::FromStr for ConfigSource {
+    type Err = CoSimError;
+
+    /// A built-in name, else an existing file; anything else is an unknown configuration, with
+    /// the built-in names in the error.
+    fn from_str(spec: &str) -> Result<Self> {
+        if let Some((name, text)) = BUILTIN.iter().find(|(n, _)| *n == spec) {
+            return Ok(Self::Builtin(name, text));
+        }
+        if Path::new(spec).exists() {
+            return Ok(Self::File(spec.into()));
+        }
+        let names: Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
+        Err(CoSimError::UnknownConfiguration { name: spec.into(), known: names.join(", ") })
+    }
+}
+
+impl std::fmt::Display for ConfigSource {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Builtin(name, _) => f.write_str(name),
+            Self::File(path) => write!(f, "{}", path.display()),
+        }
+    }
 }
 
 /// A suspension by built-in name or URDF path, with its dampers' zero-field parameters at
 /// `temperature_c`.
 pub fn suspension(spec: &str, temperature_c: f64) -> Result<Suspension> {
-    let (origin, text, base) = match BUILTIN.iter().find(|(n, _)| *n == spec) {
-        Some((name, text)) => (format!("urdf/{name}.urdf"), text.to_string(), None),
-        None => {
-            let path = Path::new(spec);
-            if !path.exists() {
-                let names: Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
-                return Err(CoSimError::UnknownConfiguration {
-                    name: spec.into(),
-                    known: names.join(", "),
-                });
-            }
-            let text = std::fs::read_to_string(path)
+    let (origin, text, base) = match spec.parse::<ConfigSource>()? {
+        ConfigSource::Builtin(name, text) => (format!("urdf/{name}.urdf"), text.to_string(), None),
+        ConfigSource::File(path) => {
+            let text = std::fs::read_to_string(&path)
                 .map_err(|source| CoSimError::Read { path: path.display().to_string(), source })?;
             (path.display().to_string(), text, path.parent().map(Path::to_path_buf))
         }
@@ -54,7 +121,8 @@ pub fn suspension(spec: &str, temperature_c: f64) -> Result<Suspension> {
     // every later lookup (plants, legs, the FMU's parameter) reads the same file.
     if let Some(b) = &base {
         for d in &mut sus.dampers {
-            if is_dataset_path(&d.dataset) && Path::new(&d.dataset).is_relative() {
+            let is_file = matches!(d.dataset.parse(), Ok(DataSetSource::File(_)));
+            if is_file && Path::new(&d.dataset).is_relative() {
                 d.dataset = b.join(&d.dataset).display().to_string();
             }
         }

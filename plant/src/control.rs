@@ -2,12 +2,9 @@
 //! `models::control`).
 
 use models::control::{ControlMode, Skyhook, SlidingMode};
-use serde::Serialize;
 
 /// Control of a case.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Control {
     /// Control Off (0 A).
     Off,
@@ -19,6 +16,21 @@ pub enum Control {
     Smc,
     /// Centralized Skyhook (4.104–4.111).
     CentralSkyhook,
+}
+
+models::named_enum!(Control, "control law" {
+    Off => "off", "Control Off (0 A)";
+    On => "on", "Passive On (φ_max)";
+    Skyhook => "skyhook", "Decentralized Skyhook (4.64–4.65), G = 7000 N s/m (5.4)";
+    Smc => "smc", "Decentralized Sliding Mode (4.79, 4.88), G = 7.5 1/s (5.4)";
+    CentralSkyhook => "central-skyhook", "Centralized Skyhook (4.104–4.111)";
+});
+
+/// A control law is written by its name (`skyhook`, `central-skyhook`, …).
+impl serde::Serialize for Control {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
 }
 
 impl Control {

@@ -13,15 +13,26 @@ use nalgebra::{Isometry3, Vector3};
 use serde::Serialize;
 
 /// Which plant a run couples to the legs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Engine {
     /// The Rapier multibody scene built from the URDF (large motion, gravity on the tilted
     /// cabinet, leg masses).
     Scene,
     /// The small-angle reference plant of chapter 4 (4.41).
     Reference,
+}
+
+models::named_enum!(Engine, "engine" {
+    Scene => "scene",
+        "The Rapier multibody scene built from the URDF (large motion, gravity on the tilted cabinet, leg masses)";
+    Reference => "reference", "The small-angle reference plant of chapter 4 (4.41)";
+});
+
+/// An engine is written by its name (`scene`, `reference`).
+impl Serialize for Engine {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
 }
 
 /// Where the bodies are, for the recording.

@@ -6,8 +6,8 @@
 //! (the law), [`configurations`] (built-in URDFs and data sets, payload inertia), [`floor_csv`]
 //! (floor records as CSV); [`scenario`] ([`Scenario`]: what is simulated); [`engine`] (the
 //! Rapier scene and the reference plant behind one trait, [`engine::Plant`]), [`record`] (the
-//! table 5.1 top corner and its series); [`limits`] (the working-limit watch) and [`names`] (the
-//! names of control laws, floors and engines).
+//! table 5.1 top corner and its series); [`limits`] (the working-limit watch). Control laws and
+//! engines are named once (`models::named_enum!`): `Control::name`, `"smc".parse::<Control>()`.
 
 pub mod error;
 
@@ -21,7 +21,6 @@ pub mod engine;
 pub mod record;
 
 pub mod limits;
-pub mod names;
 
 pub use control::Control;
 pub use error::{CoSimError, Result};

@@ -97,17 +97,6 @@ struct Summary {
     rms_current_a: f64,
 }
 
-fn load_dataset(spec: &str) -> Result<DamperDataSet> {
-    let path = Path::new(spec);
-    if path.extension().is_some_and(|e| e == "toml") || path.exists() {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("cannot read damper data set {}", path.display()))?;
-        Ok(DamperDataSet::from_toml(spec, &text)?)
-    } else {
-        Ok(DamperDataSet::builtin(spec)?)
-    }
-}
-
 fn positive(name: &str, v: f64) -> Result<()> {
     ensure!(v.is_finite() && v > 0.0, "--{name} must be a positive number, got {v}");
     Ok(())
@@ -241,7 +230,7 @@ fn print_summary(a: &DamperArgs, set: &DamperDataSet, summary: &Summary) {
 /// Runs `mrsim damper`.
 pub fn run(a: &DamperArgs) -> Result<()> {
     validate(a)?;
-    let set = load_dataset(&a.dataset)?;
+    let set = cosim::configurations::dataset(&a.dataset)?;
     let q_star = a.q_star.unwrap_or(-0.5 * set.stroke_m);
     ensure!(
         q_star <= 0.0 && q_star - a.amp >= -set.stroke_m && q_star + a.amp <= 0.0,

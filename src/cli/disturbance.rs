@@ -3,40 +3,14 @@
 
 use crate::floor::{self, RecordUnits};
 use anyhow::{Result, ensure};
-use clap::{Args, ValueEnum};
-use models::signals::{
-    DisturbanceKind, FloorRecord, FloorSpectrum, WelchOptions, synthesize, welch,
-};
+use clap::Args;
+use models::signals::{FloorRecord, FloorSpectrum, WelchOptions, synthesize, welch};
 use models::units::G;
 use std::path::PathBuf;
 use viewer::plot::{self, Series};
 
-/// The built-in disturbances.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Kind {
-    /// Colored noise (5.5.3): 5e-5 g²/Hz at 0.2 Hz rising linearly to 0.1 g²/Hz at 10 Hz, every axis.
-    Colored,
-    /// Colored scaled per axis to the floor RMS the shake table produced (table 5.2 Rigid).
-    ColoredMeasured,
-    /// Colored as the shake table delivered it: shaped per axis so that the floor itself
-    /// reproduces table 5.4's Rigid row at the (6.1) frequencies and table 5.2's axis RMS (the
-    /// floor the dissertation's model was driven with, 5.7; the default).
-    ColoredDelivered,
-    /// Representative STS-31 launch floor (fig. 5.24, reconstructed), scaled to table 5.3 Rigid.
-    Launch,
-}
-
-impl Kind {
-    /// The models' disturbance kind.
-    pub fn model(self) -> DisturbanceKind {
-        match self {
-            Self::Colored => DisturbanceKind::Colored,
-            Self::ColoredMeasured => DisturbanceKind::ColoredMeasured,
-            Self::ColoredDelivered => DisturbanceKind::ColoredDelivered,
-            Self::Launch => DisturbanceKind::Launch,
-        }
-    }
-}
+/// The built-in disturbances (their names and helps are `models::signals::DisturbanceKind`'s).
+pub use models::signals::DisturbanceKind as Kind;
 
 /// Where a floor motion comes from; shared by the commands that take one.
 #[derive(Debug, Args)]
@@ -109,7 +83,7 @@ impl FloorArgs {
         models::signals::grid_samples(self.duration, self.dt).map_err(|e| {
             anyhow::anyhow!("--duration {:?} at --dt {:?}: {e}", self.duration, self.dt)
         })?;
-        let spec = self.kind.model().spectrum();
+        let spec = self.kind.spectrum();
         let rec = synthesize(&spec, self.duration, self.dt, self.seed);
         Ok((rec, Some(spec.clone()), spec.name))
     }

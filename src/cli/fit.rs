@@ -5,7 +5,7 @@
 use anyhow::{Context, Result, bail, ensure};
 use clap::Args;
 use models::damper::identify::{Cycle, Fit, fit_cycles, split_cycles};
-use models::damper::{DamperDataSet, LumpedParameters};
+use models::damper::{DamperDataSet, DataSetLimits, LumpedParameters, TemperatureTable};
 use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -112,10 +112,6 @@ fn read(path: &Path) -> Result<Columns> {
         }
     }
     Ok((t, x, f, itemp.map(|_| temp), icur.map(|_| cur)))
-}
-
-fn toml_list(v: &[f64]) -> String {
-    format!("[{}]", v.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(", "))
 }
 
 /// Cycles grouped by (temperature bin, current in mA).
@@ -252,7 +248,8 @@ fn print_groups(
     }
 }
 
-/// Builds the TOML text of the damper data set: a header and one table per temperature bin.
+/// The damper data set identified: one table per temperature bin, each row the group fit (2.22)
+/// at one current; its TOML text carries a header saying where each number comes from.
 fn dataset_text(
     a: &FitArgs,
     file: &str,
@@ -270,14 +267,7 @@ fn dataset_text(
         phi_max > 0.0,
         "{file}: all cycles are at 0 A; a data set needs currents (a current_a column)"
     );
-    let mut text = format!(
-        "# Damper data set identified by `mrsim fit` from {file}.\n# Each table row holds the group fit (2.22) of the cycles at that current and temperature;\n# worst cycle energy error {worst_de:.3} % (2.24), CCF {worst_ccf:.4} (2.27).\n\nname = {:?}\ndescription = {:?}\nphi_max_a = {phi_max:?}  # largest current in the record\ncoil_lag_s = {:?}  # given with --coil-lag (not identifiable from constant-current loops)\nstroke_m = {:?}  # given with --stroke\nextended_length_m = {:?}  # given with --extended-length\n",
-        a.name,
-        format!("identified from {file}"),
-        a.coil_lag,
-        a.stroke,
-        a.extended_length
-    );
+    let mut table = Vec::new();
     for (tb, gs) in &by_temp {
         ensure!(
             gs.len() >= 3,
@@ -285,18 +275,38 @@ fn dataset_text(
             *tb as f64 * a.temperature_step,
             gs.len()
         );
-        let col = |f: &dyn Fn(&LumpedParameters) -> f64| {
-            toml_list(&gs.iter().map(|g| f(&g.params)).collect::<Vec<_>>())
-        };
-        text.push_str(&format!(
-            "\n[[table]]\ntemperature_c = {:?}  # bin of {} °C\ncurrents_a = {}\nf0_n = {}\nk_d_n_per_m = {}\nc_po_n_s_per_m = {}\nm_f_kg = {}\nf_y_n = {}\nlambda1_per_s = {}\nlambda2_s_per_m = {}\n",
-            *tb as f64 * a.temperature_step,
-            a.temperature_step,
-            toml_list(&gs.iter().map(|g| g.current_a).collect::<Vec<_>>()),
-            col(&|p| p.f0), col(&|p| p.k_d), col(&|p| p.c_po), col(&|p| p.m_f), col(&|p| p.f_y), col(&|p| p.lambda1), col(&|p| p.lambda2)
-        ));
+        let col = |f: &dyn Fn(&LumpedParameters) -> f64| gs.iter().map(|g| f(&g.params)).collect();
+        table.push(TemperatureTable {
+            temperature_c: *tb as f64 * a.temperature_step,
+            currents_a: gs.iter().map(|g| g.current_a).collect(),
+            f0_n: col(&|p| p.f0),
+            k_d_n_per_m: col(&|p| p.k_d),
+            c_po_n_s_per_m: col(&|p| p.c_po),
+            m_f_kg: col(&|p| p.m_f),
+            f_y_n: col(&|p| p.f_y),
+            lambda1_per_s: col(&|p| p.lambda1),
+            lambda2_s_per_m: col(&|p| p.lambda2),
+        });
     }
-    Ok(text)
+    let limits = DataSetLimits {
+        name: a.name.clone(),
+        description: format!("identified from {file}"),
+        phi_max_a: phi_max,
+        coil_lag_s: a.coil_lag,
+        stroke_m: a.stroke,
+        extended_length_m: a.extended_length,
+    };
+    let set = DamperDataSet::new(limits, table)
+        .context("the identified parameters do not form a valid data set")?;
+    let header = format!(
+        "# Damper data set identified by `mrsim fit` from {file}.\n\
+         # Each table row holds the group fit (2.22) of the cycles at that current and temperature\n\
+         # (temperature bins of {} °C); worst cycle energy error {worst_de:.3} % (2.24), CCF {worst_ccf:.4} (2.27).\n\
+         # phi_max_a: the largest current in the record; coil_lag_s, stroke_m, extended_length_m: given\n\
+         # with --coil-lag, --stroke, --extended-length (not identifiable from constant-current loops).\n\n",
+        a.temperature_step
+    );
+    Ok(header + &set.to_toml()?)
 }
 
 /// Checks that `text` loads as a damper data set, writes it to `path` and returns the

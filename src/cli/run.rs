@@ -86,42 +86,12 @@ pub struct RunArgs {
     pub scenario: Option<PathBuf>,
 }
 
-/// A scenario file: the options of `mrsim run` by name.
-#[derive(Debug, Default, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-struct Scenario {
-    config: Option<String>,
-    control: Option<String>,
-    kind: Option<String>,
-    disturbance: Option<String>,
-    record: Option<PathBuf>,
-    record_units: Option<String>,
-    record_highpass: Option<f64>,
-    duration: Option<f64>,
-    dt: Option<f64>,
-    seed: Option<u64>,
-    scale: Option<f64>,
-    mass: Option<f64>,
-    cg_fraction: Option<f64>,
-    inertia: Option<[f64; 3]>,
-    temperature: Option<f64>,
-    char_temperature: Option<f64>,
-    damper_fmu: Option<PathBuf>,
-    in_process: Option<bool>,
-    json: Option<PathBuf>,
-    engine: Option<String>,
-    rrd: Option<PathBuf>,
-    no_rrd: Option<bool>,
-    record_hz: Option<f64>,
-}
-
 /// Fills the options not given on the command line (`matches`) from `--scenario`.
 pub fn apply_scenario(a: &mut RunArgs, matches: &clap::ArgMatches) -> Result<()> {
     let Some(path) = a.scenario.clone() else { return Ok(()) };
     let text = std::fs::read_to_string(&path)
         .with_context(|| format!("cannot read the scenario {}", path.display()))?;
-    let s: Scenario =
-        toml::from_str(&text).map_err(|e| anyhow::anyhow!("scenario {}: {e}", path.display()))?;
+    let s = cosim::scenario_file::ScenarioFile::parse(&path.display().to_string(), &text)?;
     let given = |id: &str| matches.value_source(id) == Some(clap::parser::ValueSource::CommandLine);
     use clap::ValueEnum;
     macro_rules! take {

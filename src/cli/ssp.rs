@@ -66,7 +66,7 @@ impl SspArgs {
         let floor = match &self.record {
             Some(path) => SspFloor::Record(path.clone()),
             None => SspFloor::Synthesized {
-                kind: self.kind.model(),
+                kind: self.kind,
                 seed: self.seed,
                 duration_s: self.duration,
             },

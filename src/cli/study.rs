@@ -74,7 +74,7 @@ impl StudyArgs {
             duration_s: self.duration,
             dt: self.dt,
             seed: self.seed,
-            disturbance: self.disturbance.model(),
+            disturbance: self.disturbance,
         }
     }
 }
@@ -173,7 +173,7 @@ pub fn run(study: &Study) -> Result<()> {
     say!(
         "study `{}` on the reference model: {} disturbance, {} s at {} s steps, seed {}",
         kind.name(),
-        a.disturbance.model().spectrum().name,
+        a.disturbance.spectrum().name,
         settings.duration_s,
         settings.dt,
         settings.seed

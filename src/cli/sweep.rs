@@ -5,6 +5,7 @@
 use anyhow::{Context, Result, ensure};
 use clap::{Args, Subcommand};
 use cosim::legs::TemporaryFmu;
+use cosim::scenario_file::ScenarioFile;
 use cosim::sweep::{
     CaseResources, CaseRow, CaseSpec, FactorName, FloorRecords, Journal, Plan, TableOrigin, Value,
     merge_parts, previous_rows, row_json, write_parquet,
@@ -256,48 +257,48 @@ fn write_run_scenario(
     let row = cosim::sweep::prepare_row(plan, case, resources)?;
     let text = |n: FactorName| row.text(n);
     let num = |n: FactorName| match &row.factors[n as usize] {
-        cosim::sweep::Cell::F64(v) => *v,
-        _ => f64::NAN,
+        cosim::sweep::Cell::F64(v) => Some(*v),
+        _ => None,
     };
     let fmu_legs = text(FactorName::Legs) == "fmu";
-    let mut lines = vec![
-        format!(
-            "# Case {k} of the sweep plan {} (fingerprint {}): `mrsim run --scenario {}`.",
-            src.plan_path.display(),
-            plan.fingerprint,
-            path.display()
-        ),
-        format!("config = {:?}", text(FactorName::Config)),
-        format!("control = {:?}", text(FactorName::Control)),
-        format!("engine = {:?}", text(FactorName::Engine)),
-        format!("in_process = {}", !fmu_legs),
-        format!("scale = {:?}", num(FactorName::FloorScale)),
-        format!("dt = {:?}", num(FactorName::DtS)),
-        format!("temperature = {:?}", num(FactorName::TemperatureC)),
-        format!("char_temperature = {:?}", num(FactorName::CharacterizationC)),
-    ];
+    let mut file = ScenarioFile {
+        config: Some(text(FactorName::Config)),
+        control: Some(text(FactorName::Control)),
+        engine: Some(text(FactorName::Engine)),
+        in_process: Some(!fmu_legs),
+        scale: num(FactorName::FloorScale),
+        dt: num(FactorName::DtS),
+        temperature: num(FactorName::TemperatureC),
+        char_temperature: num(FactorName::CharacterizationC),
+        damper_fmu: src.damper_fmu.filter(|_| fmu_legs).map(Path::to_path_buf),
+        ..ScenarioFile::default()
+    };
     match text(FactorName::FloorRecord).as_str() {
-        "" => lines.extend([
-            format!("kind = {:?}", text(FactorName::FloorKind)),
-            format!("seed = {}", text(FactorName::FloorSeed)),
-            format!("duration = {:?}", num(FactorName::DurationS)),
-        ]),
-        record => lines.push(format!("record = {record:?}")),
+        "" => {
+            file.kind = Some(text(FactorName::FloorKind));
+            file.seed = Some(text(FactorName::FloorSeed).parse().context("the case's floor seed")?);
+            file.duration = num(FactorName::DurationS);
+        }
+        record => file.record = Some(record.into()),
     }
-    if let (true, Some(f)) = (fmu_legs, src.damper_fmu) {
-        lines.push(format!("damper_fmu = {:?}", f.display().to_string()));
-    }
+    // The payload keys only where the case overrides the configuration's payload, so that the
+    // run resolves the same payload to the bit.
     let overrides = |n: FactorName| *case.value(n) != Value::FromConfiguration;
     if overrides(FactorName::MassKg)
         || overrides(FactorName::CgFraction)
         || plan.inertia_kg_m2.is_some()
     {
-        let i = row.inertia_kg_m2;
-        lines.push(format!("mass = {:?}", num(FactorName::MassKg)));
-        lines.push(format!("cg_fraction = {:?}", num(FactorName::CgFraction)));
-        lines.push(format!("inertia = [{:?}, {:?}, {:?}]", i[0], i[1], i[2]));
+        file.mass = num(FactorName::MassKg);
+        file.cg_fraction = num(FactorName::CgFraction);
+        file.inertia = Some(row.inertia_kg_m2);
     }
-    std::fs::write(path, lines.join("\n") + "\n")
+    let header = [format!(
+        "Case {k} of the sweep plan {} (fingerprint {}): `mrsim run --scenario {}`.",
+        src.plan_path.display(),
+        plan.fingerprint,
+        path.display()
+    )];
+    std::fs::write(path, file.to_toml(&header)?)
         .with_context(|| format!("cannot write {}", path.display()))
 }
 

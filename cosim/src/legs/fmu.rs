@@ -4,6 +4,7 @@
 use super::LegUnit;
 use super::fmu_log::call_error;
 use crate::error::{CoSimError, Result};
+use ::fmu::variables::parameter;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::fmi2::schema::Causality;
@@ -52,10 +53,10 @@ impl DamperFmu {
         let set = &d.dataset;
         let params = LegParameters {
             reals: vec![
-                ("q_star_m".into(), d.q_star_m),
-                ("phi_max_a".into(), set.phi_max_a),
-                ("coil_lag_s".into(), set.coil_lag_s),
-                ("characterization_temperature_c".into(), characterization_c),
+                (parameter::Q_STAR_M.into(), d.q_star_m),
+                (parameter::PHI_MAX_A.into(), set.phi_max_a),
+                (parameter::COIL_LAG_S.into(), set.coil_lag_s),
+                (parameter::CHARACTERIZATION_TEMPERATURE_C.into(), characterization_c),
             ],
             control_mode: Some(mode_value),
             dataset: Some(d.dataset_source.clone()),
@@ -131,13 +132,13 @@ impl DamperFmu {
                 .map_err(|e| call_error(name, format!("{name}: setting `{n}` = {v}: {e:?}")))?;
         }
         if let Some(mode) = params.control_mode {
-            Common::set_integer(&mut inst, &[vr("control_mode")?], &[mode])
+            Common::set_integer(&mut inst, &[vr(parameter::CONTROL_MODE)?], &[mode])
                 .map_err(|e| call_error(name, format!("{name}: control_mode = {mode}: {e:?}")))?;
         }
         if let Some(ds) = &params.dataset {
             let value = std::ffi::CString::new(ds.as_str())
                 .map_err(|_| fmu_error(format!("{name}: dataset `{ds}` contains a NUL byte")))?;
-            Common::set_string(&mut inst, &[vr("dataset")?], &[value])
+            Common::set_string(&mut inst, &[vr(parameter::DATASET)?], &[value])
                 .map_err(|e| call_error(name, format!("{name}: dataset = {ds}: {e:?}")))?;
         }
         initialize(&mut inst, name)?;

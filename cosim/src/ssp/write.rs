@@ -8,6 +8,7 @@ use crate::error::{CoSimError, Result};
 use crate::plant::Engine;
 use crate::scenario::Scenario;
 use fmi_export::package::{CompressionMethod, FmuContents, write_zip};
+use fmu::variables::parameter;
 use models::control::ControlMode;
 use models::control::mode_value::control_mode_value;
 use models::signals::DisturbanceKind;
@@ -236,8 +237,8 @@ fn plant_parameters(
         "plant",
         &[
             ("config", Value::Text(config.into())),
-            ("engine", Value::Text(crate::names::engine_name(e.engine).into())),
-            ("floor_kind", Value::Text(crate::names::floor_name(kind).into())),
+            ("engine", Value::Text(e.engine.name().into())),
+            ("floor_kind", Value::Text(kind.name().into())),
             ("floor_record", Value::Text(record.into())),
             ("floor_seed", Value::Integer(i32::try_from(seed).unwrap_or(i32::MAX))),
             ("floor_scale", Value::Real(e.scale)),
@@ -255,12 +256,12 @@ fn leg_parameters(e: &SspExperiment, scenario: &Scenario, i: usize) -> String {
     let d = &scenario.suspension.dampers[i];
     let mode = e.control.leg_mode();
     let mut values = vec![
-        ("control_mode", Value::Integer(control_mode_value(&mode))),
-        ("q_star_m", Value::Real(d.q_star_m)),
-        ("phi_max_a", Value::Real(d.dataset.phi_max_a)),
-        ("coil_lag_s", Value::Real(d.dataset.coil_lag_s)),
-        ("characterization_temperature_c", Value::Real(e.characterization_c)),
-        ("dataset", Value::Text(d.dataset_source.clone())),
+        (parameter::CONTROL_MODE, Value::Integer(control_mode_value(&mode))),
+        (parameter::Q_STAR_M, Value::Real(d.q_star_m)),
+        (parameter::PHI_MAX_A, Value::Real(d.dataset.phi_max_a)),
+        (parameter::COIL_LAG_S, Value::Real(d.dataset.coil_lag_s)),
+        (parameter::CHARACTERIZATION_TEMPERATURE_C, Value::Real(e.characterization_c)),
+        (parameter::DATASET, Value::Text(d.dataset_source.clone())),
     ];
     match mode {
         ControlMode::Skyhook(s) => {

@@ -1,13 +1,13 @@
 //! One case of a sweep run through the library engine, and its row of the result table.
 
 use super::design::CaseSpec;
-use super::factor::{self, FactorName, Value};
+use super::factor::{FactorName, Value};
 use super::plan::Plan;
 use crate::builder::CoSim;
 use crate::error::{CoSimError, Result};
 use crate::run::Legs;
 use crate::scenario::Scenario;
-use models::signals::{FloorRecord, synthesize};
+use models::signals::{DisturbanceKind, FloorRecord, synthesize};
 use std::path::Path;
 use std::time::Instant;
 
@@ -218,7 +218,7 @@ fn prepare(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result
     let v = |n: FactorName| case.value(n);
     let num = |n: FactorName| number(v(n)).expect("a numeric factor");
     let config = text(v(FactorName::Config));
-    let control = factor::control(text(v(FactorName::Control))).expect("checked by the plan");
+    let control: crate::control::Control = text(v(FactorName::Control)).parse().map_err(named)?;
     let temperature = num(FactorName::TemperatureC);
     let mut sus = crate::configurations::suspension(config, temperature)?;
     let file_fraction = sus.cg_fraction();
@@ -249,7 +249,7 @@ fn prepare(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result
     let dt = num(FactorName::DtS);
     let record = text(v(FactorName::FloorRecord));
     let floor = if record.is_empty() {
-        let kind = factor::floor(text(v(FactorName::FloorKind))).expect("checked by the plan");
+        let kind: DisturbanceKind = text(v(FactorName::FloorKind)).parse().map_err(named)?;
         synthesize(&kind.spectrum(), num(FactorName::DurationS), dt, floor_seed)
     } else {
         let read = resources.floor_reader.ok_or_else(|| {
@@ -319,7 +319,8 @@ pub fn run_case(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> R
     let start = Instant::now();
     let Prepared { scenario, floor, steps, factors, inertia } = prepare(plan, case, resources)?;
     let mut row = CaseRow::unrun(case, factors, inertia);
-    let engine = factor::engine(text(case.value(FactorName::Engine))).expect("checked by the plan");
+    let engine: crate::plant::Engine =
+        text(case.value(FactorName::Engine)).parse().map_err(named)?;
     let leg_units = match text(case.value(FactorName::Legs)) {
         "fmu" => Legs::Fmu(resources.fmu.ok_or_else(|| {
             CoSimError::Options("the plan asks for FMU legs but no leg FMU was given".into())
@@ -362,4 +363,9 @@ fn is_tool_failure(e: &CoSimError) -> bool {
             | CoSimError::Observer(_)
             | CoSimError::Viewer(_)
     )
+}
+
+/// A name the plan check let through but no enum knows (a plan built by hand, not parsed).
+fn named(e: models::names::UnknownName) -> CoSimError {
+    CoSimError::Options(e.to_string())
 }

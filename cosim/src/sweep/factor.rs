@@ -135,11 +135,12 @@ impl FactorName {
 
     /// Checks one value of a text factor.
     pub fn check_text(self, v: &str) -> Result<(), String> {
-        let known: &[&str] = match self {
-            Self::Control => &CONTROLS.map(|c| c.0),
-            Self::Engine => &["scene", "reference"],
-            Self::Legs => &["in-process", "fmu"],
-            Self::FloorKind => &FLOORS.map(|c| c.0),
+        let names = |all: Vec<&'static str>| all;
+        let known: Vec<&str> = match self {
+            Self::Control => names(Control::ALL.iter().map(|c| c.name()).collect()),
+            Self::Engine => names(Engine::ALL.iter().map(|e| e.name()).collect()),
+            Self::Legs => vec!["in-process", "fmu"],
+            Self::FloorKind => names(DisturbanceKind::ALL.iter().map(|k| k.name()).collect()),
             Self::FloorRecord if v.is_empty() || std::path::Path::new(v).is_file() => {
                 return Ok(());
             }
@@ -154,7 +155,9 @@ impl FactorName {
     }
 }
 
-pub use ::plant::names::{CONTROLS, FLOORS, control, engine, floor};
+use crate::control::Control;
+use crate::plant::Engine;
+use models::signals::DisturbanceKind;
 
 /// How a plan spreads a numeric factor.
 #[derive(Debug, Clone, PartialEq)]

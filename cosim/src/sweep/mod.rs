@@ -29,10 +29,7 @@ pub use case::{
     CaseResources, CaseRow, Cell, ColumnType, FloorReader, METRIC_COLUMNS, prepare_row, run_case,
 };
 pub use design::CaseSpec;
-pub use factor::{
-    CONTROLS, FLOORS, Factor, FactorName, NumberSpread, SeedSpread, Spread, Value, control, engine,
-    floor,
-};
+pub use factor::{Factor, FactorName, NumberSpread, SeedSpread, Spread, Value};
 pub use journal::{Journal, JournalRows, read_journal};
 pub use plan::{ConfigurationFacts, Design, Plan, PlanError, SCATTER_NAMES};
 pub use resume::{FloorRecords, PreviousRows, merge_parts, previous_rows, row_json};

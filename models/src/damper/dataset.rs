@@ -108,6 +108,23 @@ impl TemperatureTable {
     }
 }
 
+/// What a data set says besides its tables: its name and the damper's limits.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DataSetLimits {
+    /// Short name.
+    pub name: String,
+    /// What the data set describes.
+    pub description: String,
+    /// Largest admissible current φ_max [A].
+    pub phi_max_a: f64,
+    /// Coil and power-supply time constant τ [s] of (4.42).
+    pub coil_lag_s: f64,
+    /// Total available stroke [m].
+    pub stroke_m: f64,
+    /// Fully extended damper length l_d [m] (5.9).
+    pub extended_length_m: f64,
+}
+
 /// A damper data set: its limits and its parameter tables over temperature.
 ///
 /// ```
@@ -161,12 +178,40 @@ impl DamperDataSet {
 
     /// Parses and validates a data set from TOML text; `origin` names it in errors.
     pub fn from_toml(origin: &str, text: &str) -> Result<Self, DataSetError> {
-        let mut set: Self = toml::from_str(text)
+        let set: Self = toml::from_str(text)
             .map_err(|source| DataSetError::Parse { name: origin.to_string(), source })?;
-        set.validate(origin)?;
-        set.fits = set.table.iter().map(TemperatureTable::fit).collect();
-        set.validate_fits(origin)?;
-        Ok(set)
+        set.checked(origin)
+    }
+
+    /// A data set from its parts, validated as a file of them would be: the one constructor
+    /// of a data set built in code (an identification, a study's linear damper).
+    pub fn new(limits: DataSetLimits, table: Vec<TemperatureTable>) -> Result<Self, DataSetError> {
+        let origin = limits.name.clone();
+        let DataSetLimits { name, description, phi_max_a, coil_lag_s, stroke_m, extended_length_m } =
+            limits;
+        let set = Self {
+            name,
+            description,
+            phi_max_a,
+            coil_lag_s,
+            stroke_m,
+            extended_length_m,
+            table,
+            fits: Vec::new(),
+        };
+        set.checked(&origin)
+    }
+
+    /// The data set as the TOML text [`DamperDataSet::from_toml`] reads back to the bit.
+    pub fn to_toml(&self) -> Result<String, toml::ser::Error> {
+        toml::to_string(self)
+    }
+
+    fn checked(mut self, origin: &str) -> Result<Self, DataSetError> {
+        self.validate(origin)?;
+        self.fits = self.table.iter().map(TemperatureTable::fit).collect();
+        self.validate_fits(origin)?;
+        Ok(self)
     }
 
     fn validate(&self, origin: &str) -> Result<(), DataSetError> {
@@ -290,5 +335,30 @@ impl DamperDataSet {
             }
         }
         Ok(CurrentQuadratic { coefficients })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two paths to one data set: a built-in file read, written by `to_toml` and read back
+    /// gives the same set to the bit, and `new` from its parts gives it too.
+    #[test]
+    fn a_data_set_written_reads_back_to_the_bit() {
+        for name in DamperDataSet::builtin_names() {
+            let set = DamperDataSet::builtin(name).unwrap();
+            let text = set.to_toml().unwrap();
+            assert_eq!(DamperDataSet::from_toml(name, &text).unwrap(), set);
+            let limits = DataSetLimits {
+                name: set.name.clone(),
+                description: set.description.clone(),
+                phi_max_a: set.phi_max_a,
+                coil_lag_s: set.coil_lag_s,
+                stroke_m: set.stroke_m,
+                extended_length_m: set.extended_length_m,
+            };
+            assert_eq!(DamperDataSet::new(limits, set.table.clone()).unwrap(), set);
+        }
     }
 }

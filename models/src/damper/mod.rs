@@ -14,7 +14,7 @@ pub mod identify;
 mod inverse;
 mod lag;
 
-pub use dataset::{DamperDataSet, DataSetError, TemperatureTable};
+pub use dataset::{DamperDataSet, DataSetError, DataSetLimits, TemperatureTable};
 pub use energy::{LoopEnergy, complex_correlation, energy_error_percent, loop_energy};
 pub use inverse::{InverseOutcome, InverseSolution};
 pub use lag::CoilLag;

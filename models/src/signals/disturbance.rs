@@ -50,6 +50,17 @@ pub enum DisturbanceKind {
     Launch,
 }
 
+crate::named_enum!(DisturbanceKind, "floor" {
+    Colored => "colored",
+        "Colored noise (5.5.3): 5e-5 g²/Hz at 0.2 Hz rising linearly to 0.1 g²/Hz at 10 Hz, every axis";
+    ColoredMeasured => "colored-measured",
+        "Colored scaled per axis to the floor RMS the shake table produced (table 5.2 Rigid)";
+    ColoredDelivered => "colored-delivered",
+        "Colored as the shake table delivered it: shaped per axis so that the floor itself reproduces table 5.4's Rigid row at the (6.1) frequencies and table 5.2's axis RMS (the floor the dissertation's model was driven with, 5.7)";
+    Launch => "launch",
+        "Representative STS-31 launch floor (fig. 5.24, reconstructed), scaled to table 5.3 Rigid";
+});
+
 impl DisturbanceKind {
     /// The spectrum of this disturbance.
     pub fn spectrum(self) -> FloorSpectrum {
@@ -58,7 +69,7 @@ impl DisturbanceKind {
         let colored_power = 0.5 * (5e-5 + 0.1) * (10.0 - 0.2);
         match self {
             Self::Colored => FloorSpectrum {
-                name: "colored".into(),
+                name: self.name().into(),
                 shape: colored,
                 log_log: false,
                 axis_scale: [1.0; 3],
@@ -66,7 +77,7 @@ impl DisturbanceKind {
                 realization: None,
             },
             Self::ColoredMeasured => FloorSpectrum {
-                name: "colored-measured".into(),
+                name: self.name().into(),
                 shape: colored,
                 log_log: false,
                 axis_scale: super::delivered::RIGID_AXIS_RMS_G
@@ -83,7 +94,7 @@ impl DisturbanceKind {
                     delivered_shaping(&|axis, f| measured.psd(axis, f) / (G * G), range)
                 });
                 FloorSpectrum {
-                    name: "colored-delivered".into(),
+                    name: self.name().into(),
                     shaping: Some(shaping.clone()),
                     realization: Some(targets.clone()),
                     ..measured
@@ -94,7 +105,7 @@ impl DisturbanceKind {
                 // 1 Hz to 1 at 4 Hz, flat to 10 Hz, so 85 % of the power lies in 4–10 Hz.
                 let shape = vec![(1.0, 0.02), (4.0, 1.0), (10.0, 1.0)];
                 let spectrum = FloorSpectrum {
-                    name: "launch".into(),
+                    name: self.name().into(),
                     shape,
                     log_log: true,
                     axis_scale: [1.0; 3],
