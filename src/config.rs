@@ -4,6 +4,7 @@
 pub use cosim::configurations::*;
 
 use anyhow::{Result, bail};
+use cosim::payload::{InertiaRule, Payload};
 use models::suspension::Suspension;
 
 /// The payload-variant options shared by the commands that take a configuration: mass, CG height
@@ -23,35 +24,23 @@ pub struct PayloadArgs {
 }
 
 impl PayloadArgs {
-    /// The variant (mass [kg], CG height fraction, inertia diagonal [kg m²]) relative to `sus`, or
-    /// None when no option is given.
-    pub fn variant(&self, sus: &Suspension) -> Result<Option<(f64, f64, [f64; 3])>> {
-        if self.mass.is_none() && self.cg_fraction.is_none() && self.inertia.is_none() {
-            return Ok(None);
-        }
-        let mass = self.mass.unwrap_or(sus.payload.mass_kg);
-        anyhow::ensure!(mass.is_finite() && mass > 0.0, "--mass must be positive, got {mass}");
-        let fraction = self.cg_fraction.unwrap_or(sus.cg_fraction());
-        anyhow::ensure!(
-            (0.0..=1.0).contains(&fraction),
-            "--cg-fraction must be between 0 and 1, got {fraction}"
-        );
+    /// The payload these options give relative to `sus`, or None when none is given; without
+    /// --inertia only the dissertation's variants have one.
+    pub fn variant(&self, sus: &Suspension) -> Result<Option<Payload>> {
         let inertia = match self.inertia.as_deref() {
-            Some(&[xx, yy, zz]) => [xx, yy, zz],
+            None => None,
+            Some(&[xx, yy, zz]) => Some([xx, yy, zz]),
             Some(other) => {
                 bail!("--inertia takes three values Ixx,Iyy,Izz [kg m²], got {}", other.len())
             }
-            None => match dissertation_inertia(mass, fraction) {
-                Some(i) => i,
-                None => bail!(
-                    "no inertia is known for {mass} kg with the CG at {fraction} of the height: give --inertia IXX,IYY,IZZ"
-                ),
-            },
         };
-        anyhow::ensure!(
-            inertia.iter().all(|v| v.is_finite() && *v > 0.0),
-            "--inertia values must be positive"
-        );
-        Ok(Some((mass, fraction, inertia)))
+        let p = Payload::overriding(
+            sus,
+            self.mass,
+            self.cg_fraction,
+            inertia,
+            InertiaRule::Dissertation,
+        )?;
+        Ok(p)
     }
 }

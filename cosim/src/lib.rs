@@ -40,13 +40,14 @@
 // the errors; the control law, the configurations, the floor records; the scenario; the plants,
 // the legs and the corner record; the observers; the step loop; the co-simulation builder and
 // the studies; the sweeps and the SSP master.
-pub use ::plant::{configurations, control, error, floor_csv, record, scenario};
+pub use ::plant::{configurations, control, error, floor_csv, payload, record, scenario};
 
 /// The plants behind one trait: the `plant` crate's [`::plant::engine`].
 pub mod plant {
     pub use ::plant::engine::*;
 }
 
+pub mod output;
 pub mod scenario_file;
 
 pub mod legs;

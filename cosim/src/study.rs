@@ -28,8 +28,8 @@ pub struct Case {
     pub label: String,
     /// Configuration name or URDF path.
     pub config: String,
-    /// Payload mass [kg] and CG height fraction, if overridden, with the inertia diagonal.
-    pub payload: Option<(f64, f64, [f64; 3])>,
+    /// The payload, if it overrides the configuration's.
+    pub payload: Option<crate::payload::Payload>,
     /// Damper operating temperature [°C].
     pub temperature_c: f64,
     /// Controller characterization temperature [°C].
@@ -104,8 +104,8 @@ pub fn suspension(case: &Case) -> Result<Suspension> {
 /// `base` (the case's configuration at its temperature) with the case's payload, spring scaling
 /// and damper override applied.
 pub fn adapt(mut sus: Suspension, case: &Case) -> Result<Suspension> {
-    if let Some((m, f, i)) = case.payload {
-        sus = sus.with_payload(m, f * sus.payload_size_m[2], i);
+    if let Some(p) = &case.payload {
+        sus = p.apply(&sus);
     }
     for s in &mut sus.springs {
         s.axial_n_per_m *= case.spring_scale;

@@ -14,6 +14,7 @@ pub mod error;
 pub mod configurations;
 pub mod control;
 pub mod floor_csv;
+pub mod payload;
 
 pub mod scenario;
 

@@ -1,9 +1,10 @@
 //! What a co-simulation simulates: a [`Scenario`] — a resolved suspension, its control law and
 //! temperatures — and the scenario of a plant given by parameters ([`plant_scenario`]).
 
-use crate::configurations::{payload_inertia, suspension};
+use crate::configurations::suspension;
 use crate::control::Control;
 use crate::error::{CoSimError, Result};
+use crate::payload::{InertiaRule, Payload};
 use models::leg::defaults;
 use models::suspension::Suspension;
 
@@ -57,11 +58,9 @@ impl Scenario {
         self
     }
 
-    /// The same scenario with another payload: mass [kg], CG height as a fraction of the
-    /// cabinet height, inertia diagonal about the CG [kg m²] (6.4).
-    pub fn with_payload(mut self, mass_kg: f64, cg_fraction: f64, inertia: [f64; 3]) -> Self {
-        let height = cg_fraction * self.suspension.payload_size_m[2];
-        self.suspension = self.suspension.with_payload(mass_kg, height, inertia);
+    /// The same scenario with another payload (6.4).
+    pub fn with_payload(mut self, payload: &Payload) -> Self {
+        self.suspension = payload.apply(&self.suspension);
         self
     }
 }
@@ -81,21 +80,19 @@ pub fn plant_scenario(
     let sus = suspension(config, temperature_c)?;
     let mass = mass_kg.unwrap_or(sus.payload.mass_kg);
     let fraction = cg_fraction.unwrap_or(sus.cg_fraction());
-    if !(mass > 0.0 && (0.0..=1.0).contains(&fraction)) {
-        return Err(CoSimError::Options(format!(
-            "mass_kg = {mass} must be positive and cg_fraction = {fraction} between 0 and 1"
-        )));
-    }
     let same = mass == sus.payload.mass_kg && (fraction - sus.cg_fraction()).abs() < 1e-12;
+    let payload = (!same)
+        .then(|| {
+            Payload::overriding(&sus, Some(mass), Some(fraction), None, InertiaRule::Reconstructed)
+        })
+        .transpose()
+        .map_err(|e| {
+            CoSimError::Options(format!("mass_kg = {mass}, cg_fraction = {fraction}: {e}"))
+        })?
+        .flatten();
     let scenario = Scenario::from_suspension(sus, Control::Off, temperature_c);
-    if same {
-        return Ok(scenario);
-    }
-    let inertia = payload_inertia(mass, fraction);
-    if !inertia.iter().all(|i| *i > 0.0) {
-        return Err(CoSimError::Options(format!(
-            "no positive inertia follows for {mass} kg with the CG at {fraction} of the height"
-        )));
-    }
-    Ok(scenario.with_payload(mass, fraction, inertia))
+    Ok(match payload {
+        Some(p) => scenario.with_payload(&p),
+        None => scenario,
+    })
 }

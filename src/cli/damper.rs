@@ -1,13 +1,13 @@
 //! `mrsim damper`: one damper on a test rig (2.3, 5.2.1.2) under the stroke
 //! q(t) = q* + X sin(2π f t), at a constant current or under a control law.
 
-use anyhow::{Context, Result, bail, ensure};
+use anyhow::{Result, bail, ensure};
 use clap::{Args, ValueEnum};
 use models::control::{ControlMode, Skyhook, SlidingMode};
 use models::damper::{DamperDataSet, loop_energy};
 use models::rig::{Rig, RigDrive, RigSample, RigStroke};
 use serde::Serialize;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use viewer::plot::{self, Series};
 
 /// Control laws selectable on the rig.
@@ -180,7 +180,7 @@ fn write_outputs(
     q_star: f64,
 ) -> Result<()> {
     if let Some(path) = &a.csv {
-        write_csv(path, samples)?;
+        cosim::output::write_csv(path, samples)?;
     }
     if let Some(path) = &a.json {
         super::write_json(path, summary)?;
@@ -254,15 +254,5 @@ pub fn run(a: &DamperArgs) -> Result<()> {
 
     write_outputs(a, &set, &samples, last, &summary, q_star)?;
     print_summary(a, &set, &summary);
-    Ok(())
-}
-
-fn write_csv(path: &Path, samples: &[RigSample]) -> Result<()> {
-    let mut w =
-        csv::Writer::from_path(path).with_context(|| format!("cannot write {}", path.display()))?;
-    for s in samples {
-        w.serialize(s)?;
-    }
-    w.flush().with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
 }

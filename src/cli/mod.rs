@@ -88,11 +88,9 @@ pub fn run(cli: Cli, matches: &clap::ArgMatches) -> anyhow::Result<()> {
     }
 }
 
-/// Writes `value` as pretty JSON with a final newline to `path`, naming the file on failure.
+/// Writes `value` as pretty JSON to `path` (`cosim::output`).
 fn write_json(path: &std::path::Path, value: &impl serde::Serialize) -> anyhow::Result<()> {
-    use anyhow::Context;
-    std::fs::write(path, serde_json::to_string_pretty(value)? + "\n")
-        .with_context(|| format!("cannot write {}", path.display()))
+    Ok(cosim::output::write_json(path, value)?)
 }
 
 /// Fails unless `path` names an SVG file: plots are written as SVG.

@@ -79,9 +79,8 @@ struct ModesReport {
 /// Loads the configuration and applies the payload variant of the options.
 fn load_suspension(a: &ModesArgs) -> Result<Suspension> {
     let mut sus = config::suspension(&a.config, a.temperature)?;
-    if let Some((mass, fraction, inertia)) = a.payload.variant(&sus)? {
-        let height = sus.payload_size_m[2];
-        sus = sus.with_payload(mass, fraction * height, inertia);
+    if let Some(payload) = a.payload.variant(&sus)? {
+        sus = payload.apply(&sus);
     }
     Ok(sus)
 }

@@ -7,6 +7,7 @@ use anyhow::{Context, Result, ensure};
 use clap::Args;
 use cosim::legs::TemporaryFmu;
 use cosim::observers::layout;
+use cosim::payload::Payload;
 use cosim::plant::Engine;
 use cosim::run::{Legs, RunOutcome};
 use cosim::study::Control;
@@ -312,7 +313,7 @@ fn write_partial_json(
     path: &Path,
     a: &RunArgs,
     facts: &RunFacts,
-    payload: Option<(f64, f64, [f64; 3])>,
+    payload: Option<Payload>,
     trajectory: &[Pose],
     outcome: &RunOutcome,
 ) -> Result<PathBuf> {
@@ -328,7 +329,7 @@ fn write_partial_json(
     "scenario": {
         "config": a.config, "control": a.control, "disturbance": floor_name, "duration_s": duration, "step_s": dt,
         "seed": a.floor.seed, "floor_scale": a.floor.scale, "temperature_c": a.temperature, "characterization_c": a.char_temperature,
-        "payload": payload, "legs": legs_label, "engine": a.engine, "record_hz": a.record_hz,
+        "payload": payload.map(|p| (p.mass_kg, p.cg_fraction, p.inertia_kg_m2)), "legs": legs_label, "engine": a.engine, "record_hz": a.record_hz,
     },
     "engine": a.engine,
     "rrd": rrd,
@@ -407,8 +408,8 @@ pub fn run(a: &RunArgs) -> Result<()> {
     let payload = a.payload.variant(&base)?;
     let mut scenario = cosim::Scenario::from_suspension(base, a.control, a.temperature)
         .with_characterization(a.char_temperature);
-    if let Some((mass, fraction, inertia)) = payload {
-        scenario = scenario.with_payload(mass, fraction, inertia);
+    if let Some(p) = &payload {
+        scenario = scenario.with_payload(p);
     }
     let label = format!("{} {:?}", a.config, a.control);
     let (floor, _, floor_name) = a.floor.load()?;

@@ -124,10 +124,7 @@ fn perturbation_cases() -> Result<Vec<Case>> {
             ("1200 lb, CG 1/2", 544.0, 0.5),
         ] {
             let mut c = Case::new(format!("{name}, {label}"), "trapezoid", control);
-            let inertia = config::dissertation_inertia(mass, frac).ok_or_else(|| {
-                CoSimError::Configuration(format!("no inertia is known for {label}"))
-            })?;
-            c.payload = Some((mass, frac, inertia));
+            c.payload = Some(crate::payload::Payload::dissertation(mass, frac)?);
             v.push(c);
         }
         for t in [0.0, 100.0] {

@@ -231,7 +231,7 @@ fn prepare(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result
         let i = plan
             .inertia_kg_m2
             .unwrap_or_else(|| crate::configurations::payload_inertia(mass, fraction));
-        sus = sus.with_payload(mass, fraction * sus.payload_size_m[2], i);
+        sus = crate::payload::Payload::new(mass, fraction, i)?.apply(&sus);
         i
     } else {
         let i = sus.payload.inertia_kg_m2;
