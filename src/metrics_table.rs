@@ -23,3 +23,9 @@ pub fn print(m: &Metrics) {
         say!("  pseudo-transmissibility areas (6.4) [Hz]: {}", text.join("  "));
     }
 }
+
+/// Prints the centres of m1–m6's bands and the rule that chose them.
+pub fn print_centres(freqs: &models::metrics::ModeFrequencies, rule: &str) {
+    let f: Vec<String> = freqs.as_array().iter().map(|v| format!("{v:.3}")).collect();
+    say!("  bands of m1–m6 centred at {} Hz ({rule})", f.join(", "));
+}

@@ -244,3 +244,50 @@ fn delivered_floor_reproduces_the_rigid_row() {
         assert!((got / want - 1.0).abs() < 0.05, "axis {a}: {got} g against table 5.2's {want}");
     }
 }
+
+/// Two paths to one result (issue: one rule for the band centres): a run's exported response
+/// (`mrsim run --response-csv`) fed to `mrsim metrics` with no band option gives the run's
+/// band centres and m1–m10 and m̂ — the same numbers from the same series, except for the
+/// sample period that `mrsim metrics` recovers from the time column (a relative 1e-12 at most).
+#[test]
+fn a_runs_exported_response_remeasures_to_its_metrics() {
+    let (json, response, again) = (scratch("run.json"), scratch("resp.csv"), scratch("again.json"));
+    let run = ok(&mrsim(&[
+        "run",
+        "--engine",
+        "reference",
+        "--in-process",
+        "--no-rrd",
+        "--duration",
+        "20",
+        "--json",
+        json.to_str().unwrap(),
+        "--response-csv",
+        response.to_str().unwrap(),
+    ]));
+    assert!(run.contains("bands of m1–m6 centred at"), "{run}");
+    let printed = ok(&mrsim(&[
+        "metrics",
+        "--response",
+        response.to_str().unwrap(),
+        "--json",
+        again.to_str().unwrap(),
+    ]));
+    assert!(printed.contains("preload stiffness"), "{printed}");
+    let (a, b) = (common::read_json(&json), common::read_json(&again));
+    let close = |x: &serde_json::Value, y: &serde_json::Value, what: &str| {
+        let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+        assert!((x - y).abs() <= 1e-9 * x.abs().max(1e-12), "{what}: run {x}, metrics {y}");
+    };
+    for (key, f) in a["mode_frequencies_hz"].as_object().unwrap() {
+        close(f, &b["mode_frequencies_hz"][key], key);
+    }
+    for k in 1..=10 {
+        let m = format!("m{k}");
+        close(&a["metrics"][&m], &b["metrics"][&m], &m);
+    }
+    for k in 1..=7 {
+        let m = format!("m{k}_hat");
+        close(&a["metrics_hat_area_hz"][&m], &b["metrics_hat_area_hz"][&m], &m);
+    }
+}

@@ -21,8 +21,39 @@ pub mod table;
 pub use table::Metric;
 
 use crate::signals::{Spectrum, WelchOptions, band_rms, welch};
-use crate::suspension::{Mode, ModeKind};
+use crate::suspension::{Mode, ModeKind, Suspension};
 use serde::{Deserialize, Serialize};
+
+/// The stiffness a simulation integrates, and so the modes its bands centre on.
+///
+/// **The rule** (one for every command): the 0.4 Hz bands of m1–m6 (and m̂1–m̂6) sit on the
+/// modes of the system being measured, as its engine sees them. 5.3 puts the bands "around the
+/// modes" of the PSD measured (fig. 5.11); 6.4 adds that perturbations shift the natural
+/// frequencies, which is why a comparison across shifted systems uses m̂ — so a band follows its
+/// own system's mode, not another system's. Both co-simulation plants (the Rapier scene and the
+/// reference plant of `mrsim run`, the plant FMU, `mrsim ssp`) integrate the weight's geometric
+/// (preload) stiffness, so their bands sit on the modes with it ([`Stiffness::WithPreload`]: 0.488,
+/// 0.184, 2.702, 2.660, 1.995, 1.746 Hz for the Pyramid); the chapter 6 studies run
+/// the dissertation's small-angle model without it ([`Stiffness::WithoutPreload`]: 0.619, 0.439,
+/// 2.846, 2.812, 2.026, 1.770 Hz). Given frequencies (`--mode-frequencies`) override the rule.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Stiffness {
+    /// With the geometric (preload) stiffness of the weight: the co-simulation plants.
+    WithPreload,
+    /// Without it: the reference model of chapters 4 and 6 as the studies integrate it.
+    WithoutPreload,
+}
+
+impl Stiffness {
+    /// What the rule centres the bands on, in words for the outputs that state it.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Stiffness::WithPreload => "the plant's modes with the weight's preload stiffness",
+            Stiffness::WithoutPreload => "the reference model's modes without preload stiffness",
+        }
+    }
+}
 
 /// The modal frequencies the band metrics are centred on [Hz].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -42,6 +73,27 @@ pub struct ModeFrequencies {
 }
 
 impl ModeFrequencies {
+    /// The band centres of `sus` by the rule of [`Stiffness`]; None when the suspension lacks a
+    /// mode of table 5.1 (with the preload stiffness, a cabinet whose weight outweighs its
+    /// springs has fewer than six oscillating modes) or its mass matrix is singular.
+    pub fn of(sus: &Suspension, stiffness: Stiffness) -> Option<Self> {
+        let modes = sus.modes_with(stiffness == Stiffness::WithPreload)?;
+        Self::from_modes(&modes)
+    }
+
+    /// The six centres in the order of table 5.1's m1–m6: 1st rocking x and y, 2nd rocking x
+    /// and y, vertical, yaw.
+    pub fn as_array(&self) -> [f64; 6] {
+        [
+            self.rocking1_x,
+            self.rocking1_y,
+            self.rocking2_x,
+            self.rocking2_y,
+            self.vertical,
+            self.yaw,
+        ]
+    }
+
     /// From a modal analysis (the first mode of each kind and order).
     pub fn from_modes(modes: &[Mode]) -> Option<Self> {
         let nth = |kind: ModeKind, k: usize| {

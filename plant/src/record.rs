@@ -66,8 +66,9 @@ impl CornerRecord {
     }
 }
 
-/// The centres of table 5.1's bands for `sus`: the modes of the plant's physics, which includes
-/// the gravity (preload) stiffness on both engines.
+/// The centres of table 5.1's bands for a co-simulation of `sus` (the rule of
+/// [`models::metrics::Stiffness`]): the modes of the plant's physics, which includes the gravity
+/// (preload) stiffness on both engines.
 pub fn band_centres(sus: &Suspension) -> Result<ModeFrequencies> {
     let modes = sus.modes_with(true).ok_or_else(singular_mass)?;
     ModeFrequencies::from_modes(&modes).ok_or_else(|| {
@@ -88,4 +89,50 @@ pub fn band_centres(sus: &Suspension) -> Result<ModeFrequencies> {
 pub fn top_corner(sus: &Suspension) -> Result<Vector3<f64>> {
     let corner = sus.accelerometers.iter().find(|(n, _)| n == "top_corner");
     Ok(corner.ok_or_else(no_top_corner)?.1.coords)
+}
+
+/// One sample of a run's top-corner response, as `mrsim run --response-csv` writes it and
+/// `mrsim metrics --response` reads it.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct ResponseSample {
+    /// Time at the end of the step [s].
+    pub time_s: f64,
+    /// Top-corner absolute acceleration in the cabinet's axes, x [m/s²].
+    pub acc_x_mps2: f64,
+    /// … y [m/s²].
+    pub acc_y_mps2: f64,
+    /// … z [m/s²].
+    pub acc_z_mps2: f64,
+    /// Top-corner displacement relative to the floor, x [m].
+    pub rel_disp_x_m: f64,
+    /// … y [m].
+    pub rel_disp_y_m: f64,
+    /// … z [m].
+    pub rel_disp_z_m: f64,
+    /// The floor's acceleration, x [m/s²] (the input of m̂).
+    pub floor_acc_x_mps2: f64,
+    /// … y [m/s²].
+    pub floor_acc_y_mps2: f64,
+    /// … z [m/s²].
+    pub floor_acc_z_mps2: f64,
+}
+
+impl CornerRecord {
+    /// The record as samples `dt` apart, the first at the end of the first step.
+    pub fn samples(&self, dt: f64) -> Vec<ResponseSample> {
+        (0..self.acc[0].len())
+            .map(|k| ResponseSample {
+                time_s: (k + 1) as f64 * dt,
+                acc_x_mps2: self.acc[0][k],
+                acc_y_mps2: self.acc[1][k],
+                acc_z_mps2: self.acc[2][k],
+                rel_disp_x_m: self.rel[0][k],
+                rel_disp_y_m: self.rel[1][k],
+                rel_disp_z_m: self.rel[2][k],
+                floor_acc_x_mps2: self.flo[0][k],
+                floor_acc_y_mps2: self.flo[1][k],
+                floor_acc_z_mps2: self.flo[2][k],
+            })
+            .collect()
+    }
 }

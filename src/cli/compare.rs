@@ -135,6 +135,14 @@ fn print_control(a: &CompareArgs, control: Control, rows: &[Row]) -> Result<()> 
         line.push_str(&format!(" {:>10}", r.outcome.events.len()));
     }
     say!("{line}");
+    // The bands of m1–m6 sit on each configuration's own modes (models::metrics::Stiffness).
+    for (k, name) in ["f m1", "f m2", "f m3", "f m4", "f m5", "f m6"].iter().enumerate() {
+        let mut line = format!("  {name:<5}Hz ");
+        for r in &block {
+            line.push_str(&format!(" {:>10.3}", r.outcome.mode_frequencies.as_array()[k]));
+        }
+        say!("{line}");
+    }
     if let Some(base) = &a.radar {
         let labels = metrics_table::names();
         let sets: Vec<(&str, Vec<f64>)> = block

@@ -12,6 +12,7 @@ use cosim::plant::Engine;
 use cosim::run::{Legs, RunOutcome};
 use cosim::study::Control;
 use cosim::{CoSim, Observer};
+use models::metrics::Stiffness;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -61,6 +62,12 @@ pub struct RunArgs {
     /// Write the results as JSON.
     #[arg(long, value_name = "PATH")]
     pub json: Option<PathBuf>,
+    /// Write the top-corner response and the floor's acceleration, one row per step (time_s,
+    /// acc_{x,y,z}_mps2, rel_disp_{x,y,z}_m, floor_acc_{x,y,z}_mps2), as CSV: what
+    /// `mrsim metrics --response` reads, so that a run can be re-measured or compared with
+    /// another tool's.
+    #[arg(long, value_name = "PATH.csv")]
+    pub response_csv: Option<PathBuf>,
     /// Write the Rerun recording here.
     #[arg(long, value_name = "PATH.rrd", default_value = "out/run.rrd", conflicts_with = "no_rrd")]
     pub rrd: PathBuf,
@@ -228,7 +235,7 @@ struct RunFacts<'a> {
 /// Removes stale outputs of an earlier run, so that they cannot survive a failed one looking
 /// complete.
 fn remove_stale_outputs(a: &RunArgs) -> Result<()> {
-    for p in a.json.iter().chain((!a.no_rrd).then_some(&a.rrd)) {
+    for p in a.json.iter().chain(&a.response_csv).chain((!a.no_rrd).then_some(&a.rrd)) {
         if p.exists() {
             std::fs::remove_file(p).with_context(|| format!("cannot replace {}", p.display()))?;
         }
@@ -302,6 +309,7 @@ fn print_summary(a: &RunArgs, facts: &RunFacts, outcome: &RunOutcome) {
         share(tm.sensors_s),
         share(tm.recording_s)
     );
+    metrics_table::print_centres(&outcome.mode_frequencies, Stiffness::WithPreload.describe());
     metrics_table::print(&outcome.metrics);
     for e in &outcome.events {
         say!("  event at {:.3} s: {} ({})", e.time_s, e.kind, e.element);
@@ -458,7 +466,12 @@ pub fn run(a: &RunArgs) -> Result<()> {
         }
         None => None,
     };
-    finish_outputs(recorder, &outcome, dt, json_partial)
+    finish_outputs(recorder, &outcome, dt, json_partial)?;
+    if let Some(path) = &a.response_csv {
+        cosim::output::write_csv(path, &outcome.record.samples(dt))?;
+        say!("  response: {} (re-measure with `mrsim metrics --response`)", path.display());
+    }
+    Ok(())
 }
 
 /// `mrsim run --ssp`: the archive's default experiment with our master, its metrics and JSON.
@@ -477,6 +490,7 @@ fn run_ssp(a: &RunArgs, ssp: &Path) -> Result<()> {
         outcome.step_s
     );
     say!("  wall time {wall:.2} s ({:.0}× real time)", duration / wall);
+    metrics_table::print_centres(&outcome.mode_frequencies, Stiffness::WithPreload.describe());
     metrics_table::print(&outcome.metrics);
     if let Some(path) = &a.json {
         let v = serde_json::json!({

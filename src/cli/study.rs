@@ -182,6 +182,13 @@ pub fn run(study: &Study) -> Result<()> {
     print_header(&results, width);
     let rows = metric_rows(&results, hats);
     print_rows(&results, &rows, width);
+    let rule = models::metrics::Stiffness::WithoutPreload.describe();
+    say!("  band centres of m1–m6 [Hz] per case ({rule}):");
+    for r in &results {
+        let f: Vec<String> =
+            r.mode_frequencies_hz.as_array().iter().map(|v| format!("{v:.3}")).collect();
+        say!("  {:<width$} {}", r.label, f.join(", "));
+    }
     if let Some(path) = &a.json {
         write_results(path, kind, &settings, &results)?;
     }

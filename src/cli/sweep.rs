@@ -58,6 +58,10 @@ pub struct SweepArgs {
     /// scatter, which a run scenario cannot express).
     #[arg(long, value_name = "PATH.toml", requires = "case")]
     scenario_out: Option<PathBuf>,
+    /// With --case: also write the case's top-corner response and floor acceleration as CSV
+    /// (the columns `mrsim metrics --response` reads, as `mrsim run --response-csv`).
+    #[arg(long, value_name = "PATH.csv", requires = "case")]
+    response_csv: Option<PathBuf>,
     /// Check the plan and print its cases' count; run nothing.
     #[arg(long, conflicts_with_all = ["case", "shard"])]
     check: bool,
@@ -119,7 +123,8 @@ pub fn run(a: &SweepArgs) -> Result<()> {
                 ScenarioSource { plan_path, plan: &plan, damper_fmu: a.damper_fmu.as_deref() };
             write_run_scenario(&src, &cases, k, path, legs)?;
         }
-        return run_one(&plan, &cases, k, legs, a.json.as_deref());
+        let outputs = CaseOutputs { json: a.json.as_deref(), response: a.response_csv.as_deref() };
+        return run_one(&plan, &cases, k, legs, outputs);
     }
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create {}", a.out.display()))?;
@@ -302,13 +307,19 @@ fn write_run_scenario(
         .with_context(|| format!("cannot write {}", path.display()))
 }
 
-/// `--case K`: the case alone, printed (and written as JSON).
+/// The files `--case K` writes besides printing its row.
+struct CaseOutputs<'a> {
+    json: Option<&'a Path>,
+    response: Option<&'a Path>,
+}
+
+/// `--case K`: the case alone, printed (and written as JSON, its response as CSV).
 fn run_one(
     plan: &Plan,
     cases: &[CaseSpec],
     k: usize,
     legs: CaseResources<'_>,
-    json: Option<&Path>,
+    outputs: CaseOutputs,
 ) -> Result<()> {
     let case = cases.get(k).with_context(|| {
         format!(
@@ -317,11 +328,17 @@ fn run_one(
             cases.len() - 1
         )
     })?;
-    let row = cosim::sweep::run_case(plan, case, legs)?;
-    let value = row_json(&row);
+    let outcome = cosim::sweep::run_case_outcome(plan, case, legs)?;
+    let value = row_json(&outcome.row);
     say!("{}", serde_json::to_string_pretty(&value)?);
-    if let Some(p) = json {
+    if let Some(p) = outputs.json {
         super::write_json(p, &value)?;
+    }
+    if let Some(p) = outputs.response {
+        let run = outcome.run.with_context(|| {
+            format!("case {k} failed ({}): it has no response to write", outcome.row.error)
+        })?;
+        cosim::output::write_csv(p, &run.record.samples(outcome.dt))?;
     }
     Ok(())
 }

@@ -316,6 +316,26 @@ pub fn prepare_row(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -
 /// run` with these options. A failed co-simulation is a row with its error, not a failed
 /// sweep; a case that cannot be set up at all is an error.
 pub fn run_case(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result<CaseRow> {
+    Ok(run_case_outcome(plan, case, resources)?.row)
+}
+
+/// A case's row with the co-simulation's whole outcome (its series included) when it ran.
+pub struct CaseOutcome {
+    /// The row, as [`run_case`] gives it.
+    pub row: CaseRow,
+    /// The co-simulation's outcome, unless it failed (the row then holds the error).
+    pub run: Option<crate::run::RunOutcome>,
+    /// The case's step [s].
+    pub dt: f64,
+}
+
+/// [`run_case`], keeping the co-simulation's outcome: e.g. its top-corner response
+/// (`mrsim sweep --case K --response-csv`).
+pub fn run_case_outcome(
+    plan: &Plan,
+    case: &CaseSpec,
+    resources: CaseResources<'_>,
+) -> Result<CaseOutcome> {
     let start = Instant::now();
     let Prepared { scenario, floor, steps, factors, inertia } = prepare(plan, case, resources)?;
     let mut row = CaseRow::unrun(case, factors, inertia);
@@ -335,7 +355,7 @@ pub fn run_case(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> R
         .duration(steps as f64 * dt)
         .build()?
         .run(&mut ());
-    match outcome {
+    let run = match outcome {
         Ok(o) => {
             row.metrics[..10].copy_from_slice(&o.metrics.m);
             if let Some(h) = o.metrics.m_hat_area {
@@ -344,12 +364,16 @@ pub fn run_case(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> R
             row.event_count = o.events.len() as u64;
             row.first_event_time_s = o.events.iter().map(|e| e.time_s).fold(f64::NAN, f64::min);
             row.left_working_range = !o.events.is_empty();
+            Some(o)
         }
         Err(e) if is_tool_failure(&e) => return Err(e),
-        Err(e) => row.error = error_chain(&e),
-    }
+        Err(e) => {
+            row.error = error_chain(&e);
+            None
+        }
+    };
     row.wall_time_s = start.elapsed().as_secs_f64();
-    Ok(row)
+    Ok(CaseOutcome { row, run, dt })
 }
 
 /// The tool failing (an FMU that does not load, a file that cannot be read) is no result of the

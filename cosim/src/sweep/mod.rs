@@ -26,7 +26,8 @@ mod summary;
 mod table;
 
 pub use case::{
-    CaseResources, CaseRow, Cell, ColumnType, FloorReader, METRIC_COLUMNS, prepare_row, run_case,
+    CaseOutcome, CaseResources, CaseRow, Cell, ColumnType, FloorReader, METRIC_COLUMNS,
+    prepare_row, run_case, run_case_outcome,
 };
 pub use design::CaseSpec;
 pub use factor::{Factor, FactorName, NumberSpread, SeedSpread, Spread, Value};

@@ -429,6 +429,9 @@ fn engine_jobs(floors: &RunFloors) -> Vec<EngineJob<'_>> {
     jobs
 }
 
+/// The 1st rocking x mode as the experiment measured it [Hz] (5.6.1: "0.4 Hz").
+const EXPERIMENT_ROCKING1_X_HZ: f64 = 0.4;
+
 /// Runs the [`engine_jobs`] in parallel and sets each one's metrics, event count and first
 /// event time.
 fn engine_runs(v: &mut Values, floors: &RunFloors) -> Result<()> {
@@ -443,6 +446,17 @@ fn engine_runs(v: &mut Values, floors: &RunFloors) -> Result<()> {
         .collect::<Result<Vec<_>>>()?;
     for (key, out) in &results {
         v.metrics(key, &out.metrics);
+        for (k, f) in out.mode_frequencies.as_array().iter().enumerate() {
+            v.set(format!("{key}.centre{}", k + 1), *f);
+        }
+        // m1 with its band where the experiment measured the 1st rocking x mode (0.4 Hz,
+        // 5.6.1), the rest of the record and its centres as they are.
+        let measured = models::metrics::ModeFrequencies {
+            rocking1_x: EXPERIMENT_ROCKING1_X_HZ,
+            ..out.mode_frequencies
+        };
+        let at_measured = out.record.metrics(1e-3, &measured);
+        v.set(format!("{key}.m1_at_measured"), at_measured.shown(models::metrics::Metric::M1));
         v.set(format!("{key}.events"), out.events.len() as f64);
         if let Some(first) = out.events.iter().map(|e| e.time_s).reduce(f64::min) {
             v.set(format!("{key}.first_event_s"), first);
