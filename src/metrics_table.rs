@@ -22,6 +22,9 @@ pub fn print(m: &Metrics) {
             h.iter().enumerate().map(|(k, v)| format!("m̂{}={v:.3}", k + 1)).collect();
         say!("  pseudo-transmissibility areas (6.4) [Hz]: {}", text.join("  "));
     }
+    for note in &m.m_hat_undefined {
+        say!("  {note}");
+    }
 }
 
 /// Prints the centres of m1–m6's bands and the rule that chose them.

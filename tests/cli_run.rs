@@ -336,3 +336,36 @@ fn recordings_are_pictured_in_the_web_viewer() {
         assert!(text.contains("ok: the 3D views are drawn"), "{}: {text}", png.display());
     }
 }
+
+/// The band metrics are stable to the record length (the Welch segments always span the whole
+/// record, models::signals::spectrum): the default experiment of 59.999 s and of 60 s — one
+/// sample apart — give m1–m7 within 0.5 % (they moved by up to 8 % when the last segment fell
+/// off). And a floor written by `mrsim disturbance --csv` and read back by `--record` runs as
+/// many steps as the synthesized floor it came from.
+#[test]
+fn band_metrics_do_not_jump_with_one_sample() {
+    let a = run(&["--duration", "60"], "len_60.json");
+    let b = run(&["--duration", "59.999"], "len_59999.json");
+    for k in 1..=7 {
+        let m = format!("m{k}");
+        let (x, y) = (a["metrics"][&m].as_f64().unwrap(), b["metrics"][&m].as_f64().unwrap());
+        assert!((y / x - 1.0).abs() < 5e-3, "{m}: {x} at 60 s, {y} at 59.999 s");
+    }
+    let floor = scratch("cli_run", "floor_20s.csv");
+    let out = mrsim(&["disturbance", "--duration", "20", "--csv", floor.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let fast = ["--engine", "reference", "--in-process"];
+    let synthesized = run(&[&fast[..], &["--duration", "20"]].concat(), "synth_20s.json");
+    let read_back =
+        run(&[&fast[..], &["--record", floor.to_str().unwrap()]].concat(), "record_20s.json");
+    assert_eq!(synthesized["sim_time_s"], read_back["sim_time_s"]);
+    // Not to the bit: the reader takes the record's displacement and derives the velocity and
+    // acceleration from it (a measured record has no others), which moves the band metrics by
+    // up to about 0.6 % against the synthesized floor's own acceleration.
+    for k in 1..=7 {
+        let m = format!("m{k}");
+        let (x, y) = (&synthesized["metrics"][&m], &read_back["metrics"][&m]);
+        let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+        assert!((y / x - 1.0).abs() < 1e-2, "{m}: synthesized {x}, read back {y}");
+    }
+}

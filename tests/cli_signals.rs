@@ -141,7 +141,14 @@ fn metrics_of_a_rigid_path() {
     let m8 = v["metrics"]["m8"].as_f64().unwrap();
     assert!((m8 - (sum / n as f64).sqrt()).abs() < 1e-9 * m8);
     assert!((v["metrics_display"]["m8"].as_f64().unwrap() - m8 / 9.80665).abs() < 1e-12);
-    for k in 1..=5 {
+    // The Launch floor has nothing below 1 Hz (fig. 5.24): m̂1 and m̂2 (the Pyramid's 0.49 and
+    // 0.18 Hz) are undefined, null with their reasons; the bands it excites transmit 1.
+    for k in 1..=2 {
+        assert!(v["metrics_hat"][format!("m{k}_hat")].is_null());
+        let notes = v["metrics_hat_undefined"].as_array().unwrap();
+        assert!(notes.iter().any(|n| n.as_str().unwrap().starts_with(&format!("m̂{k}"))));
+    }
+    for k in 3..=5 {
         let h = v["metrics_hat"][format!("m{k}_hat")].as_f64().unwrap();
         assert!((h - 1.0).abs() < 0.02, "m{k}_hat = {h}");
     }

@@ -139,6 +139,10 @@ pub struct Metrics {
     /// pseudo-transmissibility [Hz] (0.4 per axis for a rigid path), when the floor is known.
     #[serde(default)]
     pub m_hat_area: Option<[f64; 7]>,
+    /// Why an m̂ is undefined (NaN), one note per band: its input carries almost no power
+    /// (see [`EMPTY_BAND_FRACTION`]). Empty when every m̂ is defined.
+    #[serde(default)]
+    pub m_hat_undefined: Vec<String>,
     /// Per-axis RMS acceleration at the corner [m/s²].
     pub rms_axis_mps2: [f64; 3],
     /// Per-axis peak acceleration at the corner [m/s²].
@@ -182,6 +186,146 @@ pub fn rigid_m_hat_area(o: &MetricOptions) -> [f64; 7] {
     BAND_AXES.map(|axes| o.band_hz * (axes.len() as f64).sqrt())
 }
 
+/// An input bin under this fraction of its band's mean input PSD carries no pseudo-
+/// transmissibility (6.4's T = S_out/S_in would divide by almost nothing there): it adds nothing
+/// to m̂. With Welch's Hann window a broadband floor's bins stay within a few decades of their
+/// band's mean, so only bins without input are dropped.
+pub const EMPTY_BIN_FRACTION: f64 = 1e-3;
+
+/// A band whose mean input PSD, on any of its axes, is under this fraction of the floor's mean
+/// PSD over all seven bands of that axis (or of which less than half the width is excited,
+/// [`EMPTY_BIN_FRACTION`]) has no m̂: the floor does not excite it, so no
+/// transmissibility can be read there. Its m̂ is NaN (null in JSON) and
+/// [`Metrics::m_hat_undefined`] says why — never a ratio of two noise floors (a 20 s run once
+/// gave m̂2 = 4·10⁸ where the delivered floor's y input nearly vanishes at 0.44 Hz).
+pub const EMPTY_BAND_FRACTION: f64 = 1e-6;
+
+/// The mean of `psd` over the bins whose centres lie in [lo, hi].
+fn band_mean(psd: &Spectrum, lo: f64, hi: f64) -> f64 {
+    let inside: Vec<f64> = psd
+        .frequency_hz
+        .iter()
+        .zip(&psd.value)
+        .filter(|(f, _)| (lo..=hi).contains(*f))
+        .map(|(_, v)| *v)
+        .collect();
+    inside.iter().sum::<f64>() / inside.len().max(1) as f64
+}
+
+/// T = S_out/S_in per bin of one axis, and the mask of the bins it is read on (1, else 0): a
+/// bin whose input is under [`EMPTY_BIN_FRACTION`] of the mean input of the band it lies in
+/// carries none.
+fn pseudo_transmissibility(
+    out: &Spectrum,
+    input: &Spectrum,
+    bands: &[(f64, f64)],
+) -> (Spectrum, Spectrum) {
+    let means: Vec<f64> = bands.iter().map(|(lo, hi)| band_mean(input, *lo, *hi)).collect();
+    let (mut value, mut mask) = (Vec::new(), Vec::new());
+    for (f, (o, i)) in out.frequency_hz.iter().zip(out.value.iter().zip(&input.value)) {
+        let floor = bands
+            .iter()
+            .zip(&means)
+            .filter(|((lo, hi), _)| (*lo..=*hi).contains(f))
+            .map(|(_, m)| EMPTY_BIN_FRACTION * m)
+            .fold(0.0, f64::max);
+        let read = *i > floor && *i > 0.0;
+        value.push(if read { o / i } else { 0.0 });
+        mask.push(if read { 1.0 } else { 0.0 });
+    }
+    let spectrum = |value| Spectrum { frequency_hz: out.frequency_hz.clone(), value };
+    (spectrum(value), spectrum(mask))
+}
+
+/// m̂1–m̂7 (6.4) from the corner's PSDs `spectra` and the floor's acceleration: in the band-RMS
+/// reading √((1/B)∫_B T df) and as areas ∫_B √T df, each per axis and combined by f over the
+/// band's axes, T read only where the floor excites the band (bins dropped by
+/// [`EMPTY_BIN_FRACTION`] leave the band's width B to the bins that remain, so a rigid path is
+/// still 1 per axis); undefined (NaN, with a note) where the band's input is empty
+/// ([`EMPTY_BAND_FRACTION`]) or fewer than half its width carries input.
+fn pseudo_metrics(
+    spectra: &[Spectrum; 3],
+    floor: &[Vec<f64>; 3],
+    fs: f64,
+    freqs: &ModeFrequencies,
+    o: &MetricOptions,
+) -> ([f64; 7], [f64; 7], Vec<String>) {
+    let ranges = metric_bands(freqs, o);
+    let input = floor.each_ref().map(|x| welch(x, fs, &o.welch));
+    let read: [(Spectrum, Spectrum); 3] =
+        std::array::from_fn(|a| pseudo_transmissibility(&spectra[a], &input[a], &ranges));
+    let (mut band_rms_hat, mut area_hat) = ([0.0; 7], [0.0; 7]);
+    let mut empty = empty_bands(&input, &ranges, &bands(freqs, o));
+    for (k, (centre, axes)) in bands(freqs, o).iter().enumerate() {
+        let (lo, hi) = (centre - 0.5 * o.band_hz, centre + 0.5 * o.band_hz);
+        let (mut rms2, mut area2) = (0.0, 0.0);
+        for &a in axes.iter() {
+            let (ratio, mask) = &read[a];
+            // The width T is read on (band_rms returns √∫, hence the squares); the whole band
+            // where no bin was dropped, so that a fully excited band is computed as before.
+            let dropped = mask.frequency_hz.iter().zip(&mask.value).any(|(f, m)| {
+                *m == 0.0 && (lo - 0.5 * ratio.df()..=hi + 0.5 * ratio.df()).contains(f)
+            });
+            let width = if dropped { band_rms(mask, lo, hi).powi(2) } else { o.band_hz };
+            if width < 0.5 * o.band_hz && !empty.iter().any(|(e, _)| *e == k) {
+                empty.push((
+                    k,
+                    format!(
+                        "m̂{}: the floor excites only {width:.2} Hz of the {lo:.2}–{hi:.2} Hz band on {}: no transmissibility can be read there",
+                        k + 1,
+                        ["x", "y", "z"][a]
+                    ),
+                ));
+            }
+            let amplitude = Spectrum {
+                frequency_hz: ratio.frequency_hz.clone(),
+                value: ratio.value.iter().map(|t| t.sqrt()).collect(),
+            };
+            rms2 += band_rms(ratio, lo, hi).powi(2) / width;
+            let root_area = band_rms(&amplitude, lo, hi);
+            area2 += if dropped {
+                (root_area.powi(2) * o.band_hz / width).powi(2)
+            } else {
+                root_area.powi(4)
+            };
+        }
+        (band_rms_hat[k], area_hat[k]) = (rms2.sqrt(), area2.sqrt());
+    }
+    empty.sort_by_key(|(k, _)| *k);
+    for (k, _) in &empty {
+        (band_rms_hat[*k], area_hat[*k]) = (f64::NAN, f64::NAN);
+    }
+    (band_rms_hat, area_hat, empty.into_iter().map(|(_, n)| n).collect())
+}
+
+/// The notes of the bands whose input is empty on one of their axes ([`EMPTY_BAND_FRACTION`]).
+fn empty_bands(
+    input: &[Spectrum; 3],
+    bands: &[(f64, f64)],
+    all: &[(f64, &[usize])],
+) -> Vec<(usize, String)> {
+    let mut notes = Vec::new();
+    for (k, ((lo, hi), (_, axes))) in bands.iter().zip(all).enumerate() {
+        for &a in axes.iter() {
+            let overall = bands.iter().map(|(l, h)| band_mean(&input[a], *l, *h)).sum::<f64>()
+                / bands.len() as f64;
+            let here = band_mean(&input[a], *lo, *hi);
+            if !(here >= EMPTY_BAND_FRACTION * overall && here > 0.0) {
+                notes.push((
+                    k,
+                    format!(
+                        "m̂{}: the floor carries almost no power in {lo:.2}–{hi:.2} Hz on {} ({here:.1e} of a band mean of {overall:.1e} (m/s²)²/Hz): no transmissibility can be read there",
+                        k + 1,
+                        ["x", "y", "z"][a]
+                    ),
+                ));
+                break;
+            }
+        }
+    }
+    notes
+}
+
 /// Combines band values of several axes by f of table 5.1: √Σ x².
 fn combine(spectra: &[Spectrum; 3], axes: &[usize], lo: f64, hi: f64, normalize: f64) -> f64 {
     axes.iter().map(|&a| band_rms(&spectra[a], lo, hi).powi(2) / normalize).sum::<f64>().sqrt()
@@ -219,40 +363,12 @@ pub fn compute(
     m[7] = rms_axis_mps2.iter().map(|v| v * v).sum::<f64>().sqrt();
     m[8] = peak_axis_mps2.iter().fold(0.0, |a: f64, b| a.max(*b));
     m[9] = corner_rel_disp.iter().map(|x| peak(x)).fold(0.0, f64::max);
-    let hats = floor_acc.map(|floor| {
-        let input = floor.each_ref().map(|x| welch(x, fs, &o.welch));
-        let ratio: [Spectrum; 3] = std::array::from_fn(|a| Spectrum {
-            frequency_hz: spectra[a].frequency_hz.clone(),
-            value: spectra[a]
-                .value
-                .iter()
-                .zip(&input[a].value)
-                .map(|(o, i)| if *i > 0.0 { o / i } else { 0.0 })
-                .collect(),
-        });
-        // The amplitude pseudo-transmissibility √T, whose band "PSD integral" is ∫_B √T df.
-        let amplitude: [Spectrum; 3] = ratio.each_ref().map(|r| Spectrum {
-            frequency_hz: r.frequency_hz.clone(),
-            value: r.value.iter().map(|t| t.sqrt()).collect(),
-        });
-        let (mut band_rms_hat, mut area_hat) = ([0.0; 7], [0.0; 7]);
-        for (k, (centre, axes)) in bands(freqs, o).iter().enumerate() {
-            let (lo, hi) = (centre - half, centre + half);
-            // √((1/B)∫_B T df) per axis, combined by f over the band's axes.
-            band_rms_hat[k] = combine(&ratio, axes, lo, hi, o.band_hz);
-            // ∫_B √T df per axis (band_rms returns √∫, hence the square), combined by f.
-            area_hat[k] =
-                axes.iter().map(|&a| band_rms(&amplitude[a], lo, hi).powi(4)).sum::<f64>().sqrt();
-        }
-        (band_rms_hat, area_hat)
-    });
-    Metrics {
-        m,
-        m_hat: hats.map(|h| h.0),
-        m_hat_area: hats.map(|h| h.1),
-        rms_axis_mps2,
-        peak_axis_mps2,
-    }
+    let hats = floor_acc.map(|floor| pseudo_metrics(&spectra, floor, fs, freqs, o));
+    let (m_hat, m_hat_area, m_hat_undefined) = match hats {
+        Some((b, a, notes)) => (Some(b), Some(a), notes),
+        None => (None, None, Vec::new()),
+    };
+    Metrics { m, m_hat, m_hat_area, m_hat_undefined, rms_axis_mps2, peak_axis_mps2 }
 }
 
 impl Metrics {
@@ -268,5 +384,55 @@ impl Metrics {
         let mut d = self.m.map(|v| v / crate::units::G);
         d[9] = self.m[9] / crate::units::INCH_M;
         d
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// m̂ is guarded where the floor does not excite a band: a floor of sines that leaves the 1st
+    /// rocking y band (0.2–0.6 Hz on y) empty gives m̂2 undefined with its reason, and every other
+    /// m̂ finite and of the rigid size (the corner moves with the floor).
+    #[test]
+    fn an_empty_input_band_has_no_m_hat() {
+        let fs = 100.0;
+        let n = 12_000;
+        let sines = |fs_hz: &[f64]| -> Vec<f64> {
+            (0..n)
+                .map(|k| {
+                    let t = k as f64 / fs;
+                    fs_hz.iter().map(|f| (2.0 * std::f64::consts::PI * f * t).sin()).sum()
+                })
+                .collect()
+        };
+        // x and z excite every band; y only above 1 Hz (nothing in m2's 0.2–0.6 Hz).
+        let broad: Vec<f64> = (1..200).map(|j| 0.05 * j as f64).collect();
+        let high: Vec<f64> = broad.iter().copied().filter(|f| *f > 1.0).collect();
+        let floor = [sines(&broad), sines(&high), sines(&broad)];
+        let zero = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+        let f = ModeFrequencies {
+            rocking1_x: 0.5,
+            rocking1_y: 0.4,
+            rocking2_x: 2.8,
+            rocking2_y: 2.7,
+            vertical: 2.0,
+            yaw: 1.2,
+        };
+        let m = compute(&floor, &zero, Some(&floor), fs, &f, &MetricOptions::default());
+        let area = m.m_hat_area.unwrap();
+        assert!(area[1].is_nan(), "m̂2 = {}", area[1]);
+        assert_eq!(m.m_hat_undefined.len(), 1, "{:?}", m.m_hat_undefined);
+        assert!(m.m_hat_undefined[0].starts_with("m̂2") && m.m_hat_undefined[0].contains(" on y"));
+        let rigid = rigid_m_hat_area(&MetricOptions::default());
+        for k in [0, 2, 3, 4, 5, 6] {
+            assert!(
+                (area[k] / rigid[k] - 1.0).abs() < 0.05,
+                "m̂{}: {} against {}",
+                k + 1,
+                area[k],
+                rigid[k]
+            );
+        }
     }
 }

@@ -109,10 +109,18 @@ fn rigid_path_reproduces_the_tables() {
         }
         assert!((m.display()[7] / m8 - 1.0).abs() < 0.05, "{kind:?}: m8 {}", m.display()[7]);
         // A rigid path transmits everything: each axis' pseudo-transmissibility is 1, so m̂1–m̂5
-        // are 1, and m̂6, m̂7 combine two and three axes by f of table 5.1: √2 and √3.
+        // are 1, and m̂6, m̂7 combine two and three axes by f of table 5.1: √2 and √3 — where
+        // the floor excites the band. The Launch floor has nothing below 1 Hz (fig. 5.24), so
+        // its m̂1 and m̂2 (0.58 and 0.45 Hz) are undefined, each with its reason.
         let expected = [1.0, 1.0, 1.0, 1.0, 1.0, 2f64.sqrt(), 3f64.sqrt()];
         for (k, (h, e)) in m.m_hat.unwrap().iter().zip(expected).enumerate() {
-            assert!((h - e).abs() < 1e-9, "m̂{} = {h}", k + 1);
+            if kind == DisturbanceKind::Launch && k < 2 {
+                assert!(h.is_nan(), "{kind:?}: m̂{} = {h} on an empty band", k + 1);
+                let name = format!("m̂{}", k + 1);
+                assert!(m.m_hat_undefined.iter().any(|n| n.starts_with(&name)), "{name}");
+            } else {
+                assert!((h - e).abs() < 1e-9, "{kind:?}: m̂{} = {h}", k + 1);
+            }
         }
     }
 }

@@ -100,7 +100,7 @@ fn floor(p: &Parameters, resources: Option<&PathBuf>) -> Result<(FloorRecord, f6
             let path = resource(file, resources, "floor_record")?;
             let record = plant::floor_csv::read(&path, dt, None, 0.1)
                 .map_err(|e| FmiError::error(format!("floor_record: {e}")))?;
-            let length = record.duration();
+            let length = record.run_length_s();
             (record, length)
         }
     };

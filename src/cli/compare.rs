@@ -198,7 +198,7 @@ pub fn run(a: &CompareArgs) -> Result<()> {
     }
     let (floor, _, floor_name) = a.floor.load()?;
     let dt = a.floor.dt;
-    let duration = if a.floor.record.is_some() { floor.duration() } else { a.floor.duration };
+    let duration = if a.floor.record.is_some() { floor.run_length_s() } else { a.floor.duration };
     let steps = (duration / dt).round() as usize;
     let packaged = if a.in_process { None } else { Some(TemporaryFmu::package()?) };
     let cases: Vec<(String, Control)> =

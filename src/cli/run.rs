@@ -422,7 +422,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
     let label = format!("{} {:?}", a.config, a.control);
     let (floor, _, floor_name) = a.floor.load()?;
     let dt = a.floor.dt;
-    let duration = if a.floor.record.is_some() { floor.duration() } else { a.floor.duration };
+    let duration = if a.floor.record.is_some() { floor.run_length_s() } else { a.floor.duration };
     let steps = (duration / dt).round() as usize;
     let packaged = package_fmu(a)?;
     let legs = choose_legs(a, packaged.as_ref());

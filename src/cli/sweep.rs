@@ -331,6 +331,10 @@ fn run_one(
     let outcome = cosim::sweep::run_case_outcome(plan, case, legs)?;
     let value = row_json(&outcome.row);
     say!("{}", serde_json::to_string_pretty(&value)?);
+    if let Some(run) = &outcome.run {
+        let rule = models::metrics::Stiffness::WithPreload.describe();
+        crate::metrics_table::print_centres(&run.mode_frequencies, rule);
+    }
     if let Some(p) = outputs.json {
         super::write_json(p, &value)?;
     }
@@ -400,6 +404,10 @@ fn write_summary(out: &Path, rows: &[CaseRow], origin: &TableOrigin) -> Result<(
         "cases": rows.len(),
         "failed_cases": failed,
         "case_wall_time_s": wall,
+        "band_centres": format!(
+            "m1-m6 bands on each case's own modes: {} (models::metrics::Stiffness); `--case K` prints them",
+            models::metrics::Stiffness::WithPreload.describe()
+        ),
         "groups": groups,
     });
     super::write_json(&out.join("summary.json"), &summary)?;

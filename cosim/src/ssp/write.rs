@@ -215,7 +215,7 @@ fn archive_floor(e: &SspExperiment) -> Result<ArchiveFloor> {
             let record = crate::floor_csv::read(path, e.dt, None, 0.1)?;
             let bytes = std::fs::read(path)
                 .map_err(|source| CoSimError::Read { path: path.display().to_string(), source })?;
-            Ok(ArchiveFloor { record: Some(bytes), duration_s: record.duration() })
+            Ok(ArchiveFloor { record: Some(bytes), duration_s: record.run_length_s() })
         }
     }
 }

@@ -259,7 +259,8 @@ fn prepare(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result
     }
     .scaled(num(FactorName::FloorScale));
     // A record lasts what it lasts (as with `mrsim run --record`).
-    let duration = if record.is_empty() { num(FactorName::DurationS) } else { floor.duration() };
+    let duration =
+        if record.is_empty() { num(FactorName::DurationS) } else { floor.run_length_s() };
     let steps = (duration / dt).round() as usize;
     let cells = FactorName::ALL
         .iter()

@@ -90,7 +90,8 @@ impl Metrics {
 
 /// `object` (a JSON object) with the metric fields every result carries: `metrics` (SI),
 /// `metrics_display` (g, in), `metrics_hat` and `metrics_hat_band_rms` (the band-RMS m̂),
-/// `metrics_hat_area_hz` (the m̂ of 6.4 as areas).
+/// `metrics_hat_area_hz` (the m̂ of 6.4 as areas; an undefined one null) and
+/// `metrics_hat_undefined` (why each undefined m̂ is, `crate::metrics::EMPTY_BAND_FRACTION`).
 pub fn with_metrics(mut object: Value, m: &Metrics) -> Value {
     if let Value::Object(map) = &mut object {
         map.insert("metrics".into(), si_json(m));
@@ -98,6 +99,7 @@ pub fn with_metrics(mut object: Value, m: &Metrics) -> Value {
         map.insert("metrics_hat".into(), hat_json(m.m_hat));
         map.insert("metrics_hat_band_rms".into(), hat_json(m.m_hat));
         map.insert("metrics_hat_area_hz".into(), hat_json(m.m_hat_area));
+        map.insert("metrics_hat_undefined".into(), json!(m.m_hat_undefined));
     }
     object
 }

@@ -122,6 +122,13 @@ impl FloorRecord {
         self.len().saturating_sub(1) as f64 * self.dt
     }
 
+    /// How long a run on this record lasts [s]: one step per sample, the last holding the
+    /// record's last sample ([`FloorRecord::at`]) — as a synthesized floor of the same samples
+    /// runs, so a floor written by `mrsim disturbance --csv` and read back runs as many steps.
+    pub fn run_length_s(&self) -> f64 {
+        self.len() as f64 * self.dt
+    }
+
     /// (w, ẇ, ẅ) at time `t`, interpolated linearly between samples and held at the ends.
     pub fn at(&self, t: f64) -> ([f64; 3], [f64; 3], [f64; 3]) {
         let n = self.len();

@@ -601,12 +601,32 @@ fn pyramid_controllability(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
     Ok(())
 }
 
+/// The rows of 6.2.3's reading of table 6.2, each a rule of its own so that it can also be
+/// applied to the dissertation's numbers (a row whose inputs table 6.2 does not give, m2, is
+/// then skipped).
+fn configuration_rules() -> [fn(&Ours) -> Result<Row>; 4] {
+    [pyramid_worst, vertical_and_vee_worst, hexapod_best, trapezoid_best]
+}
+
 fn configurations_rows(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
-    let worst = |k| -> Result<usize> { Ok(arg_extreme(&configurations(o, k)?, true)) };
-    let best = |k| -> Result<usize> { Ok(arg_extreme(&configurations(o, k)?, false)) };
+    for rule in configuration_rules() {
+        rows.push(rule(o)?);
+    }
+    Ok(())
+}
+
+fn worst(o: &Ours, k: usize) -> Result<usize> {
+    Ok(arg_extreme(&configurations(o, k)?, true))
+}
+
+fn best(o: &Ours, k: usize) -> Result<usize> {
+    Ok(arg_extreme(&configurations(o, k)?, false))
+}
+
+fn pyramid_worst(o: &Ours) -> Result<Row> {
     let name = |i: usize| CONFIG_NAMES[i];
-    let w = [worst(1)?, worst(2)?, worst(6)?];
-    rows.push(Row {
+    let w = [worst(o, 1)?, worst(o, 2)?, worst(o, 6)?];
+    Ok(Row {
         source: "6.2.3",
         claim: "the Pyramid attenuates the 1st rocking modes (m1, m2) and yaw (m6) worst",
         theirs: "highest m1, m2, m6: Pyramid".into(),
@@ -617,9 +637,13 @@ fn configurations_rows(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
                 damped of the five and its m1 the highest. Which layout has the highest yaw band \
                 m6 is not established: the Pyramid, Vertical and Trapezoid all have ε6 = 0 in \
                 the identified geometry.",
-    });
-    let (w3, w4) = (worst(3)?, worst(4)?);
-    rows.push(Row {
+    })
+}
+
+fn vertical_and_vee_worst(o: &Ours) -> Result<Row> {
+    let name = |i: usize| CONFIG_NAMES[i];
+    let (w3, w4) = (worst(o, 3)?, worst(o, 4)?);
+    Ok(Row {
         source: "6.2.3",
         claim: "the Vertical layout attenuates the 2nd rocking x mode (m3) worst, the Vee the \
                 2nd rocking y mode (m4)",
@@ -627,51 +651,71 @@ fn configurations_rows(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         ours: format!("highest m3 {}, m4 {}", name(w3), name(w4)),
         status: Status::of(count(&[w3 == 1, w4 == 3]), 2),
         cause: "",
-    });
-    let mut hex_best = 0;
-    for k in 1..=6 {
-        hex_best += usize::from(best(k)? == 4);
-    }
-    rows.push(Row {
+    })
+}
+
+/// How close to the best of the five layouts "attenuates best" allows, relative: table 6.2
+/// has the Hexapod lowest only in m6 and within 6 % of the lowest in m1, m3, m4 and m5, which
+/// 6.2.3 reads as the Hexapod "generally" attenuating best.
+const NEAR_BEST: f64 = 0.10;
+
+fn hexapod_best(o: &Ours) -> Result<Row> {
+    // The metrics of m1–m6 the values give (table 6.2 gives no m2).
+    let tabled: Vec<(usize, [f64; 5])> =
+        (1..=6).filter_map(|k| configurations(o, k).ok().map(|v| (k, v))).collect();
+    anyhow::ensure!(tabled.len() >= 5, "too few of m1–m6 to grade the Hexapod row");
+    let near: Vec<usize> = tabled
+        .iter()
+        .filter(|(_, v)| {
+            let lowest = v.iter().copied().fold(f64::INFINITY, f64::min);
+            v[4] <= (1.0 + NEAR_BEST) * lowest
+        })
+        .map(|(k, _)| *k)
+        .collect();
+    let n = tabled.len();
+    let names: Vec<String> = near.iter().map(|k| format!("m{k}")).collect();
+    Ok(Row {
         source: "6.2.3",
         claim: "the Hexapod generally attenuates m1–m6 best",
-        theirs: "lowest in most of m1–m6".into(),
-        ours: format!("lowest in {hex_best} of m1–m6"),
-        status: if hex_best >= 4 {
+        theirs: "lowest or within 10 % of the lowest in most of m1–m6 (table 6.2: all five tabled)"
+            .into(),
+        ours: format!(
+            "lowest or within 10 % in {} of {n} ({})",
+            near.len(),
+            if names.is_empty() { "none".into() } else { names.join(", ") }
+        ),
+        status: if 2 * near.len() > n {
             Status::Reproduced
-        } else if hex_best >= 2 {
+        } else if near.len() >= 2 {
             Status::Partly
         } else {
             Status::Not
         },
         cause: "Not established. With its forces scaled by 4/6 (6.2.3; here the whole damper \
                 force, zero-field part included, since the text does not say which) the Hexapod \
-                is lowest in none of m1–m6: the Vertical layout leads m1 and m2 and the Pyramid \
-                m3–m6. Its cube geometry has no free parameter in the identification.",
-    });
-    let (b8, b10) = (best(8)?, best(10)?);
+                is not near the best in most of m1–m6: the Vertical layout leads m1 and m2 and \
+                the Pyramid m3–m6. Its cube geometry has no free parameter in the \
+                identification.",
+    })
+}
+
+fn trapezoid_best(o: &Ours) -> Result<Row> {
+    let name = |i: usize| CONFIG_NAMES[i];
+    let (b8, b10) = (best(o, 8)?, best(o, 10)?);
     let m7 = configurations(o, 7)?;
     let mut order: Vec<usize> = (0..5).collect();
     order.sort_by(|a, b| m7[*a].total_cmp(&m7[*b]));
-    rows.push(Row {
+    let rank = order.iter().position(|i| *i == 2).unwrap_or(4) + 1;
+    Ok(Row {
         source: "6.2.3",
         claim: "the Trapezoid has the lowest overall RMS m8 and relative displacement m10, and \
                 excellent high-frequency isolation m7",
         theirs: "lowest m8 (0.390 g) and m10 (5.0 in); m7 0.065 g, second lowest".into(),
-        ours: format!(
-            "lowest m8 {}, m10 {}; Trapezoid m7 ranks {} of 5",
-            name(b8),
-            name(b10),
-            order.iter().position(|i| *i == 2).unwrap_or(4) + 1
-        ),
-        status: Status::of(
-            count(&[b8 == 2, b10 == 2, order.iter().position(|i| *i == 2).unwrap_or(4) < 2]),
-            3,
-        ),
+        ours: format!("lowest m8 {}, m10 {}; Trapezoid m7 ranks {rank} of 5", name(b8), name(b10)),
+        status: Status::of(count(&[b8 == 2, b10 == 2, rank <= 2]), 3),
         cause: "The Trapezoid's rank rests on its identified radii; see \
                 table 6.2.",
-    });
-    Ok(())
+    })
 }
 
 fn baseline(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
@@ -1041,4 +1085,30 @@ pub(super) fn table(v: &Values) -> Result<String> {
         n(Status::Not)
     );
     Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A grading rule must be one the dissertation's own numbers pass: every rule of 6.2.3's
+    /// reading of table 6.2 whose inputs the table gives grades table 6.2 itself as reproduced
+    /// (the rule needing m2, which it does not give, is skipped — and only that one).
+    #[test]
+    fn every_rule_passes_the_dissertations_own_table() {
+        let mut v = Values::default();
+        super::super::dissertation::set_table_6_2(&mut v, "study.configurations");
+        let o = Ours(&v);
+        let mut graded = 0;
+        for rule in configuration_rules() {
+            match rule(&o) {
+                Ok(row) => {
+                    assert_eq!(row.status, Status::Reproduced, "{}: {}", row.claim, row.ours);
+                    graded += 1;
+                }
+                Err(e) => assert!(e.to_string().contains(".m2`"), "{e}"),
+            }
+        }
+        assert_eq!(graded, 3, "the rules that table 6.2 can grade");
+    }
 }

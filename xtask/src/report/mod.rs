@@ -23,6 +23,7 @@ use std::path::PathBuf;
 
 mod check;
 mod conclusions;
+mod dissertation;
 
 const TEMPLATE: &str = include_str!("report.md");
 use cosim::study::CONFIGURATIONS as CONFIGS;
@@ -612,6 +613,7 @@ fn on_baseline_libm() -> Result<()> {
 pub fn run(a: &ReportArgs) -> Result<()> {
     on_baseline_libm()?;
     let mut v = Values::default();
+    dissertation::set_table_6_2(&mut v, "diss.t62");
     identification(&mut v)?;
     modes(&mut v)?;
     seat(&mut v)?;
