@@ -298,3 +298,36 @@ fn a_runs_exported_response_remeasures_to_its_metrics() {
         close(&a["metrics_hat_area_hz"][&m], &b["metrics_hat_area_hz"][&m], &m);
     }
 }
+
+/// `launch-delivered` (issue: the Rep. Launch floor as the shake table delivered it): as a rigid
+/// path it carries table 5.3's Rigid RMS per axis within 2 % (the realization's spread; the
+/// spectrum itself is scaled to it exactly), and it holds less of its power below 4 Hz than the
+/// specification `launch` does on every axis — the table's delivery factor, identified on the
+/// Colored floor, falls below 4 Hz.
+#[test]
+fn the_delivered_launch_floor_keeps_table_5_3_rigid_rms() {
+    let mut low_share = Vec::new();
+    for kind in ["launch", "launch-delivered"] {
+        let csv = scratch(&format!("{kind}.csv"));
+        ok(&mrsim(&["disturbance", "--kind", kind, "--csv", csv.to_str().unwrap()]));
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let rows: Vec<Vec<f64>> = text
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+            .collect();
+        let rms =
+            |c: usize| (rows.iter().map(|r| r[c] * r[c]).sum::<f64>() / rows.len() as f64).sqrt();
+        for (c, table) in [(7, 1.59), (8, 1.30), (9, 0.494)] {
+            let g = rms(c) / 9.80665;
+            assert!((g / table - 1.0).abs() < 0.02, "{kind} axis {c}: {g} g against {table}");
+        }
+        // The power below 4 Hz of x: the record's acceleration low-passed by a 4 Hz moving
+        // average of 250 samples (a crude filter, the same for both floors).
+        let x: Vec<f64> = rows.iter().map(|r| r[7]).collect();
+        let smooth: Vec<f64> = x.windows(250).map(|w| w.iter().sum::<f64>() / 250.0).collect();
+        let low = smooth.iter().map(|v| v * v).sum::<f64>() / smooth.len() as f64;
+        low_share.push(low / rms(7).powi(2));
+    }
+    assert!(low_share[1] < 0.8 * low_share[0], "below 4 Hz: {low_share:?}");
+}

@@ -46,8 +46,14 @@ pub enum DisturbanceKind {
     /// dissertation's model was driven with (5.7) and what compares with chapters 5 and 6.
     ColoredDelivered,
     /// 'Rep. Launch' (5.5.3, fig. 5.24): a reconstruction of the STS-31 mobile launch platform
-    /// floor, 1–10 Hz with most power in 4–10 Hz, scaled to the rigid RMS of table 5.3.
+    /// floor, 1–10 Hz with most power in 4–10 Hz, scaled to the rigid RMS of table 5.3: the
+    /// specification.
     Launch,
+    /// The Rep. Launch specification as the shake table delivered it: the `launch` shape times
+    /// the per-axis delivery factor r(f) the Colored floor identified (the table and the loaded
+    /// cabinet, not the spectrum, set it: [`super::delivered`]), scaled per axis to table 5.3's
+    /// Rigid RMS.
+    LaunchDelivered,
 }
 
 crate::named_enum!(DisturbanceKind, "floor" {
@@ -58,8 +64,13 @@ crate::named_enum!(DisturbanceKind, "floor" {
     ColoredDelivered => "colored-delivered",
         "Colored as the shake table delivered it: shaped per axis so that the floor itself reproduces table 5.4's Rigid row at the (6.1) frequencies and table 5.2's axis RMS (the floor the dissertation's model was driven with, 5.7)";
     Launch => "launch",
-        "Representative STS-31 launch floor (fig. 5.24, reconstructed), scaled to table 5.3 Rigid";
+        "Representative STS-31 launch floor (fig. 5.24, reconstructed), scaled to table 5.3 Rigid: the specification";
+    LaunchDelivered => "launch-delivered",
+        "The launch floor as the shake table delivered it: its shape times the table's per-axis delivery factor identified on the Colored floor, scaled to table 5.3 Rigid";
 });
+
+/// Table 5.3, Rigid: the Rep. Launch floor's RMS acceleration per axis [g].
+pub const LAUNCH_RIGID_AXIS_RMS_G: [f64; 3] = [1.59, 1.30, 0.494];
 
 impl DisturbanceKind {
     /// The spectrum of this disturbance.
@@ -114,9 +125,29 @@ impl DisturbanceKind {
                 };
                 let power = spectrum.shape_power();
                 FloorSpectrum {
-                    axis_scale: [1.59, 1.30, 0.494].map(|rms: f64| rms * rms / power),
+                    axis_scale: LAUNCH_RIGID_AXIS_RMS_G.map(|rms: f64| rms * rms / power),
                     ..spectrum
                 }
+            }
+            Self::LaunchDelivered => {
+                // Reconstructed (the text gives the launch floor's delivered levels only as table
+                // 5.3's Rigid RMS): the delivery factor is the table's and the loaded cabinet's,
+                // so the Colored floor's r(f) carries over; its absolute level drops out in the
+                // per-axis scaling to table 5.3's Rigid RMS. No realization conditioning: no band
+                // of the launch floor's rigid row is tabled.
+                let shaping = Self::ColoredDelivered.spectrum().shaping;
+                let shaped = FloorSpectrum {
+                    name: self.name().into(),
+                    axis_scale: [1.0; 3],
+                    shaping,
+                    realization: None,
+                    ..Self::Launch.spectrum()
+                };
+                let axis_scale = std::array::from_fn(|a| {
+                    let power = shaped.integral(|f| shaped.psd(a, f)) / (G * G);
+                    LAUNCH_RIGID_AXIS_RMS_G[a].powi(2) / power
+                });
+                FloorSpectrum { axis_scale, ..shaped }
             }
         }
     }

@@ -389,11 +389,13 @@ fn launch(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
             m8[0], m8[1], m8[2], m9[0], m9[1], m9[2]
         ),
         status: Status::of(count(&[m8[0] < m8[1].min(m8[2]), m9[0] < m9[1].min(m9[2])]), 2),
-        cause: "Not established. Without control our Pyramid transmits about 2.5 times table \
-                5.3's RMS. The first suspect is the Launch floor, a reconstruction (fig. 5.24 is \
-                a plot only, and the text gives no delivered band levels to shape it as \
-                colored-delivered is shaped): it puts power at 1–3 Hz, through the 2nd rocking \
-                and vertical modes, which control damps.",
+        cause: "Not established. On the Launch floor as the table delivered it (the Colored \
+                floor's delivery factor applied to the reconstructed specification, which halves \
+                the 2nd rocking x band) our Control Off still transmits about 1.7 times table \
+                5.3's RMS, and control still lowers m8 and m9 instead of raising them: the \
+                remaining power below 4 Hz (6–14 % of each axis) passes the 2nd rocking and \
+                vertical modes, which control damps. The shape of fig. 5.24 itself is a \
+                reconstruction from the text's words (1–10 Hz, dominated above 4 Hz).",
     });
     rows.push(Row {
         source: "5.6.2.2",
@@ -404,8 +406,8 @@ fn launch(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         cause: "Skyhook and SMC come out within 1 % of each other on m8 and in the other order \
                 on m9; the order rests on the reconstructed damper data and control gains.",
     });
-    let rigid8 = o.m("rigid.launch", 8)?;
-    let rigid9 = o.m("rigid.launch", 9)?;
+    let rigid8 = o.m("rigid.launch_delivered", 8)?;
+    let rigid9 = o.m("rigid.launch_delivered", 9)?;
     let (cut8, cut9) = (1.0 - m8[0] / rigid8, 1.0 - m9[0] / rigid9);
     rows.push(Row {
         source: "5.6.2.2, 5.8",
@@ -414,7 +416,7 @@ fn launch(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "72 % and 76 %".into(),
         ours: format!("{:.0} % and {:.0} %", 100.0 * cut8, 100.0 * cut9),
         status: Status::of(count(&[(cut8 - 0.72).abs() < 0.15, (cut9 - 0.76).abs() < 0.15]), 2),
-        cause: "Follows from the first Rep. Launch row: our Control Off transmits about 2.5 \
+        cause: "Follows from the first Rep. Launch row: our Control Off transmits about 1.7 \
                 times what table 5.3 measured.",
     });
     let smc = "t54.scene.smc";

@@ -367,25 +367,45 @@ fn rigid_paths(v: &mut Values, floors: &[(&str, &models::signals::FloorRecord)])
     Ok(())
 }
 
+/// The launch floors' power above 4 Hz per axis (5.6.2.2: "dominated by content above 4 Hz"),
+/// as a share of the axis's power, and the 2nd rocking x band (2.59–2.99 Hz) on x [g], from each
+/// record's Welch PSD.
+fn launch_shares(v: &mut Values, floors: &[(&str, &models::signals::FloorRecord)]) {
+    let o = models::metrics::MetricOptions::default();
+    for (name, rec) in floors {
+        for (a, axis) in ["x", "y", "z"].iter().enumerate() {
+            let psd = models::signals::welch(&rec.acc[a], 1.0 / rec.dt, &o.welch);
+            let total = models::signals::band_rms(&psd, 0.0, f64::INFINITY).powi(2);
+            let high = models::signals::band_rms(&psd, 4.0, f64::INFINITY).powi(2);
+            v.set(format!("launch_share.{name}.{axis}"), 100.0 * high / total);
+        }
+        let psd = models::signals::welch(&rec.acc[0], 1.0 / rec.dt, &o.welch);
+        let band = models::signals::band_rms(&psd, 2.59, 2.99) / models::units::G;
+        v.set(format!("launch_share.{name}.rocking2_x_g"), band);
+    }
+}
+
 /// The seed-1 floors of the co-simulations and the rigid paths.
 struct RunFloors {
     delivered: models::signals::FloorRecord,
     launch: models::signals::FloorRecord,
+    launch_delivered: models::signals::FloorRecord,
     colored: models::signals::FloorRecord,
     small: models::signals::FloorRecord,
     measured: models::signals::FloorRecord,
 }
 
 impl RunFloors {
-    /// Synthesizes the delivered, launch, colored, 1 % colored and measured floors, in that
-    /// order.
+    /// Synthesizes the delivered, launch (specified and delivered), colored, 1 % colored and
+    /// measured floors, in that order.
     fn synthesize() -> Result<Self> {
         let delivered = floor(Kind::ColoredDelivered, 1.0)?;
         let launch = floor(Kind::Launch, 1.0)?;
+        let launch_delivered = floor(Kind::LaunchDelivered, 1.0)?;
         let colored = floor(Kind::Colored, 1.0)?;
         let small = floor(Kind::Colored, 0.01)?;
         let measured = floor(Kind::ColoredMeasured, 1.0)?;
-        Ok(Self { delivered, launch, colored, small, measured })
+        Ok(Self { delivered, launch, launch_delivered, colored, small, measured })
     }
 }
 
@@ -399,8 +419,10 @@ fn runs(v: &mut Values) -> Result<()> {
         ("measured", &floors.measured),
         ("colored", &floors.colored),
         ("launch", &floors.launch),
+        ("launch_delivered", &floors.launch_delivered),
     ];
     rigid_paths(v, &rigid)?;
+    launch_shares(v, &[("launch", &floors.launch), ("launch_delivered", &floors.launch_delivered)]);
     engine_runs(v, &floors)?;
     default_runs(v)?;
     scene_against_reference(v)?;
@@ -425,7 +447,7 @@ fn engine_jobs(floors: &RunFloors) -> Vec<EngineJob<'_>> {
         jobs.push((format!("full.{e}"), engine, Control::Off, &floors.colored));
     }
     for (c, control) in controls {
-        jobs.push((format!("t53.scene.{c}"), Engine::Scene, control, &floors.launch));
+        jobs.push((format!("t53.scene.{c}"), Engine::Scene, control, &floors.launch_delivered));
     }
     jobs
 }
