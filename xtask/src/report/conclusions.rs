@@ -1113,4 +1113,37 @@ mod tests {
         }
         assert_eq!(graded, 3, "the rules that table 6.2 can grade");
     }
+
+    /// Every row is reproduced, its claim and numbers named otherwise.
+    fn all_reproduced(rows: &[Row]) {
+        assert!(!rows.is_empty());
+        for row in rows {
+            assert_eq!(row.status, Status::Reproduced, "{}: {}", row.claim, row.ours);
+        }
+    }
+
+    /// The Rep. Launch and Colored composite rules (5.6.2, 5.8) grade tables 5.2 and 5.3
+    /// themselves as reproduced.
+    #[test]
+    fn the_launch_rules_pass_tables_5_2_and_5_3() {
+        let mut v = Values::default();
+        super::super::dissertation::set_composites_as_ours(&mut v);
+        let mut rows = Vec::new();
+        launch(&Ours(&v), &mut rows).unwrap();
+        all_reproduced(&rows);
+    }
+
+    /// The effectiveness rules of 6.2.1–6.2.2 grade table 6.1 itself as reproduced (the
+    /// controllability row needs ranks the table does not give, and is left out).
+    #[test]
+    fn the_effectiveness_rules_pass_table_6_1() {
+        let mut v = Values::default();
+        super::super::dissertation::set_table_6_1_as_ours(&mut v).unwrap();
+        let o = Ours(&v);
+        let mut rows = Vec::new();
+        let (p, vertical) = pyramid_and_vertical_eps(&o, &mut rows).unwrap();
+        trapezoid_and_vee_eps(&o, &p, &vertical, &mut rows).unwrap();
+        hexapod_eps(&o, &mut rows).unwrap();
+        all_reproduced(&rows);
+    }
 }

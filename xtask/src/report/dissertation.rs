@@ -25,3 +25,48 @@ pub fn set_table_6_2(v: &mut super::Values, prefix: &str) {
         }
     }
 }
+
+/// Table 5.3 (the Rep. Launch floor, measured): f(x, y, z) RMS m8 and maximum m9 [g] of the
+/// Rigid floor and of Off, Skyhook and SMC at the top corner.
+pub const TABLE_5_3_COMPOSITE: [(&str, f64, f64); 4] =
+    [("rigid", 2.11, 5.71), ("off", 0.59, 1.36), ("skyhook", 0.644, 1.73), ("smc", 0.625, 1.48)];
+
+/// Table 5.2 (the Colored floor, measured): f(x, y, z) RMS m8 and maximum m9 [g], as table 5.3.
+pub const TABLE_5_2_COMPOSITE: [(&str, f64, f64); 4] =
+    [("rigid", 1.07, 3.46), ("off", 0.489, 1.38), ("skyhook", 0.469, 2.48), ("smc", 0.434, 1.08)];
+
+/// Sets tables 5.2's and 5.3's composites into `v` under our keys: the Colored runs as
+/// `t54.scene.{control}` with their rigid floor `rigid.delivered`, the Launch runs as
+/// `t53.scene.{control}` with `rigid.launch_delivered` — for grading the rules on them.
+pub fn set_composites_as_ours(v: &mut super::Values) {
+    for (table, runs, rigid) in [
+        (TABLE_5_2_COMPOSITE, "t54.scene", "rigid.delivered"),
+        (TABLE_5_3_COMPOSITE, "t53.scene", "rigid.launch_delivered"),
+    ] {
+        for (case, m8, m9) in table {
+            let key = if case == "rigid" { rigid.to_string() } else { format!("{runs}.{case}") };
+            v.set(format!("{key}.m8"), m8);
+            v.set(format!("{key}.m9"), m9);
+        }
+    }
+}
+
+/// Sets table 6.1's effectiveness ε1–ε6 of the five layouts (the identification's targets,
+/// urdf/identified.json, which holds them as data) into `v` under our keys
+/// `modes.{configuration}.{mode}.eps`.
+pub fn set_table_6_1_as_ours(v: &mut super::Values) -> anyhow::Result<()> {
+    let json: serde_json::Value =
+        serde_json::from_str(include_str!("../../../urdf/identified.json"))?;
+    let targets = json["targets"].as_array().ok_or_else(|| anyhow::anyhow!("no targets"))?;
+    for t in targets {
+        let (Some(c), Some(q), Some(x)) =
+            (t["configuration"].as_str(), t["quantity"].as_str(), t["target"].as_f64())
+        else {
+            continue;
+        };
+        if let Some(j) = q.strip_prefix("eps").and_then(|j| j.parse::<usize>().ok()) {
+            v.set(format!("modes.{c}.{}.eps", j - 1), x);
+        }
+    }
+    Ok(())
+}
