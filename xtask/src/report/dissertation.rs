@@ -26,15 +26,18 @@ pub fn set_table_6_2(v: &mut super::Values, prefix: &str) {
     }
 }
 
+#[cfg(test)]
 /// Table 5.3 (the Rep. Launch floor, measured): f(x, y, z) RMS m8 and maximum m9 [g] of the
 /// Rigid floor and of Off, Skyhook and SMC at the top corner.
 pub const TABLE_5_3_COMPOSITE: [(&str, f64, f64); 4] =
     [("rigid", 2.11, 5.71), ("off", 0.59, 1.36), ("skyhook", 0.644, 1.73), ("smc", 0.625, 1.48)];
 
+#[cfg(test)]
 /// Table 5.2 (the Colored floor, measured): f(x, y, z) RMS m8 and maximum m9 [g], as table 5.3.
 pub const TABLE_5_2_COMPOSITE: [(&str, f64, f64); 4] =
     [("rigid", 1.07, 3.46), ("off", 0.489, 1.38), ("skyhook", 0.469, 2.48), ("smc", 0.434, 1.08)];
 
+#[cfg(test)]
 /// Sets tables 5.2's and 5.3's composites into `v` under our keys: the Colored runs as
 /// `t54.scene.{control}` with their rigid floor `rigid.delivered`, the Launch runs as
 /// `t53.scene.{control}` with `rigid.launch_delivered` — for grading the rules on them.
@@ -51,6 +54,7 @@ pub fn set_composites_as_ours(v: &mut super::Values) {
     }
 }
 
+#[cfg(test)]
 /// Sets table 6.1's effectiveness ε1–ε6 of the five layouts (the identification's targets,
 /// urdf/identified.json, which holds them as data) into `v` under our keys
 /// `modes.{configuration}.{mode}.eps`.
