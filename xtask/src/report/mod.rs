@@ -424,6 +424,7 @@ fn runs(v: &mut Values) -> Result<()> {
     rigid_paths(v, &rigid)?;
     launch_shares(v, &[("launch", &floors.launch), ("launch_delivered", &floors.launch_delivered)]);
     engine_runs(v, &floors)?;
+    characterization_choice(v, &floors.delivered)?;
     default_runs(v)?;
     scene_against_reference(v)?;
     t54_cuts(v)?;
@@ -454,6 +455,26 @@ fn engine_jobs(floors: &RunFloors) -> Vec<EngineJob<'_>> {
 
 /// The 1st rocking x mode as the experiment measured it [Hz] (5.6.1: "0.4 Hz").
 const EXPERIMENT_ROCKING1_X_HZ: f64 = 0.4;
+
+/// The other reading of the controller's damper model for table 5.4: characterized at the
+/// dampers' operating temperature (25 °C) instead of 3.4.2's 50 °C, for Skyhook and SMC on the
+/// scene (Control Off commands no current, so it has no model to choose).
+fn characterization_choice(v: &mut Values, floor: &models::signals::FloorRecord) -> Result<()> {
+    let results = [("skyhook", Control::Skyhook), ("smc", Control::Smc)]
+        .par_iter()
+        .map(|(name, control)| {
+            let scenario = Scenario::new("pyramid", *control)?
+                .with_characterization(models::leg::defaults::TEMPERATURE_C);
+            let out = run_in_process(&scenario, floor, Engine::Scene)
+                .with_context(|| format!("{name}, characterized at 25 °C"))?;
+            Ok((format!("t54_char25.scene.{name}"), out))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    for (key, out) in &results {
+        v.metrics(key, &out.metrics);
+    }
+    Ok(())
+}
 
 /// Runs the [`engine_jobs`] in parallel and sets each one's metrics, event count and first
 /// event time.
