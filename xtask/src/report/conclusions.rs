@@ -222,6 +222,18 @@ const T54_EXPERIMENT: [[f64; 8]; 3] = [
     [0.121, f64::NAN, 0.072, 0.063, 0.058, 0.150, 0.059, 0.431],
 ];
 
+/// How far 5.7/5.8 say the model's m8 lies from the experiment's: Off, Skyhook, SMC.
+const MODEL_M8_DIFFERENCE: [f64; 3] = [0.18, 0.10, 0.03];
+
+/// Table 5.4's model column of m1, m3–m8 [g] (Off, Skyhook, SMC; m2 not tabled), as
+/// [`T54_EXPERIMENT`] holds the experiment's.
+#[cfg(test)]
+const T54_MODEL: [[f64; 8]; 3] = [
+    [0.124, f64::NAN, 0.077, 0.079, 0.125, 0.124, 0.040, 0.406],
+    [0.089, f64::NAN, 0.045, 0.040, 0.041, 0.091, 0.105, 0.492],
+    [0.094, f64::NAN, 0.052, 0.043, 0.056, 0.131, 0.074, 0.417],
+];
+
 /// The Colored-floor experiment's conclusions (5.6.2.1, 5.7, 5.8; table 5.4, scene).
 fn colored_experiment(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
     colored_resonant_cuts(o, rows)?;
@@ -350,9 +362,16 @@ fn colored_model_and_rigid(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
                 (Off, Skyhook, SMC)",
         theirs: "−18 % / +10 % / −3 % (model against experiment)".into(),
         ours: diffs.iter().map(|d| pct(*d)).collect::<Vec<_>>().join(" / "),
+        // Within each law's stated difference (to its rounding, half a percent) reproduces it;
+        // within 25 % is partly.
         status: Status::of(
-            count(&diffs.iter().map(|d| d.abs() < 0.1).collect::<Vec<_>>())
-                + count(&diffs.iter().map(|d| d.abs() < 0.25).collect::<Vec<_>>()),
+            count(
+                &diffs
+                    .iter()
+                    .zip(MODEL_M8_DIFFERENCE)
+                    .map(|(d, stated)| d.abs() <= stated + 0.005)
+                    .collect::<Vec<_>>(),
+            ) + count(&diffs.iter().map(|d| d.abs() < 0.25).collect::<Vec<_>>()),
             6,
         ),
         cause: "Within 25 % of the experiment, not within the dissertation's own 10 % and 3 % \
@@ -1130,6 +1149,33 @@ mod tests {
         super::super::dissertation::set_composites_as_ours(&mut v);
         let mut rows = Vec::new();
         launch(&Ours(&v), &mut rows).unwrap();
+        all_reproduced(&rows);
+    }
+
+    /// Table 5.4 (with table 5.2's m8 and m9, which its composite rows quote) graded by the
+    /// Colored-floor rules of 5.6.2.1, 5.7 and 5.8: the experiment's conclusions on the
+    /// experiment's columns, the model's on the model's column and the rigid row (0.996 g).
+    #[test]
+    fn the_colored_rules_pass_table_5_4() {
+        let mut v = Values::default();
+        let table = |v: &mut Values, t: &[[f64; 8]; 3]| {
+            for (c, row) in ["off", "skyhook", "smc"].iter().zip(t) {
+                for (k, x) in row.iter().enumerate().filter(|(_, x)| x.is_finite()) {
+                    v.set(format!("t54.scene.{c}.m{}", k + 1), *x);
+                }
+            }
+        };
+        table(&mut v, &T54_EXPERIMENT);
+        super::super::dissertation::set_composites_as_ours(&mut v);
+        let mut rows = Vec::new();
+        colored_resonant_cuts(&Ours(&v), &mut rows).unwrap();
+        colored_m1_and_m7(&Ours(&v), &mut rows).unwrap();
+        colored_overall(&Ours(&v), &mut rows).unwrap();
+        all_reproduced(&rows);
+        table(&mut v, &T54_MODEL);
+        v.set("rigid.delivered.m8", 0.996);
+        let mut rows = Vec::new();
+        colored_model_and_rigid(&Ours(&v), &mut rows).unwrap();
         all_reproduced(&rows);
     }
 
