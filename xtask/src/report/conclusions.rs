@@ -1179,6 +1179,20 @@ mod tests {
         all_reproduced(&rows);
     }
 
+    /// Table 6.3 graded by the baseline rules of 6.2.4.
+    #[test]
+    fn the_baseline_rules_pass_table_6_3() {
+        let mut v = Values::default();
+        for (i, row) in super::super::dissertation::TABLE_6_3.iter().enumerate() {
+            for (k, x) in row.iter().enumerate() {
+                v.set(format!("study.baseline.{i}.m{}", k + 1), *x);
+            }
+        }
+        let mut rows = Vec::new();
+        baseline(&Ours(&v), &mut rows).unwrap();
+        all_reproduced(&rows);
+    }
+
     /// The effectiveness rules of 6.2.1–6.2.2 grade table 6.1 itself as reproduced (the
     /// controllability row needs ranks the table does not give, and is left out).
     #[test]

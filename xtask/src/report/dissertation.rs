@@ -74,3 +74,14 @@ pub fn set_table_6_1_as_ours(v: &mut super::Values) -> anyhow::Result<()> {
     }
     Ok(())
 }
+
+/// Table 6.3 (the passive Klembczyk–Mosher suspension against the Trapezoid): m1–m10 of
+/// Klembczyk Off, Trapezoid Off, Skyhook, SMC — g, m9 as printed (its unit, like table 5.4's,
+/// is m/s²; the rules compare m9 only within the table), m10 in inches.
+#[cfg(test)]
+pub const TABLE_6_3: [[f64; 10]; 4] = [
+    [0.351, 0.181, 0.157, 0.172, 0.156, 0.206, 0.175, 1.037, 26.294, 8.654],
+    [0.080, 0.039, 0.168, 0.244, 0.086, 0.085, 0.028, 0.505, 12.479, 6.579],
+    [0.053, 0.027, 0.046, 0.062, 0.045, 0.072, 0.065, 0.390, 11.415, 5.039],
+    [0.055, 0.025, 0.078, 0.101, 0.047, 0.091, 0.051, 0.399, 10.317, 5.154],
+];
