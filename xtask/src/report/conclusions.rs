@@ -1193,6 +1193,16 @@ mod tests {
         all_reproduced(&rows);
     }
 
+    /// Tables 6.4–6.6 graded by the perturbation rules of 6.4.
+    #[test]
+    fn the_perturbation_rules_pass_tables_6_4_to_6_6() {
+        let mut v = Values::default();
+        super::super::dissertation::set_perturbations_as_ours(&mut v);
+        let mut rows = Vec::new();
+        perturbations(&Ours(&v), &mut rows).unwrap();
+        all_reproduced(&rows);
+    }
+
     /// The effectiveness rules of 6.2.1–6.2.2 grade table 6.1 itself as reproduced (the
     /// controllability row needs ranks the table does not give, and is left out).
     #[test]

@@ -85,3 +85,43 @@ pub const TABLE_6_3: [[f64; 10]; 4] = [
     [0.053, 0.027, 0.046, 0.062, 0.045, 0.072, 0.065, 0.390, 11.415, 5.039],
     [0.055, 0.025, 0.078, 0.101, 0.047, 0.091, 0.051, 0.399, 10.317, 5.154],
 ];
+
+/// Tables 6.4 and 6.5 (payload and CG perturbations of the Trapezoid): m̂1–m̂7 (areas, 6.4),
+/// m8 [g], m9 (as printed), m10 [in], by the perturbation study's case index (0 Off 1200 lb,
+/// 1 Off 600 lb, 2 Off CG 1/2, 5 Skyhook 1200 lb, 6 Skyhook 600 lb, 7 Skyhook CG 1/2).
+#[cfg(test)]
+pub const TABLES_6_4_AND_6_5: [(usize, [f64; 10]); 6] = [
+    (0, [2.66, 1.87, 1.22, 1.63, 0.79, 0.86, 0.09, 0.52, 12.48, 9.84]),
+    (1, [2.41, 1.80, 0.87, 1.23, 0.70, 0.66, 0.14, 0.54, 12.62, 6.06]),
+    (2, [2.15, 1.47, 0.80, 1.12, 0.76, 0.48, 0.07, 0.36, 8.64, 6.04]),
+    (5, [1.51, 1.09, 0.31, 0.41, 0.37, 0.74, 0.25, 0.39, 11.42, 5.04]),
+    (6, [1.08, 0.85, 0.28, 0.32, 0.35, 0.80, 0.34, 0.45, 13.91, 3.88]),
+    (7, [1.32, 0.97, 0.24, 0.32, 0.36, 0.57, 0.24, 0.31, 9.84, 4.85]),
+];
+
+/// Table 6.6 (the Trapezoid at 0 and 100 °C): m1–m10, by the perturbation study's case index
+/// (3 Off 0 °C, 4 Off 100 °C, 8 Skyhook 0 °C, 9 Skyhook 100 °C).
+#[cfg(test)]
+pub const TABLE_6_6: [(usize, [f64; 10]); 4] = [
+    (3, [0.065, 0.025, 0.081, 0.116, 0.058, 0.083, 0.044, 0.384, 9.481, 6.500]),
+    (4, [0.131, 0.051, 0.290, 0.361, 0.133, 0.091, 0.022, 0.691, 16.243, 12.807]),
+    (8, [0.046, 0.019, 0.041, 0.051, 0.042, 0.072, 0.071, 0.393, 10.812, 4.531]),
+    (9, [0.079, 0.037, 0.135, 0.162, 0.063, 0.124, 0.035, 0.459, 13.050, 7.783]),
+];
+
+/// Sets tables 6.4–6.6 into `v` under our keys `study.perturbations.{case}.mhat{k}` (m̂, areas)
+/// and `.m{k}`.
+#[cfg(test)]
+pub fn set_perturbations_as_ours(v: &mut super::Values) {
+    for (case, row) in TABLES_6_4_AND_6_5 {
+        for (k, x) in row.iter().enumerate() {
+            let key = if k < 7 { format!("mhat{}", k + 1) } else { format!("m{}", k + 1) };
+            v.set(format!("study.perturbations.{case}.{key}"), *x);
+        }
+    }
+    for (case, row) in TABLE_6_6 {
+        for (k, x) in row.iter().enumerate() {
+            v.set(format!("study.perturbations.{case}.m{}", k + 1), *x);
+        }
+    }
+}
