@@ -263,8 +263,9 @@ fn with_ssd(ssp: &Path, out: &Path, edit: impl Fn(&str) -> String) {
 }
 
 /// Our master checks the graph before it steps: a base step coarser than `mrsim ssp` writes, a
-/// connection that starts at an input, and an input fed by two connections are each refused
-/// with the reason (each once ran and printed numbers: m8 = 8.9 million g, m10 doubled).
+/// connection that starts at an input, an input fed by two connections and a declared input fed
+/// by none are each refused with the reason (each once ran and printed numbers: m8 = 8.9
+/// million g, m10 doubled), and an SSD that inflates past its bound is not read whole.
 #[test]
 fn run_ssp_refuses_a_graph_it_cannot_couple() {
     let first = r#"<ssd:Connection startElement="plant" startConnector="leg1_stroke_m" endElement="leg1" endConnector="stroke_m"/>"#;
@@ -274,7 +275,7 @@ fn run_ssp_refuses_a_graph_it_cannot_couple() {
         first.replace("leg1_stroke_m\" endElement", "leg2_stroke_m\" endElement")
     );
     type Edit = Box<dyn Fn(&str) -> String>;
-    let cases: [(&str, Edit, &str); 3] = [
+    let cases: [(&str, Edit, &str); 5] = [
         (
             "coarse",
             Box::new(|s: &str| s.replace("baseStepSize=\"0.001\"", "baseStepSize=\"0.5\"")),
@@ -285,6 +286,17 @@ fn run_ssp_refuses_a_graph_it_cannot_couple() {
             "twice",
             Box::new(move |s: &str| s.replace(first, &twice)),
             "the input leg1.stroke_m is fed by two connections",
+        ),
+        (
+            "unfed",
+            Box::new(move |s: &str| s.replace(first, "")),
+            "the input leg1.stroke_m is declared in the SSD but no connection feeds it",
+        ),
+        (
+            // A few kilobytes in the archive that inflate past the 16 MiB an SSD may have.
+            "inflated",
+            Box::new(|s: &str| format!("{s}{}", " ".repeat(17 << 20))),
+            "inflates to more than",
         ),
     ];
     for (name, edit, needle) in cases {

@@ -49,6 +49,8 @@ pub struct Component {
     pub source: String,
     /// The parameter values its bindings give, in file order.
     pub parameters: Vec<(String, ParameterValue)>,
+    /// Its connectors of kind `input`: each must be fed by a connection.
+    pub inputs: Vec<String>,
 }
 
 /// One `ssd:Connection`: (element, connector) → (element, connector).
@@ -185,10 +187,16 @@ fn components(
             let text = read_text(files, source)?;
             parameters.extend(parameter_set(&text).map_err(|e| format!("{source}: {e}"))?);
         }
+        let inputs = c
+            .descendants()
+            .filter(|n| n.has_tag_name("Connector") && n.attribute("kind") == Some("input"))
+            .map(|n| attribute(n, "name").map(str::to_string))
+            .collect::<std::result::Result<_, _>>()?;
         components.push(Component {
             name: attribute(c, "name")?.into(),
             source: attribute(c, "source")?.into(),
             parameters,
+            inputs,
         });
     }
     Ok(components)
@@ -211,18 +219,34 @@ fn connections(system: roxmltree::Node) -> std::result::Result<Vec<Connection>, 
         .collect()
 }
 
+/// The largest SSD or parameter set read [bytes]: ours are a few kilobytes; an entry that
+/// inflates past this is refused before it fills the memory.
+pub const MAX_TEXT_BYTES: u64 = 16 << 20;
+/// The largest FMU read from an archive [bytes] (ours are about 2 and 6 MB).
+pub const MAX_FMU_BYTES: u64 = 512 << 20;
+
+/// The entry `name` of the archive, read whole up to `limit` bytes.
+fn read_entry(
+    files: &mut zip::ZipArchive<std::fs::File>,
+    name: &str,
+    limit: u64,
+) -> std::result::Result<Vec<u8>, String> {
+    let entry = files.by_name(name).map_err(|e| format!("the archive has no {name}: {e}"))?;
+    let mut bytes = Vec::new();
+    entry.take(limit + 1).read_to_end(&mut bytes).map_err(|e| format!("{name}: {e}"))?;
+    if bytes.len() as u64 > limit {
+        return Err(format!("{name} inflates to more than {limit} bytes"));
+    }
+    Ok(bytes)
+}
+
 /// The text file `name` of the archive.
 fn read_text(
     files: &mut zip::ZipArchive<std::fs::File>,
     name: &str,
 ) -> std::result::Result<String, String> {
-    let mut text = String::new();
-    files
-        .by_name(name)
-        .map_err(|e| format!("the archive has no {name}: {e}"))?
-        .read_to_string(&mut text)
-        .map_err(|e| format!("{name}: {e}"))?;
-    Ok(text)
+    String::from_utf8(read_entry(files, name, MAX_TEXT_BYTES)?)
+        .map_err(|_| format!("{name} is not UTF-8 text"))
 }
 
 /// A variable's type, as the master reads and writes it.
@@ -299,12 +323,7 @@ impl Unit {
 impl SspArchive {
     /// The FMU at `source` in the archive, imported.
     fn import(&mut self, source: &str) -> Result<Fmi2Import> {
-        let mut bytes = Vec::new();
-        self.files
-            .by_name(source)
-            .map_err(|e| fmu_error(format!("the archive has no {source}: {e}")))?
-            .read_to_end(&mut bytes)
-            .map_err(|e| fmu_error(format!("{source}: {e}")))?;
+        let bytes = read_entry(&mut self.files, source, MAX_FMU_BYTES).map_err(fmu_error)?;
         fmi::import::new(std::io::Cursor::new(bytes))
             .map_err(|e| fmu_error(format!("cannot load the FMU {source}: {e}")))
     }
@@ -399,6 +418,18 @@ impl SspArchive {
                 )));
             }
             links.push(Link { from, to });
+        }
+        // Every input the SSD declares is fed (an unfed one ran on its start value silently).
+        for c in &self.system.components {
+            for input in &c.inputs {
+                let point = (c.name.clone(), input.clone());
+                if !fed.contains(&end(&point)?) {
+                    return Err(fmu_error(format!(
+                        "the input {} is declared in the SSD but no connection feeds it",
+                        named(&point)
+                    )));
+                }
+            }
         }
         Ok(links)
     }
