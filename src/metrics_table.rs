@@ -27,8 +27,12 @@ pub fn print(m: &Metrics) {
     }
 }
 
+/// The centres of m1–m6's bands [Hz], comma-separated.
+pub fn centres_text(freqs: &models::metrics::ModeFrequencies) -> String {
+    freqs.as_array().iter().map(|v| format!("{v:.3}")).collect::<Vec<_>>().join(", ")
+}
+
 /// Prints the centres of m1–m6's bands and the rule that chose them.
 pub fn print_centres(freqs: &models::metrics::ModeFrequencies, rule: &str) {
-    let f: Vec<String> = freqs.as_array().iter().map(|v| format!("{v:.3}")).collect();
-    say!("  bands of m1–m6 centred at {} Hz ({rule})", f.join(", "));
+    say!("  bands of m1–m6 centred at {} Hz ({rule})", centres_text(freqs));
 }

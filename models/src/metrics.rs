@@ -254,6 +254,11 @@ fn pseudo_metrics(
     let input = floor.each_ref().map(|x| welch(x, fs, &o.welch));
     let read: [(Spectrum, Spectrum); 3] =
         std::array::from_fn(|a| pseudo_transmissibility(&spectra[a], &input[a], &ranges));
+    // The amplitude pseudo-transmissibility √T, whose band "PSD integral" is ∫_B √T df.
+    let amplitude: [Spectrum; 3] = read.each_ref().map(|(ratio, _)| Spectrum {
+        frequency_hz: ratio.frequency_hz.clone(),
+        value: ratio.value.iter().map(|t| t.sqrt()).collect(),
+    });
     let (mut band_rms_hat, mut area_hat) = ([0.0; 7], [0.0; 7]);
     let mut empty = empty_bands(&input, &ranges, &bands(freqs, o));
     for (k, (centre, axes)) in bands(freqs, o).iter().enumerate() {
@@ -277,12 +282,8 @@ fn pseudo_metrics(
                     ),
                 ));
             }
-            let amplitude = Spectrum {
-                frequency_hz: ratio.frequency_hz.clone(),
-                value: ratio.value.iter().map(|t| t.sqrt()).collect(),
-            };
             rms2 += band_rms(ratio, lo, hi).powi(2) / width;
-            let root_area = band_rms(&amplitude, lo, hi);
+            let root_area = band_rms(&amplitude[a], lo, hi);
             area2 += if dropped {
                 (root_area.powi(2) * o.band_hz / width).powi(2)
             } else {

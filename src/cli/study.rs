@@ -185,9 +185,11 @@ pub fn run(study: &Study) -> Result<()> {
     let rule = models::metrics::Stiffness::WithoutPreload.describe();
     say!("  band centres of m1–m6 [Hz] per case ({rule}):");
     for r in &results {
-        let f: Vec<String> =
-            r.mode_frequencies_hz.as_array().iter().map(|v| format!("{v:.3}")).collect();
-        say!("  {:<width$} {}", r.label, f.join(", "));
+        say!(
+            "  {:<width$} {}",
+            r.label,
+            crate::metrics_table::centres_text(&r.mode_frequencies_hz)
+        );
     }
     if let Some(path) = &a.json {
         write_results(path, kind, &settings, &results)?;

@@ -4,6 +4,7 @@
 //! table; the cause is printed only where a conclusion is not (fully) reproduced.
 
 use super::Values;
+use super::dissertation::T54_EXPERIMENT;
 use anyhow::Result;
 
 /// Whether our numbers reproduce a conclusion.
@@ -215,24 +216,8 @@ fn seat_characterization(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
     Ok(())
 }
 
-/// Table 5.4 experiment (Off, Skyhook, SMC) for m1, m3–m8 [g].
-const T54_EXPERIMENT: [[f64; 8]; 3] = [
-    [0.125, f64::NAN, 0.115, 0.102, 0.129, 0.241, 0.040, 0.494],
-    [0.113, f64::NAN, 0.069, 0.055, 0.052, 0.115, 0.072, 0.449],
-    [0.121, f64::NAN, 0.072, 0.063, 0.058, 0.150, 0.059, 0.431],
-];
-
 /// How far 5.7/5.8 say the model's m8 lies from the experiment's: Off, Skyhook, SMC.
 const MODEL_M8_DIFFERENCE: [f64; 3] = [0.18, 0.10, 0.03];
-
-/// Table 5.4's model column of m1, m3–m8 [g] (Off, Skyhook, SMC; m2 not tabled), as
-/// [`T54_EXPERIMENT`] holds the experiment's.
-#[cfg(test)]
-const T54_MODEL: [[f64; 8]; 3] = [
-    [0.124, f64::NAN, 0.077, 0.079, 0.125, 0.124, 0.040, 0.406],
-    [0.089, f64::NAN, 0.045, 0.040, 0.041, 0.091, 0.105, 0.492],
-    [0.094, f64::NAN, 0.052, 0.043, 0.056, 0.131, 0.074, 0.417],
-];
 
 /// The Colored-floor experiment's conclusions (5.6.2.1, 5.7, 5.8; table 5.4, scene).
 fn colored_experiment(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
@@ -1172,7 +1157,7 @@ mod tests {
         colored_m1_and_m7(&Ours(&v), &mut rows).unwrap();
         colored_overall(&Ours(&v), &mut rows).unwrap();
         all_reproduced(&rows);
-        table(&mut v, &T54_MODEL);
+        table(&mut v, &super::super::dissertation::T54_MODEL);
         v.set("rigid.delivered.m8", 0.996);
         let mut rows = Vec::new();
         colored_model_and_rigid(&Ours(&v), &mut rows).unwrap();

@@ -2,6 +2,21 @@
 //! written once, as data: the template shows them through `diss.…` keys, and the grading rules'
 //! test applies each rule to them.
 
+/// Table 5.4 experiment (Off, Skyhook, SMC) for m1, m3–m8 [g].
+pub const T54_EXPERIMENT: [[f64; 8]; 3] = [
+    [0.125, f64::NAN, 0.115, 0.102, 0.129, 0.241, 0.040, 0.494],
+    [0.113, f64::NAN, 0.069, 0.055, 0.052, 0.115, 0.072, 0.449],
+    [0.121, f64::NAN, 0.072, 0.063, 0.058, 0.150, 0.059, 0.431],
+];
+
+/// Table 5.4's model column of m1, m3–m8 [g] (Off, Skyhook, SMC; m2 not tabled), as
+/// [`T54_EXPERIMENT`] holds the experiment's.
+pub const T54_MODEL: [[f64; 8]; 3] = [
+    [0.124, f64::NAN, 0.077, 0.079, 0.125, 0.124, 0.040, 0.406],
+    [0.089, f64::NAN, 0.045, 0.040, 0.041, 0.091, 0.105, 0.492],
+    [0.094, f64::NAN, 0.052, 0.043, 0.056, 0.131, 0.074, 0.417],
+];
+
 /// Table 6.2 (the five configurations under Skyhook, the Hexapod's forces scaled by 4/6):
 /// (metric, [Pyramid, Vertical, Trapezoid, Vee, Hexapod]) in g (m10 in inches); m2 and m9 are
 /// not tabled.

@@ -378,10 +378,11 @@ fn launch_shares(v: &mut Values, floors: &[(&str, &models::signals::FloorRecord)
             let total = models::signals::band_rms(&psd, 0.0, f64::INFINITY).powi(2);
             let high = models::signals::band_rms(&psd, 4.0, f64::INFINITY).powi(2);
             v.set(format!("launch_share.{name}.{axis}"), 100.0 * high / total);
+            if a == 0 {
+                let band = models::signals::band_rms(&psd, 2.59, 2.99) / models::units::G;
+                v.set(format!("launch_share.{name}.rocking2_x_g"), band);
+            }
         }
-        let psd = models::signals::welch(&rec.acc[0], 1.0 / rec.dt, &o.welch);
-        let band = models::signals::band_rms(&psd, 2.59, 2.99) / models::units::G;
-        v.set(format!("launch_share.{name}.rocking2_x_g"), band);
     }
 }
 
@@ -547,19 +548,16 @@ fn t54_cuts(v: &mut Values) -> Result<()> {
 fn t54_against_model(v: &mut Values) -> Result<()> {
     // Table 5.4's model column (m1, m3–m8 for Off, Skyhook, SMC) and experiment m8: the largest
     // factor between ours and the model, and the largest m8 difference from the experiment.
-    let model = [
-        ("off", [0.124, 0.077, 0.079, 0.125, 0.124, 0.040, 0.406], 0.494),
-        ("skyhook", [0.089, 0.045, 0.040, 0.041, 0.091, 0.105, 0.492], 0.449),
-        ("smc", [0.094, 0.052, 0.043, 0.056, 0.131, 0.074, 0.417], 0.431),
-    ];
+    use dissertation::{T54_EXPERIMENT, T54_MODEL};
+    let laws = ["off", "skyhook", "smc"];
     for (engine, key) in
         [("scene", "t54.model_factor_max"), ("reference", "t54.model_factor_max_ref")]
     {
         let mut worst: f64 = 1.0;
         let mut beyond = Vec::new();
-        for (c, column, _) in &model {
-            for (k, theirs) in [1, 3, 4, 5, 6, 7, 8].iter().zip(column) {
-                let r = v.get(&format!("t54.{engine}.{c}.m{k}"))? / theirs;
+        for (c, column) in laws.iter().zip(&T54_MODEL) {
+            for k in [1, 3, 4, 5, 6, 7, 8] {
+                let r = v.get(&format!("t54.{engine}.{c}.m{k}"))? / column[k - 1];
                 worst = worst.max(r.max(1.0 / r));
                 if r.max(1.0 / r) > 1.5 {
                     beyond.push(format!("{c} m{k} ({r:.2}×)"));
@@ -571,8 +569,8 @@ fn t54_against_model(v: &mut Values) -> Result<()> {
         v.1.insert(format!("t54_beyond_1_5_{engine}"), text);
     }
     let mut m8: f64 = 0.0;
-    for (c, _, exp) in &model {
-        m8 = m8.max((v.get(&format!("t54.scene.{c}.m8"))? / exp - 1.0).abs());
+    for (c, exp) in laws.iter().zip(&T54_EXPERIMENT) {
+        m8 = m8.max((v.get(&format!("t54.scene.{c}.m8"))? / exp[7] - 1.0).abs());
     }
     v.set("t54.m8_exp_max_pct", 100.0 * m8);
     Ok(())
