@@ -54,8 +54,8 @@ pub trait Slave: Sized {
     fn snapshot(&self) -> Result<Self::Snapshot, FmiError>;
     /// fmi2SetFMUstate.
     fn restore(&mut self, s: &Self::Snapshot) -> Result<(), FmiError>;
-    /// fmi2SerializeFMUstate.
-    fn serialize(s: &Self::Snapshot) -> Vec<u8>;
+    /// fmi2SerializeFMUstate (and its size).
+    fn serialize(s: &Self::Snapshot) -> Result<Vec<u8>, FmiError>;
     /// fmi2DeSerializeFMUstate.
     fn deserialize(bytes: &[u8]) -> Result<Self::Snapshot, FmiError>;
 }

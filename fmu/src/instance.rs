@@ -487,8 +487,8 @@ impl Slave for Instance {
         Ok(())
     }
 
-    fn serialize(s: &Snapshot) -> Vec<u8> {
-        s.to_bytes()
+    fn serialize(s: &Snapshot) -> Result<Vec<u8>, FmiError> {
+        Ok(s.to_bytes())
     }
 
     fn deserialize(bytes: &[u8]) -> Result<Snapshot, FmiError> {

@@ -4,32 +4,42 @@
 //! misuse (unknown variables, bad values), each an [`FmiError`] naming the problem.
 
 use crate::parameters::Parameters;
+use crate::saved::SavedSimulation;
 use crate::simulation::Simulation;
 use crate::variables::{self, MAX_LEGS, vr};
-use fmi_export::guard::check_step;
 use fmi_export::{Causality, FmiError, Interface, Kind, Phase, Slave, Variable};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
-/// Everything an FMU state restores: the parameters, the inputs, and every step so far (the
-/// plant is rebuilt and the steps replayed, which reproduces it bit for bit: the Rapier state
-/// itself has no serialization here).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// Everything an FMU state restores: the phase and time, the parameters, the inputs, and the
+/// plant itself — a copy of the simulation (taking and laying it back costs the same after one
+/// step as after fifty thousand), or, deserialized, the simulation written out.
 pub struct Snapshot {
     phase: Phase,
     time: f64,
     start_time: f64,
     parameters: Parameters,
     forces: Vec<f64>,
-    built: bool,
-    steps: Vec<Step>,
+    plant: Option<PlantSnapshot>,
 }
 
-/// One communication step taken: its size and the damper forces held over it.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-struct Step {
-    h: f64,
+/// The plant of a [`Snapshot`].
+enum PlantSnapshot {
+    /// Taken by fmi2GetFMUstate (boxed: a simulation is large beside a saved one's vectors).
+    Held(Box<Simulation>),
+    /// Read by fmi2DeSerializeFMUstate.
+    Saved(SavedSimulation),
+}
+
+/// A [`Snapshot`] as fmi2SerializeFMUstate writes it (JSON).
+#[derive(Serialize, Deserialize)]
+struct WrittenSnapshot {
+    phase: Phase,
+    time: f64,
+    start_time: f64,
+    parameters: Parameters,
     forces: Vec<f64>,
+    plant: Option<SavedSimulation>,
 }
 
 /// One instance.
@@ -45,7 +55,6 @@ pub struct Instance {
     /// The plant: from the end of initialization on, and during initialization as a cache for
     /// outputs read there (dropped whenever a parameter changes).
     sim: Option<Simulation>,
-    steps: Vec<Step>,
 }
 
 /// The variable of value reference `vr` with the type `want` accepts (the C API prefixes the
@@ -74,7 +83,6 @@ impl Instance {
             time: 0.0,
             phase: Phase::Instantiated,
             sim: None,
-            steps: Vec::new(),
         }
     }
 
@@ -157,7 +165,6 @@ impl Slave for Instance {
         let forces = self.leg_forces();
         let sim = self.sim.as_mut().expect("a plant exists in StepComplete");
         sim.step(&forces, h)?;
-        self.steps.push(Step { h, forces });
         self.time = t + h;
         Ok(())
     }
@@ -245,40 +252,73 @@ impl Slave for Instance {
             start_time: self.start_time,
             parameters: self.parameters.clone(),
             forces: self.forces.to_vec(),
-            built: self.sim.is_some(),
-            steps: self.steps.clone(),
+            plant: self.sim.clone().map(|sim| PlantSnapshot::Held(Box::new(sim))),
         })
     }
 
-    /// Checks the snapshot (a deserialized one may come from anywhere), rebuilds the plant from
-    /// its parameters and replays its steps.
+    /// Checks the snapshot (a deserialized one may come from anywhere) and lays it onto this
+    /// instance; no step is replayed.
     fn restore(&mut self, s: &Snapshot) -> Result<(), FmiError> {
         let forces = s.check()?;
-        let sim = match s.built {
-            false => None,
-            true => Some(s.replay(self.resources.as_ref())?),
+        let sim = match &s.plant {
+            None => None,
+            Some(PlantSnapshot::Held(sim)) => Some(Simulation::clone(sim)),
+            Some(PlantSnapshot::Saved(saved)) => {
+                let current = self.sim.as_ref().filter(|_| self.parameters == s.parameters);
+                Some(saved.restore(&s.parameters, current, self.resources.as_ref())?)
+            }
         };
+        if let Some(sim) = &sim {
+            let elapsed = s.time - s.start_time;
+            if (sim.time() - elapsed).abs() > 1e-9 * (1.0 + elapsed.abs()) {
+                return Err(FmiError::error(format!(
+                    "fmi2SetFMUstate: not a state of this FMU: its plant is at {} s, its time {} s after the start",
+                    sim.time(),
+                    elapsed
+                )));
+            }
+        }
         (self.parameters, self.forces, self.sim) = (s.parameters.clone(), forces, sim);
         (self.phase, self.time, self.start_time) = (s.phase, s.time, s.start_time);
-        self.steps = s.steps.clone();
         Ok(())
     }
 
-    fn serialize(s: &Snapshot) -> Vec<u8> {
-        serde_json::to_vec(s).expect("a snapshot always serializes")
+    fn serialize(s: &Snapshot) -> Result<Vec<u8>, FmiError> {
+        let plant = match &s.plant {
+            None => None,
+            Some(PlantSnapshot::Saved(saved)) => Some(saved.clone()),
+            Some(PlantSnapshot::Held(sim)) => Some(SavedSimulation::of(sim)?),
+        };
+        let written = WrittenSnapshot {
+            phase: s.phase,
+            time: s.time,
+            start_time: s.start_time,
+            parameters: s.parameters.clone(),
+            forces: s.forces.clone(),
+            plant,
+        };
+        serde_json::to_vec(&written)
+            .map_err(|e| FmiError::error(format!("fmi2SerializeFMUstate: {e}")))
     }
 
     fn deserialize(bytes: &[u8]) -> Result<Snapshot, FmiError> {
-        serde_json::from_slice(bytes).map_err(|e| {
+        let w: WrittenSnapshot = serde_json::from_slice(bytes).map_err(|e| {
             FmiError::error(format!("fmi2DeSerializeFMUstate: not a state of this FMU: {e}"))
+        })?;
+        Ok(Snapshot {
+            phase: w.phase,
+            time: w.time,
+            start_time: w.start_time,
+            parameters: w.parameters,
+            forces: w.forces,
+            plant: w.plant.map(PlantSnapshot::Saved),
         })
     }
 }
 
 impl Snapshot {
     /// The inputs, after checking that the state is one this FMU could have issued: its
-    /// parameters, a plant wherever its phase needs one, steps that chain from the start time
-    /// to its time.
+    /// parameters, a plant wherever its phase needs one, finite times.
     fn check(&self) -> Result<[f64; MAX_LEGS], FmiError> {
         let bad =
             |why: &str| FmiError::error(format!("fmi2SetFMUstate: not a state of this FMU: {why}"));
@@ -286,34 +326,18 @@ impl Snapshot {
             return Err(bad("its parameters are another FMU's"));
         }
         let needs_plant = matches!(self.phase, Phase::StepComplete | Phase::Terminated);
-        if (needs_plant || !self.steps.is_empty()) && !self.built {
-            return Err(bad("its phase or steps need a plant it does not have"));
+        if needs_plant && self.plant.is_none() {
+            return Err(bad("its phase needs a plant it does not have"));
         }
-        let mut t = self.start_time;
-        for step in &self.steps {
-            check_step(t, t, step.h).map_err(|e| bad(&e.message))?;
-            t += step.h;
+        if !(self.time.is_finite() && self.start_time.is_finite() && self.time >= self.start_time) {
+            return Err(bad("its time is not a finite time after its start"));
         }
-        if (t - self.time).abs() > 1e-9 * (1.0 + t.abs()) {
-            return Err(bad("its steps do not end at its time"));
+        if !self.forces.iter().all(|f| f.is_finite()) {
+            return Err(bad("its damper forces are not finite"));
         }
         self.forces.as_slice().try_into().map_err(|_| bad("it has the wrong number of legs"))
-    }
-
-    /// The plant of the snapshot's parameters after its steps.
-    fn replay(&self, resources: Option<&PathBuf>) -> Result<Simulation, FmiError> {
-        let mut sim = Simulation::new(&self.parameters, resources)?;
-        for step in &self.steps {
-            if step.forces.len() != sim.leg_count() {
-                return Err(FmiError::error(
-                    "fmi2SetFMUstate: not a state of this FMU: a step has the wrong number of forces",
-                ));
-            }
-            sim.step(&step.forces, step.h)?;
-        }
-        Ok(sim)
     }
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

@@ -10,7 +10,8 @@
 //!
 //! - [`variables`]: the variable table (model description, GUID, documentation).
 //! - [`parameters`]: the parameter values of an instance.
-//! - [`simulation`]: the plant on its floor and its outputs.
+//! - [`simulation`]: the plant on its floor and its outputs; [`saved`]: one written out for a
+//!   serialized FMU state.
 //! - [`instance`]: the FMI state machine, a [`fmi_export::Slave`].
 //! - `package` (feature `package`): the archive, `SuspensionPlant.fmu`.
 //!
@@ -24,5 +25,6 @@ pub mod instance;
 #[cfg(feature = "package")]
 pub mod package;
 pub mod parameters;
+pub mod saved;
 pub mod simulation;
 pub mod variables;

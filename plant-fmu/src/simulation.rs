@@ -1,6 +1,9 @@
 //! What an initialized SuspensionPlant instance simulates: the plant of a configuration on its
-//! floor, with the outputs of the current communication point.
+//! floor, with the outputs of the current communication point. The floor is read or
+//! synthesized once per instance and shared by every FMU state taken of it.
 
+#[cfg(test)]
+use crate::instance::tests;
 use crate::parameters::Parameters;
 use crate::variables::{BODY_OUTPUTS, LEG_OUTPUTS, MAX_LEGS, vr};
 use fmi_export::FmiError;
@@ -11,11 +14,12 @@ use nalgebra::Vector3;
 use plant::engine::Plant;
 use plant::{Scenario, limits::Limits};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 /// A plant on its floor, and its outputs at the current time.
 pub struct Simulation {
     plant: Box<dyn Plant>,
-    floor: FloorRecord,
+    floor: Arc<FloorRecord>,
     /// How long the plant may run [s]: the floor's nominal duration (its last sample lies one
     /// period before; `mrsim run` steps to the nominal end too).
     duration_s: f64,
@@ -24,10 +28,29 @@ pub struct Simulation {
     corner: Vector3<f64>,
     limits: Limits,
     leg_count: usize,
-    /// End stops, springs, CG perimeter: limits crossed so far.
-    events: [i32; 3],
     legs: Vec<LegInputs>,
     body: [f64; BODY_OUTPUTS.len()],
+    /// Whether the plant has taken a step (its accelerations exist).
+    stepped: bool,
+}
+
+impl Clone for Simulation {
+    /// A copy that steps on exactly as this one would, in a time that does not grow with the
+    /// steps taken (the plant's own copy, [`Plant::clone_box`]; the floor is shared).
+    fn clone(&self) -> Self {
+        Self {
+            plant: self.plant.clone_box(),
+            floor: Arc::clone(&self.floor),
+            duration_s: self.duration_s,
+            temperature_c: self.temperature_c,
+            corner: self.corner,
+            limits: self.limits.clone(),
+            leg_count: self.leg_count,
+            legs: self.legs.clone(),
+            body: self.body,
+            stepped: self.stepped,
+        }
+    }
 }
 
 /// The configuration `spec` names: a built-in URDF under `resources/`, or an absolute path.
@@ -123,18 +146,28 @@ fn resource(spec: &str, resources: Option<&PathBuf>, what: &str) -> Result<PathB
 impl Simulation {
     /// The plant the parameters describe, at equilibrium at the floor's start.
     pub fn new(p: &Parameters, resources: Option<&PathBuf>) -> Result<Self, FmiError> {
+        let (floor, duration_s) = floor(p, resources)?;
+        Self::on_floor(p, resources, Arc::new(floor), duration_s)
+    }
+
+    /// The plant the parameters describe on `floor`, at equilibrium at its start.
+    pub(crate) fn on_floor(
+        p: &Parameters,
+        resources: Option<&PathBuf>,
+        floor: Arc<FloorRecord>,
+        duration_s: f64,
+    ) -> Result<Self, FmiError> {
         let engine: plant::engine::Engine = p
             .string(vr::ENGINE)
             .parse()
             .map_err(|e: models::names::UnknownName| FmiError::error(format!("engine: {e}")))?;
         let scenario = scenario(p, resources)?;
-        let (floor, duration_s) = floor(p, resources)?;
         let sus = &scenario.suspension;
         let corner = plant::record::top_corner(sus).map_err(|e| FmiError::error(e.to_string()))?;
         let options = scene::SceneOptions::default();
         let mut plant = plant::engine::make_plant(engine, &scenario, options)
             .map_err(|e| FmiError::error(format!("building the {engine:?} plant: {e}")))?;
-        plant.start_on(&floor);
+        plant.start_on(floor.as_ref());
         let mut sim = Self {
             plant,
             floor,
@@ -143,17 +176,64 @@ impl Simulation {
             corner,
             limits: Limits::new(sus),
             leg_count: sus.dampers.len(),
-            events: [0; 3],
             legs: Vec::with_capacity(sus.dampers.len()),
             body: [0.0; BODY_OUTPUTS.len()],
+            stepped: false,
         };
-        sim.refresh(false);
+        sim.refresh();
         Ok(sim)
     }
 
     /// Legs of the configuration.
     pub fn leg_count(&self) -> usize {
         self.leg_count
+    }
+
+    /// The plant's time [s], from the start of the experiment.
+    pub fn time(&self) -> f64 {
+        self.plant.time()
+    }
+
+    /// The floor and how long the plant may run on it [s].
+    pub(crate) fn floor(&self) -> (&FloorRecord, f64) {
+        (self.floor.as_ref(), self.duration_s)
+    }
+
+    /// The plant's evolving state ([`Plant::state`]).
+    pub(crate) fn plant_state(&self) -> Result<Vec<f64>, FmiError> {
+        self.plant.state().map_err(|e| FmiError::error(format!("fmi2GetFMUstate: {e}")))
+    }
+
+    /// Whether the plant has taken a step.
+    pub(crate) fn stepped(&self) -> bool {
+        self.stepped
+    }
+
+    /// The limits crossed so far.
+    pub(crate) fn events(&self) -> &[models::suspension::limits::Event] {
+        self.limits.events()
+    }
+
+    /// The same plant on another floor (a saved state's).
+    pub(crate) fn with_floor(mut self, floor: Arc<FloorRecord>, duration_s: f64) -> Self {
+        (self.floor, self.duration_s) = (floor, duration_s);
+        self
+    }
+
+    /// Lays a saved plant state and its events onto this plant and recomputes the outputs; an
+    /// error (the plant's or the monitor's reason) leaves the plant unusable, so the caller
+    /// drops it.
+    pub(crate) fn lay(
+        &mut self,
+        state: &[f64],
+        stepped: bool,
+        events: Vec<models::suspension::limits::Event>,
+    ) -> Result<(), String> {
+        self.plant.set_state(state).map_err(|e| e.to_string())?;
+        self.limits.set_events(events)?;
+        self.stepped = stepped;
+        self.refresh();
+        Ok(())
     }
 
     /// Advances by `h` with the damper `forces` (one per leg) held; an error names a step past
@@ -167,33 +247,28 @@ impl Simulation {
                 t + h
             )));
         }
+        #[cfg(test)]
+        tests::STEPS_TAKEN.with(|n| n.set(n.get() + 1));
         self.plant
-            .step(forces, &self.floor, h)
+            .step(forces, self.floor.as_ref(), h)
             .map_err(|e| FmiError::error(format!("at t = {t} s: {e}")))?;
-        for event in self.limits.check(self.plant.as_ref(), &self.floor) {
-            let counter = match event.limit {
-                Limit::EndStop => 0,
-                Limit::Spring => 1,
-                Limit::CgPerimeter => 2,
-            };
-            self.events[counter] += 1;
-        }
-        self.refresh(true);
+        self.limits.check(self.plant.as_ref(), self.floor.as_ref());
+        self.stepped = true;
+        self.refresh();
         if !self.body.iter().all(|v| v.is_finite()) {
             return Err(FmiError::error(format!("the plant diverged at t = {t} s")));
         }
         Ok(())
     }
 
-    /// Recomputes the outputs at the plant's time; `stepped`: the plant has taken a step (its
-    /// accelerations exist).
-    fn refresh(&mut self, stepped: bool) {
-        let (plant, floor) = (self.plant.as_ref(), &self.floor);
+    /// Recomputes the outputs at the plant's time.
+    fn refresh(&mut self) {
+        let (plant, floor) = (self.plant.as_ref(), self.floor.as_ref());
         plant.all_leg_inputs(self.leg_count, floor, self.temperature_c, &mut self.legs);
         let pose = plant.cabinet_pose(floor);
         let (roll, pitch, yaw) = pose.rotation.euler_angles();
         let (w, _, wa) = floor.at(plant.time());
-        let acc = if stepped {
+        let acc = if self.stepped {
             plant.point_acceleration_in_cabinet(&self.corner)
         } else {
             Vector3::zeros()
@@ -231,7 +306,12 @@ impl Simulation {
     pub fn integer_output(&self, vr: u32) -> Option<i32> {
         match vr {
             vr::LEG_COUNT => Some(self.leg_count as i32),
-            _ => vr.checked_sub(vr::EVENTS).and_then(|k| self.events.get(k as usize)).copied(),
+            _ => {
+                // End stops, springs, CG perimeter: limits crossed so far.
+                let limit = [Limit::EndStop, Limit::Spring, Limit::CgPerimeter]
+                    .get(vr.checked_sub(vr::EVENTS)? as usize)?;
+                Some(self.limits.events().iter().filter(|e| e.limit == *limit).count() as i32)
+            }
         }
     }
 }

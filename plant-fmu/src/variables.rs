@@ -318,9 +318,10 @@ from the built-in disturbance spectra. Pair it with one MRDamperLeg FMU per leg.
 <code>temperature_c</code>). <code>fmi2DoStep(t, h)</code> holds the damper forces set at t over the step
 and advances the plant to t + h; the outputs are the state at the current communication point. The
 top-corner acceleration is the absolute acceleration of the <code>top_corner</code> accelerometer along the
-cabinet's body axes (table 5.1); it reads zero before the first step. FMU states are kept as the
-parameters and the damper forces of every step so far and restored by replaying them from t = 0:
-bit-exact, and as long to restore as the simulated time.</p>
+cabinet's body axes (table 5.1); it reads zero before the first step. FMU states hold the plant itself
+(its bodies and joint impulses, or the reference plant's state vector), the floor as it was read
+and the limit events: restoring one is bit-exact and costs the same at any time of the run, and it
+never reads the floor's file again.</p>
 <h2>Legs</h2>
 <p>The FMU declares {max} legs; <code>leg_count</code> is the configuration's. Legs beyond it read zero
 and their force inputs are ignored.</p>

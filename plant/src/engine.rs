@@ -2,7 +2,7 @@
 //! (`scene`, the default) and the small-angle reference plant of chapter 4 (`reference`). Both
 //! take held axial damper forces and give the sensor readings of 4.58/4.89 and table 5.1.
 
-use crate::error::{Result, singular_mass};
+use crate::error::{CoSimError, Result, singular_mass};
 use crate::scenario::Scenario;
 use models::leg::LegInputs;
 use models::suspension::Suspension;
@@ -86,9 +86,18 @@ pub trait Plant {
     /// The cabinet frame's pose (identity at equilibrium): [`Geometry::cabinet`] without the
     /// rest of the geometry.
     fn cabinet_pose(&self, floor: &dyn FloorMotion) -> Isometry3<f64>;
+    /// A copy that steps on exactly as this plant would: an FMU state held in memory, whose
+    /// cost does not grow with the steps taken.
+    fn clone_box(&self) -> Box<dyn Plant>;
+    /// The evolving state as numbers (a serialized FMU state): [`Plant::set_state`] lays it
+    /// onto a plant built from the same scenario.
+    fn state(&self) -> Result<Vec<f64>>;
+    /// Lays a state from [`Plant::state`] back, after checking it (its length, finite values).
+    fn set_state(&mut self, state: &[f64]) -> Result<()>;
 }
 
 /// The reference plant with the suspension it was built from.
+#[derive(Clone)]
 pub struct ReferencePlant {
     plant: RigidPlant,
     sus: Suspension,
@@ -184,6 +193,23 @@ impl Plant for ReferencePlant {
         self.pose()
     }
 
+    fn clone_box(&self) -> Box<dyn Plant> {
+        Box::new(self.clone())
+    }
+
+    fn state(&self) -> Result<Vec<f64>> {
+        Ok(self.plant.state())
+    }
+
+    fn set_state(&mut self, state: &[f64]) -> Result<()> {
+        self.plant.set_state(state).ok_or_else(|| {
+            CoSimError::Configuration(format!(
+                "a reference plant's state is 19 finite numbers, not these {}",
+                state.len()
+            ))
+        })
+    }
+
     fn geometry(&self, floor: &dyn FloorMotion) -> Geometry {
         let (f, pose) = (self.floor_pose(floor), self.pose());
         Geometry {
@@ -216,6 +242,7 @@ impl Plant for ReferencePlant {
 }
 
 /// The Rapier scene.
+#[derive(Clone)]
 pub struct ScenePlant {
     scene: scene::Scene,
 }
@@ -274,6 +301,18 @@ impl Plant for ScenePlant {
 
     fn cabinet_pose(&self, _floor: &dyn FloorMotion) -> Isometry3<f64> {
         self.scene.cabinet_pose()
+    }
+
+    fn clone_box(&self) -> Box<dyn Plant> {
+        Box::new(self.clone())
+    }
+
+    fn state(&self) -> Result<Vec<f64>> {
+        Ok(self.scene.state()?)
+    }
+
+    fn set_state(&mut self, state: &[f64]) -> Result<()> {
+        Ok(self.scene.set_state(state)?)
     }
 
     fn geometry(&self, _floor: &dyn FloorMotion) -> Geometry {

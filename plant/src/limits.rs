@@ -8,6 +8,7 @@ use models::suspension::limits::{Event, LimitMonitor, LimitSample};
 /// Watches a plant's working limits after every step — the damper end stops (5.2.1.1), the
 /// spring deflection and the CG perimeter (5.5.3) — and keeps the events; the loop hands each
 /// new one to the run's observer.
+#[derive(Debug, Clone)]
 pub struct Limits {
     monitor: LimitMonitor,
     sample: LimitSample,
@@ -25,6 +26,16 @@ impl Limits {
         plant.limit_sample(floor, &mut self.sample);
         self.monitor.check(plant.time(), &self.sample.reading());
         &self.monitor.events()[before..]
+    }
+
+    /// The events so far, in order of occurrence.
+    pub fn events(&self) -> &[Event] {
+        self.monitor.events()
+    }
+
+    /// Replaces the events by a saved state's ([`LimitMonitor::set_events`]).
+    pub fn set_events(&mut self, events: Vec<Event>) -> Result<(), String> {
+        self.monitor.set_events(events)
     }
 
     /// The events, in order of occurrence.

@@ -35,6 +35,7 @@ mod energy;
 mod error;
 mod linearize;
 mod sensors;
+mod state;
 pub mod statics;
 mod world;
 

@@ -90,7 +90,7 @@ pub(crate) struct LegBodies {
 /// The Rapier scene of one suspension.
 pub struct Scene {
     pub(crate) world: PhysicsWorld,
-    options: SceneOptions,
+    pub(crate) options: SceneOptions,
     pub(crate) floor: RigidBodyHandle,
     pub(crate) cabinet: RigidBodyHandle,
     pub(crate) legs: Vec<LegBodies>,
@@ -102,20 +102,20 @@ pub struct Scene {
     pub(crate) damper_stiffness: Vec<f64>,
     pub(crate) damper_damping: Vec<f64>,
     pub(crate) accelerometers: Vec<(String, Vector3<f64>)>,
-    preload_correction_m: f64,
-    time: f64,
+    pub(crate) preload_correction_m: f64,
+    pub(crate) time: f64,
     pub(crate) floor_offset: Vector3<f64>,
     pub(crate) cabinet_accel: (Vector3<f64>, Vector3<f64>),
     pub(crate) stroke_accel: Vec<f64>,
     pub(crate) equilibrium_energy: (f64, f64),
-    external: (Vector3<f64>, Vector3<f64>),
+    pub(crate) external: (Vector3<f64>, Vector3<f64>),
     pub(crate) readings: Vec<LegReading>,
-    work: StepWorkspace,
+    pub(crate) work: StepWorkspace,
 }
 
 /// Buffers a step reuses, so that stepping allocates nothing once they have grown.
 #[derive(Debug, Default)]
-struct StepWorkspace {
+pub(crate) struct StepWorkspace {
     /// Each leg's stroke velocity at the start of the step.
     qd0: Vec<f64>,
     /// Each spring's force on the cabinet and its seat, world [N, m].

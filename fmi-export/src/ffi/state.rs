@@ -64,7 +64,7 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: Slave>(
             if size.is_null() {
                 return Err(FmiError::error("size is a null pointer"));
             }
-            *size = M::serialize(&*comp.issued(state)?).len();
+            *size = M::serialize(&*comp.issued(state)?)?.len();
             Ok(OK)
         })
     }
@@ -81,7 +81,7 @@ pub unsafe fn fmi2SerializeFMUstate<M: Slave>(
     // `slice_mut` (null rejected) for no more than the `size` bytes the importer gave.
     unsafe {
         with::<M>(c, "fmi2SerializeFMUstate", |comp| {
-            let bytes = M::serialize(&*comp.issued(state)?);
+            let bytes = M::serialize(&*comp.issued(state)?)?;
             if size < bytes.len() {
                 return Err(FmiError::error(format!(
                     "buffer of {size} bytes is smaller than the state's {}",

@@ -6,7 +6,7 @@
 
 use super::Suspension;
 use crate::units::INCH_M;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Half the damper stroke about mid-stroke [m] (5.2.1.1: 6 in in all).
 pub const STROKE_HALF_M: f64 = 3.0 * INCH_M;
@@ -14,7 +14,7 @@ pub const STROKE_HALF_M: f64 = 3.0 * INCH_M;
 pub const SPRING_LIMIT_M: f64 = 5.68 * INCH_M;
 
 /// Which working limit an event crossed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Limit {
     /// A damper's end stop, ±3 in from mid-stroke (5.2.1.1).
@@ -26,7 +26,7 @@ pub enum Limit {
 }
 
 /// A limit crossed during a run (reported once per element, at its first crossing).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Event {
     /// Time of the first crossing [s].
     pub time_s: f64,
@@ -76,6 +76,7 @@ impl LimitSample {
 #[derive(Debug, Clone)]
 pub struct LimitMonitor {
     legs: Vec<String>,
+    springs: usize,
     perimeter: Option<(f64, f64)>,
     events: Vec<Event>,
 }
@@ -94,6 +95,7 @@ impl LimitMonitor {
         });
         Self {
             legs: sus.dampers.iter().map(|d| d.name.clone()).collect(),
+            springs: sus.springs.len(),
             perimeter,
             events: Vec::new(),
         }
@@ -136,6 +138,33 @@ impl LimitMonitor {
     /// The events so far, in order of occurrence.
     pub fn events(&self) -> &[Event] {
         &self.events
+    }
+
+    /// Replaces the events by `events` (a saved state's), after checking that each names an
+    /// element of this suspension with its own limit, once at most; else an error naming the
+    /// event, and no change.
+    pub fn set_events(&mut self, events: Vec<Event>) -> Result<(), String> {
+        for (k, e) in events.iter().enumerate() {
+            let own = match e.limit {
+                Limit::EndStop => self.legs.contains(&e.element),
+                Limit::Spring => e
+                    .element
+                    .strip_prefix("spring")
+                    .and_then(|j| j.parse().ok())
+                    .is_some_and(|j: usize| (1..=self.springs).contains(&j)),
+                Limit::CgPerimeter => e.element == "cabinet",
+            };
+            if !own || !e.time_s.is_finite() || events[..k].iter().any(|f| f.element == e.element) {
+                return Err(format!(
+                    "event {} ({:?} of `{}`) is not one this suspension can have",
+                    k + 1,
+                    e.limit,
+                    e.element
+                ));
+            }
+        }
+        self.events = events;
+        Ok(())
     }
 
     /// Takes the events.

@@ -98,6 +98,27 @@ impl RigidPlant {
         self.time
     }
 
+    /// The evolving state: the time, the displacement, velocity and acceleration (19 numbers);
+    /// everything else is fixed by the suspension the plant was built from.
+    pub fn state(&self) -> Vec<f64> {
+        std::iter::once(self.time)
+            .chain(self.x.iter().chain(self.v.iter()).chain(self.a.iter()).copied())
+            .collect()
+    }
+
+    /// Lays a state from [`RigidPlant::state`] back; `None` (and no change) unless it is 19
+    /// finite numbers.
+    pub fn set_state(&mut self, state: &[f64]) -> Option<()> {
+        if state.len() != 19 || !state.iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        self.time = state[0];
+        self.x = Vector6::from_column_slice(&state[1..7]);
+        self.v = Vector6::from_column_slice(&state[7..13]);
+        self.a = Vector6::from_column_slice(&state[13..19]);
+        Some(())
+    }
+
     /// The generalized velocity [m/s, rad/s].
     pub fn velocity(&self) -> [f64; 6] {
         self.v.into()

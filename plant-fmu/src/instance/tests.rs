@@ -3,18 +3,34 @@
 use super::*;
 use fmi_export::guard;
 use models::leg::defaults;
+use std::cell::Cell;
+
+thread_local! {
+    /// Plant steps taken on this thread ([`Simulation::step`] counts them in tests): restoring a
+    /// state must take none.
+    pub(crate) static STEPS_TAKEN: Cell<u64> = const { Cell::new(0) };
+}
+
+fn steps_taken() -> u64 {
+    STEPS_TAKEN.with(Cell::get)
+}
 
 fn resources() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../urdf")
 }
 
-/// An initialized instance on the reference engine (fast) with a short floor.
+/// An initialized instance on `engine` with a short floor.
 fn ready(engine: &str) -> Instance {
+    ready_for(engine, 2.0)
+}
+
+/// An initialized instance on `engine` with a floor of `duration_s`.
+fn ready_for(engine: &str, duration_s: f64) -> Instance {
     let mut inst = Instance::new("plant".into(), Some(resources()));
     guard::setup_experiment(&mut inst, 0.0).unwrap();
     guard::enter_initialization(&mut inst).unwrap();
     guard::set_string(&mut inst, vr::ENGINE, engine).unwrap();
-    guard::set_real(&mut inst, vr::DURATION, 2.0).unwrap();
+    guard::set_real(&mut inst, vr::DURATION, duration_s).unwrap();
     guard::exit_initialization(&mut inst).unwrap();
     inst
 }
@@ -74,7 +90,8 @@ fn a_restored_state_continues_bit_for_bit() {
         step(&mut inst, k);
     }
     let saved =
-        Instance::deserialize(&Instance::serialize(&guard::snapshot(&inst).unwrap())).unwrap();
+        Instance::deserialize(&Instance::serialize(&guard::snapshot(&inst).unwrap()).unwrap())
+            .unwrap();
     for k in 100..200 {
         step(&mut inst, k);
     }
@@ -113,22 +130,113 @@ fn misuse_is_named() {
     );
 }
 
+/// Steps of 1 ms with forces that vary.
+fn drive(inst: &mut Instance, from: usize, to: usize) {
+    for k in from..to {
+        for n in 1..=4 {
+            let f = 300.0 * ((k + n) as f64 * 0.05).sin();
+            guard::set_real(inst, variables::leg_force_vr(n), f).unwrap();
+        }
+        guard::do_step(inst, k as f64 * 1e-3, 1e-3).unwrap();
+    }
+}
+
+/// An FMU state is the plant itself, not its history: taking it, laying it back (held or
+/// deserialized) replays no step, and its serialized size is the same after 1 000 steps as
+/// after 50 000 but for the digits of its numbers (it holds the floor as read, whose length is
+/// the run's, not the steps').
+#[test]
+fn a_state_costs_the_same_after_1k_and_50k_steps() {
+    let mut inst = ready_for("reference", 60.0);
+    let mut sizes = Vec::new();
+    let mut done = 0;
+    for at in [1_000, 50_000] {
+        drive(&mut inst, done, at);
+        done = at;
+        let state = guard::snapshot(&inst).unwrap();
+        let bytes = Instance::serialize(&state).unwrap();
+        let before = steps_taken();
+        guard::restore(&mut inst, &state).unwrap();
+        guard::restore(&mut inst, &Instance::deserialize(&bytes).unwrap()).unwrap();
+        let mut fresh = Instance::new("plant".into(), Some(resources()));
+        guard::restore(&mut fresh, &Instance::deserialize(&bytes).unwrap()).unwrap();
+        assert_eq!(steps_taken(), before, "a restore after {at} steps replayed steps");
+        assert_eq!(fresh.time(), inst.time());
+        sizes.push(bytes.len());
+    }
+    // Equal but for the digits of its numbers (JSON writes each f64 in the fewest digits that
+    // round-trip, 1 to 24 characters): a record of the 49 000 steps between would add 49 000
+    // times the bytes of a step at least.
+    let grown = sizes[1].abs_diff(sizes[0]);
+    assert!(grown < 2_000, "serialized state sizes after 1k and 50k steps: {sizes:?}");
+}
+
+/// A record read at initialization is held: a state laid back after the file changed on disk
+/// restores the run it was taken from (it used to be rebuilt from the file and drift).
+#[test]
+fn a_restored_state_does_not_read_the_floor_record_again() {
+    let dir = std::env::temp_dir().join(format!("mrsim-plant-record-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("floor.csv");
+    let write = |amplitude: f64| {
+        let rows: String = (0..=2000)
+            .map(|k| {
+                let t = k as f64 * 1e-3;
+                format!("{t},{},0,0\n", amplitude * (t * 20.0).sin())
+            })
+            .collect();
+        std::fs::write(&path, format!("time_s,disp_x_m,disp_y_m,disp_z_m\n{rows}")).unwrap();
+    };
+    write(0.01);
+    let mut inst = Instance::new("plant".into(), Some(resources()));
+    guard::setup_experiment(&mut inst, 0.0).unwrap();
+    guard::enter_initialization(&mut inst).unwrap();
+    guard::set_string(&mut inst, vr::ENGINE, "reference").unwrap();
+    guard::set_string(&mut inst, vr::FLOOR_RECORD, path.to_str().unwrap()).unwrap();
+    guard::exit_initialization(&mut inst).unwrap();
+    drive(&mut inst, 0, 100);
+    let state = guard::snapshot(&inst).unwrap();
+    let bytes = Instance::serialize(&state).unwrap();
+    drive(&mut inst, 100, 400);
+    let first = reals(&mut inst, &all_outputs());
+    write(0.05);
+    for restored in [state, Instance::deserialize(&bytes).unwrap()] {
+        let mut fresh = Instance::new("plant".into(), Some(resources()));
+        guard::restore(&mut fresh, &restored).unwrap();
+        drive(&mut fresh, 100, 400);
+        assert_eq!(reals(&mut fresh, &all_outputs()), first);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 /// fmi2DeSerializeFMUstate accepts bytes from anywhere: a state this FMU could not have issued
-/// (a plant missing for its phase, steps not ending at its time, a step of another leg count, a
-/// negative step) is refused with the reason, not replayed.
+/// (a plant missing for its phase, a time its plant is not at, the wrong number of legs, a
+/// non-finite plant state, a floor of another step, an event no leg can have) is refused with
+/// the reason before it is used.
 #[test]
 fn a_forged_state_is_refused() {
     let mut inst = ready("reference");
-    for k in 0..3 {
-        guard::do_step(&mut inst, k as f64 * 1e-3, 1e-3).unwrap();
-    }
+    drive(&mut inst, 0, 3);
     let good = guard::snapshot(&inst).unwrap();
-    let json = String::from_utf8(Instance::serialize(&good)).unwrap();
+    let json = String::from_utf8(Instance::serialize(&good).unwrap()).unwrap();
+    let value: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let edit = |f: &dyn Fn(&mut serde_json::Value)| {
+        let mut v = value.clone();
+        f(&mut v);
+        v.to_string()
+    };
     let forged = [
-        json.replace("\"built\":true", "\"built\":false"),
-        json.replace("\"time\":0.003", "\"time\":0.5"),
-        json.replacen("\"forces\":[0.0,0.0,0.0,0.0]", "\"forces\":[0.0]", 1),
-        json.replacen("\"h\":0.001", "\"h\":-0.001", 1),
+        edit(&|v| v["plant"] = serde_json::Value::Null),
+        edit(&|v| v["time"] = 0.5.into()),
+        edit(&|v| v["forces"] = serde_json::json!([0.0])),
+        edit(&|v| v["plant"]["plant"][3] = serde_json::Value::Null),
+        edit(&|v| v["plant"]["plant"] = serde_json::json!([0.0, 1.0])),
+        edit(&|v| v["plant"]["floor"]["dt"] = 0.002.into()),
+        edit(&|v| v["plant"]["floor"]["series"][4] = "AAAA".into()),
+        edit(&|v| {
+            v["plant"]["events"] = serde_json::json!([{"time_s": 0.001, "limit": "end-stop",
+                "kind": "forged", "element": "leg9"}])
+        }),
     ];
     let mut fresh = ready("reference");
     for (k, text) in forged.iter().enumerate() {
@@ -136,12 +244,8 @@ fn a_forged_state_is_refused() {
         let e = Instance::deserialize(text.as_bytes())
             .and_then(|s| guard::restore(&mut fresh, &s))
             .expect_err(&format!("forgery {k} was accepted"));
-        assert!(
-            e.message.contains("fmi2SetFMUstate") || e.message.contains("fmi2DoStep"),
-            "{k}: {}",
-            e.message
-        );
+        assert!(e.message.contains("not a state of this FMU"), "{k}: {}", e.message);
     }
-    guard::restore(&mut fresh, &good).unwrap();
+    guard::restore(&mut fresh, &Instance::deserialize(json.as_bytes()).unwrap()).unwrap();
     assert_eq!(fresh.time(), inst.time());
 }

@@ -5,6 +5,7 @@
 //! so ratios measured in the same run are what to compare.
 
 use models::seat::{Occupant, SeatStudy};
+mod rollback;
 mod scaling;
 mod ssp;
 mod sweep;
@@ -128,6 +129,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let scaling = scaling::measure(&python, dir)?;
     let sweep = sweep::measure(&python, dir)?;
     let ssp = ssp::measure(&python, dir)?;
+    let rollback = rollback::measure(5_000)?;
     if let Some(path) = &a.scaling_svg {
         anyhow::ensure!(
             path.extension().is_some_and(|e| e == "svg"),
@@ -148,6 +150,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         scaling,
         sweep,
         ssp,
+        rollback,
     };
     let json = figures.json();
     figures.print();
@@ -422,6 +425,7 @@ struct Figures {
     sweep: sweep::SweepFigures,
     /// The SSP archive in libcosim, FMPy and our master against `mrsim run`.
     ssp: ssp::SspFigures,
+    rollback: rollback::RollbackFigures,
 }
 
 impl Figures {
@@ -470,6 +474,7 @@ impl Figures {
             "cores": std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
             "sweep": self.sweep.json(),
             "ssp": self.ssp.json(),
+            "plant_fmu_rollback": self.rollback.json(),
         })
     }
 
@@ -540,6 +545,7 @@ impl Figures {
         );
         self.sweep.print();
         self.ssp.print();
+        self.rollback.print();
         say!("  co-simulation, reference plant, 4 FMUs {:>11.0}× real time", rtf[0]);
         say!("  co-simulation, reference plant, in process {:>7.0}× real time", rtf[1]);
         say!(
