@@ -221,8 +221,9 @@ fn killed_journal(name: &str) -> (PathBuf, Vec<String>) {
 }
 
 /// A resumed sweep verifies its journal: a row whose metric was edited (its checksum no longer
-/// matches) and a row relabelled to another case (its seed is not that case's) are each run
-/// again, and the resume says so; the table then equals an unkilled run's.
+/// matches), a row relabelled to another case (its seed is not that case's) and one relabelled
+/// with the other case's seed too (its factors are not that case's) are each run again, and the
+/// resume says so; the table then equals an unkilled run's.
 #[test]
 fn an_edited_or_relabelled_journal_row_is_rerun_not_trusted() {
     let plan = root().join(PLAN);
@@ -232,26 +233,39 @@ fn an_edited_or_relabelled_journal_row_is_rerun_not_trusted() {
     let (dir, mut rows) = killed_journal("verify-killed");
     let header: Vec<&str> = rows[1].split(',').collect();
     let column = |name: &str| header.iter().position(|c| *c == name).expect(name);
-    let (m8, index) = (column("m8_mps2"), column("case_index"));
+    let (m8, index, seed) = (column("m8_mps2"), column("case_index"), column("case_seed"));
     let mut edited: Vec<String> = rows[2].split(',').map(String::from).collect();
     edited[m8] = "0.123".into();
     rows[2] = edited.join(",");
     // Relabelled with a checksum made to match (as a careful forger would): the seed check
     // catches it.
-    let mut relabelled: Vec<String> = rows[3].split(',').map(String::from).collect();
-    relabelled[index] = "9".into();
-    let mut crc = crc32fast::Hasher::new();
-    for f in &relabelled[..relabelled.len() - 1] {
-        crc.update(f.as_bytes());
-        crc.update(&[0x1f]);
-    }
-    *relabelled.last_mut().unwrap() = format!("{:08x}", crc.finalize());
-    rows[3] = relabelled.join(",");
+    let relabel = |row: &str, edits: &[(usize, String)]| {
+        let mut cells: Vec<String> = row.split(',').map(String::from).collect();
+        for (k, v) in edits {
+            cells[*k] = v.clone();
+        }
+        let mut crc = crc32fast::Hasher::new();
+        for f in &cells[..cells.len() - 1] {
+            crc.update(f.as_bytes());
+            crc.update(&[0x1f]);
+        }
+        *cells.last_mut().unwrap() = format!("{:08x}", crc.finalize());
+        cells.join(",")
+    };
+    rows[3] = relabel(&rows[3], &[(index, "9".into())]);
+    // Case 2 relabelled as case 3 with case 3's own seed: its factors (floor seed 1, not 2)
+    // are not case 3's.
+    let printed = ok(&["sweep", plan, "--case", "3"]);
+    let json_end = printed.find("\n}").expect("the row's JSON") + 2;
+    let case3: serde_json::Value = serde_json::from_str(&printed[..json_end]).unwrap();
+    let seed3 = case3["case_seed"].as_u64().unwrap().to_string();
+    rows[4] = relabel(&rows[4], &[(index, "3".into()), (seed, seed3)]);
     std::fs::write(dir.join("cases.journal.csv"), rows.join("\n") + "\n").unwrap();
     let text = ok(&["sweep", plan, "--out", dir.to_str().unwrap(), "--threads", "1"]);
-    assert!(text.contains("2 journal row(s) failed verification and run again"), "{text}");
+    assert!(text.contains("3 journal row(s) failed verification and run again"), "{text}");
     assert!(text.contains("its checksum does not match its content"), "{text}");
     assert!(text.contains("case 9: its seed"), "{text}");
+    assert!(text.contains("case 3: its `floor_seed`"), "{text}");
     assert_identical(&[&clean.join("cases.parquet"), &dir.join("cases.parquet")]);
 }
 
@@ -485,4 +499,34 @@ fn bad_plans_are_refused_naming_the_line_before_any_case_runs() {
         );
         assert!(!out_dir.exists(), "plan {i}: the sweep wrote output before refusing the plan");
     }
+}
+
+/// `--check` and `--case K` of a plan at the 10-million-case bound build no case list (about
+/// 1 kB a case: 10 GB): both run in a process limited to 3 GB of address space, and case K is
+/// the plan's last.
+#[test]
+fn a_ten_million_case_plan_is_checked_and_one_case_drawn_without_the_list() {
+    let dir = fresh_dir("ten-million");
+    std::fs::create_dir_all(&dir).unwrap();
+    let plan = dir.join("plan.toml");
+    std::fs::write(
+        &plan,
+        "design = \"latin-hypercube\"\nsamples = 10000000\nseed = 3\n[factors]\nmass_kg = { min = 400.0, max = 600.0 }\ntemperature_c = { min = 10.0, max = 40.0 }\nduration_s = 2.0\n",
+    )
+    .unwrap();
+    let limited = |args: &str| {
+        let out = Command::new("bash")
+            .arg("-c")
+            .arg(format!(
+                "ulimit -v 3000000 && exec {} sweep {} {args}",
+                env!("CARGO_BIN_EXE_mrsim"),
+                plan.display()
+            ))
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{args}: {}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    assert!(limited("--check").contains("10000000 cases"));
+    assert!(limited("--case 9999999").contains("\"case_index\": 9999999"));
 }

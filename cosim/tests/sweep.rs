@@ -134,3 +134,21 @@ fn percentiles_follow_linear_interpolation_between_order_statistics() {
     assert!((quantile(&x, 0.95) - 3.85).abs() < 1e-12);
     assert_eq!(quantile(&[7.0], 0.95), 7.0);
 }
+
+/// `Plan::case(k)` (`sweep --case K`, which must not build the whole list) and `Plan::cases()`
+/// are two paths to one case: they agree for every case of each design, and there is no case
+/// beyond the plan.
+#[test]
+fn one_case_drawn_alone_is_the_same_case_as_in_the_whole_list() {
+    let factors = "[factors]\nmass_kg = { min = 400.0, max = 600.0, levels = 3 }\ntemperature_c = [10.0, 25.0, 40.0]\ncontrol = [\"off\", \"skyhook\"]\n";
+    for design in ["factorial", "latin-hypercube", "random"] {
+        let samples = if design == "factorial" { "" } else { "samples = 37\n" };
+        let p = plan(&format!("design = \"{design}\"\n{samples}seed = 11\n{factors}"));
+        let all = p.cases();
+        assert!(all.len() > 1, "{design}");
+        for case in &all {
+            assert_eq!(p.case(case.index).as_ref(), Some(case), "{design} case {}", case.index);
+        }
+        assert_eq!(p.case(all.len()), None, "{design}");
+    }
+}

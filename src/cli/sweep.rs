@@ -107,25 +107,24 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     }
     let plan_path = a.plan.as_ref().expect("clap requires the plan");
     let plan = Plan::load(plan_path)?;
-    let cases = plan.cases();
-    ensure!(!cases.is_empty(), "{}: the plan has no cases", plan_path.display());
-    let records = FloorRecords::load(&cases)?;
+    ensure!(plan.case_count() > 0, "{}: the plan has no cases", plan_path.display());
     if a.check {
-        return print_check(plan_path, &plan, cases.len());
+        FloorRecords::check_plan(&plan)?;
+        return print_check(plan_path, &plan, plan.case_count());
     }
+    if let Some(k) = a.case {
+        let n = plan.case_count();
+        let case = plan.case(k).with_context(|| {
+            format!("the plan has {n} cases (0 … {}); there is no case {k}", n - 1)
+        })?;
+        return run_alone(a, plan_path, &plan, &case);
+    }
+    let cases = plan.cases();
+    let records = FloorRecords::load(&cases)?;
     let packaged = needs_fmu(&cases, a)?;
     let fmu = a.damper_fmu.as_deref().or(packaged.as_ref().map(|t| t.path.as_path()));
     let reader = |path: &Path, dt: f64| records.get(path, dt);
     let legs = CaseResources { fmu, floor_reader: Some(&reader) };
-    if let Some(k) = a.case {
-        if let Some(path) = &a.scenario_out {
-            let src =
-                ScenarioSource { plan_path, plan: &plan, damper_fmu: a.damper_fmu.as_deref() };
-            write_run_scenario(&src, &cases, k, path, legs)?;
-        }
-        let outputs = CaseOutputs { json: a.json.as_deref(), response: a.response_csv.as_deref() };
-        return run_one(&plan, &cases, k, legs, outputs);
-    }
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("cannot create {}", a.out.display()))?;
     let (stem, shard_label) = match a.shard {
@@ -175,6 +174,22 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         write_summary(&a.out, &done, &origin)?;
     }
     Ok(())
+}
+
+/// `--case K`: the case alone (its record read, our FMU packaged if it needs one), with the
+/// scenario file when asked.
+fn run_alone(a: &SweepArgs, plan_path: &Path, plan: &Plan, case: &CaseSpec) -> Result<()> {
+    let records = FloorRecords::load(std::slice::from_ref(case))?;
+    let packaged = needs_fmu(std::slice::from_ref(case), a)?;
+    let fmu = a.damper_fmu.as_deref().or(packaged.as_ref().map(|t| t.path.as_path()));
+    let reader = |path: &Path, dt: f64| records.get(path, dt);
+    let legs = CaseResources { fmu, floor_reader: Some(&reader) };
+    if let Some(path) = &a.scenario_out {
+        let src = ScenarioSource { plan_path, plan, damper_fmu: a.damper_fmu.as_deref() };
+        write_run_scenario(&src, case, path, legs)?;
+    }
+    let outputs = CaseOutputs { json: a.json.as_deref(), response: a.response_csv.as_deref() };
+    run_one(plan, case, legs, outputs)
 }
 
 /// `--check`: the plan's cases and what varies.
@@ -248,17 +263,15 @@ struct ScenarioSource<'a> {
 /// resolves the same payload to the bit).
 fn write_run_scenario(
     src: &ScenarioSource<'_>,
-    cases: &[CaseSpec],
-    k: usize,
+    case: &CaseSpec,
     path: &Path,
     resources: CaseResources<'_>,
 ) -> Result<()> {
-    let plan = src.plan;
+    let (plan, k) = (src.plan, case.index);
     ensure!(
         plan.scatter_rsd.iter().all(|s| *s == 0.0),
         "--scenario-out: the plan scatters the dampers, which a `mrsim run` scenario cannot express; re-run the case with --case {k}"
     );
-    let case = cases.get(k).with_context(|| format!("the plan has no case {k}"))?;
     let row = cosim::sweep::prepare_row(plan, case, resources)?;
     let text = |n: FactorName| row.text(n);
     let num = |n: FactorName| match &row.factors[n as usize] {
@@ -316,18 +329,10 @@ struct CaseOutputs<'a> {
 /// `--case K`: the case alone, printed (and written as JSON, its response as CSV).
 fn run_one(
     plan: &Plan,
-    cases: &[CaseSpec],
-    k: usize,
+    case: &CaseSpec,
     legs: CaseResources<'_>,
     outputs: CaseOutputs,
 ) -> Result<()> {
-    let case = cases.get(k).with_context(|| {
-        format!(
-            "the plan has {} cases (0 … {}); there is no case {k}",
-            cases.len(),
-            cases.len() - 1
-        )
-    })?;
     let outcome = cosim::sweep::run_case_outcome(plan, case, legs)?;
     let value = row_json(&outcome.row);
     say!("{}", serde_json::to_string_pretty(&value)?);
@@ -340,7 +345,10 @@ fn run_one(
     }
     if let Some(p) = outputs.response {
         let run = outcome.run.with_context(|| {
-            format!("case {k} failed ({}): it has no response to write", outcome.row.error)
+            format!(
+                "case {} failed ({}): it has no response to write",
+                case.index, outcome.row.error
+            )
         })?;
         cosim::output::write_csv(p, &run.record.samples(outcome.dt))?;
     }

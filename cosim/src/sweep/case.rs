@@ -264,16 +264,29 @@ fn prepare(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result
     let steps = (duration / dt).round() as usize;
     let cells = FactorName::ALL
         .iter()
-        .map(|n| match (n, v(*n)) {
-            (FactorName::MassKg, _) => Cell::F64(mass),
-            (FactorName::CgFraction, _) => Cell::F64(fraction),
-            (FactorName::FloorSeed, _) => Cell::U64(floor_seed),
-            (FactorName::DurationS, _) => Cell::F64(duration),
-            (_, Value::Text(s)) => Cell::Text(s.clone()),
-            (_, other) => Cell::F64(number(other).expect("a numeric factor")),
+        .map(|n| match n {
+            FactorName::MassKg => Cell::F64(mass),
+            FactorName::CgFraction => Cell::F64(fraction),
+            FactorName::DurationS => Cell::F64(duration),
+            _ => planned_cell(case, *n).expect("only the payload and a record's length resolve"),
         })
         .collect();
     Ok(Prepared { scenario, floor, steps, factors: cells, inertia })
+}
+
+/// The cell factor `name` of `case` has in its row, where the plan alone fixes it: `None` for
+/// the payload taken from the configuration and for the duration of a measured record (both
+/// resolved when the case is prepared). What a journal row is verified against on resume.
+pub fn planned_cell(case: &CaseSpec, name: FactorName) -> Option<Cell> {
+    let record = matches!(case.value(FactorName::FloorRecord), Value::Text(r) if !r.is_empty());
+    match (name, case.value(name)) {
+        (_, Value::FromConfiguration) => None,
+        (FactorName::DurationS, _) if record => None,
+        (FactorName::FloorSeed, Value::Seed(s)) => Some(Cell::U64(*s)),
+        (FactorName::FloorSeed, _) => Some(Cell::U64(case.seed)),
+        (_, Value::Text(s)) => Some(Cell::Text(s.clone())),
+        (_, other) => number(other).map(Cell::F64),
+    }
 }
 
 /// `e` with its sources, on one line (a table cell).

@@ -61,6 +61,29 @@ impl Plan {
             .collect()
     }
 
+    /// Case `index` alone, as [`Plan::cases`] gives it, without building the others (a sampled
+    /// design draws its columns again, keeping one value of each); `None` beyond the plan.
+    pub fn case(&self, index: usize) -> Option<CaseSpec> {
+        let n = self.case_count();
+        if index >= n {
+            return None;
+        }
+        let values = match self.design {
+            Design::Factorial => self.factorial_values(index),
+            Design::LatinHypercube | Design::Random => {
+                let latin = self.design == Design::LatinHypercube;
+                let mut values = vec![Value::CaseSeed; self.factors.len()];
+                self.draw_columns(n, latin, |k, case, value| {
+                    if case == index {
+                        values[k] = value();
+                    }
+                });
+                values
+            }
+        };
+        Some(CaseSpec { index, seed: self.case_seed(index), values })
+    }
+
     /// The seed of case `index`: the first draw of its own stream of the plan-seeded ChaCha8
     /// generator, kept to 63 bits so that it is a valid TOML (and int64) integer.
     pub fn case_seed(&self, index: usize) -> u64 {
@@ -84,33 +107,51 @@ impl Plan {
         values
     }
 
-    /// `n` cases of a sampled design: per factor, a Latin hypercube column (a random
-    /// permutation of the `n` strata, a uniform draw inside each) or independent uniforms,
-    /// mapped through the factor's spread.
+    /// `n` cases of a sampled design, as rows.
     fn sampled_values(&self, n: usize, latin: bool) -> Vec<Vec<Value>> {
+        let mut rows = vec![vec![Value::CaseSeed; self.factors.len()]; n];
+        self.draw_columns(n, latin, |k, case, value| rows[case][k] = value());
+        rows
+    }
+
+    /// The columns of `n` cases of a sampled design, handed to `each(factor, case, value)`
+    /// factor by factor: per factor a Latin hypercube column (a random permutation of the `n`
+    /// strata, a uniform draw inside each) or independent uniforms, mapped through the factor's
+    /// spread. The draws come from the design stream in one fixed order, so every case sees the
+    /// same values whichever of them are kept; memory is one column of strata at a time.
+    fn draw_columns(
+        &self,
+        n: usize,
+        latin: bool,
+        mut each: impl FnMut(usize, usize, &dyn Fn() -> Value),
+    ) {
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
         rng.set_stream(DESIGN_STREAM);
-        let columns: Vec<Vec<Value>> = self
-            .factors
-            .iter()
-            .map(|f| {
-                if !f.varies() {
-                    return vec![f.level(0); n];
+        for (k, f) in self.factors.iter().enumerate() {
+            if !f.varies() {
+                for case in 0..n {
+                    each(k, case, &|| f.level(0));
                 }
-                let u: Vec<f64> = if latin {
-                    let mut strata: Vec<usize> = (0..n).collect();
-                    // Fisher–Yates with the design stream.
-                    for i in (1..n).rev() {
-                        strata.swap(i, rng.random_range(0..=i));
-                    }
-                    strata.iter().map(|s| (*s as f64 + rng.random::<f64>()) / n as f64).collect()
-                } else {
-                    (0..n).map(|_| rng.random::<f64>()).collect()
-                };
-                u.into_iter().map(|u| f.at_probability(u)).collect()
-            })
-            .collect();
-        (0..n).map(|i| columns.iter().map(|c| c[i].clone()).collect()).collect()
+                continue;
+            }
+            if latin {
+                // Strata as u32: Plan::parse caps the cases at MAX_CASES, far below 2³².
+                let mut strata: Vec<u32> = (0..n as u32).collect();
+                // Fisher–Yates with the design stream.
+                for i in (1..n).rev() {
+                    strata.swap(i, rng.random_range(0..=i));
+                }
+                for (case, s) in strata.iter().enumerate() {
+                    let u = (*s as f64 + rng.random::<f64>()) / n as f64;
+                    each(k, case, &|| f.at_probability(u));
+                }
+            } else {
+                for case in 0..n {
+                    let u = rng.random::<f64>();
+                    each(k, case, &|| f.at_probability(u));
+                }
+            }
+        }
     }
 
     /// The scatter of each of `dampers` dampers of case `index`: per damper and lumped

@@ -4,8 +4,9 @@
 
 use super::case::{CaseRow, Cell};
 use super::design::CaseSpec;
-use super::factor::{FactorName, Value};
+use super::factor::{FactorName, Spread, Value};
 use super::journal::read_journal;
+use super::plan::Plan;
 use super::table::{TableOrigin, read_parquet};
 use super::{Context, sweep_error};
 use crate::error::Result;
@@ -23,22 +24,51 @@ pub struct FloorRecords {
 impl FloorRecords {
     /// Reads every record the cases name, at each case's step.
     pub fn load(cases: &[CaseSpec]) -> Result<Self> {
-        let mut records = HashMap::new();
+        let mut records = Self::default();
         for c in cases {
-            let (Value::Text(path), Value::Number(dt)) =
+            if let (Value::Text(path), Value::Number(dt)) =
                 (c.value(FactorName::FloorRecord), c.value(FactorName::DtS))
-            else {
-                continue;
-            };
-            let key = (PathBuf::from(path), dt.to_bits());
-            if path.is_empty() || records.contains_key(&key) {
-                continue;
+            {
+                records.read(path, *dt)?;
             }
-            let record = crate::floor_csv::read(&key.0, *dt, None, 0.1)
-                .with_context(|| format!("floor_record {path}"))?;
-            records.insert(key, record);
         }
-        Ok(Self { records })
+        Ok(records)
+    }
+
+    /// Reads every record `plan` names at every step a case can take, without building its
+    /// cases (`sweep --check`): each listed step, and the smallest of a sampled range, where a
+    /// record has the most samples and its differences the largest values — where the bounds of
+    /// [`FloorRecord::from_samples`] bite first.
+    pub fn check_plan(plan: &Plan) -> Result<()> {
+        let dt = plan.factor(FactorName::DtS);
+        let mut steps: Vec<f64> = (0..dt.levels())
+            .filter_map(|i| match dt.level(i) {
+                Value::Number(v) => Some(v),
+                _ => None,
+            })
+            .collect();
+        if let Spread::Number(spread) = &dt.spread {
+            steps.extend(spread.bounds().map(|(lo, _)| lo));
+        }
+        let mut records = Self::default();
+        for path in plan.factor(FactorName::FloorRecord).texts() {
+            for &step in &steps {
+                records.read(&path, step)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Reads the record at `path` (none if empty) at step `dt`, once.
+    fn read(&mut self, path: &str, dt: f64) -> Result<()> {
+        let key = (PathBuf::from(path), dt.to_bits());
+        if path.is_empty() || self.records.contains_key(&key) {
+            return Ok(());
+        }
+        let record = crate::floor_csv::read(&key.0, dt, None, 0.1)
+            .with_context(|| format!("floor_record {path}"))?;
+        self.records.insert(key, record);
+        Ok(())
     }
 
     /// The record at `path` resampled to `dt` [s], as read by [`FloorRecords::load`].
@@ -86,16 +116,15 @@ pub fn previous_rows(
     }
     let have: BTreeSet<u64> = rows.iter().map(|r| r.case_index).collect();
     let mut read = read_journal(journal, origin)?;
-    let seed_of: BTreeMap<u64, u64> = cases.iter().map(|c| (c.index as u64, c.seed)).collect();
-    read.rows.retain(|r| match seed_of.get(&r.case_index) {
-        Some(seed) if *seed == r.case_seed => true,
-        Some(seed) => {
-            read.refused.push(format!(
-                "case {}: its seed {} is not the plan's {seed}",
-                r.case_index, r.case_seed
-            ));
-            false
-        }
+    let by_index: BTreeMap<u64, &CaseSpec> = cases.iter().map(|c| (c.index as u64, c)).collect();
+    read.rows.retain(|r| match by_index.get(&r.case_index) {
+        Some(case) => match unlike_the_plan(r, case) {
+            None => true,
+            Some(why) => {
+                read.refused.push(format!("case {}: {why}", r.case_index));
+                false
+            }
+        },
         None => {
             read.refused.push(format!("case {} is not a case of this run", r.case_index));
             false
@@ -103,6 +132,19 @@ pub fn previous_rows(
     });
     rows.extend(read.rows.into_iter().filter(|r| !have.contains(&r.case_index)));
     Ok(PreviousRows { rows, refused: read.refused })
+}
+
+/// Why journal row `r` is not the plan's `case`: its seed, or a factor the plan fixes.
+fn unlike_the_plan(r: &CaseRow, case: &CaseSpec) -> Option<String> {
+    if r.case_seed != case.seed {
+        return Some(format!("its seed {} is not the plan's {}", r.case_seed, case.seed));
+    }
+    FactorName::ALL.iter().find_map(|&n| {
+        let planned = super::case::planned_cell(case, n)?;
+        let journal = r.factors.get(n as usize);
+        (journal != Some(&planned))
+            .then(|| format!("its `{}` is {journal:?}, not the plan's {planned:?}", n.key()))
+    })
 }
 
 /// The part files of a sharded sweep joined into one table in case order, refusing parts of
