@@ -70,16 +70,22 @@ fn skyhook_beats_control_off_on_the_vertical_mode() {
     );
 }
 
-/// An FMU's failure is reported with the FMU's own reason: a floor scaled to 1e308 drives the
-/// plant to non-finite signals, which the leg FMU refuses (fmi2SetReal), and the error mrsim
-/// prints carries the message the FMU logged, naming the input.
+/// An FMU's failure is reported with the FMU's own reason and where its input came from: a
+/// floor scaled by 1e150 (finite) drives the scene to non-finite signals, which the leg FMU
+/// refuses (fmi2SetReal); the error names the plant's signal and carries the FMU's message. A
+/// scale whose floor is no longer finite (1e308) is refused where it enters, naming the option.
 #[test]
 fn an_fmu_failure_carries_the_fmus_own_message() {
-    let out = mrsim(&["run", "--scale", "1e308", "--duration", "2", "--no-rrd"]);
+    let out = mrsim(&["run", "--scale", "1e150", "--duration", "2", "--no-rrd"]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success(), "{err}");
     assert!(err.contains("fmi2SetReal") && err.contains("the FMU says:"), "{err}");
     assert!(err.contains("is not a finite number"), "{err}");
+    assert!(err.contains("the plant diverged on its floor"), "{err}");
+    let out = mrsim(&["run", "--scale", "1e308", "--duration", "2", "--no-rrd"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && err.contains("--scale 1e308"), "{err}");
+    assert!(err.contains("not finite after resampling or scaling"), "{err}");
 }
 
 /// The default experiment (`scripts/run`: the Pyramid on the delivered Colored floor, Skyhook,

@@ -79,7 +79,7 @@ fn disturbance_errors() {
         "time_s,disp_x_m,disp_y_m,disp_z_m\n0,0,0,0\n0.0005,0,0,0\n0.001,0,0,0\n0.0015,0,0,0\n",
     )
     .unwrap();
-    let cases: [(Vec<&str>, &str); 10] = [
+    let cases: [(Vec<&str>, &str); 12] = [
         (
             vec!["disturbance", "--record", unsorted.to_str().unwrap()],
             "times must increase strictly: row 3",
@@ -87,7 +87,15 @@ fn disturbance_errors() {
         (vec!["disturbance", "--record", missing.to_str().unwrap()], "missing value columns"),
         (vec!["disturbance", "--record", nan.to_str().unwrap()], "column `acc_y_g`"),
         (vec!["disturbance", "--record", plain.to_str().unwrap()], "--record-units"),
-        (vec!["disturbance", "--duration", "0.1"], "--duration must be at least 1 s"),
+        (
+            vec!["disturbance", "--duration", "0.1"],
+            "the duration 0.1 s must be a finite time of at least 1 s",
+        ),
+        (vec!["disturbance", "--dt", "0.5"], "--dt: the step 0.5 s must lie in (0, 0.05] s"),
+        (
+            vec!["disturbance", "--scale", "1e308"],
+            "--scale 1e308: the floor's acceleration is not finite",
+        ),
         (vec!["disturbance", "--plot", "x.png"], "must end in .svg"),
         (vec!["disturbance", "--record", brief.to_str().unwrap()], "must span at least 1 s"),
         (vec!["disturbance", "--record", "/dev/zero"], "/dev/zero is not a regular file"),

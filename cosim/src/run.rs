@@ -193,7 +193,15 @@ impl Stepper for Coupled<'_> {
         }
         lap(&mut self.timings.sensors_s);
         for (i, (unit, u)) in self.units.iter_mut().zip(&self.inputs).enumerate() {
-            unit.set_inputs(u)?;
+            unit.set_inputs(u).map_err(|e| match u.first_non_finite() {
+                // Where the bad value came from: the plant's signals, which only a diverged
+                // plant (on a floor too violent for it) makes non-finite.
+                Some(name) => CoSimError::Fmu(format!(
+                    "at t = {t} s the plant's `{name}` for leg {} is not finite (the plant diverged on its floor): {e}",
+                    i + 1
+                )),
+                None => e,
+            })?;
             let out = unit.outputs()?;
             self.forces[i] = out.force_n;
             self.currents[i] = out.current_a;

@@ -174,10 +174,10 @@ fn start_inputs() -> LegInputs {
 }
 
 /// The Real variable of value reference `vr`, or an error naming `call`.
-fn real_variable(call: &str, vr: u32) -> Result<&'static Variable, FmiError> {
-    variables::by_vr(vr).filter(|v| matches!(v.kind, Kind::Real { .. })).ok_or_else(|| {
-        FmiError::error(format!("{call}: no Real variable has value reference {vr}"))
-    })
+fn real_variable(vr: u32) -> Result<&'static Variable, FmiError> {
+    variables::by_vr(vr)
+        .filter(|v| matches!(v.kind, Kind::Real { .. }))
+        .ok_or_else(|| FmiError::error(format!("no Real variable has value reference {vr}")))
 }
 
 /// Reads data set `spec`: an absolute path, or a file name under `resources`.
@@ -262,9 +262,8 @@ impl Snapshot {
 
     /// fmi2DeSerializeFMUstate.
     pub fn from_bytes(bytes: &[u8]) -> Result<Self, FmiError> {
-        serde_json::from_slice(bytes).map_err(|e| {
-            FmiError::error(format!("fmi2DeSerializeFMUstate: not a state of this FMU: {e}"))
-        })
+        serde_json::from_slice(bytes)
+            .map_err(|e| FmiError::error(format!("not a state of this FMU: {e}")))
     }
 }
 
@@ -339,8 +338,7 @@ impl Slave for Instance {
         let State::StepComplete { leg } = &mut self.state else {
             unreachable!("fmi2DoStep is allowed in StepComplete only")
         };
-        leg.step(&self.inputs, h)
-            .map_err(|e| FmiError::error(format!("fmi2DoStep at t = {t}: {e}")))?;
+        leg.step(&self.inputs, h).map_err(|e| FmiError::error(format!("at t = {t}: {e}")))?;
         self.time = t + h;
         Ok(())
     }
@@ -349,11 +347,11 @@ impl Slave for Instance {
     fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
         let mut outputs = None;
         for (&vr, value) in vrs.iter().zip(values.iter_mut()) {
-            let v = real_variable("fmi2GetReal", vr)?;
+            let v = real_variable(vr)?;
             *value = match v.causality {
                 Causality::Parameter => self.parameters.real(vr),
                 Causality::Input => *input_field(&mut self.inputs, vr).ok_or_else(|| {
-                    FmiError::error(format!("fmi2GetReal: `{}` is no input of the leg", v.name))
+                    FmiError::error(format!("`{}` is no input of the leg", v.name))
                 })?,
                 Causality::Output => {
                     let o = match outputs {
@@ -376,21 +374,18 @@ impl Slave for Instance {
 
     /// fmi2SetReal for one variable.
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), FmiError> {
-        let v = real_variable("fmi2SetReal", vr)?;
+        let v = real_variable(vr)?;
         match v.causality {
             Causality::Output => {
                 return Err(FmiError::error(format!(
-                    "fmi2SetReal: `{}` is an output and cannot be set",
+                    "`{}` is an output and cannot be set",
                     v.name
                 )));
             }
             Causality::Parameter | Causality::Input => {}
         }
         if !value.is_finite() {
-            return Err(FmiError::error(format!(
-                "fmi2SetReal: `{}` = {value} is not a finite number",
-                v.name
-            )));
+            return Err(FmiError::error(format!("`{}` = {value} is not a finite number", v.name)));
         }
         match input_field(&mut self.inputs, vr) {
             Some(field) => *field = value,
@@ -407,18 +402,14 @@ impl Slave for Instance {
         if vr == vr::CONTROL_MODE {
             Ok(self.parameters.control_mode)
         } else {
-            Err(FmiError::error(format!(
-                "fmi2GetInteger: no Integer variable has value reference {vr}"
-            )))
+            Err(FmiError::error(format!("no Integer variable has value reference {vr}")))
         }
     }
 
     /// fmi2SetInteger (the control mode).
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError> {
         if vr != vr::CONTROL_MODE {
-            return Err(FmiError::error(format!(
-                "fmi2SetInteger: no Integer variable has value reference {vr}"
-            )));
+            return Err(FmiError::error(format!("no Integer variable has value reference {vr}")));
         }
         ControlModeValue::try_from(value).map_err(invalid_mode)?;
         self.parameters.control_mode = value;
@@ -431,18 +422,14 @@ impl Slave for Instance {
         if vr == vr::DATASET {
             Ok(&self.parameters.dataset)
         } else {
-            Err(FmiError::error(format!(
-                "fmi2GetString: no String variable has value reference {vr}"
-            )))
+            Err(FmiError::error(format!("no String variable has value reference {vr}")))
         }
     }
 
     /// fmi2SetString (the data set).
     fn set_string(&mut self, vr: u32, value: &str) -> Result<(), FmiError> {
         if vr != vr::DATASET {
-            return Err(FmiError::error(format!(
-                "fmi2SetString: no String variable has value reference {vr}"
-            )));
+            return Err(FmiError::error(format!("no String variable has value reference {vr}")));
         }
         if value.is_empty() {
             return Err(FmiError::error("dataset must not be empty"));
@@ -476,7 +463,7 @@ impl Slave for Instance {
                 Some(leg)
             }
         };
-        let missing = || FmiError::error("fmi2SetFMUstate: the state has no leg for its phase");
+        let missing = || FmiError::error("the state has no leg for its phase");
         self.state = match s.phase {
             Phase::Instantiated => State::Instantiated,
             Phase::Initialization => State::Initialization { leg },

@@ -272,7 +272,7 @@ impl Slave for Instance {
             let elapsed = s.time - s.start_time;
             if (sim.time() - elapsed).abs() > 1e-9 * (1.0 + elapsed.abs()) {
                 return Err(FmiError::error(format!(
-                    "fmi2SetFMUstate: not a state of this FMU: its plant is at {} s, its time {} s after the start",
+                    "not a state of this FMU: its plant is at {} s, its time {} s after the start",
                     sim.time(),
                     elapsed
                 )));
@@ -297,14 +297,12 @@ impl Slave for Instance {
             forces: s.forces.clone(),
             plant,
         };
-        serde_json::to_vec(&written)
-            .map_err(|e| FmiError::error(format!("fmi2SerializeFMUstate: {e}")))
+        serde_json::to_vec(&written).map_err(|e| FmiError::error(format!("{e}")))
     }
 
     fn deserialize(bytes: &[u8]) -> Result<Snapshot, FmiError> {
-        let w: WrittenSnapshot = serde_json::from_slice(bytes).map_err(|e| {
-            FmiError::error(format!("fmi2DeSerializeFMUstate: not a state of this FMU: {e}"))
-        })?;
+        let w: WrittenSnapshot = serde_json::from_slice(bytes)
+            .map_err(|e| FmiError::error(format!("not a state of this FMU: {e}")))?;
         Ok(Snapshot {
             phase: w.phase,
             time: w.time,
@@ -320,8 +318,7 @@ impl Snapshot {
     /// The inputs, after checking that the state is one this FMU could have issued: its
     /// parameters, a plant wherever its phase needs one, finite times.
     fn check(&self) -> Result<[f64; MAX_LEGS], FmiError> {
-        let bad =
-            |why: &str| FmiError::error(format!("fmi2SetFMUstate: not a state of this FMU: {why}"));
+        let bad = |why: &str| FmiError::error(format!("not a state of this FMU: {why}"));
         if !Parameters::start().same_variables(&self.parameters) {
             return Err(bad("its parameters are another FMU's"));
         }

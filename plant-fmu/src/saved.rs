@@ -37,7 +37,7 @@ struct SavedFloor {
 }
 
 fn bad(why: impl std::fmt::Display) -> FmiError {
-    FmiError::error(format!("fmi2SetFMUstate: not a state of this FMU: {why}"))
+    FmiError::error(format!("not a state of this FMU: {why}"))
 }
 
 impl SavedFloor {

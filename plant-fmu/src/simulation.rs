@@ -8,7 +8,7 @@ use crate::parameters::Parameters;
 use crate::variables::{BODY_OUTPUTS, LEG_OUTPUTS, MAX_LEGS, vr};
 use fmi_export::FmiError;
 use models::leg::LegInputs;
-use models::signals::{FloorRecord, synthesize};
+use models::signals::{FloorGrid, FloorRecord, synthesize};
 use models::suspension::limits::Limit;
 use nalgebra::Vector3;
 use plant::engine::Plant;
@@ -99,15 +99,10 @@ fn scenario(p: &Parameters, resources: Option<&PathBuf>) -> Result<Scenario, Fmi
 fn floor(p: &Parameters, resources: Option<&PathBuf>) -> Result<(FloorRecord, f64), FmiError> {
     let (duration, dt, scale) =
         (p.real(vr::DURATION), p.real(vr::FLOOR_DT), p.real(vr::FLOOR_SCALE));
-    if !(duration >= 1.0 && dt > 0.0 && dt <= 0.05 && scale > 0.0 && scale.is_finite()) {
-        return Err(FmiError::error(format!(
-            "duration_s = {duration} must be at least 1 s, floor_dt_s = {dt} in (0, 0.05] s and floor_scale = {scale} positive"
-        )));
-    }
-    // The one floor-length check (a bound on the floor's memory): past it an importer's process
-    // would abort on allocation, which no error status could report.
-    models::signals::grid_samples(duration, dt)
-        .map_err(|e| FmiError::error(format!("duration_s and floor_dt_s: {e}")))?;
+    // The one floor check (its length bounds the floor's memory: past it an importer's process
+    // would abort on allocation, which no error status could report).
+    FloorGrid::new(duration, dt, scale)
+        .map_err(|e| FmiError::error(format!("duration_s, floor_dt_s and floor_scale: {e}")))?;
     let (record, duration) = match p.string(vr::FLOOR_RECORD) {
         "" => {
             let name = p.string(vr::FLOOR_KIND);
@@ -127,7 +122,10 @@ fn floor(p: &Parameters, resources: Option<&PathBuf>) -> Result<(FloorRecord, f6
             (record, length)
         }
     };
-    Ok((if scale == 1.0 { record } else { record.scaled(scale) }, duration))
+    let record = record
+        .checked_scaled(scale)
+        .map_err(|e| FmiError::error(format!("floor_scale = {scale:?}: {e}")))?;
+    Ok((record, duration))
 }
 
 /// The file `spec` names: an absolute path, or a file under `resources/`.
@@ -201,7 +199,7 @@ impl Simulation {
 
     /// The plant's evolving state ([`Plant::state`]).
     pub(crate) fn plant_state(&self) -> Result<Vec<f64>, FmiError> {
-        self.plant.state().map_err(|e| FmiError::error(format!("fmi2GetFMUstate: {e}")))
+        self.plant.state().map_err(|e| FmiError::error(format!("{e}")))
     }
 
     /// Whether the plant has taken a step.

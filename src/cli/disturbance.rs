@@ -2,9 +2,11 @@
 //! print its RMS and peaks, write it as CSV and plot its PSD against the target.
 
 use crate::floor::{self, RecordUnits};
-use anyhow::{Result, ensure};
+use anyhow::{Context, Result, ensure};
 use clap::Args;
-use models::signals::{FloorRecord, FloorSpectrum, WelchOptions, synthesize, welch};
+use models::signals::{
+    FloorGrid, FloorRecord, FloorSpectrum, WelchOptions, check_scale, check_step, synthesize, welch,
+};
 use models::units::G;
 use std::path::PathBuf;
 use viewer::plot::{self, Series};
@@ -52,37 +54,25 @@ pub struct FloorArgs {
 impl FloorArgs {
     /// The floor record and, when synthesized, its target spectrum.
     pub fn load(&self) -> Result<(FloorRecord, Option<FloorSpectrum>, String)> {
-        ensure!(
-            self.scale.is_finite() && self.scale > 0.0,
-            "--scale must be a positive factor, got {}",
-            self.scale
-        );
+        check_scale(self.scale).context("--scale")?;
         let (rec, spec, name) = self.load_unscaled()?;
         if self.scale != 1.0 {
             // The target spectrum describes the unscaled floor; a scaled one has none.
-            return Ok((rec.scaled(self.scale), None, format!("{name} ×{}", self.scale)));
+            let rec = rec
+                .checked_scaled(self.scale)
+                .with_context(|| format!("--scale {:?}", self.scale))?;
+            return Ok((rec, None, format!("{name} ×{}", self.scale)));
         }
         Ok((rec, spec, name))
     }
 
     fn load_unscaled(&self) -> Result<(FloorRecord, Option<FloorSpectrum>, String)> {
-        ensure!(
-            self.dt.is_finite() && self.dt > 0.0 && self.dt <= 0.05,
-            "--dt must be positive and at most 0.05 s, got {}",
-            self.dt
-        );
+        check_step(self.dt).context("--dt")?;
         if let Some(path) = &self.record {
             let rec = floor::read(path, self.dt, self.record_units, self.record_highpass)?;
             return Ok((rec, None, path.display().to_string()));
         }
-        ensure!(
-            self.duration.is_finite() && self.duration >= 1.0,
-            "--duration must be at least 1 s, got {}",
-            self.duration
-        );
-        models::signals::grid_samples(self.duration, self.dt).map_err(|e| {
-            anyhow::anyhow!("--duration {:?} at --dt {:?}: {e}", self.duration, self.dt)
-        })?;
+        FloorGrid::new(self.duration, self.dt, self.scale).context("--duration and --dt")?;
         let spec = self.kind.spectrum();
         let rec = synthesize(&spec, self.duration, self.dt, self.seed);
         Ok((rec, Some(spec.clone()), spec.name))

@@ -171,8 +171,9 @@ fn parse(
     })
 }
 
-/// The largest communication step an archive may give [s], the bound `mrsim ssp --dt` has.
-pub const MAX_STEP_S: f64 = 0.05;
+/// The largest communication step an archive may give [s], the bound `mrsim ssp --dt` has (the
+/// floor's, [`models::signals::MAX_STEP_S`]).
+pub use models::signals::MAX_STEP_S;
 
 /// The system's components with the parameters of their bindings.
 fn components(

@@ -7,7 +7,9 @@ use crate::builder::CoSim;
 use crate::error::{CoSimError, Result};
 use crate::run::Legs;
 use crate::scenario::Scenario;
-use models::signals::{DisturbanceKind, FloorRecord, synthesize};
+use models::signals::{
+    DisturbanceKind, FloorGrid, FloorRecord, check_scale, check_step, synthesize,
+};
 use std::path::Path;
 use std::time::Instant;
 
@@ -242,25 +244,8 @@ fn prepare(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result
     }
     let scenario = Scenario::from_suspension(sus, control, temperature)
         .with_characterization(num(FactorName::CharacterizationC));
-    let floor_seed = match v(FactorName::FloorSeed) {
-        Value::Seed(s) => *s,
-        _ => case.seed,
-    };
     let dt = num(FactorName::DtS);
-    let record = text(v(FactorName::FloorRecord));
-    let floor = if record.is_empty() {
-        let kind: DisturbanceKind = text(v(FactorName::FloorKind)).parse().map_err(named)?;
-        synthesize(&kind.spectrum(), num(FactorName::DurationS), dt, floor_seed)
-    } else {
-        let read = resources.floor_reader.ok_or_else(|| {
-            CoSimError::Options("the plan names a floor record but no reader was given".into())
-        })?;
-        read(Path::new(record), dt).map_err(CoSimError::Options)?
-    }
-    .scaled(num(FactorName::FloorScale));
-    // A record lasts what it lasts (as with `mrsim run --record`).
-    let duration =
-        if record.is_empty() { num(FactorName::DurationS) } else { floor.run_length_s() };
+    let (floor, duration) = case_floor(case, resources)?;
     let steps = (duration / dt).round() as usize;
     let cells = FactorName::ALL
         .iter()
@@ -272,6 +257,36 @@ fn prepare(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result
         })
         .collect();
     Ok(Prepared { scenario, floor, steps, factors: cells, inertia })
+}
+
+/// The case's floor, through the floor's one check ([`FloorGrid`]), and how long it runs [s]: a
+/// synthesized floor its duration, a record what it lasts (as with `mrsim run --record`).
+fn case_floor(case: &CaseSpec, resources: CaseResources<'_>) -> Result<(FloorRecord, f64)> {
+    let v = |n: FactorName| case.value(n);
+    let num = |n: FactorName| number(v(n)).expect("a numeric factor");
+    let (dt, scale) = (num(FactorName::DtS), num(FactorName::FloorScale));
+    let bad = |e: &dyn std::fmt::Display| CoSimError::Options(format!("case {}: {e}", case.index));
+    let record = text(v(FactorName::FloorRecord));
+    let floor = if record.is_empty() {
+        let grid = FloorGrid::new(num(FactorName::DurationS), dt, scale).map_err(|e| bad(&e))?;
+        let kind: DisturbanceKind = text(v(FactorName::FloorKind)).parse().map_err(named)?;
+        let seed = match v(FactorName::FloorSeed) {
+            Value::Seed(s) => *s,
+            _ => case.seed,
+        };
+        synthesize(&kind.spectrum(), grid.duration_s(), dt, seed)
+    } else {
+        check_step(dt).and_then(|_| check_scale(scale)).map_err(|e| bad(&e))?;
+        let read = resources.floor_reader.ok_or_else(|| {
+            CoSimError::Options("the plan names a floor record but no reader was given".into())
+        })?;
+        read(Path::new(record), dt).map_err(CoSimError::Options)?
+    };
+    let floor =
+        floor.checked_scaled(scale).map_err(|e| bad(&format!("floor_scale = {scale:?}: {e}")))?;
+    let duration =
+        if record.is_empty() { num(FactorName::DurationS) } else { floor.run_length_s() };
+    Ok((floor, duration))
 }
 
 /// The cell factor `name` of `case` has in its row, where the plan alone fixes it: `None` for

@@ -114,8 +114,8 @@ impl FactorName {
         match self {
             Self::MassKg | Self::FloorScale => (f64::MIN_POSITIVE, f64::INFINITY),
             Self::CgFraction => (0.0, 1.0),
-            Self::DurationS => (1.0, f64::INFINITY),
-            Self::DtS => (f64::MIN_POSITIVE, 0.05),
+            Self::DurationS => (models::signals::MIN_SPAN_S, f64::INFINITY),
+            Self::DtS => (f64::MIN_POSITIVE, models::signals::MAX_STEP_S),
             _ => (f64::NEG_INFINITY, f64::INFINITY),
         }
     }

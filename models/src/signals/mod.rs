@@ -3,9 +3,11 @@
 
 pub mod delivered;
 mod disturbance;
+mod grid;
 mod record;
 mod spectrum;
 
 pub use disturbance::{DisturbanceKind, FloorSpectrum, synthesize};
+pub use grid::{FloorGrid, FloorGridError, MAX_STEP_S, check_scale, check_step};
 pub use record::{FloorRecord, MAX_SAMPLES, MIN_SPAN_S, RecordError, RecordQuantity, grid_samples};
 pub use spectrum::{Spectrum, WelchOptions, band_rms, cross_spectrum, h1_transmissibility, welch};

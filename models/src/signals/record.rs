@@ -79,7 +79,7 @@ pub enum RecordError {
     },
     /// Values whose resampled, differentiated or integrated motion is not finite (they are too
     /// large for f64 arithmetic).
-    #[error("the record's {quantity} is not finite after resampling (values too large)")]
+    #[error("the floor's {quantity} is not finite after resampling or scaling (values too large)")]
     NotFiniteMotion {
         /// Displacement, velocity or acceleration.
         quantity: &'static str,
@@ -97,6 +97,14 @@ pub enum RecordError {
 }
 
 impl FloorRecord {
+    /// The same motion scaled by a checked `factor` ([`super::check_scale`]), refused if a
+    /// scaled sample is no longer finite (a scale of 1e308 on a floor of millimetres).
+    pub fn checked_scaled(self, factor: f64) -> Result<Self, RecordError> {
+        let scaled = self.scaled(factor);
+        scaled.check_finite()?;
+        Ok(scaled)
+    }
+
     /// The same motion with displacement, velocity and acceleration multiplied by `factor`.
     pub fn scaled(mut self, factor: f64) -> Self {
         if factor != 1.0 {

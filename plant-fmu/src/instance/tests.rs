@@ -106,7 +106,8 @@ fn a_restored_state_continues_bit_for_bit() {
 }
 
 /// Misuse is an error naming the problem: a parameter after initialization, NaN on an input, a
-/// step past the floor's end, an unknown configuration, an output set.
+/// step past the floor's end, an unknown configuration, an output set, a floor scaled past f64
+/// or a step beyond the floor's bound.
 #[test]
 fn misuse_is_named() {
     let mut inst = ready("reference");
@@ -128,6 +129,18 @@ fn misuse_is_named() {
     assert!(
         guard::set_integer(&mut bad, vr::FLOOR_SEED, -1).unwrap_err().message.contains("outside")
     );
+    // A scale that leaves the floor non-finite is refused at initialization (it once gave NaN
+    // outputs with fmi2OK), and so is a step beyond the floor's bound.
+    for (vr, value, says) in
+        [(vr::FLOOR_SCALE, 1e308, "floor_scale = 1e308"), (vr::FLOOR_DT, 0.5, "(0, 0.05] s")]
+    {
+        let mut inst = Instance::new("plant".into(), None);
+        guard::setup_experiment(&mut inst, 0.0).unwrap();
+        guard::enter_initialization(&mut inst).unwrap();
+        guard::set_real(&mut inst, vr, value).unwrap();
+        let e = guard::exit_initialization(&mut inst).unwrap_err();
+        assert!(e.message.contains(says), "{}", e.message);
+    }
 }
 
 /// Steps of 1 ms with forces that vary.
