@@ -139,7 +139,8 @@ fn the_archive_is_valid_ssp_with_every_leg_connected() {
     assert!(!out.status.success() && text.contains("plant.config = 'hexapod'"), "{text}");
 }
 
-/// Centralized Skyhook is refused with the reason, and a bad configuration is named.
+/// Centralized Skyhook is refused with the reason, a bad configuration is named, and a floor the
+/// plant FMU would refuse (a scale past f64, a coarse step, too long) is refused when written.
 #[test]
 fn the_archive_refuses_what_it_cannot_carry() {
     let out = scratch("ssp", "refused.ssp");
@@ -149,6 +150,16 @@ fn the_archive_refuses_what_it_cannot_carry() {
     assert!(text.contains("decentralized laws") && text.contains("Jacobi"), "{text}");
     let bad = mrsim(&["ssp", "--config", "nowhere.urdf", "--out", out.to_str().unwrap()]);
     assert!(String::from_utf8_lossy(&bad.stderr).contains("nowhere.urdf"));
+    // What the plant FMU would refuse at initialization, the archive refuses when written.
+    for (args, says) in [
+        (["--scale", "1e308"], "the floor scale 1e308"),
+        (["--dt", "0.5"], "the step 0.5 s must lie in (0, 0.05] s"),
+        (["--duration", "1e9"], "more than the 2000000 a floor may have"),
+    ] {
+        let bad = mrsim(&[&["ssp", "--out", out.to_str().unwrap()][..], &args[..]].concat());
+        let text = String::from_utf8_lossy(&bad.stderr);
+        assert!(!bad.status.success() && text.contains(says), "{args:?}: {text}");
+    }
     assert!(!out.exists(), "a refused archive leaves no file");
 }
 
@@ -265,7 +276,8 @@ fn with_ssd(ssp: &Path, out: &Path, edit: impl Fn(&str) -> String) {
 /// Our master checks the graph before it steps: a base step coarser than `mrsim ssp` writes, a
 /// connection that starts at an input, an input fed by two connections and a declared input fed
 /// by none are each refused with the reason (each once ran and printed numbers: m8 = 8.9
-/// million g, m10 doubled), and an SSD that inflates past its bound is not read whole.
+/// million g, m10 doubled), a stop time past the floor's bound or past the plant's floor is
+/// refused before a step, and an SSD that inflates past its bound is not read whole.
 #[test]
 fn run_ssp_refuses_a_graph_it_cannot_couple() {
     let first = r#"<ssd:Connection startElement="plant" startConnector="leg1_stroke_m" endElement="leg1" endConnector="stroke_m"/>"#;
@@ -275,7 +287,7 @@ fn run_ssp_refuses_a_graph_it_cannot_couple() {
         first.replace("leg1_stroke_m\" endElement", "leg2_stroke_m\" endElement")
     );
     type Edit = Box<dyn Fn(&str) -> String>;
-    let cases: [(&str, Edit, &str); 5] = [
+    let cases: [(&str, Edit, &str); 7] = [
         (
             "coarse",
             Box::new(|s: &str| s.replace("baseStepSize=\"0.001\"", "baseStepSize=\"0.5\"")),
@@ -291,6 +303,16 @@ fn run_ssp_refuses_a_graph_it_cannot_couple() {
             "unfed",
             Box::new(move |s: &str| s.replace(first, "")),
             "the input leg1.stroke_m is declared in the SSD but no connection feeds it",
+        ),
+        (
+            "long",
+            Box::new(|s: &str| s.replace("stopTime=\"60.0\"", "stopTime=\"1e9\"")),
+            "more than the 2000000 a floor may have",
+        ),
+        (
+            "past",
+            Box::new(|s: &str| s.replace("stopTime=\"60.0\"", "stopTime=\"90.0\"")),
+            "past the plant's floor, which lasts duration_s = 60 s",
         ),
         (
             // A few kilobytes in the archive that inflate past the 16 MiB an SSD may have.

@@ -557,6 +557,34 @@ fn plant_suspension(plant: &Component) -> Result<crate::Scenario> {
     crate::scenario::plant_scenario(config, temperature_c, real("mass_kg"), real("cg_fraction"))
 }
 
+/// The steps of the archive's experiment, checked before anything runs: its stop time at its
+/// step within the floor's one bound ([`models::signals::FloorGrid`]: at least 1 s, a step in
+/// (0, 0.05] s, at most `MAX_SAMPLES` steps, which bounds the recorded series), a whole number
+/// of steps (no silent rounding), and no later than the plant's synthesized floor lasts
+/// (`duration_s`; a record's length is the plant's to check).
+fn experiment_steps(
+    system: &SystemStructure,
+    plant: &Component,
+) -> std::result::Result<usize, String> {
+    let (step_s, stop) = (system.step_s, system.stop_time_s);
+    models::signals::FloorGrid::new(stop, step_s, 1.0)
+        .map_err(|e| format!("stop time {stop} s at {step_s} s steps: {e}"))?;
+    let steps = (stop / step_s).round();
+    if (steps * step_s - stop).abs() > 1e-9 * stop.max(1.0) {
+        return Err(format!("stop time {stop} s is not a whole number of {step_s} s steps"));
+    }
+    let record = matches!(plant_parameter(plant, "floor_record"), Some(ParameterValue::Text(r)) if !r.is_empty());
+    if let (false, Some(ParameterValue::Real(duration))) =
+        (record, plant_parameter(plant, "duration_s"))
+        && stop > duration * (1.0 + 1e-12)
+    {
+        return Err(format!(
+            "stop time {stop} s is past the plant's floor, which lasts duration_s = {duration} s"
+        ));
+    }
+    Ok(steps as usize)
+}
+
 /// Runs the default experiment of the archive at `path` (its stop time at its step) with our
 /// master; the metrics of table 5.1 come from the top-corner outputs, their bands centred on the
 /// modes of the configuration the component named `plant` runs.
@@ -567,18 +595,8 @@ pub fn run_archive(path: &Path) -> Result<SspOutcome> {
         ssp_error(path, "the system has no component named `plant` (the SuspensionPlant FMU)")
     })?;
     let freqs = crate::record::band_centres(&plant_suspension(plant)?.suspension)?;
-    let (step_s, stop) = (system.step_s, system.stop_time_s);
-    let steps = (stop / step_s).round();
-    // A whole number of steps (no silent rounding), and a bound on the recorded series' memory.
-    if !(step_s > 0.0 && (1.0..=1e8).contains(&steps))
-        || (steps * step_s - stop).abs() > 1e-9 * stop.max(1.0)
-    {
-        return Err(ssp_error(
-            path,
-            format!("stop time {stop} s is not a whole number (1 to 1e8) of {step_s} s steps"),
-        ));
-    }
-    let steps = steps as usize;
+    let steps = experiment_steps(system, plant).map_err(|e| ssp_error(path, e))?;
+    let step_s = system.step_s;
     let mut run = archive.instantiate()?;
     let record = record_corner(&mut run, steps)?;
     Ok(SspOutcome {

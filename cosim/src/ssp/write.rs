@@ -2,7 +2,7 @@
 //! component per damper, every connection, and one parameter set per component for the
 //! experiment — the archive [`super::run_archive`] and third-party SSP tools read.
 
-use super::{MAX_STEP_S, ParameterValue as Value};
+use super::ParameterValue as Value;
 use crate::control::Control;
 use crate::error::{CoSimError, Result};
 use crate::plant::Engine;
@@ -207,17 +207,25 @@ struct ArchiveFloor {
 /// The floor of `e`; a record is read here once, so that a bad one fails before any archive is
 /// written.
 fn archive_floor(e: &SspExperiment) -> Result<ArchiveFloor> {
-    match &e.floor {
-        SspFloor::Synthesized { duration_s, .. } => {
-            Ok(ArchiveFloor { record: None, duration_s: *duration_s })
+    let (floor, archived) = match &e.floor {
+        SspFloor::Synthesized { kind, seed, duration_s } => {
+            let floor =
+                models::signals::synthesize(&kind.spectrum(), *duration_s, e.dt, *seed as u64);
+            (floor, ArchiveFloor { record: None, duration_s: *duration_s })
         }
         SspFloor::Record(path) => {
             let record = crate::floor_csv::read(path, e.dt, None, 0.1)?;
             let bytes = std::fs::read(path)
                 .map_err(|source| CoSimError::Read { path: path.display().to_string(), source })?;
-            Ok(ArchiveFloor { record: Some(bytes), duration_s: record.run_length_s() })
+            let duration_s = record.run_length_s();
+            (record, ArchiveFloor { record: Some(bytes), duration_s })
         }
-    }
+    };
+    // The plant FMU refuses a floor its scale leaves non-finite: so does the archive.
+    floor
+        .checked_scaled(e.scale)
+        .map_err(|err| options(format!("the floor scale {:?}: {err}", e.scale)))?;
+    Ok(archived)
 }
 
 /// The plant's parameter set.
@@ -291,29 +299,18 @@ impl SspExperiment {
         if self.control == Control::CentralSkyhook {
             return Err(options("the SSP covers the decentralized laws (off, on, skyhook, smc): centralized Skyhook would need a controller FMU between the plant and the legs, which a Jacobi master (libcosim, FMPy) would delay by a second communication step (see the README)".into()));
         }
-        if !(self.dt > 0.0 && self.dt <= MAX_STEP_S) {
-            return Err(options(format!(
-                "the step must lie in (0, {MAX_STEP_S}] s, got {} s",
-                self.dt
-            )));
-        }
-        if let SspFloor::Synthesized { duration_s: d, seed, .. } = self.floor {
-            if !(d.is_finite() && d >= 1.0) {
-                return Err(options(format!("the duration must be at least 1 s, got {d} s")));
-            }
-            models::signals::grid_samples(d, self.dt).map_err(|e| options(e.to_string()))?;
+        let grid = |e: models::signals::FloorGridError| options(e.to_string());
+        models::signals::check_step(self.dt).map_err(grid)?;
+        models::signals::check_scale(self.scale).map_err(grid)?;
+        if let SspFloor::Synthesized { duration_s, seed, .. } = self.floor {
+            // The floor's one check, as the plant FMU applies it to these parameters.
+            models::signals::FloorGrid::new(duration_s, self.dt, self.scale).map_err(grid)?;
             if i32::try_from(seed).is_err() {
                 return Err(options(format!(
                     "the seed is an FMI Integer: at most {}, got {seed}",
                     i32::MAX
                 )));
             }
-        }
-        if !(self.scale > 0.0 && self.scale.is_finite()) {
-            return Err(options(format!(
-                "the floor scale must be a positive factor, got {}",
-                self.scale
-            )));
         }
         Ok(())
     }
