@@ -326,3 +326,35 @@ fn the_shipped_leg_library_is_stripped_and_small() {
     assert!(debug.is_empty(), "MRDamperLeg.so carries debug sections {debug:?}");
     assert!(so.len() < 2_000_000, "MRDamperLeg.so is {} bytes, not under 2 MB", so.len());
 }
+
+/// The highest GLIBC symbol version an ELF shared library needs, from its dynamic string table.
+fn newest_glibc(elf: &[u8]) -> (u32, u32) {
+    let names = elf_section_names(elf);
+    let u64_at = |o: usize| u64::from_le_bytes(elf[o..o + 8].try_into().unwrap()) as usize;
+    let (shoff, shentsize) = (u64_at(0x28), u16::from_le_bytes([elf[0x3A], elf[0x3B]]) as usize);
+    let k = names.iter().position(|n| n == ".dynstr").expect("a .dynstr section");
+    let header = shoff + k * shentsize;
+    let (offset, size) = (u64_at(header + 0x18), u64_at(header + 0x20));
+    elf[offset..offset + size]
+        .split(|b| *b == 0)
+        .filter_map(|s| std::str::from_utf8(s).ok()?.strip_prefix("GLIBC_"))
+        .filter_map(|v| {
+            let mut it = v.split('.').map(|x| x.parse::<u32>().ok());
+            Some((it.next()??, it.next().flatten().unwrap_or(0)))
+        })
+        .max()
+        .expect("the library needs some GLIBC version")
+}
+
+/// What we ship loads on older Linux: neither FMU library needs a GLIBC symbol version above the
+/// manylinux2014 baseline, glibc 2.17 (they link through zig, `scripts/bin/mrsim-link`); this
+/// machine's own glibc would give 2.34 and later.
+#[test]
+fn the_fmu_libraries_need_no_glibc_above_2_17() {
+    for file in ["libmrdamperleg.so", "libsuspensionplant.so"] {
+        let path = PathBuf::from(env!("CARGO_BIN_EXE_mrsim")).parent().unwrap().join(file);
+        let elf = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let newest = newest_glibc(&elf);
+        assert!(newest <= (2, 17), "{file} needs GLIBC_{}.{}", newest.0, newest.1);
+    }
+}
