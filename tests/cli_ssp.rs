@@ -333,3 +333,17 @@ fn run_ssp_refuses_a_graph_it_cannot_couple() {
         assert!(!out.status.success() && err.contains(needle), "{name}: {err}");
     }
 }
+
+/// The FMI 3.0 SuspensionPlant (`mrsim fmu --plant --fmi-version 3`): FMPy validates it and
+/// simulates it to the bit of the FMI 2.0 FMU; its state round trip on the scene is bit-exact.
+#[test]
+fn fmi3_plant_passes_fmpy() {
+    let (fmu3, fmu2) =
+        (scratch("ssp", "SuspensionPlant3.fmu"), scratch("ssp", "SuspensionPlant2.fmu"));
+    ok(&mrsim(&["fmu", "--plant", "--fmi-version", "3", "--out", fmu3.to_str().unwrap()]));
+    ok(&mrsim(&["fmu", "--plant", "--out", fmu2.to_str().unwrap()]));
+    let script = root().join("tests/python/plant3_fmpy.py");
+    let text =
+        run_tool(Command::new(python()).arg(script).arg(&fmu3).arg(&fmu2), "FMI 3.0 plant suite");
+    assert!(text.contains("FMI 3.0 plant suite: all"), "{text}");
+}

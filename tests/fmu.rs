@@ -327,6 +327,39 @@ fn the_shipped_leg_library_is_stripped_and_small() {
     assert!(so.len() < 2_000_000, "MRDamperLeg.so is {} bytes, not under 2 MB", so.len());
 }
 
+/// The leg FMU packaged for FMI 3.0 (`mrsim fmu --fmi-version 3`), once per test run.
+fn fmu3_path() -> &'static Path {
+    static FMU: OnceLock<PathBuf> = OnceLock::new();
+    FMU.get_or_init(|| {
+        let out = scratch().join("MRDamperLeg3.fmu");
+        let status = Command::new(env!("CARGO_BIN_EXE_mrsim"))
+            .args(["fmu", "--fmi-version", "3", "--out"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(status.status.success(), "{}", String::from_utf8_lossy(&status.stderr));
+        out
+    })
+}
+
+/// The FMI 3.0 leg: FMPy validates it and simulates it to the bit of the FMI 2.0 FMU in every
+/// law (one library serves both), and every misuse of the FMI 3.0 entry points — wrong state,
+/// null arguments, NaN inputs, non-positive steps, a foreign state, a wrong instantiation token —
+/// is fmi3Error with a logged message; threads, state round trips and instantiate/free cycles
+/// as in FMI 2.0.
+#[test]
+fn fmi3_leg_passes_fmpy_and_the_misuse_suite() {
+    let text = run_python(
+        &[
+            root().join("tests/python/fmu3_misuse.py").as_os_str(),
+            fmu3_path().as_os_str(),
+            fmu_path().as_os_str(),
+        ],
+        "FMI 3.0 leg suite",
+    );
+    assert!(text.contains("FMI 3.0 leg suite: all"), "{text}");
+}
+
 /// The highest GLIBC symbol version an ELF shared library needs, from its dynamic string table.
 fn newest_glibc(elf: &[u8]) -> (u32, u32) {
     let names = elf_section_names(elf);

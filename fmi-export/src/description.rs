@@ -1,6 +1,8 @@
 //! An FMU's interface as one table — variables, units, log categories — from which
 //! `modelDescription.xml`, the GUID and the documentation's variable table are all derived.
 
+mod fmi3;
+
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
 use std::io;

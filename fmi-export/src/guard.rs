@@ -13,10 +13,10 @@ use crate::error::FmiError;
 use crate::lifecycle::Call;
 use crate::slave::Slave;
 
-/// Checks `call`, named `name` in the error, in the instance's phase.
+/// Checks `call` in the instance's phase under its FMI version's table.
 #[inline]
-fn require<M: Slave>(m: &M, call: Call, name: &'static str) -> Result<(), FmiError> {
-    call.require(m.phase(), || name.into())
+fn require<M: Slave>(m: &M, call: Call) -> Result<(), FmiError> {
+    call.require(m.phase(), m.version(), || "this call".into())
 }
 
 /// Checks that the variable `vr`, if it is one of the type `kind` accepts, may be set now.
@@ -25,10 +25,11 @@ fn require_set<M: Slave>(m: &M, vr: u32, kind: fn(&Kind) -> bool) -> Result<(), 
     match M::interface().by_vr(vr).filter(|v| kind(&v.kind)) {
         // The message is formatted only on failure: inputs are set on every step.
         Some(v) if v.causality == Causality::Parameter => {
-            Call::SetParameter.require(m.phase(), || format!("setting parameter `{}`", v.name))
+            Call::SetParameter
+                .require(m.phase(), m.version(), || format!("setting parameter `{}`", v.name))
         }
         Some(v) if v.causality == Causality::Input => {
-            Call::SetInput.require(m.phase(), || format!("setting input `{}`", v.name))
+            Call::SetInput.require(m.phase(), m.version(), || format!("setting input `{}`", v.name))
         }
         _ => Ok(()),
     }
@@ -46,7 +47,7 @@ fn is_string(k: &Kind) -> bool {
     matches!(k, Kind::String { .. })
 }
 
-/// Checks a communication step (FMI 2.0, fmi2DoStep): finite, positive in size, and starting
+/// Checks a communication step (fmi2DoStep, fmi3DoStep): finite, positive in size, and starting
 /// where the last one ended at `now`. The instance's time is the importer's last `t` plus its
 /// `h`, so an importer whose clock is `k · h` or a sum in its own arithmetic differs from it
 /// by a few roundings of `t`, never more: the allowance is 8 ulps of the time plus 1e-6 of the
@@ -56,14 +57,14 @@ fn is_string(k: &Kind) -> bool {
 pub fn check_step(now: f64, t: f64, h: f64) -> Result<(), FmiError> {
     if !(t.is_finite() && h.is_finite() && h > 0.0) {
         return Err(FmiError::error(format!(
-            "fmi2DoStep: currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite and the step positive"
+            "currentCommunicationPoint = {t} and communicationStepSize = {h} must be finite and the step positive"
         )));
     }
     let ulp = |x: f64| (f64::from_bits(x.abs().to_bits() + 1) - x.abs()).max(f64::MIN_POSITIVE);
     let allowed = 8.0 * ulp(now.abs().max(t.abs())) + 1e-6 * h;
     if (t - now).abs() > allowed {
         return Err(FmiError::error(format!(
-            "fmi2DoStep: currentCommunicationPoint = {t} s is not the instance's time {now} s (a step must start where the last one ended)"
+            "currentCommunicationPoint = {t} s is not the instance's time {now} s (a step must start where the last one ended)"
         )));
     }
     Ok(())
@@ -71,41 +72,41 @@ pub fn check_step(now: f64, t: f64, h: f64) -> Result<(), FmiError> {
 
 /// fmi2SetupExperiment.
 pub fn setup_experiment<M: Slave>(m: &mut M, start_time: f64) -> Result<(), FmiError> {
-    require(m, Call::SetupExperiment, "fmi2SetupExperiment")?;
+    require(m, Call::SetupExperiment)?;
     if !start_time.is_finite() {
-        return Err(FmiError::error("fmi2SetupExperiment: startTime is not finite"));
+        return Err(FmiError::error("startTime is not finite"));
     }
     m.setup_experiment(start_time)
 }
 
 /// fmi2EnterInitializationMode.
 pub fn enter_initialization<M: Slave>(m: &mut M) -> Result<(), FmiError> {
-    require(m, Call::EnterInitializationMode, "fmi2EnterInitializationMode")?;
+    require(m, Call::EnterInitializationMode)?;
     m.enter_initialization()
 }
 
 /// fmi2ExitInitializationMode.
 pub fn exit_initialization<M: Slave>(m: &mut M) -> Result<(), FmiError> {
-    require(m, Call::ExitInitializationMode, "fmi2ExitInitializationMode")?;
+    require(m, Call::ExitInitializationMode)?;
     m.exit_initialization()
 }
 
 /// fmi2Terminate.
 pub fn terminate<M: Slave>(m: &mut M) -> Result<(), FmiError> {
-    require(m, Call::Terminate, "fmi2Terminate")?;
+    require(m, Call::Terminate)?;
     m.terminate()
 }
 
 /// fmi2DoStep: in its phase, and a step that [`check_step`] accepts.
 pub fn do_step<M: Slave>(m: &mut M, t: f64, h: f64) -> Result<(), FmiError> {
-    require(m, Call::DoStep, "fmi2DoStep")?;
+    require(m, Call::DoStep)?;
     check_step(m.time(), t, h)?;
     m.do_step(t, h)
 }
 
 /// fmi2GetReal.
 pub fn get_reals<M: Slave>(m: &mut M, vrs: &[u32], values: &mut [f64]) -> Result<(), FmiError> {
-    require(m, Call::Get, "fmi2GetReal")?;
+    require(m, Call::Get)?;
     m.get_reals(vrs, values)
 }
 
@@ -117,7 +118,7 @@ pub fn set_real<M: Slave>(m: &mut M, vr: u32, value: f64) -> Result<(), FmiError
 
 /// fmi2GetInteger of one variable.
 pub fn get_integer<M: Slave>(m: &mut M, vr: u32) -> Result<i32, FmiError> {
-    require(m, Call::Get, "fmi2GetInteger")?;
+    require(m, Call::Get)?;
     m.get_integer(vr)
 }
 
@@ -129,7 +130,7 @@ pub fn set_integer<M: Slave>(m: &mut M, vr: u32, value: i32) -> Result<(), FmiEr
 
 /// fmi2GetString of one variable.
 pub fn get_string<M: Slave>(m: &M, vr: u32) -> Result<&str, FmiError> {
-    require(m, Call::Get, "fmi2GetString")?;
+    require(m, Call::Get)?;
     m.get_string(vr)
 }
 
@@ -141,13 +142,13 @@ pub fn set_string<M: Slave>(m: &mut M, vr: u32, value: &str) -> Result<(), FmiEr
 
 /// fmi2GetFMUstate.
 pub fn snapshot<M: Slave>(m: &M) -> Result<M::Snapshot, FmiError> {
-    require(m, Call::GetFmuState, "fmi2GetFMUstate")?;
+    require(m, Call::GetFmuState)?;
     m.snapshot()
 }
 
 /// fmi2SetFMUstate.
 pub fn restore<M: Slave>(m: &mut M, s: &M::Snapshot) -> Result<(), FmiError> {
-    require(m, Call::SetFmuState, "fmi2SetFMUstate")?;
+    require(m, Call::SetFmuState)?;
     m.restore(s)
 }
 

@@ -1,20 +1,25 @@
-//! What every FMI 2.0 Co-Simulation FMU of mrsim shares, so that each FMU writes only its model:
+//! What every FMI 2.0 and FMI 3.0 Co-Simulation FMU of mrsim shares, so that each FMU writes only
+//! its model:
 //!
 //! - [`description`]: the interface as one variable table, from which `modelDescription.xml`,
 //!   the GUID and the documentation's table are derived.
-//! - [`lifecycle`]: the allowed-state table of the FMI 2.0 state machine.
+//! - [`lifecycle`]: the allowed-state tables of the FMI 2.0 and FMI 3.0 state machines.
 //! - [`slave`]: the [`Slave`] trait an instance implements in safe Rust.
 //! - [`guard`]: every call checked against the allowed-state table before the [`Slave`] sees it.
 //! - [`ffi`]: the C API over any [`Slave`] (the crate's unsafe code), exported under the FMI
-//!   names by [`export_fmi2!`] in the FMU's own cdylib.
+//!   names by [`export_fmi2!`] in the FMU's own cdylib; [`ffi3`] the FMI 3.0 C API beside it,
+//!   exported by [`export_fmi3!`] from the same library.
 //! - [`error`]: [`FmiError`] and the resource-location URI.
 //! - `package` (feature `package`): the FMU archive written from its contents.
 #![deny(unsafe_code)]
 
 pub mod description;
 pub mod error;
+mod export3;
 #[allow(unsafe_code)]
 pub mod ffi;
+#[allow(unsafe_code)]
+pub mod ffi3;
 pub mod guard;
 pub mod lifecycle;
 #[cfg(feature = "package")]
@@ -23,7 +28,7 @@ pub mod slave;
 
 pub use description::{Causality, Interface, Kind, Variable};
 pub use error::{FmiError, Severity, resource_path};
-pub use lifecycle::{Call, Phase};
+pub use lifecycle::{Call, Phase, Version};
 pub use slave::Slave;
 
 /// Exports the FMI 2.0 Co-Simulation C API of the [`Slave`] type `$model` (a full path, such

@@ -1,7 +1,9 @@
 //! Packaging an FMU: the archive of `modelDescription.xml`, the shared library under
-//! `binaries/linux64/`, the documentation and the resources, written as a zip (FMI 2.0, 2.2.1).
+//! `binaries/linux64/` (FMI 2.0, 2.2.1) or `binaries/x86_64-linux/` (FMI 3.0, 2.5.1), the
+//! documentation and the resources, written as a zip.
 //! Each FMU crate says what its archive holds ([`FmuContents`]); this module writes it.
 
+use crate::lifecycle::Version;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
@@ -63,11 +65,21 @@ pub struct FmuContents {
     pub documentation: String,
     /// Files under `resources/`: name and content.
     pub resources: Vec<(String, Vec<u8>)>,
-    /// The GUID.
+    /// The GUID (FMI 3.0: the instantiation token).
     pub guid: String,
+    /// The FMI version of the model description, which places the binary.
+    pub version: Version,
 }
 
 impl FmuContents {
+    /// The binaries folder of this platform in the version's naming.
+    pub fn platform(&self) -> &'static str {
+        match self.version {
+            Version::Fmi2 => "linux64",
+            Version::Fmi3 => "x86_64-linux",
+        }
+    }
+
     /// Writes the FMU archive `out` from these contents and the shared library `binary`;
     /// returns the GUID.
     pub fn write(
@@ -79,7 +91,7 @@ impl FmuContents {
         let so = std::fs::read(binary).map_err(io("cannot read the FMU library", binary))?;
         let mut files = vec![
             ("modelDescription.xml".to_string(), self.model_description.as_bytes()),
-            (format!("binaries/linux64/{}.so", self.identifier), so.as_slice()),
+            (format!("binaries/{}/{}.so", self.platform(), self.identifier), so.as_slice()),
             ("documentation/index.html".to_string(), self.documentation.as_bytes()),
         ];
         files.extend(self.resources.iter().map(|(n, b)| (format!("resources/{n}"), b.as_slice())));

@@ -2,7 +2,7 @@
 
 use crate::description::Interface;
 use crate::error::FmiError;
-use crate::lifecycle::Phase;
+use crate::lifecycle::{Phase, Version};
 use std::path::PathBuf;
 
 /// One FMU instance as safe Rust: its physics, its phase and its variables. The C API calls it
@@ -17,10 +17,14 @@ pub trait Slave: Sized {
     /// The FMU's interface: variables, units, log categories; its GUID is checked at
     /// instantiation.
     fn interface() -> &'static Interface;
-    /// fmi2Instantiate; `resources` is the decoded resources folder, if the importer gave one.
-    fn instantiate(name: String, resources: Option<PathBuf>) -> Self;
-    /// The phase of the FMI 2.0 state machine the instance is in.
+    /// fmi2Instantiate or fmi3InstantiateCoSimulation (`version`); `resources` is the resources
+    /// folder, if the importer gave one.
+    fn instantiate(name: String, resources: Option<PathBuf>, version: Version) -> Self;
+    /// The phase of the state machine the instance is in.
     fn phase(&self) -> Phase;
+    /// The FMI version the instance was created through: its calls are checked against that
+    /// version's allowed-state table.
+    fn version(&self) -> Version;
     /// Moves the instance to its error phase: a call returned fmi2Error (FMI 2.0, 2.1.3).
     fn fail(&mut self);
     /// fmi2SetupExperiment, with a finite start time.

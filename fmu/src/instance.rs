@@ -4,7 +4,7 @@
 //! misuse (unknown variables, bad values), each an [`FmiError`] naming the problem.
 
 use crate::variables::{self, Causality, ControlModeValue, Kind, SMC_BOUNDS, Variable, vr};
-use fmi_export::{Interface, Slave};
+use fmi_export::{Interface, Slave, Version};
 use models::control::{ControlMode, Skyhook, SlidingMode, SlidingModeBounds};
 use models::damper::DamperDataSet;
 use models::leg::{DamperLeg, LegConfig, LegInputs, LegOutputs, LegState};
@@ -144,6 +144,8 @@ pub struct Instance {
     /// The data set last read, by its `dataset` parameter: read once per instance, not on
     /// every fmi2SetFMUstate.
     dataset: Option<(String, DamperDataSet)>,
+    /// The FMI version the instance was created through.
+    version: Version,
 }
 
 /// The input field of value reference `vr`.
@@ -199,8 +201,14 @@ fn read_dataset(spec: &str, resources: Option<&PathBuf>) -> Result<DamperDataSet
 }
 
 impl Instance {
-    /// A new instance; `resources` is the decoded resources folder, if the importer gave one.
+    /// A new FMI 2.0 instance; `resources` is the decoded resources folder, if the importer
+    /// gave one.
     pub fn new(name: String, resources: Option<PathBuf>) -> Self {
+        Self::of_version(name, resources, Version::Fmi2)
+    }
+
+    /// A new instance created through FMI `version`.
+    pub fn of_version(name: String, resources: Option<PathBuf>, version: Version) -> Self {
         Self {
             name,
             resources,
@@ -209,6 +217,7 @@ impl Instance {
             time: 0.0,
             state: State::Instantiated,
             dataset: None,
+            version,
         }
     }
 
@@ -275,12 +284,16 @@ impl Slave for Instance {
         variables::interface()
     }
 
-    fn instantiate(name: String, resources: Option<PathBuf>) -> Self {
-        Self::new(name, resources)
+    fn instantiate(name: String, resources: Option<PathBuf>, version: Version) -> Self {
+        Self::of_version(name, resources, version)
     }
 
     fn phase(&self) -> Phase {
         self.state.phase()
+    }
+
+    fn version(&self) -> Version {
+        self.version
     }
 
     /// Moves the instance to its error phase: a call returned fmi2Error (FMI 2.0, 2.1.3).
@@ -324,7 +337,8 @@ impl Slave for Instance {
     /// fmi2Reset: back to the freshly instantiated state (the data set stays cached).
     fn reset(&mut self) {
         let dataset = self.dataset.take();
-        *self = Self::new(std::mem::take(&mut self.name), self.resources.take());
+        *self =
+            Self::of_version(std::mem::take(&mut self.name), self.resources.take(), self.version);
         self.dataset = dataset;
     }
 

@@ -7,7 +7,7 @@ use crate::parameters::Parameters;
 use crate::saved::SavedSimulation;
 use crate::simulation::Simulation;
 use crate::variables::{self, MAX_LEGS, vr};
-use fmi_export::{Causality, FmiError, Interface, Kind, Phase, Slave, Variable};
+use fmi_export::{Causality, FmiError, Interface, Kind, Phase, Slave, Variable, Version};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -55,6 +55,8 @@ pub struct Instance {
     /// The plant: from the end of initialization on, and during initialization as a cache for
     /// outputs read there (dropped whenever a parameter changes).
     sim: Option<Simulation>,
+    /// The FMI version the instance was created through.
+    version: Version,
 }
 
 /// The variable of value reference `vr` with the type `want` accepts (the C API prefixes the
@@ -72,9 +74,16 @@ fn leg_of_input(vr: u32) -> usize {
 }
 
 impl Instance {
-    /// A new instance; `resources` is the decoded resources folder, if the importer gave one.
+    /// A new FMI 2.0 instance; `resources` is the decoded resources folder, if the importer
+    /// gave one.
     pub fn new(name: String, resources: Option<PathBuf>) -> Self {
+        Self::of_version(name, resources, Version::Fmi2)
+    }
+
+    /// A new instance created through FMI `version`.
+    pub fn of_version(name: String, resources: Option<PathBuf>, version: Version) -> Self {
         Self {
+            version,
             name,
             resources,
             parameters: Parameters::start(),
@@ -118,12 +127,16 @@ impl Slave for Instance {
         variables::interface()
     }
 
-    fn instantiate(name: String, resources: Option<PathBuf>) -> Self {
-        Self::new(name, resources)
+    fn instantiate(name: String, resources: Option<PathBuf>, version: Version) -> Self {
+        Self::of_version(name, resources, version)
     }
 
     fn phase(&self) -> Phase {
         self.phase
+    }
+
+    fn version(&self) -> Version {
+        self.version
     }
 
     fn fail(&mut self) {
@@ -154,7 +167,8 @@ impl Slave for Instance {
     }
 
     fn reset(&mut self) {
-        *self = Self::new(std::mem::take(&mut self.name), self.resources.take());
+        *self =
+            Self::of_version(std::mem::take(&mut self.name), self.resources.take(), self.version);
     }
 
     fn time(&self) -> f64 {

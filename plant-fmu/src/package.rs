@@ -2,6 +2,7 @@
 //! given, a floor record as resources, written by [`fmi_export::package`].
 
 use crate::variables;
+use fmi_export::Version;
 use fmi_export::package::{FmuContents, PackageError, library_next_to_exe};
 use std::path::PathBuf;
 
@@ -12,8 +13,9 @@ pub const CRATE: &str = "mrsim-plant-fmu-cdylib";
 /// The name a floor record takes in the resources (the `floor_record` parameter names it).
 pub const RECORD_RESOURCE: &str = "floor_record.csv";
 
-/// The archive's contents besides the binary; `record` is a floor record's CSV bytes.
-pub fn contents(record: Option<&[u8]>) -> FmuContents {
+/// The archive's contents besides the binary, for FMI `version`; `record` is a floor record's
+/// CSV bytes.
+pub fn contents(record: Option<&[u8]>, version: Version) -> FmuContents {
     let mut resources: Vec<(String, Vec<u8>)> = plant::configurations::BUILTIN
         .iter()
         .map(|(name, text)| (format!("{name}.urdf"), text.as_bytes().to_vec()))
@@ -21,7 +23,11 @@ pub fn contents(record: Option<&[u8]>) -> FmuContents {
     resources.extend(record.map(|r| (RECORD_RESOURCE.to_string(), r.to_vec())));
     FmuContents {
         identifier: variables::MODEL_IDENTIFIER,
-        model_description: variables::model_description(),
+        model_description: match version {
+            Version::Fmi2 => variables::model_description(),
+            Version::Fmi3 => variables::interface().model_description_fmi3(),
+        },
+        version,
         documentation: variables::documentation_html(),
         resources,
         guid: variables::guid(),

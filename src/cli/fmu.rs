@@ -1,8 +1,10 @@
-//! `mrsim fmu`: packages the MR damper + leg controller FMU (FMI 2.0 Co-Simulation).
+//! `mrsim fmu`: packages the MR damper + leg controller FMU, or the SuspensionPlant FMU (FMI 2.0
+//! or FMI 3.0 Co-Simulation, one library for both).
 
 use anyhow::Result;
 use clap::Args;
 use cosim::legs::package::{CHECK_STEPS, cross_check, is_ours};
+use fmi_export::Version;
 use fmi_export::package::CompressionMethod;
 use fmu::variables::MODEL_IDENTIFIER;
 use std::path::PathBuf;
@@ -37,6 +39,24 @@ pub struct FmuArgs {
     /// output, with the right causality) and, for ours, the bit-for-bit cross-check.
     #[arg(long, value_name = "PATH.fmu", conflicts_with_all = ["binary", "verify"])]
     pub check: Option<PathBuf>,
+    /// The FMI version of the archive: 2 (FMI 2.0) or 3 (FMI 3.0, with an instantiation token,
+    /// Float64/Int32/String variables and the independent variable `time`).
+    #[arg(long, value_name = "VERSION", default_value = "2", value_parser = ["2", "3"])]
+    pub fmi_version: String,
+}
+
+impl FmuArgs {
+    fn version(&self) -> Version {
+        if self.fmi_version == "3" { Version::Fmi3 } else { Version::Fmi2 }
+    }
+}
+
+/// The standard's name of `version`.
+fn standard(version: Version) -> &'static str {
+    match version {
+        Version::Fmi2 => "FMI 2.0",
+        Version::Fmi3 => "FMI 3.0",
+    }
 }
 
 /// Runs `mrsim fmu`.
@@ -60,11 +80,12 @@ pub fn run(a: &FmuArgs) -> Result<()> {
             Some(b) => b.clone(),
             None => plant_fmu::package::built_library()?,
         };
-        let contents = plant_fmu::package::contents(None);
+        let contents = plant_fmu::package::contents(None, a.version());
         let guid = contents.write(&out, &binary, CompressionMethod::Deflated)?;
         say!(
-            "wrote {} (FMI 2.0 Co-Simulation, model identifier {}, GUID {guid})",
+            "wrote {} ({} Co-Simulation, model identifier {}, GUID {guid})",
             out.display(),
+            standard(a.version()),
             contents.identifier
         );
         return Ok(());
@@ -74,12 +95,17 @@ pub fn run(a: &FmuArgs) -> Result<()> {
         Some(b) => b.clone(),
         None => fmu::package::built_library()?,
     };
-    let guid = fmu::package::write(&out, &binary, CompressionMethod::Deflated)?;
+    let guid = fmu::package::write(&out, &binary, CompressionMethod::Deflated, a.version())?;
     say!(
-        "wrote {} (FMI 2.0 Co-Simulation, model identifier {MODEL_IDENTIFIER}, GUID {guid})",
-        out.display()
+        "wrote {} ({} Co-Simulation, model identifier {MODEL_IDENTIFIER}, GUID {guid})",
+        out.display(),
+        standard(a.version())
     );
     if a.verify {
+        anyhow::ensure!(
+            a.version() == Version::Fmi2,
+            "--verify loads the archive through the fmi crate's FMI 2.0 importer: package with --fmi-version 2"
+        );
         let n = cross_check(&out)?;
         say!(
             "verified through the fmi crate: {n} output values over 5 modes × {CHECK_STEPS} steps equal the library bit for bit"

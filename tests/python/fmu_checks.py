@@ -22,23 +22,32 @@ class Checks:
         print(f"{self.suite}: all {self.count} checks passed")
 
 
+def state_calls(s):
+    """The FMU-state methods of an fmpy FMU2Slave or FMU3Slave: get, set, free, serialize,
+    deserialize."""
+    if hasattr(s, "getFMUstate"):
+        return s.getFMUstate, s.setFMUstate, s.freeFMUstate, s.serializeFMUstate, s.deSerializeFMUstate
+    return s.getFMUState, s.setFMUState, s.freeFMUState, s.serializeFMUState, s.deserializeFMUState
+
+
 def state_round_trip(checks, s, drive, what="outputs"):
     """Save the state of `s` after 100 steps of `drive`, run 100 more, restore, run them again:
-    bit-identical; a serialized and deserialized state too."""
+    bit-identical; a serialized and deserialized state too (FMI 2.0 or FMI 3.0)."""
+    get, put, free, serialize, deserialize = state_calls(s)
     for k in range(100):
         drive(s, k)
-    state = s.getFMUstate()
+    state = get()
     first = [drive(s, k) for k in range(100, 200)]
-    s.setFMUstate(state)
+    put(state)
     second = [drive(s, k) for k in range(100, 200)]
     checks.check(f"restoring the FMU state reproduces the {what} bit for bit", first == second)
-    blob = s.serializeFMUstate(state)
-    s.freeFMUstate(state)
-    restored = s.deSerializeFMUstate(blob)
-    s.setFMUstate(restored)
+    blob = serialize(state)
+    free(state)
+    restored = deserialize(blob)
+    put(restored)
     third = [drive(s, k) for k in range(100, 200)]
     checks.check("a deserialized FMU state reproduces the outputs bit for bit", first == third)
-    s.freeFMUstate(restored)
+    free(restored)
     s.freeInstance()
 
 

@@ -26,7 +26,8 @@ impl TemporaryFmu {
         let scratch = Scratch::new().map_err(package_error)?;
         let path = scratch.dir().join("MRDamperLeg.fmu");
         let binary = ::fmu::package::built_library().map_err(package_error)?;
-        ::fmu::package::write(&path, &binary, CompressionMethod::Stored).map_err(package_error)?;
+        ::fmu::package::write(&path, &binary, CompressionMethod::Stored, fmi_export::Version::Fmi2)
+            .map_err(package_error)?;
         Ok(Self { scratch, path })
     }
 

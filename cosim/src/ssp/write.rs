@@ -379,7 +379,11 @@ fn packaged_fmus(
             .map_err(|source| CoSimError::Read { path: path.display().to_string(), source })
     };
     Ok([
-        pack("SuspensionPlant.fmu", plant_fmu::package::contents(record), &binaries.plant)?,
-        pack("MRDamperLeg.fmu", fmu::package::contents(), &binaries.leg)?,
+        pack(
+            "SuspensionPlant.fmu",
+            plant_fmu::package::contents(record, fmi_export::Version::Fmi2),
+            &binaries.plant,
+        )?,
+        pack("MRDamperLeg.fmu", fmu::package::contents(fmi_export::Version::Fmi2), &binaries.leg)?,
     ])
 }

@@ -32,23 +32,19 @@ pub unsafe fn fmi2Instantiate<M: Slave>(
         // SAFETY: `functions` is non-null and, by the FMI 2.0 contract, points to a
         // fmi2CallbackFunctions that outlives the instance.
         let f = unsafe { &*functions };
-        let (logger, env) = (f.logger, f.componentEnvironment);
-        if logger.is_none() {
+        if f.logger.is_none() {
             return std::ptr::null_mut();
         }
         // SAFETY: a pointer the importer passes as an FMI 2.0 string argument; `c_str` rejects
         // null.
         let name = unsafe { c_str(instance_name, "instanceName") }.unwrap_or("?").to_string();
-        let cname = CString::new(name.clone()).unwrap_or_default();
+        let logger = Logger::Fmi2 {
+            callback: f.logger,
+            env: f.componentEnvironment,
+            name: CString::new(name.clone()).unwrap_or_default(),
+        };
         let fail = |msg: String| {
-            log_raw(
-                logger,
-                env,
-                &cname,
-                ERROR,
-                "logStatusError",
-                &format!("fmi2Instantiate: {msg}"),
-            );
+            logger.log(ERROR, "logStatusError", &format!("fmi2Instantiate: {msg}"));
             std::ptr::null_mut()
         };
         if instance_name.is_null() {
@@ -79,16 +75,8 @@ pub unsafe fn fmi2Instantiate<M: Slave>(
             },
             _ => None,
         };
-        let comp = Box::new(Component::<M> {
-            inst: M::instantiate(name, resources),
-            logger,
-            env,
-            logging_on: logging_on != 0,
-            categories: Vec::new(),
-            strings: Vec::new(),
-            name: cname,
-            states: Vec::new(),
-        });
+        let inst = M::instantiate(name, resources, Version::Fmi2);
+        let comp = Box::new(Component::<M>::new(inst, logger, logging_on != 0));
         Box::into_raw(comp) as fmi2Component
     }));
     result.unwrap_or(std::ptr::null_mut())

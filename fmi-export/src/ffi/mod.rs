@@ -22,27 +22,82 @@ pub use values::*;
 
 use crate::error::{FmiError, Severity, resource_path};
 use crate::guard;
+use crate::lifecycle::Version;
 use crate::slave::Slave;
 pub use fmi_sys::fmi2 as sys;
 use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use sys::*;
 
-const OK: fmi2Status = fmi2Status_fmi2OK;
+// The status codes, the same numbers in FMI 2.0 and FMI 3.0 (fmi2Status, fmi3Status).
+pub(crate) const OK: fmi2Status = fmi2Status_fmi2OK;
 const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
-const ERROR: fmi2Status = fmi2Status_fmi2Error;
+pub(crate) const ERROR: fmi2Status = fmi2Status_fmi2Error;
+
+/// How an instance reports to its importer: the FMI 2.0 logger (variadic, with the instance
+/// name) or the FMI 3.0 one (a finished message; it may be absent).
+pub(crate) enum Logger {
+    /// fmi2CallbackLogger and its environment.
+    Fmi2 {
+        /// The importer's logger.
+        callback: fmi2CallbackLogger,
+        /// The importer's component environment.
+        env: fmi2ComponentEnvironment,
+        /// The instance name.
+        name: CString,
+    },
+    /// fmi3LogMessageCallback and its environment.
+    Fmi3 {
+        /// The importer's logger.
+        callback: fmi_sys::fmi3::fmi3LogMessageCallback,
+        /// The importer's instance environment.
+        env: fmi_sys::fmi3::fmi3InstanceEnvironment,
+    },
+}
+
+impl Logger {
+    /// Reports `message` with `status` (the same code in both versions) under `category`.
+    pub(crate) fn log(&self, status: fmi2Status, category: &str, message: &str) {
+        let (Ok(cat), Ok(msg)) = (CString::new(category), CString::new(message.replace('\0', " ")))
+        else {
+            return;
+        };
+        match self {
+            Logger::Fmi2 { callback: Some(log), env, name } => {
+                // The message goes through "%s" so that a '%' in it is never read as a format
+                // directive.
+                // SAFETY: `log` is the importer's logger; each string passed is NUL-terminated
+                // and lives until the call returns.
+                unsafe {
+                    log(*env, name.as_ptr(), status, cat.as_ptr(), c"%s".as_ptr(), msg.as_ptr())
+                };
+            }
+            Logger::Fmi3 { callback: Some(log), env } => {
+                // SAFETY: `log` is the importer's logger; the strings are NUL-terminated and
+                // live until the call returns.
+                unsafe { log(*env, status, cat.as_ptr(), msg.as_ptr()) };
+            }
+            _ => {}
+        }
+    }
+
+    fn version(&self) -> Version {
+        match self {
+            Logger::Fmi2 { .. } => Version::Fmi2,
+            Logger::Fmi3 { .. } => Version::Fmi3,
+        }
+    }
+}
 
 /// An instance with what the importer handed us.
-struct Component<M: Slave> {
-    inst: M,
-    logger: fmi2CallbackLogger,
-    env: fmi2ComponentEnvironment,
+pub(crate) struct Component<M: Slave> {
+    pub(crate) inst: M,
+    logger: Logger,
     logging_on: bool,
     categories: Vec<String>,
     strings: Vec<CString>,
-    name: CString,
     /// The FMU states this instance issued and has not freed: only these are accepted back
-    /// (FMI 2.0; a foreign pointer would otherwise be read as a snapshot).
+    /// (a foreign pointer would otherwise be read as a snapshot).
     states: Vec<*mut M::Snapshot>,
 }
 
@@ -56,27 +111,40 @@ impl<M: Slave> Drop for Component<M> {
     }
 }
 
-fn log_raw(
-    logger: fmi2CallbackLogger,
-    env: fmi2ComponentEnvironment,
-    name: &CStr,
-    status: fmi2Status,
-    category: &str,
-    message: &str,
-) {
-    let Some(log) = logger else { return };
-    let (Ok(cat), Ok(msg)) = (CString::new(category), CString::new(message.replace('\0', " ")))
-    else {
-        return;
-    };
-    let fmt = c"%s";
-    // The message goes through "%s" so that a '%' in it is never read as a format directive.
-    // SAFETY: `log` is the importer's logger; each string passed is NUL-terminated and lives
-    // until the call returns.
-    unsafe { log(env, name.as_ptr(), status, cat.as_ptr(), fmt.as_ptr(), msg.as_ptr()) };
-}
-
 impl<M: Slave> Component<M> {
+    /// A new instance reporting through `logger`.
+    pub(crate) fn new(inst: M, logger: Logger, logging_on: bool) -> Self {
+        Self {
+            inst,
+            logger,
+            logging_on,
+            categories: Vec::new(),
+            strings: Vec::new(),
+            states: Vec::new(),
+        }
+    }
+
+    /// `call`, an FMI 2.0 entry point's name, as the instance's version names it (the FMI 3.0
+    /// entry points that share an FMI 2.0 one's body are logged under their own names).
+    fn call_name<'a>(&self, call: &'a str) -> std::borrow::Cow<'a, str> {
+        if self.logger.version() == Version::Fmi2 || call.starts_with("fmi3") {
+            return call.into();
+        }
+        let renamed = match call {
+            "fmi2GetReal" => "fmi3GetFloat64",
+            "fmi2SetReal" => "fmi3SetFloat64",
+            "fmi2GetInteger" => "fmi3GetInt32",
+            "fmi2SetInteger" => "fmi3SetInt32",
+            other => {
+                return other
+                    .replacen("fmi2", "fmi3", 1)
+                    .replace("FMUstate", "FMUState")
+                    .replace("DeSerialize", "Deserialize")
+                    .into();
+            }
+        };
+        renamed.into()
+    }
     /// `state` as one of this instance's snapshots, or an error if it did not issue it.
     fn issued(&self, state: fmi2FMUstate) -> Result<*mut M::Snapshot, FmiError> {
         let ptr = state as *mut M::Snapshot;
@@ -115,7 +183,7 @@ impl<M: Slave> Component<M> {
 
     fn log(&self, status: fmi2Status, category: &str, message: &str) {
         if self.enabled(category) {
-            log_raw(self.logger, self.env, &self.name, status, category, message);
+            self.logger.log(status, category, message);
         }
     }
 }
@@ -133,7 +201,7 @@ fn status_of(e: &FmiError) -> fmi2Status {
 /// `c` is null (rejected here) or a component this library returned from fmi2Instantiate and
 /// the importer has not freed, used from one thread at a time (FMI 2.0): what every entry point
 /// passes on. Each entry point's own SAFETY comment says what it does with its other pointers.
-unsafe fn with<M: Slave>(
+pub(crate) unsafe fn with<M: Slave>(
     c: fmi2Component,
     call: &str,
     f: impl FnOnce(&mut Component<M>) -> Result<fmi2Status, FmiError>,
@@ -144,6 +212,7 @@ unsafe fn with<M: Slave>(
     // SAFETY: `c` is non-null and, by the FMI 2.0 contract, a live component from fmi2Instantiate
     // that the importer uses from one thread at a time.
     let comp = unsafe { &mut *(c as *mut Component<M>) };
+    let call = &*comp.call_name(call).into_owned();
     match catch_unwind(AssertUnwindSafe(|| f(comp))) {
         Ok(Ok(status)) => {
             // Formatted only when someone listens: this path runs on every call of every step.
@@ -174,7 +243,11 @@ unsafe fn with<M: Slave>(
     }
 }
 
-unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], FmiError> {
+pub(crate) unsafe fn slice<'a, T>(
+    ptr: *const T,
+    n: usize,
+    what: &str,
+) -> Result<&'a [T], FmiError> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -186,7 +259,11 @@ unsafe fn slice<'a, T>(ptr: *const T, n: usize, what: &str) -> Result<&'a [T], F
     Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
 }
 
-unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut [T], FmiError> {
+pub(crate) unsafe fn slice_mut<'a, T>(
+    ptr: *mut T,
+    n: usize,
+    what: &str,
+) -> Result<&'a mut [T], FmiError> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -198,7 +275,7 @@ unsafe fn slice_mut<'a, T>(ptr: *mut T, n: usize, what: &str) -> Result<&'a mut 
     Ok(unsafe { std::slice::from_raw_parts_mut(ptr, n) })
 }
 
-unsafe fn c_str<'a>(p: fmi2String, what: &str) -> Result<&'a str, FmiError> {
+pub(crate) unsafe fn c_str<'a>(p: fmi2String, what: &str) -> Result<&'a str, FmiError> {
     if p.is_null() {
         return Err(FmiError::error(format!("{what} is a null pointer")));
     }

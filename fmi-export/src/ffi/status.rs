@@ -91,8 +91,21 @@ pub unsafe fn fmi2GetStringStatus<M: Slave>(
     }
 }
 
-/// An entry point this FMU does not support (`why`): fmi2Error with the reason logged.
+/// An entry point this FMU does not support (`why`): an error with the reason logged.
+///
+/// # Safety
+/// `c` as [`with`] requires.
 pub unsafe fn unsupported<M: Slave>(c: fmi2Component, call: &str, why: &str) -> fmi2Status {
+    // SAFETY: as `refuse` requires.
+    unsafe { refuse::<M>(c, call, FmiError::error(format!("not supported: {why}"))) }
+}
+
+/// Refuses `call` on the instance `c` with `e`, logged (an argument checked before the call's
+/// body could run).
+///
+/// # Safety
+/// `c` as [`with`] requires.
+pub unsafe fn refuse<M: Slave>(c: fmi2Component, call: &str, e: FmiError) -> fmi2Status {
     // SAFETY: `c` as `with` requires; no other argument.
-    unsafe { with::<M>(c, call, |_| Err(FmiError::error(format!("not supported: {why}")))) }
+    unsafe { with::<M>(c, call, |_| Err(e)) }
 }

@@ -78,7 +78,7 @@ fn every_call_outside_its_phases_is_refused() {
             let mut inst = make();
             assert_eq!(inst.phase(), phase);
             let result = f(&mut inst);
-            if call.allowed().contains(&phase) {
+            if call.allowed(fmi_export::Version::Fmi2).contains(&phase) {
                 assert!(result.is_ok(), "{call:?} in {phase:?}: {result:?}");
             } else {
                 let e = result.expect_err(&format!("{call:?} must be refused in {phase:?}"));
