@@ -391,3 +391,27 @@ fn the_fmu_libraries_need_no_glibc_above_2_17() {
         assert!(newest <= (2, 17), "{file} needs GLIBC_{}.{}", newest.0, newest.1);
     }
 }
+
+/// Two paths that must agree exactly: `mrsim run` with the FMI 3.0 leg, imported through the
+/// `fmi` crate's FMI 3.0 importer, gives the FMI 2.0 leg's metrics to the bit (one library
+/// behind both).
+#[test]
+fn an_fmi3_leg_drives_mrsim_run_like_the_fmi2_leg() {
+    let run = |fmu: &Path, name: &str| {
+        let json = scratch().join(name);
+        let out = Command::new(env!("CARGO_BIN_EXE_mrsim"))
+            .args(["run", "--duration", "5", "--no-rrd", "--damper-fmu"])
+            .arg(fmu)
+            .arg("--json")
+            .arg(&json)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let value: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        value["metrics"].clone()
+    };
+    let (three, two) = (run(fmu3_path(), "run3.json"), run(fmu_path(), "run2.json"));
+    assert!(three["m8"].as_f64().unwrap() > 0.0, "{three}");
+    assert_eq!(three, two);
+}

@@ -1,5 +1,5 @@
 //! A damper-leg FMU loaded through the `fmi` crate: ours or any third-party FMU with the
-//! documented inputs and outputs.
+//! documented inputs and outputs, of FMI 2.0 or FMI 3.0 ([`super::fmu3`]).
 
 use super::LegUnit;
 use super::fmu_log::call_error;
@@ -22,10 +22,51 @@ pub const OUTPUTS: [&str; 5] = LegOutputs::NAMES;
 
 /// A loaded damper-leg FMU, ready to instantiate one instance per leg.
 pub struct DamperFmu {
-    import: Fmi2Import,
-    inputs: [u32; 7],
-    outputs: [u32; 5],
-    parameters: HashMap<String, u32>,
+    import: Import,
+}
+
+/// The importer of the FMU's version, with the leg's value references.
+enum Import {
+    Fmi2 {
+        import: Fmi2Import,
+        inputs: [u32; 7],
+        outputs: [u32; 5],
+        parameters: HashMap<String, u32>,
+    },
+    Fmi3(super::fmu3::Leg3Import),
+}
+
+/// The value references of the documented inputs and outputs in `vars` (name → is an input, is
+/// an output, value reference), or every missing or wrongly-caused one, named.
+fn leg_variables(
+    path: &Path,
+    vars: &HashMap<String, (bool, bool, u32)>,
+) -> Result<([u32; 7], [u32; 5])> {
+    let mut problems = Vec::new();
+    let mut find = |name: &str, input: bool| -> u32 {
+        let want = if input { "input" } else { "output" };
+        match vars.get(name) {
+            None => {
+                problems.push(format!("missing {want} `{name}`"));
+                0
+            }
+            Some((i, o, vr)) if (input && !i) || (!input && !o) => {
+                problems.push(format!("`{name}` is not an {want}"));
+                *vr
+            }
+            Some((_, _, vr)) => *vr,
+        }
+    };
+    let inputs = INPUTS.map(|n| find(n, true));
+    let outputs = OUTPUTS.map(|n| find(n, false));
+    if !problems.is_empty() {
+        return Err(fmu_error(format!(
+            "{} cannot serve as a damper leg: {}",
+            path.display(),
+            problems.join("; ")
+        )));
+    }
+    Ok((inputs, outputs))
 }
 
 /// Parameters to set on an instance before initialization: reals by name, the control mode
@@ -61,14 +102,26 @@ impl DamperFmu {
             control_mode: Some(mode_value),
             dataset: Some(d.dataset_source.clone()),
         };
-        Ok(Box::new(self.instantiate(&d.name, &params)?))
+        Ok(match &self.import {
+            Import::Fmi2 { .. } => Box::new(self.instantiate(&d.name, &params)?),
+            Import::Fmi3(leg) => Box::new(leg.instantiate(&d.name, &params)?),
+        })
     }
 
-    /// Loads the FMU at `path` and checks that it declares every documented input and output with
-    /// the right causality; the error lists everything missing or wrong.
+    /// Loads the FMU at `path` (FMI 2.0 or FMI 3.0, by its model description) and checks that it
+    /// declares every documented input and output with the right causality; the error lists
+    /// everything missing or wrong.
     pub fn load(path: &Path) -> Result<Self> {
-        let import: Fmi2Import = fmi::import::from_path(path)
-            .map_err(|e| CoSimError::Fmu(format!("cannot load the FMU {}: {e}", path.display())))?;
+        let cannot =
+            |e: fmi::Error| CoSimError::Fmu(format!("cannot load the FMU {}: {e}", path.display()));
+        let peek = fmi::import::peek_descr_path(path).map_err(cannot)?;
+        let version = fmi::schema::traits::FmiModelDescription::major_version(&peek)
+            .map_err(|e| CoSimError::Fmu(format!("{}: {e}", path.display())))?;
+        if version == fmi::schema::MajorVersion::FMI3 {
+            let leg = super::fmu3::load(path, |vars| leg_variables(path, vars))?;
+            return Ok(Self { import: Import::Fmi3(leg) });
+        }
+        let import: Fmi2Import = fmi::import::from_path(path).map_err(cannot)?;
         let md = import.model_description();
         if md.co_simulation.is_none() {
             return Err(fmu_error(format!(
@@ -76,35 +129,16 @@ impl DamperFmu {
                 path.display()
             )));
         }
-        let vars: HashMap<&str, (&Causality, u32)> = md
+        let vars: HashMap<String, (bool, bool, u32)> = md
             .model_variables
             .variables
             .iter()
-            .map(|v| (v.name.as_str(), (&v.causality, v.value_reference)))
+            .map(|v| {
+                let (i, o) = (v.causality == Causality::Input, v.causality == Causality::Output);
+                (v.name.clone(), (i, o, v.value_reference))
+            })
             .collect();
-        let mut problems = Vec::new();
-        let mut find = |name: &str, want: Causality| -> u32 {
-            match vars.get(name) {
-                None => {
-                    problems.push(format!("missing {want:?} `{name}`"));
-                    0
-                }
-                Some((c, vr)) if **c != want => {
-                    problems.push(format!("`{name}` has causality {c:?}, expected {want:?}"));
-                    *vr
-                }
-                Some((_, vr)) => *vr,
-            }
-        };
-        let inputs = INPUTS.map(|n| find(n, Causality::Input));
-        let outputs = OUTPUTS.map(|n| find(n, Causality::Output));
-        if !problems.is_empty() {
-            return Err(fmu_error(format!(
-                "{} cannot serve as a damper leg: {}",
-                path.display(),
-                problems.join("; ")
-            )));
-        }
+        let (inputs, outputs) = leg_variables(path, &vars)?;
         let parameters = md
             .model_variables
             .variables
@@ -112,17 +146,22 @@ impl DamperFmu {
             .filter(|v| matches!(v.causality, Causality::Parameter))
             .map(|v| (v.name.clone(), v.value_reference))
             .collect();
-        Ok(Self { import, inputs, outputs, parameters })
+        Ok(Self { import: Import::Fmi2 { import, inputs, outputs, parameters } })
     }
 
-    /// Instantiates, parameterizes and initializes one leg named `name`.
+    /// Instantiates, parameterizes and initializes one leg named `name` of an FMI 2.0 FMU (an
+    /// FMI 3.0 one is refused: its legs are [`super::FmuLeg3`], made by the co-simulation).
     pub fn instantiate(&self, name: &str, params: &LegParameters) -> Result<FmuLeg> {
-        let mut inst = self
-            .import
+        let Import::Fmi2 { import, inputs, outputs, parameters } = &self.import else {
+            return Err(fmu_error(format!(
+                "{name}: an FMI 3.0 leg is instantiated by the co-simulation"
+            )));
+        };
+        let mut inst = import
             .instantiate_cs(name, false, false)
             .map_err(|e| call_error(name, format!("{name}: fmi2Instantiate failed: {e}")))?;
         let vr = |n: &str| {
-            self.parameters
+            parameters
                 .get(n)
                 .copied()
                 .ok_or_else(|| fmu_error(format!("{name}: the FMU has no parameter `{n}`")))
@@ -142,7 +181,7 @@ impl DamperFmu {
                 .map_err(|e| call_error(name, format!("{name}: dataset = {ds}: {e:?}")))?;
         }
         initialize(&mut inst, name)?;
-        Ok(FmuLeg { inst, name: name.into(), inputs: self.inputs, outputs: self.outputs })
+        Ok(FmuLeg { inst, name: name.into(), inputs: *inputs, outputs: *outputs })
     }
 }
 

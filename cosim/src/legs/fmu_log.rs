@@ -16,8 +16,13 @@ thread_local! {
     static LAST: RefCell<HashMap<String, String>> = RefCell::new(HashMap::new());
 }
 
-/// The module path the `fmi` crate's FMU callback logs under.
+/// The module path the `fmi` crate's FMI 2.0 callback logs under (its target the instance).
 const FMU_CALLBACK: &str = "logger";
+/// The module path of its FMI 3.0 callback, whose target is the log category: the FMI 3.0
+/// logger is not told the instance, so the last FMI 3.0 error of the thread is kept under
+/// [`FMI3_LAST`] (the call that failed made it, synchronously, on this thread).
+const FMU3_CALLBACK: &str = "fmu";
+const FMI3_LAST: &str = "\0fmi3";
 
 impl log::Log for FmuMessages {
     fn enabled(&self, metadata: &log::Metadata) -> bool {
@@ -25,9 +30,13 @@ impl log::Log for FmuMessages {
     }
 
     fn log(&self, record: &log::Record) {
-        if record.module_path() == Some(FMU_CALLBACK) && record.level() == log::Level::Error {
+        let error = record.level() == log::Level::Error;
+        if record.module_path() == Some(FMU_CALLBACK) && error {
             let message = record.args().to_string();
             LAST.with(|m| m.borrow_mut().insert(record.target().to_string(), message));
+        } else if record.module_path() == Some(FMU3_CALLBACK) && error {
+            let message = record.args().to_string();
+            LAST.with(|m| m.borrow_mut().insert(FMI3_LAST.to_string(), message));
         } else if self.enabled(record.metadata()) {
             eprintln!("{}: {}: {}", record.level(), record.target(), record.args());
         }
@@ -50,7 +59,11 @@ pub fn install() -> bool {
 /// The error of instance `instance`'s failed call, described by `what`, with the message the
 /// instance logged for it (taken, so that a later error does not repeat it).
 pub(crate) fn call_error(instance: &str, what: String) -> CoSimError {
-    match LAST.with(|m| m.borrow_mut().remove(instance)) {
+    let said = LAST.with(|m| {
+        let mut m = m.borrow_mut();
+        m.remove(instance).or_else(|| m.remove(FMI3_LAST))
+    });
+    match said {
         Some(said) => CoSimError::Fmu(format!("{what} (the FMU says: {said})")),
         None => CoSimError::Fmu(what),
     }
