@@ -347,3 +347,29 @@ fn fmi3_plant_passes_fmpy() {
         run_tool(Command::new(python()).arg(script).arg(&fmu3).arg(&fmu2), "FMI 3.0 plant suite");
     assert!(text.contains("FMI 3.0 plant suite: all"), "{text}");
 }
+
+/// Two paths that must agree exactly: an archive of FMI 3.0 FMUs (`mrsim ssp --fmi-version 3`:
+/// the plant and the legs) run by our master through the `fmi` crate's FMI 3.0 importer gives
+/// the FMI 2.0 archive's metrics to the bit (one library behind both versions).
+#[test]
+fn our_master_runs_an_fmi3_archive_like_the_fmi2_one() {
+    let metrics = |version: &str| {
+        let ssp = scratch("ssp", &format!("fmi{version}.ssp"));
+        let json = scratch("ssp", &format!("fmi{version}.json"));
+        let args =
+            ["ssp", "--duration", "5", "--fmi-version", version, "--out", ssp.to_str().unwrap()];
+        ok(&mrsim(&args));
+        ok(&mrsim(&[
+            "run",
+            "--ssp",
+            ssp.to_str().unwrap(),
+            "--no-rrd",
+            "--json",
+            json.to_str().unwrap(),
+        ]));
+        read_json(&json)["metrics"].clone()
+    };
+    let (three, two) = (metrics("3"), metrics("2"));
+    assert!(three["m8"].as_f64().unwrap() > 0.0, "{three}");
+    assert_eq!(three, two);
+}

@@ -282,7 +282,7 @@ fn foreign_fmu_with_a_wrong_interface_is_named() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success(), "{err}");
     assert!(
-        err.contains("missing Input `force_command_n`")
+        err.contains("missing input `force_command_n`")
             && err.contains("`damper_force_n` has causality"),
         "{err}"
     );

@@ -4,6 +4,8 @@
 //! ([`InProcessLeg`]).
 
 #[cfg(feature = "fmi-import")]
+pub(crate) mod coupling;
+#[cfg(feature = "fmi-import")]
 pub(crate) mod fmu;
 #[cfg(feature = "fmi-import")]
 pub(crate) mod fmu3;

@@ -58,6 +58,9 @@ pub struct SspArgs {
     /// Where to write the archive.
     #[arg(long, default_value = "out/suspension.ssp", value_name = "PATH.ssp")]
     pub out: PathBuf,
+    /// The FMI version of the archive's FMUs: 2 (FMI 2.0) or 3 (FMI 3.0).
+    #[arg(long, value_name = "VERSION", default_value = "2", value_parser = ["2", "3"])]
+    pub fmi_version: String,
 }
 
 impl SspArgs {
@@ -80,6 +83,11 @@ impl SspArgs {
             temperature_c: self.temperature,
             characterization_c: self.char_temperature,
             engine: self.engine,
+            fmi_version: if self.fmi_version == "3" {
+                fmi_export::Version::Fmi3
+            } else {
+                fmi_export::Version::Fmi2
+            },
         }
     }
 }

@@ -2,11 +2,12 @@
 //! documented inputs and outputs, of FMI 2.0 or FMI 3.0 ([`super::fmu3`]).
 
 use super::LegUnit;
+use super::coupling::Coupling;
 use super::fmu_log::call_error;
 use crate::error::{CoSimError, Result};
 use ::fmu::variables::parameter;
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::instance::{Common, InstanceCS};
 use fmi::fmi2::schema::Causality;
 use fmi::traits::FmiImport;
 use models::leg::{LegInputs, LegOutputs};
@@ -36,29 +37,29 @@ enum Import {
     Fmi3(super::fmu3::Leg3Import),
 }
 
-/// The value references of the documented inputs and outputs in `vars` (name → is an input, is
-/// an output, value reference), or every missing or wrongly-caused one, named.
-fn leg_variables(
+/// The value references of the documented inputs and outputs in `vars` (name → causality, as
+/// the model description spells it, and value reference), or every missing or wrongly-caused
+/// one, named.
+pub(crate) fn leg_variables(
     path: &Path,
-    vars: &HashMap<String, (bool, bool, u32)>,
+    vars: &HashMap<String, (String, u32)>,
 ) -> Result<([u32; 7], [u32; 5])> {
     let mut problems = Vec::new();
-    let mut find = |name: &str, input: bool| -> u32 {
-        let want = if input { "input" } else { "output" };
+    let mut find = |name: &str, want: &str| -> u32 {
         match vars.get(name) {
             None => {
                 problems.push(format!("missing {want} `{name}`"));
                 0
             }
-            Some((i, o, vr)) if (input && !i) || (!input && !o) => {
-                problems.push(format!("`{name}` is not an {want}"));
+            Some((c, vr)) if c != want => {
+                problems.push(format!("`{name}` has causality {c}, expected {want}"));
                 *vr
             }
-            Some((_, _, vr)) => *vr,
+            Some((_, vr)) => *vr,
         }
     };
-    let inputs = INPUTS.map(|n| find(n, true));
-    let outputs = OUTPUTS.map(|n| find(n, false));
+    let inputs = INPUTS.map(|n| find(n, "input"));
+    let outputs = OUTPUTS.map(|n| find(n, "output"));
     if !problems.is_empty() {
         return Err(fmu_error(format!(
             "{} cannot serve as a damper leg: {}",
@@ -129,14 +130,11 @@ impl DamperFmu {
                 path.display()
             )));
         }
-        let vars: HashMap<String, (bool, bool, u32)> = md
+        let vars: HashMap<String, (String, u32)> = md
             .model_variables
             .variables
             .iter()
-            .map(|v| {
-                let (i, o) = (v.causality == Causality::Input, v.causality == Causality::Output);
-                (v.name.clone(), (i, o, v.value_reference))
-            })
+            .map(|v| (v.name.clone(), (causality_name(&v.causality), v.value_reference)))
             .collect();
         let (inputs, outputs) = leg_variables(path, &vars)?;
         let parameters = md
@@ -180,7 +178,7 @@ impl DamperFmu {
             Common::set_string(&mut inst, &[vr(parameter::DATASET)?], &[value])
                 .map_err(|e| call_error(name, format!("{name}: dataset = {ds}: {e:?}")))?;
         }
-        initialize(&mut inst, name)?;
+        Coupling::initialize(&mut inst).map_err(|e| call_error(name, format!("{name}: {e}")))?;
         Ok(FmuLeg { inst, name: name.into(), inputs: *inputs, outputs: *outputs })
     }
 }
@@ -195,35 +193,28 @@ pub struct FmuLeg {
 
 impl LegUnit for FmuLeg {
     fn set_inputs(&mut self, u: &LegInputs) -> Result<()> {
-        Common::set_real(&mut self.inst, &self.inputs, &u.to_array())
-            .map_err(|e| call_error(&self.name, format!("{}: fmi2SetReal: {e:?}", self.name)))?;
-        Ok(())
+        Coupling::set_reals(&mut self.inst, &self.inputs, &u.to_array())
+            .map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))
     }
 
     fn outputs(&mut self) -> Result<LegOutputs> {
         let mut v = [0.0; 5];
-        Common::get_real(&mut self.inst, &self.outputs, &mut v)
-            .map_err(|e| call_error(&self.name, format!("{}: fmi2GetReal: {e:?}", self.name)))?;
+        Coupling::get_reals(&mut self.inst, &self.outputs, &mut v)
+            .map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))?;
         Ok(LegOutputs::from_array(v))
     }
 
     fn step(&mut self, t: f64, h: f64) -> Result<()> {
-        CoSimulation::do_step(&self.inst, t, h, true).map_err(|e| {
-            call_error(&self.name, format!("{}: fmi2DoStep at t = {t}: {e:?}", self.name))
-        })?;
-        Ok(())
+        Coupling::step(&mut self.inst, t, h)
+            .map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))
     }
 }
 
-/// fmi2SetupExperiment at 0 and the initialization mode of instance `name`, each failure named.
-pub(crate) fn initialize(inst: &mut InstanceCS, name: &str) -> Result<()> {
-    Common::setup_experiment(inst, None, 0.0, None)
-        .map_err(|e| call_error(name, format!("{name}: fmi2SetupExperiment: {e:?}")))?;
-    Common::enter_initialization_mode(inst)
-        .map_err(|e| call_error(name, format!("{name}: fmi2EnterInitializationMode: {e:?}")))?;
-    Common::exit_initialization_mode(inst)
-        .map_err(|e| call_error(name, format!("{name}: fmi2ExitInitializationMode: {e:?}")))?;
-    Ok(())
+/// A causality as model descriptions spell it (`input`, `output`, `parameter`, …).
+pub(crate) fn causality_name(c: &impl std::fmt::Debug) -> String {
+    let debug = format!("{c:?}");
+    let mut chars = debug.chars();
+    chars.next().map_or_else(String::new, |f| f.to_lowercase().chain(chars).collect())
 }
 
 /// An FMU error with its message.

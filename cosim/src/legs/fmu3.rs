@@ -3,14 +3,15 @@
 //! String for `dataset`), instantiated for Co-Simulation without event mode or early return.
 
 use super::LegUnit;
-use super::fmu::{LegParameters, fmu_error};
+use super::coupling::Coupling;
+use super::fmu::{LegParameters, causality_name, fmu_error};
 use super::fmu_log::call_error;
 use crate::error::{CoSimError, Result};
 use ::fmu::variables::parameter;
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::instance::InstanceCS;
 use fmi::fmi3::schema::Causality;
-use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
+use fmi::fmi3::{Fmi3Model, GetSet};
 use fmi::traits::FmiImport;
 use models::leg::{LegInputs, LegOutputs};
 use std::collections::HashMap;
@@ -28,11 +29,12 @@ pub(crate) struct Leg3Import {
 /// causality (the FMI 2.0 path's rule) and lists what is missing or wrong.
 pub(crate) fn load(
     path: &Path,
-    check: impl FnOnce(&HashMap<String, (bool, bool, u32)>) -> Result<([u32; 7], [u32; 5])>,
+    check: impl FnOnce(&HashMap<String, (String, u32)>) -> Result<([u32; 7], [u32; 5])>,
 ) -> Result<Leg3Import> {
     let cannot =
         |e: String| CoSimError::Fmu(format!("cannot load the FMU {}: {e}", path.display()));
-    let archive = with_schema_workaround(path).map_err(cannot)?;
+    let file = std::fs::File::open(path).map_err(|e| cannot(e.to_string()))?;
+    let archive = readable_archive(file).map_err(cannot)?;
     let import: Fmi3Import =
         fmi::import::new(std::io::Cursor::new(archive)).map_err(|e| cannot(e.to_string()))?;
     let md = import.model_description();
@@ -42,17 +44,11 @@ pub(crate) fn load(
             path.display()
         )));
     }
-    // Name → (is an input, is an output, value reference).
-    let vars: HashMap<String, (bool, bool, u32)> = md
+    // Name → (causality, value reference).
+    let vars: HashMap<String, (String, u32)> = md
         .model_variables
         .iter_abstract()
-        .map(|v| {
-            let c = v.causality();
-            (
-                v.name().to_string(),
-                (c == Causality::Input, c == Causality::Output, v.value_reference()),
-            )
-        })
+        .map(|v| (v.name().to_string(), (causality_name(&v.causality()), v.value_reference())))
         .collect();
     let (inputs, outputs) = check(&vars)?;
     let parameters = md
@@ -64,7 +60,7 @@ pub(crate) fn load(
     Ok(Leg3Import { import, inputs, outputs, parameters })
 }
 
-/// The FMU archive at `path` with its model description readable by the `fmi` crate 0.8. Its
+/// The FMU archive `reader` with its model description readable by the `fmi` crate 0.8. Its
 /// FMI 3.0 schema refuses attributes the standard defines: the ampere and kelvin exponents of
 /// `BaseUnit` (`A`, `K`, FMI 3.0 2.4.3), which it spells `a` and `k`, and the unit attributes of
 /// Float variables (`unit`, `displayUnit`, `quantity`, `relativeQuantity`, `unbounded`,
@@ -72,10 +68,11 @@ pub(crate) fn load(
 /// ours or the Reference FMUs. The copy renames the two exponents and drops those attributes,
 /// which the master does not read (it needs each variable's name, causality and value
 /// reference); every other byte of the archive is unchanged.
-fn with_schema_workaround(path: &Path) -> std::result::Result<Vec<u8>, String> {
+pub(crate) fn readable_archive(
+    reader: impl std::io::Read + std::io::Seek,
+) -> std::result::Result<Vec<u8>, String> {
     use std::io::{Read, Write};
-    let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|e| e.to_string())?;
+    let mut zip = zip::ZipArchive::new(reader).map_err(|e| e.to_string())?;
     let mut out = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
     let options = zip::write::SimpleFileOptions::default();
     for i in 0..zip.len() {
@@ -167,10 +164,7 @@ impl Leg3Import {
             inst.set_string(&[vr(parameter::DATASET)?], &[value])
                 .map_err(|e| call_error(name, format!("{name}: dataset = {ds}: {e:?}")))?;
         }
-        inst.enter_initialization_mode(None, 0.0, None)
-            .map_err(|e| call_error(name, format!("{name}: fmi3EnterInitializationMode: {e:?}")))?;
-        inst.exit_initialization_mode()
-            .map_err(|e| call_error(name, format!("{name}: fmi3ExitInitializationMode: {e:?}")))?;
+        Coupling::initialize(&mut inst).map_err(|e| call_error(name, format!("{name}: {e}")))?;
         Ok(FmuLeg3 { inst, name: name.into(), inputs: self.inputs, outputs: self.outputs })
     }
 }
@@ -185,36 +179,21 @@ pub struct FmuLeg3 {
 
 impl LegUnit for FmuLeg3 {
     fn set_inputs(&mut self, u: &LegInputs) -> Result<()> {
-        self.inst
-            .set_float64(&self.inputs, &u.to_array())
-            .map_err(|e| call_error(&self.name, format!("{}: fmi3SetFloat64: {e:?}", self.name)))?;
-        Ok(())
+        Coupling::set_reals(&mut self.inst, &self.inputs, &u.to_array())
+            .map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))
     }
 
     fn outputs(&mut self) -> Result<LegOutputs> {
         let mut v = [0.0; 5];
-        self.inst
-            .get_float64(&self.outputs, &mut v)
-            .map_err(|e| call_error(&self.name, format!("{}: fmi3GetFloat64: {e:?}", self.name)))?;
+        Coupling::get_reals(&mut self.inst, &self.outputs, &mut v)
+            .map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))?;
         Ok(LegOutputs::from_array(v))
     }
 
-    /// One step; an FMU that asks for event handling, to terminate, or returns early is an
-    /// error (a leg has no events: its step must complete).
+    /// One step, which must complete (a leg has no events).
     fn step(&mut self, t: f64, h: f64) -> Result<()> {
-        let (mut event, mut terminate, mut early, mut reached) = (false, false, false, t);
-        self.inst
-            .do_step(t, h, true, &mut event, &mut terminate, &mut early, &mut reached)
-            .map_err(|e| {
-                call_error(&self.name, format!("{}: fmi3DoStep at t = {t}: {e:?}", self.name))
-            })?;
-        if event || terminate || early {
-            return Err(fmu_error(format!(
-                "{}: fmi3DoStep at t = {t} did not complete (eventHandlingNeeded {event}, terminateSimulation {terminate}, earlyReturn {early}, reached {reached} s)",
-                self.name
-            )));
-        }
-        Ok(())
+        Coupling::step(&mut self.inst, t, h)
+            .map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))
     }
 }
 

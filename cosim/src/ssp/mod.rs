@@ -15,13 +15,10 @@ mod write;
 pub use write::{SspBinaries, SspExperiment, SspFloor, SspWritten};
 
 use crate::error::{CoSimError, Result};
+use crate::legs::coupling::{Coupling, Imported, VarType};
 use crate::legs::fmu::fmu_error;
 use crate::legs::fmu_log::call_error;
 use crate::record::CornerRecord;
-use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::fmi2::schema::{Causality, ScalarVariableElement};
-use fmi::traits::FmiImport;
 use nalgebra::Vector3;
 use std::collections::HashMap;
 use std::io::Read;
@@ -250,19 +247,10 @@ fn read_text(
         .map_err(|_| format!("{name} is not UTF-8 text"))
 }
 
-/// A variable's type, as the master reads and writes it.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum VarType {
-    Real,
-    Integer,
-    Boolean,
-    Text,
-}
-
-/// One component instantiated.
+/// One component instantiated (of FMI 2.0 or FMI 3.0).
 struct Unit {
     name: String,
-    inst: InstanceCS,
+    inst: Box<dyn Coupling>,
     vars: HashMap<String, (u32, VarType)>,
     /// The value references of its inputs and of its outputs.
     inputs: std::collections::HashSet<u32>,
@@ -283,7 +271,7 @@ pub struct SspRun {
     step_s: f64,
     time: f64,
     /// The imported FMUs, by archive path; kept while their instances live.
-    _imports: HashMap<String, Fmi2Import>,
+    _imports: HashMap<String, Imported>,
 }
 
 impl Unit {
@@ -298,41 +286,32 @@ impl Unit {
     fn set(&mut self, name: &str, value: &ParameterValue) -> Result<()> {
         let (vr, ty) = self.var(name)?;
         let who = format!("{}.{name} = {value:?}", self.name);
-        let failed =
-            |e: &dyn std::fmt::Debug| call_error(&self.name, format!("setting {who}: {e:?}"));
+        let failed = |e: String| call_error(&self.name, format!("setting {who}: {e}"));
         match (ty, value) {
-            (VarType::Real, ParameterValue::Real(v)) => {
-                Common::set_real(&mut self.inst, &[vr], &[*v]).map_err(|e| failed(&e))?;
-            }
-            (VarType::Integer, ParameterValue::Integer(v)) => {
-                Common::set_integer(&mut self.inst, &[vr], &[*v]).map_err(|e| failed(&e))?;
-            }
-            (VarType::Boolean, ParameterValue::Boolean(v)) => {
-                Common::set_boolean(&mut self.inst, &[vr], &[i32::from(*v)])
-                    .map_err(|e| failed(&e))?;
-            }
-            (VarType::Text, ParameterValue::Text(v)) => {
-                let c = std::ffi::CString::new(v.as_str()).map_err(|e| failed(&e))?;
-                Common::set_string(&mut self.inst, &[vr], &[c]).map_err(|e| failed(&e))?;
-            }
+            (VarType::Real, ParameterValue::Real(v)) => self.inst.set_reals(&[vr], &[*v]),
+            (VarType::Integer, ParameterValue::Integer(v)) => self.inst.set_integer(vr, *v),
+            (VarType::Boolean, ParameterValue::Boolean(v)) => self.inst.set_boolean(vr, *v),
+            (VarType::Text, ParameterValue::Text(v)) => match std::ffi::CString::new(v.as_str()) {
+                Ok(c) => self.inst.set_text(vr, c),
+                Err(e) => Err(e.to_string()),
+            },
             _ => return Err(fmu_error(format!("{who}: the value's type is not the variable's"))),
         }
-        Ok(())
+        .map_err(failed)
     }
 }
 
 impl SspArchive {
-    /// The FMU at `source` in the archive, imported.
-    fn import(&mut self, source: &str) -> Result<Fmi2Import> {
+    /// The FMU at `source` in the archive, imported by its FMI version.
+    fn import(&mut self, source: &str) -> Result<Imported> {
         let bytes = read_entry(&mut self.files, source, MAX_FMU_BYTES).map_err(fmu_error)?;
-        fmi::import::new(std::io::Cursor::new(bytes))
-            .map_err(|e| fmu_error(format!("cannot load the FMU {source}: {e}")))
+        Imported::new(bytes).map_err(|e| fmu_error(format!("cannot load the FMU {source}: {e}")))
     }
 
     /// Instantiates every component, sets its parameters and initializes it, and resolves the
     /// connections.
     pub fn instantiate(&mut self) -> Result<SspRun> {
-        let mut imports: HashMap<String, Fmi2Import> = HashMap::new();
+        let mut imports: HashMap<String, Imported> = HashMap::new();
         let mut units = Vec::new();
         for c in self.system.components.clone() {
             if !imports.contains_key(&c.source) {
@@ -340,42 +319,14 @@ impl SspArchive {
                 imports.insert(c.source.clone(), import);
             }
             let import = &imports[&c.source];
-            let vars = import
-                .model_description()
-                .model_variables
-                .variables
-                .iter()
-                .map(|v| {
-                    let ty = match v.elem {
-                        ScalarVariableElement::Real(_) => VarType::Real,
-                        ScalarVariableElement::Integer(_) | ScalarVariableElement::Enumeration => {
-                            VarType::Integer
-                        }
-                        ScalarVariableElement::Boolean(_) => VarType::Boolean,
-                        ScalarVariableElement::String => VarType::Text,
-                    };
-                    (v.name.clone(), (v.value_reference, ty))
-                })
-                .collect();
-            let of = |want: Causality| {
-                import
-                    .model_description()
-                    .model_variables
-                    .variables
-                    .iter()
-                    .filter(|v| v.causality == want)
-                    .map(|v| v.value_reference)
-                    .collect()
-            };
-            let (inputs, outputs) = (of(Causality::Input), of(Causality::Output));
-            let inst = import.instantiate_cs(&c.name, false, false).map_err(|e| {
-                call_error(&c.name, format!("{}: fmi2Instantiate failed: {e}", c.name))
-            })?;
+            let (vars, inputs, outputs) = import.variables();
+            let named = |e: String| call_error(&c.name, format!("{}: {e}", c.name));
+            let inst = import.instantiate(&c.name).map_err(named)?;
             let mut unit = Unit { name: c.name.clone(), inst, vars, inputs, outputs };
             for (name, value) in &c.parameters {
                 unit.set(name, value)?;
             }
-            crate::legs::fmu::initialize(&mut unit.inst, &c.name)?;
+            unit.inst.initialize().map_err(named)?;
             units.push(unit);
         }
         let links = self.links(&units)?;
@@ -462,9 +413,9 @@ impl SspRun {
     /// Reads `probe`'s values into `out`.
     pub fn read(&mut self, probe: &Probe, out: &mut [f64]) -> Result<()> {
         let u = &mut self.units[probe.unit];
-        Common::get_real(&mut u.inst, &probe.vrs, out)
-            .map_err(|e| fmu_error(format!("{}: fmi2GetReal: {e:?}", u.name)))?;
-        Ok(())
+        u.inst
+            .get_reals(&probe.vrs, out)
+            .map_err(|e| call_error(&u.name, format!("{}: {e}", u.name)))
     }
 
     /// One communication step: every connection in SSD order, each reading its source now;
@@ -474,17 +425,17 @@ impl SspRun {
         for link in &self.links {
             let (from, to) = (link.from, link.to);
             let src = &mut self.units[from.0];
-            Common::get_real(&mut src.inst, &[from.1], &mut v)
-                .map_err(|e| call_error(&src.name, format!("{}: fmi2GetReal: {e:?}", src.name)))?;
+            src.inst
+                .get_reals(&[from.1], &mut v)
+                .map_err(|e| call_error(&src.name, format!("{}: {e}", src.name)))?;
             let dst = &mut self.units[to.0];
-            Common::set_real(&mut dst.inst, &[to.1], &v)
-                .map_err(|e| call_error(&dst.name, format!("{}: fmi2SetReal: {e:?}", dst.name)))?;
+            dst.inst
+                .set_reals(&[to.1], &v)
+                .map_err(|e| call_error(&dst.name, format!("{}: {e}", dst.name)))?;
         }
         let (t, h) = (self.time, self.step_s);
         for u in &mut self.units {
-            CoSimulation::do_step(&u.inst, t, h, true).map_err(|e| {
-                call_error(&u.name, format!("{}: fmi2DoStep at t = {t}: {e:?}", u.name))
-            })?;
+            u.inst.step(t, h).map_err(|e| call_error(&u.name, format!("{}: {e}", u.name)))?;
         }
         self.time = t + h;
         Ok(())

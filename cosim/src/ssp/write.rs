@@ -53,6 +53,8 @@ pub struct SspExperiment {
     pub characterization_c: f64,
     /// The plant inside the SuspensionPlant FMU.
     pub engine: Engine,
+    /// The FMI version of both FMUs in the archive.
+    pub fmi_version: fmi_export::Version,
 }
 
 /// The two FMU libraries the archive packages.
@@ -331,7 +333,8 @@ impl SspExperiment {
             )));
         }
         let floor = archive_floor(self)?;
-        let [plant_fmu, leg_fmu] = packaged_fmus(scratch, binaries, floor.record.as_deref())?;
+        let [plant_fmu, leg_fmu] =
+            packaged_fmus(scratch, binaries, floor.record.as_deref(), self.fmi_version)?;
         let name = &scenario.suspension.name;
         let mut files: Vec<(String, Vec<u8>)> = vec![
             (
@@ -365,11 +368,13 @@ impl SspExperiment {
     }
 }
 
-/// Both FMUs packaged (uncompressed: the archive deflates them) into `scratch`, read back.
+/// Both FMUs packaged for FMI `version` (uncompressed: the archive deflates them) into
+/// `scratch`, read back.
 fn packaged_fmus(
     scratch: &Path,
     binaries: &SspBinaries,
     record: Option<&[u8]>,
+    version: fmi_export::Version,
 ) -> Result<[Vec<u8>; 2]> {
     let stored = CompressionMethod::Stored;
     let pack = |name: &str, contents: FmuContents, binary: &Path| -> Result<Vec<u8>> {
@@ -381,9 +386,9 @@ fn packaged_fmus(
     Ok([
         pack(
             "SuspensionPlant.fmu",
-            plant_fmu::package::contents(record, fmi_export::Version::Fmi2),
+            plant_fmu::package::contents(record, version),
             &binaries.plant,
         )?,
-        pack("MRDamperLeg.fmu", fmu::package::contents(fmi_export::Version::Fmi2), &binaries.leg)?,
+        pack("MRDamperLeg.fmu", fmu::package::contents(version), &binaries.leg)?,
     ])
 }
