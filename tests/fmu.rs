@@ -202,7 +202,7 @@ fn misuse_suite_from_python() {
     assert!(text.contains("misuse suite: all"), "{text}");
 }
 
-/// The README's fmpy example runs as written.
+/// The README's fmpy example runs as written, on the FMI 2.0 and the FMI 3.0 archive.
 #[test]
 fn readme_fmpy_example_runs() {
     let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
@@ -215,13 +215,16 @@ fn readme_fmpy_example_runs() {
         .expect("README has an fmpy example");
     let script = scratch().join("readme_example.py");
     std::fs::write(&script, code).unwrap();
-    let out = Command::new(python()).arg(&script).env("MRSIM_FMU", fmu_path()).output().unwrap();
-    assert!(
-        out.status.success(),
-        "README example failed:\n{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    for fmu in [fmu_path(), fmu3_path()] {
+        let out = Command::new(python()).arg(&script).env("MRSIM_FMU", fmu).output().unwrap();
+        assert!(
+            out.status.success(),
+            "README example failed on {}:\n{}{}",
+            fmu.display(),
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
 }
 
 /// The README's variable table names every variable of the FMU, with its value reference, so the
