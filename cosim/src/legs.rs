@@ -6,17 +6,15 @@
 #[cfg(feature = "fmi-import")]
 pub(crate) mod coupling;
 #[cfg(feature = "fmi-import")]
-pub(crate) mod fmu;
+pub(crate) mod fmi3_archive;
 #[cfg(feature = "fmi-import")]
-pub(crate) mod fmu3;
+pub(crate) mod fmu;
 #[cfg(feature = "fmi-import")]
 pub mod fmu_log;
 #[cfg(feature = "fmi-import")]
 pub mod package;
 #[cfg(feature = "fmi-import")]
 pub use fmu::{DamperFmu, FmuLeg, LegParameters};
-#[cfg(feature = "fmi-import")]
-pub use fmu3::FmuLeg3;
 #[cfg(feature = "fmi-import")]
 pub use package::{TemporaryFmu, cross_check};
 

@@ -2,43 +2,20 @@
 //! (`state`/`set_state`), steps on exactly as the original does: the two paths an FMU state
 //! takes must agree bit for bit with never having been saved.
 
-use models::damper::{DamperDataSet, LumpedDamper, StrokeState};
+mod common;
+
+use common::zero_field_forces;
+use models::damper::LumpedDamper;
 use models::signals::{DisturbanceKind, FloorRecord, synthesize};
-use models::suspension::{Suspension, SuspensionSpec};
 use scene::{LegChain, Scene, SceneOptions};
 
-fn setup() -> (Suspension, Vec<LumpedDamper>, Vec<f64>) {
-    let dir = env!("CARGO_MANIFEST_DIR");
-    let set = DamperDataSet::from_toml(
-        "gse",
-        &std::fs::read_to_string(format!("{dir}/../models/data/gse.toml")).unwrap(),
-    )
-    .unwrap();
-    let path = format!("{dir}/../urdf/pyramid.urdf");
-    let sus = SuspensionSpec::from_urdf(&path, &std::fs::read_to_string(&path).unwrap())
-        .unwrap()
-        .resolve(25.0, |_| Ok::<_, models::damper::DataSetError>(set.clone()))
-        .unwrap();
-    let model = set.model_at(25.0).unwrap();
-    let dampers: Vec<LumpedDamper> =
-        sus.dampers.iter().map(|d| LumpedDamper::new(model, d.q_star_m)).collect();
-    let rest = dampers.iter().map(|d| d.rest_force(0.0)).collect();
-    (sus, dampers, rest)
+fn setup() -> (models::suspension::Suspension, Vec<LumpedDamper>, Vec<f64>) {
+    common::setup("pyramid")
 }
 
 /// One step with the zero-field dampers at the scene's own strokes, and every reading after it.
 fn step(scene: &mut Scene, dampers: &[LumpedDamper], floor: &FloorRecord) -> Vec<u64> {
-    let forces: Vec<f64> = (0..scene.leg_count())
-        .map(|i| {
-            let r = scene.leg_reading(i);
-            let s = StrokeState {
-                q: r.stroke_m,
-                q_dot: r.stroke_velocity_mps,
-                q_ddot: r.stroke_acceleration_mps2,
-            };
-            dampers[i].force_on_body(&s, 0.0)
-        })
-        .collect();
+    let forces = zero_field_forces(scene, dampers);
     scene.step(&forces, floor, 1e-3).unwrap();
     let mut bits: Vec<u64> = scene.velocity().iter().map(|v| v.to_bits()).collect();
     for i in 0..scene.leg_count() {

@@ -1,15 +1,18 @@
 """The FMI 3.0 SuspensionPlant FMU: FMPy's validator, FMPy's simulate_fmu equal to the FMI 2.0
-FMU's to the bit (one library serves both), and FMU state save/restore and serialization.
+FMU's to the bit (one library serves both), its misuse answered with fmi3Error and a logged
+message, and FMU state save/restore and serialization.
 
 usage: plant3_fmpy.py PLANT3.fmu PLANT2.fmu
 """
+import ctypes
 import math
 import sys
 import tempfile
 
 import numpy as np
 from fmpy import extract, read_model_description, simulate_fmu
-from fmpy.fmi3 import FMU3Slave
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi3 import FMU3Slave, fmi3Error
 from fmpy.validation import validate_fmu
 
 from fmu_checks import Checks, state_round_trip
@@ -34,12 +37,53 @@ checks.check("FMPy simulates the FMI 3.0 plant to the bit of the FMI 2.0 one", s
 unzipdir = str(extract(fmu3, tempfile.mkdtemp()))
 md = read_model_description(unzipdir)
 VR = {v.name: v.valueReference for v in md.modelVariables}
-s = FMU3Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier="SuspensionPlant", instanceName="state")
-s.instantiate()
-s.setString([VR["engine"]], ["scene"])
-s.setFloat64([VR["duration_s"]], [2.0])
-s.enterInitializationMode(startTime=0.0)
-s.exitInitializationMode()
+logged = []
+
+
+def slave(token=None, engine="reference"):
+    x = FMU3Slave(guid=token or md.guid, unzipDirectory=unzipdir, modelIdentifier="SuspensionPlant",
+                  instanceName="plant")
+    x.instantiate(logMessage=lambda env, status, category, message: logged.append(message.decode()))
+    x.setString([VR["engine"]], [engine])
+    x.setFloat64([VR["duration_s"]], [2.0])
+    return x
+
+
+def ready(x):
+    x.enterInitializationMode(startTime=0.0)
+    x.exitInitializationMode()
+    return x
+
+
+def misuse(name, fn, prepare=lambda x: x):
+    before = len(logged)
+    try:
+        fn(prepare(slave()))
+    except FMICallException as e:
+        said = " / ".join(logged[before:])
+        checks.check(f"{name} returns fmi3Error with a logged message ({said})", e.status == fmi3Error and bool(said))
+        return
+    except Exception as e:
+        checks.check(f"{name} ({type(e).__name__}: {e})", "instantiate" in str(e).lower())
+        return
+    checks.check(name + " (no error returned)", False)
+
+
+force1 = VR["leg1_damper_force_n"]
+misuse("a wrong instantiation token", lambda x: x, lambda x: slave(token="{00000000-0000-0000-0000-000000000000}"))
+misuse("doStep before initialization", lambda x: x.doStep(0.0, 1e-3))
+misuse("a NaN damper force", lambda x: x.setFloat64([force1], [float("nan")]), ready)
+misuse("a parameter after initialization", lambda x: x.setFloat64([VR["mass_kg"]], [300.0]), ready)
+misuse("a step past the floor's end", lambda x: x.doStep(0.0, 2.5), ready)
+misuse("an unknown configuration", lambda x: (x.setString([VR["config"]], ["tripod"]), ready(x)))
+x = ready(slave())
+checks.check("fmi3DoStep on a null instance returns fmi3Error",
+             x.dll.fmi3DoStep(None, ctypes.c_double(0.0), ctypes.c_double(1e-3), ctypes.c_bool(True), None, None,
+                              None, None) == fmi3Error)
+x.freeInstance()
+
+s = slave(engine="scene")
+ready(s)
 forces = [VR[f"leg{n}_damper_force_n"] for n in range(1, 5)]
 outputs = [VR[n] for n in names]
 

@@ -1,7 +1,7 @@
 //! What the masters need of an FMU, whatever its FMI version: its variables by name with their
 //! types, its inputs and outputs, and an instance to set, get, initialize and step. FMI 2.0
 //! FMUs run through the `fmi` crate's FMI 2.0 importer, FMI 3.0 ones through its FMI 3.0
-//! importer (reading the archive copy of [`super::fmu3::readable_archive`]). The leg path
+//! importer (reading the archive copy of [`super::fmi3_archive::readable_archive`]). The leg path
 //! ([`super::fmu`]) and the SSP master ([`crate::ssp`]) both drive instances through it.
 
 use fmi::fmi2::import::Fmi2Import;
@@ -63,12 +63,59 @@ impl Imported {
                     .map_err(|e| e.to_string())
             })?;
         if version == fmi::schema::MajorVersion::FMI3 {
-            let readable = super::fmu3::readable_archive(std::io::Cursor::new(bytes))?;
+            let readable = super::fmi3_archive::readable_archive(std::io::Cursor::new(bytes))?;
             let import =
                 fmi::import::new(std::io::Cursor::new(readable)).map_err(|e| e.to_string())?;
             return Ok(Self::Fmi3(import));
         }
         Ok(Self::Fmi2(fmi::import::new(std::io::Cursor::new(bytes)).map_err(|e| e.to_string())?))
+    }
+
+    /// The FMU archive at `path` (at most [`crate::ssp::MAX_FMU_BYTES`]), imported by its
+    /// version.
+    pub(crate) fn from_path(path: &std::path::Path) -> Result<Self, String> {
+        use std::io::Read;
+        let limit = crate::ssp::MAX_FMU_BYTES;
+        let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
+        let mut bytes = Vec::new();
+        file.take(limit + 1).read_to_end(&mut bytes).map_err(|e| e.to_string())?;
+        if bytes.len() as u64 > limit {
+            return Err(format!("the archive is larger than {limit} bytes"));
+        }
+        Self::new(bytes)
+    }
+
+    /// Whether the FMU has a Co-Simulation interface.
+    pub(crate) fn has_co_simulation(&self) -> bool {
+        match self {
+            Self::Fmi2(import) => import.model_description().co_simulation.is_some(),
+            Self::Fmi3(import) => import.model_description().co_simulation.is_some(),
+        }
+    }
+
+    /// Every variable by name: its causality as model descriptions spell it (`input`,
+    /// `output`, `parameter`, …) and its value reference.
+    pub(crate) fn causalities(&self) -> HashMap<String, (String, u32)> {
+        let spelled = |c: &dyn std::fmt::Debug| {
+            let debug = format!("{c:?}");
+            let mut chars = debug.chars();
+            chars.next().map_or_else(String::new, |f| f.to_lowercase().chain(chars).collect())
+        };
+        match self {
+            Self::Fmi2(import) => import
+                .model_description()
+                .model_variables
+                .variables
+                .iter()
+                .map(|v| (v.name.clone(), (spelled(&v.causality), v.value_reference)))
+                .collect(),
+            Self::Fmi3(import) => import
+                .model_description()
+                .model_variables
+                .iter_abstract()
+                .map(|v| (v.name().to_string(), (spelled(&v.causality()), v.value_reference())))
+                .collect(),
+        }
     }
 
     /// Every variable, and the value references of the inputs and of the outputs.

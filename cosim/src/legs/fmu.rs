@@ -1,15 +1,11 @@
 //! A damper-leg FMU loaded through the `fmi` crate: ours or any third-party FMU with the
-//! documented inputs and outputs, of FMI 2.0 or FMI 3.0 ([`super::fmu3`]).
+//! documented inputs and outputs, of FMI 2.0 or FMI 3.0 ([`super::coupling`]).
 
 use super::LegUnit;
-use super::coupling::Coupling;
+use super::coupling::{Coupling, Imported};
 use super::fmu_log::call_error;
 use crate::error::{CoSimError, Result};
 use ::fmu::variables::parameter;
-use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{Common, InstanceCS};
-use fmi::fmi2::schema::Causality;
-use fmi::traits::FmiImport;
 use models::leg::{LegInputs, LegOutputs};
 use models::suspension::DamperLink;
 use std::collections::HashMap;
@@ -21,20 +17,12 @@ pub const INPUTS: [&str; 7] = LegInputs::NAMES;
 /// The outputs it must declare, in [`LegOutputs`] order.
 pub const OUTPUTS: [&str; 5] = LegOutputs::NAMES;
 
-/// A loaded damper-leg FMU, ready to instantiate one instance per leg.
+/// A loaded damper-leg FMU (FMI 2.0 or FMI 3.0), ready to instantiate one instance per leg.
 pub struct DamperFmu {
-    import: Import,
-}
-
-/// The importer of the FMU's version, with the leg's value references.
-enum Import {
-    Fmi2 {
-        import: Fmi2Import,
-        inputs: [u32; 7],
-        outputs: [u32; 5],
-        parameters: HashMap<String, u32>,
-    },
-    Fmi3(super::fmu3::Leg3Import),
+    import: Imported,
+    inputs: [u32; 7],
+    outputs: [u32; 5],
+    parameters: HashMap<String, u32>,
 }
 
 /// The value references of the documented inputs and outputs in `vars` (name → causality, as
@@ -103,10 +91,7 @@ impl DamperFmu {
             control_mode: Some(mode_value),
             dataset: Some(d.dataset_source.clone()),
         };
-        Ok(match &self.import {
-            Import::Fmi2 { .. } => Box::new(self.instantiate(&d.name, &params)?),
-            Import::Fmi3(leg) => Box::new(leg.instantiate(&d.name, &params)?),
-        })
+        Ok(Box::new(self.instantiate(&d.name, &params)?))
     }
 
     /// Loads the FMU at `path` (FMI 2.0 or FMI 3.0, by its model description) and checks that it
@@ -114,78 +99,56 @@ impl DamperFmu {
     /// everything missing or wrong.
     pub fn load(path: &Path) -> Result<Self> {
         let cannot =
-            |e: fmi::Error| CoSimError::Fmu(format!("cannot load the FMU {}: {e}", path.display()));
-        let peek = fmi::import::peek_descr_path(path).map_err(cannot)?;
-        let version = fmi::schema::traits::FmiModelDescription::major_version(&peek)
-            .map_err(|e| CoSimError::Fmu(format!("{}: {e}", path.display())))?;
-        if version == fmi::schema::MajorVersion::FMI3 {
-            let leg = super::fmu3::load(path, |vars| leg_variables(path, vars))?;
-            return Ok(Self { import: Import::Fmi3(leg) });
-        }
-        let import: Fmi2Import = fmi::import::from_path(path).map_err(cannot)?;
-        let md = import.model_description();
-        if md.co_simulation.is_none() {
+            |e: String| CoSimError::Fmu(format!("cannot load the FMU {}: {e}", path.display()));
+        let import = Imported::from_path(path).map_err(cannot)?;
+        if !import.has_co_simulation() {
             return Err(fmu_error(format!(
                 "{}: the FMU has no Co-Simulation interface",
                 path.display()
             )));
         }
-        let vars: HashMap<String, (String, u32)> = md
-            .model_variables
-            .variables
-            .iter()
-            .map(|v| (v.name.clone(), (causality_name(&v.causality), v.value_reference)))
-            .collect();
+        let vars = import.causalities();
         let (inputs, outputs) = leg_variables(path, &vars)?;
-        let parameters = md
-            .model_variables
-            .variables
-            .iter()
-            .filter(|v| matches!(v.causality, Causality::Parameter))
-            .map(|v| (v.name.clone(), v.value_reference))
+        let parameters = vars
+            .into_iter()
+            .filter(|(_, (c, _))| c == "parameter")
+            .map(|(name, (_, vr))| (name, vr))
             .collect();
-        Ok(Self { import: Import::Fmi2 { import, inputs, outputs, parameters } })
+        Ok(Self { import, inputs, outputs, parameters })
     }
 
-    /// Instantiates, parameterizes and initializes one leg named `name` of an FMI 2.0 FMU (an
-    /// FMI 3.0 one is refused: its legs are [`super::FmuLeg3`], made by the co-simulation).
+    /// Instantiates, parameterizes and initializes one leg named `name`.
     pub fn instantiate(&self, name: &str, params: &LegParameters) -> Result<FmuLeg> {
-        let Import::Fmi2 { import, inputs, outputs, parameters } = &self.import else {
-            return Err(fmu_error(format!(
-                "{name}: an FMI 3.0 leg is instantiated by the co-simulation"
-            )));
-        };
-        let mut inst = import
-            .instantiate_cs(name, false, false)
-            .map_err(|e| call_error(name, format!("{name}: fmi2Instantiate failed: {e}")))?;
+        let named = |e: String| call_error(name, format!("{name}: {e}"));
+        let mut inst = self.import.instantiate(name).map_err(named)?;
         let vr = |n: &str| {
-            parameters
+            self.parameters
                 .get(n)
                 .copied()
                 .ok_or_else(|| fmu_error(format!("{name}: the FMU has no parameter `{n}`")))
         };
         for (n, v) in &params.reals {
-            Common::set_real(&mut inst, &[vr(n)?], &[*v])
-                .map_err(|e| call_error(name, format!("{name}: setting `{n}` = {v}: {e:?}")))?;
+            inst.set_reals(&[vr(n)?], &[*v])
+                .map_err(|e| call_error(name, format!("{name}: setting `{n}` = {v}: {e}")))?;
         }
         if let Some(mode) = params.control_mode {
-            Common::set_integer(&mut inst, &[vr(parameter::CONTROL_MODE)?], &[mode])
-                .map_err(|e| call_error(name, format!("{name}: control_mode = {mode}: {e:?}")))?;
+            inst.set_integer(vr(parameter::CONTROL_MODE)?, mode)
+                .map_err(|e| call_error(name, format!("{name}: control_mode = {mode}: {e}")))?;
         }
         if let Some(ds) = &params.dataset {
             let value = std::ffi::CString::new(ds.as_str())
                 .map_err(|_| fmu_error(format!("{name}: dataset `{ds}` contains a NUL byte")))?;
-            Common::set_string(&mut inst, &[vr(parameter::DATASET)?], &[value])
-                .map_err(|e| call_error(name, format!("{name}: dataset = {ds}: {e:?}")))?;
+            inst.set_text(vr(parameter::DATASET)?, value)
+                .map_err(|e| call_error(name, format!("{name}: dataset = {ds}: {e}")))?;
         }
-        Coupling::initialize(&mut inst).map_err(|e| call_error(name, format!("{name}: {e}")))?;
-        Ok(FmuLeg { inst, name: name.into(), inputs: *inputs, outputs: *outputs })
+        inst.initialize().map_err(named)?;
+        Ok(FmuLeg { inst, name: name.into(), inputs: self.inputs, outputs: self.outputs })
     }
 }
 
-/// One FMU instance driven as a leg.
+/// One FMU instance (of either version) driven as a leg.
 pub struct FmuLeg {
-    inst: InstanceCS,
+    inst: Box<dyn Coupling>,
     name: String,
     inputs: [u32; 7],
     outputs: [u32; 5],
@@ -193,28 +156,22 @@ pub struct FmuLeg {
 
 impl LegUnit for FmuLeg {
     fn set_inputs(&mut self, u: &LegInputs) -> Result<()> {
-        Coupling::set_reals(&mut self.inst, &self.inputs, &u.to_array())
+        self.inst
+            .set_reals(&self.inputs, &u.to_array())
             .map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))
     }
 
     fn outputs(&mut self) -> Result<LegOutputs> {
         let mut v = [0.0; 5];
-        Coupling::get_reals(&mut self.inst, &self.outputs, &mut v)
+        self.inst
+            .get_reals(&self.outputs, &mut v)
             .map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))?;
         Ok(LegOutputs::from_array(v))
     }
 
     fn step(&mut self, t: f64, h: f64) -> Result<()> {
-        Coupling::step(&mut self.inst, t, h)
-            .map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))
+        self.inst.step(t, h).map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))
     }
-}
-
-/// A causality as model descriptions spell it (`input`, `output`, `parameter`, …).
-pub(crate) fn causality_name(c: &impl std::fmt::Debug) -> String {
-    let debug = format!("{c:?}");
-    let mut chars = debug.chars();
-    chars.next().map_or_else(String::new, |f| f.to_lowercase().chain(chars).collect())
 }
 
 /// An FMU error with its message.
