@@ -50,7 +50,7 @@ macro_rules! export_fmi3 {
                 $crate::ffi3::fmi3InstantiateScheduledExecution::<M>()
             }
 
-            $crate::__fmi3_forward! {
+            $crate::__fmi_forward! { ffi3;
             /// fmi3InstantiateCoSimulation: an instance, after checking the instantiation token.
             fn fmi3InstantiateCoSimulation(
                 instance_name: fmi3String,
@@ -195,7 +195,7 @@ macro_rules! export_fmi3 {
             ) -> fmi3Status;
             }
 
-            $crate::__fmi3_unsupported! {
+            $crate::__fmi_unsupported! { fmi3Instance, fmi3Status, "fmi3Error";
             fn fmi3EnterEventMode() "hasEventMode is false";
             fn fmi3GetFloat32(_a0: *const fmi3ValueReference, _a1: usize, _a2: *mut fmi3Float32, _a3: usize) "this FMU has no Float32 variables";
             fn fmi3GetInt8(_a0: *const fmi3ValueReference, _a1: usize, _a2: *mut fmi3Int8, _a3: usize) "this FMU has no Int8 variables";
@@ -248,39 +248,4 @@ macro_rules! export_fmi3 {
             }
         }
     };
-}
-
-/// The `#[no_mangle]` wrappers of [`export_fmi3!`] that forward a call unchanged to the generic
-/// function of the same name in [`ffi3`].
-#[doc(hidden)]
-#[macro_export]
-macro_rules! __fmi3_forward {
-    ($($(#[$doc:meta])* fn $name:ident($($arg:ident: $ty:ty),*) $(-> $ret:ty)?;)*) => {$(
-        $(#[$doc])*
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
-            // SAFETY: forwarded unchanged: the importer's FMI 3.0 contract for this call is the
-            // generic function's, which checks every pointer before use.
-            unsafe { $crate::ffi3::$name::<M>($($arg),*) }
-        }
-    )*};
-}
-
-/// The `#[no_mangle]` entry points of [`export_fmi3!`] that this FMU does not support: each
-/// returns fmi3Error with the reason logged.
-#[doc(hidden)]
-#[macro_export]
-macro_rules! __fmi3_unsupported {
-    ($(fn $name:ident($($arg:ident: $ty:ty),*) $why:literal;)*) => {$(
-        #[doc = concat!(
-            "`", stringify!($name), "`: not supported (", $why, "); returns fmi3Error."
-        )]
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name(c: fmi3Instance $(, $arg: $ty)*) -> fmi3Status {
-            // SAFETY: `c` is null or an instance this library returned from
-            // fmi3InstantiateCoSimulation and the importer has not freed (FMI 3.0); the FMI 2.0
-            // `unsupported` (the same instance type and status codes) rejects null.
-            unsafe { $crate::ffi::unsupported::<M>(c, stringify!($name), $why) }
-        }
-    )*};
 }

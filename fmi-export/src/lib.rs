@@ -56,7 +56,7 @@ macro_rules! export_fmi2 {
                 $crate::ffi::fmi2GetVersion::<M>()
             }
 
-            $crate::__fmi2_forward! {
+            $crate::__fmi_forward! { ffi;
             /// fmi2Instantiate: a Co-Simulation instance, after checking the type and the GUID.
             fn fmi2Instantiate(
                 instance_name: fmi2String,
@@ -216,7 +216,7 @@ macro_rules! export_fmi2 {
             ) -> fmi2Status;
             }
 
-            $crate::__fmi2_unsupported! {
+            $crate::__fmi_unsupported! { fmi2Component, fmi2Status, "fmi2Error";
             fn fmi2GetDirectionalDerivative(
                 _a: *const fmi2ValueReference,
                 _b: usize,
@@ -273,35 +273,37 @@ macro_rules! export_fmi2 {
     };
 }
 
-/// The `#[no_mangle]` wrappers of [`export_fmi2!`] that forward a call unchanged to the generic
-/// function of the same name in [`ffi`].
+/// The `#[no_mangle]` wrappers of [`export_fmi2!`] and [`export_fmi3!`] that forward a call
+/// unchanged to the generic function of the same name in [`ffi`] or [`ffi3`] (`$module`).
 #[doc(hidden)]
 #[macro_export]
-macro_rules! __fmi2_forward {
-    ($($(#[$doc:meta])* fn $name:ident($($arg:ident: $ty:ty),*) $(-> $ret:ty)?;)*) => {$(
+macro_rules! __fmi_forward {
+    ($module:ident; $($(#[$doc:meta])* fn $name:ident($($arg:ident: $ty:ty),*) $(-> $ret:ty)?;)*) => {$(
         $(#[$doc])*
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
-            // SAFETY: forwarded unchanged: the importer's FMI 2.0 contract for this call is the
+            // SAFETY: forwarded unchanged: the importer's FMI contract for this call is the
             // generic function's, which checks every pointer before use.
-            unsafe { $crate::ffi::$name::<M>($($arg),*) }
+            unsafe { $crate::$module::$name::<M>($($arg),*) }
         }
     )*};
 }
 
-/// The `#[no_mangle]` entry points of [`export_fmi2!`] that a Co-Simulation FMU does not support:
-/// each returns fmi2Error with the reason logged.
+/// The `#[no_mangle]` entry points of [`export_fmi2!`] and [`export_fmi3!`] that this FMU does
+/// not support: each returns an error (`$error`, the status `$status` of instances `$instance`)
+/// with the reason logged.
 #[doc(hidden)]
 #[macro_export]
-macro_rules! __fmi2_unsupported {
-    ($(fn $name:ident($($arg:ident: $ty:ty),*) $why:literal;)*) => {$(
+macro_rules! __fmi_unsupported {
+    ($instance:ty, $status:ty, $error:literal; $(fn $name:ident($($arg:ident: $ty:ty),*) $why:literal;)*) => {$(
         #[doc = concat!(
-            "`", stringify!($name), "`: not supported (", $why, "); returns fmi2Error."
+            "`", stringify!($name), "`: not supported (", $why, "); returns ", $error, "."
         )]
         #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name(c: fmi2Component $(, $arg: $ty)*) -> fmi2Status {
-            // SAFETY: `c` is null or a component this library returned from fmi2Instantiate and
-            // the importer has not freed (FMI 2.0); `unsupported` rejects null.
+        pub unsafe extern "C" fn $name(c: $instance $(, $arg: $ty)*) -> $status {
+            // SAFETY: `c` is null or an instance this library returned from its instantiation
+            // call and the importer has not freed; `unsupported` (one instance type and one set
+            // of status codes for both versions) rejects null.
             unsafe { $crate::ffi::unsupported::<M>(c, stringify!($name), $why) }
         }
     )*};
