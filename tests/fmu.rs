@@ -238,19 +238,22 @@ fn readme_lists_every_variable() {
     }
 }
 
-/// Loaded through the `fmi` crate, as the co-simulation master loads it, the FMU reproduces the
-/// library bit for bit in every control mode (the FMU and in-process paths agree exactly).
+/// Loaded through the `fmi` crate, as the co-simulation master loads it, the FMU of either FMI
+/// version reproduces the library bit for bit in every control mode (the FMU and in-process
+/// paths agree exactly).
 #[test]
 fn fmi_crate_import_reproduces_the_library_bit_for_bit() {
-    let out = Command::new(env!("CARGO_BIN_EXE_mrsim"))
-        .arg("fmu")
-        .arg("--check")
-        .arg(fmu_path())
-        .output()
-        .unwrap();
-    let text = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    assert!(text.contains("bit for bit"), "{text}");
+    for fmu in [fmu_path(), fmu3_path()] {
+        let out = Command::new(env!("CARGO_BIN_EXE_mrsim"))
+            .arg("fmu")
+            .arg("--check")
+            .arg(fmu)
+            .output()
+            .unwrap();
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(text.contains("bit for bit"), "{}: {text}", fmu.display());
+    }
 }
 
 /// A third-party FMU missing a documented variable, or declaring one with the wrong causality,

@@ -31,8 +31,9 @@ pub struct FmuArgs {
     /// The FMU shared library to package (default: libmrdamperleg.so next to this executable).
     #[arg(long, value_name = "PATH")]
     pub binary: Option<PathBuf>,
-    /// After packaging, load the archive through the `fmi` crate as an importer would and check
-    /// that it reproduces the library bit for bit in every control mode.
+    /// After packaging, load the archive through the `fmi` crate as an importer would (its FMI
+    /// 2.0 or FMI 3.0 importer) and check that it reproduces the library bit for bit in every
+    /// control mode.
     #[arg(long)]
     pub verify: bool,
     /// Check an existing FMU instead of packaging: its interface (every documented input and
@@ -102,10 +103,6 @@ pub fn run(a: &FmuArgs) -> Result<()> {
         standard(a.version())
     );
     if a.verify {
-        anyhow::ensure!(
-            a.version() == Version::Fmi2,
-            "--verify loads the archive through the fmi crate's FMI 2.0 importer: package with --fmi-version 2"
-        );
         let n = cross_check(&out)?;
         say!(
             "verified through the fmi crate: {n} output values over 5 modes × {CHECK_STEPS} steps equal the library bit for bit"
