@@ -264,10 +264,45 @@ struct Link {
     to: (usize, u32),
 }
 
+/// A run of consecutive connections from one component to another, exchanged by one get of
+/// all their sources and one set of all their targets.
+#[derive(Debug, Clone)]
+struct LinkGroup {
+    from: usize,
+    to: usize,
+    from_vrs: Vec<u32>,
+    to_vrs: Vec<u32>,
+}
+
+/// The connections in SSD order, consecutive ones between the same two components grouped.
+/// Gauss–Seidel in SSD order is kept: within a group every value is read from a component that
+/// none of the group's sets touches (a connection from a component to itself stays alone), so
+/// reading them together reads what reading them one by one would.
+fn grouped(links: &[Link]) -> Vec<LinkGroup> {
+    let mut groups: Vec<LinkGroup> = Vec::new();
+    for l in links {
+        match groups.last_mut() {
+            Some(g) if g.from == l.from.0 && g.to == l.to.0 && l.from.0 != l.to.0 => {
+                g.from_vrs.push(l.from.1);
+                g.to_vrs.push(l.to.1);
+            }
+            _ => groups.push(LinkGroup {
+                from: l.from.0,
+                to: l.to.0,
+                from_vrs: vec![l.from.1],
+                to_vrs: vec![l.to.1],
+            }),
+        }
+    }
+    groups
+}
+
 /// An SSP system instantiated and initialized, ready to step.
 pub struct SspRun {
     units: Vec<Unit>,
-    links: Vec<Link>,
+    links: Vec<LinkGroup>,
+    /// The values in flight along one group, reused from step to step.
+    buffer: Vec<f64>,
     step_s: f64,
     time: f64,
     /// The imported FMUs, by archive path; kept while their instances live.
@@ -329,8 +364,16 @@ impl SspArchive {
             unit.inst.initialize().map_err(named)?;
             units.push(unit);
         }
-        let links = self.links(&units)?;
-        Ok(SspRun { units, links, step_s: self.system.step_s, time: 0.0, _imports: imports })
+        let links = grouped(&self.links(&units)?);
+        let buffer = vec![0.0; links.iter().map(|g| g.from_vrs.len()).max().unwrap_or(0)];
+        Ok(SspRun {
+            units,
+            links,
+            buffer,
+            step_s: self.system.step_s,
+            time: 0.0,
+            _imports: imports,
+        })
     }
 
     /// The connections as (unit, value reference) pairs; only Real connectors are coupled.
@@ -418,19 +461,19 @@ impl SspRun {
             .map_err(|e| call_error(&u.name, format!("{}: {e}", u.name)))
     }
 
-    /// One communication step: every connection in SSD order, each reading its source now;
-    /// then every component steps.
+    /// One communication step: every connection in SSD order, each reading its source now (a
+    /// group of them between the same two components in one get and one set); then every
+    /// component steps.
     pub fn step(&mut self) -> Result<()> {
-        let mut v = [0.0];
-        for link in &self.links {
-            let (from, to) = (link.from, link.to);
-            let src = &mut self.units[from.0];
+        for g in &self.links {
+            let v = &mut self.buffer[..g.from_vrs.len()];
+            let src = &mut self.units[g.from];
             src.inst
-                .get_reals(&[from.1], &mut v)
+                .get_reals(&g.from_vrs, v)
                 .map_err(|e| call_error(&src.name, format!("{}: {e}", src.name)))?;
-            let dst = &mut self.units[to.0];
+            let dst = &mut self.units[g.to];
             dst.inst
-                .set_reals(&[to.1], &v)
+                .set_reals(&g.to_vrs, v)
                 .map_err(|e| call_error(&dst.name, format!("{}: {e}", dst.name)))?;
         }
         let (t, h) = (self.time, self.step_s);
@@ -556,4 +599,41 @@ pub fn run_archive(path: &Path) -> Result<SspOutcome> {
         steps,
         step_s,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Link, grouped};
+
+    /// Consecutive connections between the same two components form one group, in SSD order;
+    /// a change of either component starts a new one, and a connection of a component to itself
+    /// stays alone (its set could change what the next read of it gives).
+    #[test]
+    fn consecutive_connections_between_two_components_are_grouped_in_order() {
+        let link = |a: usize, va: u32, b: usize, vb: u32| Link { from: (a, va), to: (b, vb) };
+        let links = [
+            link(0, 1, 1, 10),
+            link(0, 2, 1, 11),
+            link(0, 3, 2, 10),
+            link(1, 50, 0, 100),
+            link(2, 50, 0, 101),
+            link(2, 60, 2, 5),
+            link(2, 61, 2, 6),
+            link(0, 4, 1, 12),
+        ];
+        let g: Vec<(usize, usize, Vec<u32>, Vec<u32>)> =
+            grouped(&links).into_iter().map(|g| (g.from, g.to, g.from_vrs, g.to_vrs)).collect();
+        assert_eq!(
+            g,
+            [
+                (0, 1, vec![1, 2], vec![10, 11]),
+                (0, 2, vec![3], vec![10]),
+                (1, 0, vec![50], vec![100]),
+                (2, 0, vec![50], vec![101]),
+                (2, 2, vec![60], vec![5]),
+                (2, 2, vec![61], vec![6]),
+                (0, 1, vec![4], vec![12]),
+            ]
+        );
+    }
 }
