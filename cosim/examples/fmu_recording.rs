@@ -1,6 +1,6 @@
 //! A co-simulation whose legs are FMUs, recorded for the Rerun viewer: the Pyramid under Skyhook
 //! on the delivered Colored floor, the Rapier scene stepped with one instance per leg of the FMU
-//! given (any FMI 2.0 Co-Simulation FMU that declares the leg interface: `mrsim fmu --out` makes
+//! given (any FMI 2.0 or 3.0 Co-Simulation FMU that declares the leg interface: `mrsim fmu --out` makes
 //! ours), every 10th state logged into a `.rrd`, the metrics table closing the recording.
 //!
 //! Run with `cargo run --example fmu_recording -- FMU OUT.rrd [SECONDS]`

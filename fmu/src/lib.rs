@@ -1,4 +1,5 @@
-//! The MR damper and its leg controller as an FMI 2.0 Co-Simulation FMU (`MRDamperLeg`).
+//! The MR damper and its leg controller as a Co-Simulation FMU (`MRDamperLeg`), FMI 2.0 and FMI
+//! 3.0 from one library.
 //!
 //! One instance is one suspension leg — the lumped damper (4.22) with current-quadratic (4.52)
 //! and temperature-tabulated parameters, the decentralized controller with its inverse model

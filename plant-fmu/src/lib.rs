@@ -1,4 +1,4 @@
-//! The cabinet suspension plant as an FMI 2.0 Co-Simulation FMU (`SuspensionPlant`): the model,
+//! The cabinet suspension plant as a Co-Simulation FMU (`SuspensionPlant`, FMI 2.0 and 3.0): the model,
 //! without the C API (which `mrsim-plant-fmu-cdylib` exports, so that `mrsim` can link this crate
 //! beside the leg FMU).
 //!

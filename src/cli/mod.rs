@@ -46,7 +46,7 @@ enum Command {
     /// The 6-DOF studies of chapter 6 on the reference model.
     #[command(subcommand)]
     Study(study::Study),
-    /// Package the MR damper + leg controller as an FMI 2.0 Co-Simulation FMU.
+    /// Package the MR damper + leg controller (or the plant) as an FMI 2.0 or 3.0 Co-Simulation FMU.
     Fmu(fmu::FmuArgs),
     /// The whole suspension as an SSP 1.0 archive: the SuspensionPlant FMU, one MRDamperLeg FMU
     /// per damper, their connections and the experiment's parameter sets, for libcosim, FMPy and
