@@ -530,3 +530,39 @@ fn a_ten_million_case_plan_is_checked_and_one_case_drawn_without_the_list() {
     assert!(limited("--check").contains("10000000 cases"));
     assert!(limited("--case 9999999").contains("\"case_index\": 9999999"));
 }
+
+/// Two paths that must agree exactly: with FMU legs, a sweep's worker loads the leg FMU once and
+/// instantiates every case's legs from it, and each case's row equals the row `--case K` gives
+/// with the FMU loaded for that case alone.
+#[test]
+fn a_case_on_a_reused_fmu_equals_the_case_on_a_fresh_one() {
+    let dir = fresh_dir("reused-fmu");
+    std::fs::create_dir_all(&dir).unwrap();
+    let plan = dir.join("plan.toml");
+    std::fs::write(
+        &plan,
+        "seed = 5\n[factors]\nlegs = \"fmu\"\ncontrol = [\"skyhook\", \"smc\"]\ntemperature_c = [15.0, 35.0]\nduration_s = 5.0\n",
+    )
+    .unwrap();
+    let (plan, out) = (plan.to_str().unwrap(), dir.join("out"));
+    ok(&["sweep", plan, "--out", out.to_str().unwrap(), "--threads", "1"]);
+    let mut cmd = Command::new(python());
+    cmd.arg("-c")
+        .arg(
+            "import json,sys,pyarrow.parquet as pq; \
+             print(json.dumps([{k: None if v != v else v for k, v in r.items()} for r in pq.read_table(sys.argv[1]).to_pylist()]))",
+        )
+        .arg(out.join("cases.parquet"));
+    let rows: serde_json::Value =
+        serde_json::from_str(run_tool(&mut cmd, "pyarrow").trim()).unwrap();
+    for k in [1, 3] {
+        let json = dir.join(format!("case{k}.json"));
+        ok(&["sweep", plan, "--case", &k.to_string(), "--json", json.to_str().unwrap()]);
+        let alone = read_json(&json);
+        for (column, v) in alone.as_object().unwrap() {
+            if column != "wall_time_s" {
+                assert_eq!(rows[k][column], *v, "case {k}, column {column}");
+            }
+        }
+    }
+}

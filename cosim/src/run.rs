@@ -20,12 +20,24 @@ use std::path::Path;
 use std::time::Instant;
 
 /// How the legs are run.
-#[derive(Debug, Clone, Copy)]
+#[derive(Clone, Copy)]
 pub enum Legs<'a> {
     /// One instance per leg of this FMU.
     Fmu(&'a Path),
+    /// One instance per leg of this FMU, already loaded (a sweep loads it once per worker).
+    Loaded(&'a DamperFmu),
     /// The library in process (cross-check mode).
     InProcess,
+}
+
+impl std::fmt::Debug for Legs<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Legs::Fmu(path) => f.debug_tuple("Fmu").field(path).finish(),
+            Legs::Loaded(_) => f.write_str("Loaded"),
+            Legs::InProcess => f.write_str("InProcess"),
+        }
+    }
 }
 
 /// Where a run's wall time went [s].
@@ -267,12 +279,17 @@ fn couple<'a>(
     legs: Legs,
     plant: (Engine, scene::SceneOptions),
 ) -> Result<Coupled<'a>> {
+    let loaded;
     let fmu = match legs {
-        Legs::Fmu(path) => Some(DamperFmu::load(path)?),
+        Legs::Fmu(path) => {
+            loaded = DamperFmu::load(path)?;
+            Some(&loaded)
+        }
+        Legs::Loaded(fmu) => Some(fmu),
         Legs::InProcess => None,
     };
     let sus = &scenario.suspension;
-    let units = leg_units(scenario, fmu.as_ref())?;
+    let units = leg_units(scenario, fmu)?;
     let central = if scenario.control == Control::CentralSkyhook {
         // The law is sized on the dampers its designer knows: the data sets' nominal ones.
         let nominal = if sus.dampers.iter().all(|d| d.scatter.is_nominal()) {

@@ -429,6 +429,7 @@ pub fn run(a: &RunArgs) -> Result<()> {
     let legs_label = match &legs {
         Legs::InProcess => "in process".to_string(),
         Legs::Fmu(p) => format!("FMU {}", p.display()),
+        Legs::Loaded(_) => "FMU".to_string(),
     };
     let bar = progress_bar(steps);
     let mut recorder = if a.no_rrd {

@@ -222,7 +222,7 @@ fn prepare(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result
     let config = text(v(FactorName::Config));
     let control: crate::control::Control = text(v(FactorName::Control)).parse().map_err(named)?;
     let temperature = num(FactorName::TemperatureC);
-    let mut sus = crate::configurations::suspension(config, temperature)?;
+    let mut sus = base_suspension(config, temperature)?;
     let file_fraction = sus.cg_fraction();
     let mass = number(v(FactorName::MassKg)).unwrap_or(sus.payload.mass_kg);
     let fraction = number(v(FactorName::CgFraction)).unwrap_or(file_fraction);
@@ -334,6 +334,61 @@ impl CaseRow {
     }
 }
 
+thread_local! {
+    /// The leg FMU this worker thread loaded, by its path: a sweep unpacks and loads it once
+    /// per thread, and each case instantiates its legs from it (fresh instances: a case's row
+    /// is the one `--case K` gives alone, tested).
+    static WORKER_FMU: std::cell::RefCell<Option<(std::path::PathBuf, std::rc::Rc<crate::legs::DamperFmu>)>> =
+        const { std::cell::RefCell::new(None) };
+}
+
+/// The leg FMU at `path`, loaded once per worker thread of a sweep's pool; outside a pool
+/// (`--case K`) loaded for the one case, so that no unpacked copy outlives the process (the
+/// main thread's thread-locals are not dropped at exit).
+fn worker_fmu(path: &Path) -> Result<std::rc::Rc<crate::legs::DamperFmu>> {
+    if rayon::current_thread_index().is_none() {
+        return Ok(std::rc::Rc::new(crate::legs::DamperFmu::load(path)?));
+    }
+    WORKER_FMU.with(|cell| {
+        let mut cell = cell.borrow_mut();
+        if let Some((_, fmu)) = cell.as_ref().filter(|(p, _)| p == path) {
+            return Ok(std::rc::Rc::clone(fmu));
+        }
+        let fmu = std::rc::Rc::new(crate::legs::DamperFmu::load(path)?);
+        *cell = Some((path.to_path_buf(), std::rc::Rc::clone(&fmu)));
+        Ok(fmu)
+    })
+}
+
+/// The suspension of configuration `config` at `temperature` [°C] before the case's payload and
+/// scatter: resolved once per distinct pair (its URDF read, its data sets resolved) and cloned for
+/// the cases that share it. At most [`SUSPENSION_CACHE`] pairs are kept, so that a plan sampling
+/// the temperature continuously does not grow the cache with every case.
+fn base_suspension(config: &str, temperature: f64) -> Result<models::suspension::Suspension> {
+    type Cache = std::collections::HashMap<(String, u64), models::suspension::Suspension>;
+    static CACHE: std::sync::OnceLock<std::sync::Mutex<Cache>> = std::sync::OnceLock::new();
+    let cache = CACHE.get_or_init(Default::default);
+    let key = (config.to_string(), temperature.to_bits());
+    let lock = || cache.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+    if let Some(sus) = lock().get(&key) {
+        return Ok(sus.clone());
+    }
+    let sus = crate::configurations::suspension(config, temperature)?;
+    let mut cache = lock();
+    if cache.len() < SUSPENSION_CACHE {
+        cache.insert(key, sus.clone());
+    }
+    Ok(sus)
+}
+
+/// How many (configuration, temperature) pairs [`base_suspension`] keeps.
+const SUSPENSION_CACHE: usize = 64;
+
+/// Drops this thread's loaded leg FMU, if any.
+pub(super) fn release_worker_fmu() {
+    WORKER_FMU.with(|cell| cell.borrow_mut().take());
+}
+
 /// Case `case` of `plan` as it would run, without running it: its factors as run (mass and
 /// CG resolved against the configuration) and its inertia; no metrics.
 pub fn prepare_row(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result<CaseRow> {
@@ -370,12 +425,13 @@ pub fn run_case_outcome(
     let mut row = CaseRow::unrun(case, factors, inertia);
     let engine: crate::plant::Engine =
         text(case.value(FactorName::Engine)).parse().map_err(named)?;
-    let leg_units = match text(case.value(FactorName::Legs)) {
-        "fmu" => Legs::Fmu(resources.fmu.ok_or_else(|| {
+    let fmu = match text(case.value(FactorName::Legs)) {
+        "fmu" => Some(worker_fmu(resources.fmu.ok_or_else(|| {
             CoSimError::Options("the plan asks for FMU legs but no leg FMU was given".into())
-        })?),
-        _ => Legs::InProcess,
+        })?)?),
+        _ => None,
     };
+    let leg_units = fmu.as_deref().map_or(Legs::InProcess, Legs::Loaded);
     let dt = floor.dt;
     let outcome = CoSim::builder(&scenario)
         .legs(leg_units)

@@ -70,7 +70,11 @@ pub fn run_cases(
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| {
         crate::error::CoSimError::Options(format!("cannot start {threads} threads: {e}"))
     })?;
-    pool.install(|| cases.par_iter().try_for_each(|c| finished(run_case(plan, c, legs)?)))
+    let run =
+        pool.install(|| cases.par_iter().try_for_each(|c| finished(run_case(plan, c, legs)?)));
+    // Each worker's loaded leg FMU is dropped (its unpacked copy removed) before the pool ends.
+    pool.broadcast(|_| case::release_worker_fmu());
+    run
 }
 
 impl Plan {
