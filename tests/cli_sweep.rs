@@ -304,6 +304,19 @@ fn a_non_finite_metric_is_flagged_not_a_panic() {
     assert_eq!(flagged, 1, "{summary}");
 }
 
+/// The rows of a sweep table as pyarrow reads it (NaN as null): a reader of our Parquet
+/// independent of ours.
+fn table_rows(path: &Path) -> serde_json::Value {
+    let mut cmd = Command::new(python());
+    cmd.arg("-c")
+        .arg(
+            "import json,sys,pyarrow.parquet as pq; \
+             print(json.dumps([{k: None if v != v else v for k, v in r.items()} for r in pq.read_table(sys.argv[1]).to_pylist()]))",
+        )
+        .arg(path);
+    serde_json::from_str(run_tool(&mut cmd, "pyarrow").trim()).unwrap()
+}
+
 #[test]
 fn a_case_run_alone_equals_its_row() {
     let plan = root().join(PLAN);
@@ -313,15 +326,7 @@ fn a_case_run_alone_equals_its_row() {
     let row_json = dir.join("case5.json");
     ok(&["sweep", plan, "--case", "5", "--json", row_json.to_str().unwrap()]);
     let row = read_json(&row_json);
-    let mut cmd = Command::new(python());
-    cmd.arg("-c")
-        .arg(
-            "import json,sys,pyarrow.parquet as pq; r = pq.read_table(sys.argv[1]).to_pylist()[5]; \
-             print(json.dumps({k: None if v != v else v for k, v in r.items()}))",
-        )
-        .arg(dir.join("cases.parquet"));
-    let table_row: serde_json::Value =
-        serde_json::from_str(run_tool(&mut cmd, "pyarrow").trim()).unwrap();
+    let table_row = &table_rows(&dir.join("cases.parquet"))[5];
     for (k, v) in row.as_object().unwrap() {
         if k != "wall_time_s" {
             assert_eq!(table_row[k], *v, "column {k}");
@@ -546,15 +551,7 @@ fn a_case_on_a_reused_fmu_equals_the_case_on_a_fresh_one() {
     .unwrap();
     let (plan, out) = (plan.to_str().unwrap(), dir.join("out"));
     ok(&["sweep", plan, "--out", out.to_str().unwrap(), "--threads", "1"]);
-    let mut cmd = Command::new(python());
-    cmd.arg("-c")
-        .arg(
-            "import json,sys,pyarrow.parquet as pq; \
-             print(json.dumps([{k: None if v != v else v for k, v in r.items()} for r in pq.read_table(sys.argv[1]).to_pylist()]))",
-        )
-        .arg(out.join("cases.parquet"));
-    let rows: serde_json::Value =
-        serde_json::from_str(run_tool(&mut cmd, "pyarrow").trim()).unwrap();
+    let rows = table_rows(&out.join("cases.parquet"));
     for k in [1, 3] {
         let json = dir.join(format!("case{k}.json"));
         ok(&["sweep", plan, "--case", &k.to_string(), "--json", json.to_str().unwrap()]);

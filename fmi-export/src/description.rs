@@ -329,16 +329,21 @@ pub fn html_escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
 }
 
-/// One `ScalarVariable` element with its causality, variability and initial attributes.
-fn write_scalar_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
-    // FMI 2.0 (2.2.7): only Reals may be continuous; every other input or output is discrete.
+/// A variable's causality, variability and initial attributes, the same in FMI 2.0 (2.2.7) and
+/// FMI 3.0 (2.4.7.4): only reals may be continuous, every other input or output is discrete.
+fn causality_attributes(v: &Variable) -> (&'static str, &'static str, Option<&'static str>) {
     let real = matches!(v.kind, Kind::Real { .. });
     let moving = if real { "continuous" } else { "discrete" };
-    let (causality, variability, initial) = match v.causality {
+    match v.causality {
         Causality::Input => ("input", moving, None),
         Causality::Output => ("output", moving, Some("calculated")),
         Causality::Parameter => ("parameter", "fixed", Some("exact")),
-    };
+    }
+}
+
+/// One `ScalarVariable` element with its causality, variability and initial attributes.
+fn write_scalar_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
+    let (causality, variability, initial) = causality_attributes(v);
     let vr = v.vr.to_string();
     let mut attrs = vec![
         ("name", v.name.as_str()),

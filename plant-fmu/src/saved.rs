@@ -65,12 +65,15 @@ impl SavedFloor {
                 return Err(bad("its floor is longer than a floor may be"));
             }
             let bytes = STANDARD.decode(text).map_err(|e| bad(format!("its floor: {e}")))?;
+            if bytes.len() % 8 != 0 {
+                return Err(bad("its floor series are not whole f64 values"));
+            }
             let values: Vec<f64> = bytes
                 .chunks_exact(8)
                 .map(|b| f64::from_le_bytes(b.try_into().expect("chunks of 8")))
                 .collect();
-            if bytes.len() % 8 != 0 || !values.iter().all(|v| v.is_finite()) {
-                return Err(bad("its floor samples are not finite f64 values"));
+            if !values.iter().all(|v| v.is_finite()) {
+                return Err(bad("its floor samples are not finite"));
             }
             series.push(values);
         }

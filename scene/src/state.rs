@@ -72,15 +72,15 @@ impl Clone for Scene {
 
 impl Scene {
     /// Every dynamic body in a fixed order: the cabinet, each leg's links.
-    fn state_bodies(&self) -> Vec<RigidBodyHandle> {
-        dynamic_handles(self.cabinet, &self.legs).collect()
+    fn state_bodies(&self) -> impl Iterator<Item = RigidBodyHandle> + '_ {
+        dynamic_handles(self.cabinet, &self.legs)
     }
 
     /// How many numbers [`Scene::state`] gives for this scene.
     pub fn state_len(&self) -> usize {
         self.scalar_state_len()
             + PER_POSE
-            + PER_BODY * self.state_bodies().len()
+            + PER_BODY * self.state_bodies().count()
             + PER_JOINT * self.world.impulse_joints.len()
     }
 
@@ -136,7 +136,7 @@ impl Scene {
         }
         let (scalars, rest) = state.split_at(self.scalar_state_len());
         let (floor, rest) = rest.split_at(PER_POSE);
-        let (bodies, joints) = rest.split_at(PER_BODY * self.state_bodies().len());
+        let (bodies, joints) = rest.split_at(PER_BODY * self.state_bodies().count());
         for b in std::iter::once(floor).chain(bodies.chunks_exact(PER_BODY)) {
             let norm = (b[3] * b[3] + b[4] * b[4] + b[5] * b[5] + b[6] * b[6]).sqrt();
             if (norm - 1.0).abs() > 1e-9 {
@@ -183,7 +183,9 @@ impl Scene {
     }
 
     fn set_bodies(&mut self, numbers: &[f64]) {
-        for (h, b) in self.state_bodies().into_iter().zip(numbers.chunks_exact(PER_BODY)) {
+        // The handles borrow the legs, the bodies the world: disjoint fields, no copy needed.
+        for (h, b) in dynamic_handles(self.cabinet, &self.legs).zip(numbers.chunks_exact(PER_BODY))
+        {
             let Some(body) = self.world.bodies.get_mut(h) else { continue };
             body.set_position(pose_of(b), false);
             body.set_linvel(Vector::new(b[7], b[8], b[9]), false);

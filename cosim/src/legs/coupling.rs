@@ -5,9 +5,9 @@
 //! ([`super::fmu`]) and the SSP master ([`crate::ssp`]) both drive instances through it.
 
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::schema::{Causality as Causality2, ScalarVariableElement};
+use fmi::fmi2::schema::ScalarVariableElement;
 use fmi::fmi3::import::Fmi3Import;
-use fmi::fmi3::schema::{Causality as Causality3, VariableType};
+use fmi::fmi3::schema::VariableType;
 use fmi::fmi3::{CoSimulation as _, Common as _, Fmi3Model, GetSet};
 use fmi::traits::FmiImport;
 use std::collections::{HashMap, HashSet};
@@ -93,70 +93,68 @@ impl Imported {
         }
     }
 
-    /// Every variable by name: its causality as model descriptions spell it (`input`,
-    /// `output`, `parameter`, …) and its value reference.
-    pub(crate) fn causalities(&self) -> HashMap<String, (String, u32)> {
+    /// Every variable as the model description declares it, of either version: name, value
+    /// reference, type, and causality as model descriptions spell it (`input`, `output`,
+    /// `parameter`, …).
+    fn declared(&self) -> Vec<(String, u32, VarType, String)> {
         let spelled = |c: &dyn std::fmt::Debug| {
             let debug = format!("{c:?}");
             let mut chars = debug.chars();
             chars.next().map_or_else(String::new, |f| f.to_lowercase().chain(chars).collect())
         };
         match self {
-            Self::Fmi2(import) => import
-                .model_description()
-                .model_variables
-                .variables
-                .iter()
-                .map(|v| (v.name.clone(), (spelled(&v.causality), v.value_reference)))
-                .collect(),
-            Self::Fmi3(import) => import
-                .model_description()
-                .model_variables
-                .iter_abstract()
-                .map(|v| (v.name().to_string(), (spelled(&v.causality()), v.value_reference())))
-                .collect(),
+            Self::Fmi2(import) => {
+                let md = import.model_description();
+                md.model_variables
+                    .variables
+                    .iter()
+                    .map(|v| {
+                        let ty = match v.elem {
+                            ScalarVariableElement::Real(_) => VarType::Real,
+                            ScalarVariableElement::Integer(_)
+                            | ScalarVariableElement::Enumeration => VarType::Integer,
+                            ScalarVariableElement::Boolean(_) => VarType::Boolean,
+                            ScalarVariableElement::String => VarType::Text,
+                        };
+                        (v.name.clone(), v.value_reference, ty, spelled(&v.causality))
+                    })
+                    .collect()
+            }
+            Self::Fmi3(import) => {
+                let md = import.model_description();
+                md.model_variables
+                    .iter_abstract()
+                    .map(|v| {
+                        let ty = match v.data_type() {
+                            VariableType::FmiFloat64 => VarType::Real,
+                            VariableType::FmiInt32 => VarType::Integer,
+                            VariableType::FmiBoolean => VarType::Boolean,
+                            VariableType::FmiString => VarType::Text,
+                            _ => VarType::Other,
+                        };
+                        (v.name().to_string(), v.value_reference(), ty, spelled(&v.causality()))
+                    })
+                    .collect()
+            }
         }
+    }
+
+    /// Every variable by name: its causality (as [`Imported::declared`] spells it) and value
+    /// reference.
+    pub(crate) fn causalities(&self) -> HashMap<String, (String, u32)> {
+        self.declared().into_iter().map(|(name, vr, _, c)| (name, (c, vr))).collect()
     }
 
     /// Every variable, and the value references of the inputs and of the outputs.
     pub(crate) fn variables(&self) -> (Variables, HashSet<u32>, HashSet<u32>) {
         let (mut vars, mut inputs, mut outputs) = (HashMap::new(), HashSet::new(), HashSet::new());
-        match self {
-            Self::Fmi2(import) => {
-                for v in &import.model_description().model_variables.variables {
-                    let ty = match v.elem {
-                        ScalarVariableElement::Real(_) => VarType::Real,
-                        ScalarVariableElement::Integer(_) | ScalarVariableElement::Enumeration => {
-                            VarType::Integer
-                        }
-                        ScalarVariableElement::Boolean(_) => VarType::Boolean,
-                        ScalarVariableElement::String => VarType::Text,
-                    };
-                    vars.insert(v.name.clone(), (v.value_reference, ty));
-                    match v.causality {
-                        Causality2::Input => inputs.insert(v.value_reference),
-                        Causality2::Output => outputs.insert(v.value_reference),
-                        _ => false,
-                    };
-                }
-            }
-            Self::Fmi3(import) => {
-                for v in import.model_description().model_variables.iter_abstract() {
-                    let ty = match v.data_type() {
-                        VariableType::FmiFloat64 => VarType::Real,
-                        VariableType::FmiInt32 => VarType::Integer,
-                        VariableType::FmiBoolean => VarType::Boolean,
-                        VariableType::FmiString => VarType::Text,
-                        _ => VarType::Other,
-                    };
-                    vars.insert(v.name().to_string(), (v.value_reference(), ty));
-                    match v.causality() {
-                        Causality3::Input => inputs.insert(v.value_reference()),
-                        Causality3::Output => outputs.insert(v.value_reference()),
-                        _ => false,
-                    };
-                }
-            }
+        for (name, vr, ty, causality) in self.declared() {
+            match causality.as_str() {
+                "input" => inputs.insert(vr),
+                "output" => outputs.insert(vr),
+                _ => false,
+            };
+            vars.insert(name, (vr, ty));
         }
         (vars, inputs, outputs)
     }

@@ -112,13 +112,7 @@ impl Interface {
 /// One variable: its type element with causality, variability, initial, unit, range and start
 /// (a String's start is a `Start` child, FMI 3.0, 2.4.7.5).
 fn write_variable_fmi3(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
-    let real = matches!(v.kind, Kind::Real { .. });
-    let moving = if real { "continuous" } else { "discrete" };
-    let (causality, variability, initial) = match v.causality {
-        Causality::Input => ("input", moving, None),
-        Causality::Output => ("output", moving, Some("calculated")),
-        Causality::Parameter => ("parameter", "fixed", Some("exact")),
-    };
+    let (causality, variability, initial) = super::causality_attributes(v);
     let vr = v.vr.to_string();
     let mut attrs: Vec<(&str, String)> = vec![
         ("name", v.name.clone()),

@@ -212,12 +212,12 @@ pub(crate) unsafe fn with<M: Slave>(
     // SAFETY: `c` is non-null and, by the FMI 2.0 contract, a live component from fmi2Instantiate
     // that the importer uses from one thread at a time.
     let comp = unsafe { &mut *(c as *mut Component<M>) };
-    let call = &*comp.call_name(call).into_owned();
+    // The call's name in the instance's version is made only where a message is: this runs on
+    // every call of every step.
     match catch_unwind(AssertUnwindSafe(|| f(comp))) {
         Ok(Ok(status)) => {
-            // Formatted only when someone listens: this path runs on every call of every step.
             if comp.enabled("logAll") {
-                comp.log(status, "logAll", &format!("{call}: ok"));
+                comp.log(status, "logAll", &format!("{}: ok", comp.call_name(call)));
             }
             status
         }
@@ -226,17 +226,16 @@ pub(crate) unsafe fn with<M: Slave>(
             if status == ERROR {
                 comp.inst.fail();
             }
-            comp.log(status, "logStatusError", &format!("{call}: {}", e.message));
+            let message = format!("{}: {}", comp.call_name(call), e.message);
+            comp.log(status, "logStatusError", &message);
             status
         }
         Err(_) => {
-            comp.log(
-                ERROR,
-                "logStatusError",
-                &format!(
-                    "{call}: internal error (a panic was caught); the instance should be freed"
-                ),
+            let message = format!(
+                "{}: internal error (a panic was caught); the instance should be freed",
+                comp.call_name(call)
             );
+            comp.log(ERROR, "logStatusError", &message);
             comp.inst.fail();
             ERROR
         }
