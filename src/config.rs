@@ -1,10 +1,11 @@
-//! Payload-variant options of the commands that take a configuration; the configurations and
-//! data sets themselves are `cosim::configurations`.
+//! Payload-variant and sensing options of the commands that take a configuration; the
+//! configurations and data sets themselves are `cosim::configurations`.
 
 pub use cosim::configurations::*;
 
 use anyhow::{Result, bail};
 use cosim::payload::{InertiaRule, Payload};
+use models::control::ic_box::{self, SensingKind, SensingSettings};
 use models::suspension::Suspension;
 
 /// The payload-variant options shared by the commands that take a configuration: mass, CG height
@@ -42,5 +43,40 @@ impl PayloadArgs {
             InertiaRule::Dissertation,
         )?;
         Ok(p)
+    }
+}
+
+/// The legs' sensing options shared by `mrsim run` and `mrsim ssp`: ideal signals, or the IC
+/// box of 5.4 with its reconstructed rate, high-pass and noise (`models::control::ic_box`).
+#[derive(Debug, Clone, clap::Args)]
+pub struct SensingArgs {
+    /// What the leg controllers work from: the plant's exact signals, or each damper's IC box
+    /// (accelerometer and stroke sensor sampled, integrated and differentiated).
+    #[arg(long, value_enum, default_value = "ideal")]
+    pub sensing: SensingKind,
+    /// The IC box's sample-and-hold rate [Hz] (reconstructed; 500).
+    #[arg(long, value_name = "HZ", default_value_t = ic_box::SAMPLE_RATE_HZ)]
+    pub ic_box_rate: f64,
+    /// The IC box's high-pass corner against integration drift [Hz] (reconstructed; 0.1).
+    #[arg(long, value_name = "HZ", default_value_t = ic_box::HIGHPASS_HZ)]
+    pub ic_box_highpass: f64,
+    /// The IC box's sensor noise as a multiple of the data sheets' (0: noiseless).
+    #[arg(long, value_name = "SCALE", default_value_t = 1.0)]
+    pub ic_box_noise: f64,
+    /// Seed of the first IC box's noise; leg i draws from seed + i.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub ic_box_seed: u64,
+}
+
+impl SensingArgs {
+    /// The settings these options give.
+    pub fn settings(&self) -> SensingSettings {
+        SensingSettings {
+            kind: self.sensing,
+            sample_rate_hz: self.ic_box_rate,
+            highpass_hz: self.ic_box_highpass,
+            noise_scale: self.ic_box_noise,
+            seed: self.ic_box_seed,
+        }
     }
 }

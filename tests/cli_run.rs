@@ -57,6 +57,30 @@ fn fmu_and_in_process_runs_are_identical() {
     }
 }
 
+/// With IC-box sensing (`--sensing ic-box`) the FMU path and the in-process path are the same
+/// bit for bit too, the scenario file's `sensing` key gives the command line's run, and the box
+/// changes the run (it is not ideal sensing) while its seed decides its noise.
+#[test]
+fn ic_box_runs_through_the_fmu_like_in_process() {
+    let base = ["--control", "skyhook", "--sensing", "ic-box"];
+    let fmu = run(&base, "icbox_fmu.json");
+    let lib = run(&[&base[..], &["--in-process"]].concat(), "icbox_lib.json");
+    assert_eq!(fmu["metrics"], lib["metrics"]);
+    assert_eq!(fmu["trajectory"], lib["trajectory"]);
+    assert_eq!(fmu["scenario"]["sensing"]["kind"].as_str(), Some("ic-box"), "{}", fmu["scenario"]);
+    let ideal = run(&["--control", "skyhook"], "icbox_ideal.json");
+    assert_ne!(fmu["metrics"], ideal["metrics"], "the box is not ideal sensing");
+    let seeded = run(&[&base[..], &["--ic-box-seed", "9"]].concat(), "icbox_seed9.json");
+    assert_ne!(fmu["metrics"], seeded["metrics"], "another seed, other noise");
+    let file = scratch("cli_run", "icbox.toml");
+    std::fs::write(&file, "control = \"skyhook\"\nsensing = \"ic-box\"\n").unwrap();
+    let from_file = run(&["--scenario", file.to_str().unwrap()], "icbox_file.json");
+    assert_eq!(from_file["metrics"], fmu["metrics"]);
+    let bad = mrsim(&["run", "--sensing", "ic-box", "--ic-box-rate", "0", "--no-rrd"]);
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(!bad.status.success() && err.contains("ic_box_sample_rate_hz"), "{err}");
+}
+
 /// Skyhook isolates the vertical mode better than Control Off in the co-simulation too (5.6.2).
 #[test]
 fn skyhook_beats_control_off_on_the_vertical_mode() {

@@ -115,15 +115,10 @@ fn the_archive_is_valid_ssp_with_every_leg_connected() {
         hexapod.to_str().unwrap(),
     ]));
     validate(&hexapod);
-    let mut zip = zip::ZipArchive::new(std::fs::File::open(&hexapod).unwrap()).unwrap();
-    let mut ssd = String::new();
-    std::io::Read::read_to_string(&mut zip.by_name("SystemStructure.ssd").unwrap(), &mut ssd)
-        .unwrap();
+    let ssd = unzipped(&hexapod, "SystemStructure.ssd");
     assert_eq!(ssd.matches("<ssd:Component ").count(), 7, "plant + 6 legs");
     assert_eq!(ssd.matches("<ssd:Connection ").count(), 6 * 7);
-    let mut ssv = String::new();
-    std::io::Read::read_to_string(&mut zip.by_name("resources/leg6.ssv").unwrap(), &mut ssv)
-        .unwrap();
+    let ssv = unzipped(&hexapod, "resources/leg6.ssv");
     assert!(ssv.contains(r#"name="control_mode"><ssv:Integer value="4"/>"#), "{ssv}");
     // FMPy cannot set the plant's `config` String: its script refuses rather than quietly run
     // the Pyramid.
@@ -210,6 +205,29 @@ fn our_master_runs_the_archive_bit_for_bit_like_mrsim_run() {
     assert!(!conflict.status.success(), "--ssp with --config must be refused");
 }
 
+/// An archive with IC-box legs (`mrsim ssp --sensing ic-box`): its parameter sets select the box
+/// with each leg's own seed, the plant's accelerometer outputs are connected to the legs, and our
+/// master gives `mrsim run --sensing ic-box`'s metrics to the bit.
+#[test]
+fn an_ic_box_archive_runs_like_mrsim_run_with_the_ic_box() {
+    let ssp = scratch("ssp", "icbox.ssp");
+    let json = scratch("ssp", "icbox.json");
+    ok(&mrsim(&["ssp", "--duration", "5", "--sensing", "ic-box", "--out", ssp.to_str().unwrap()]));
+    let ssd = unzipped(&ssp, "SystemStructure.ssd");
+    assert!(ssd.contains("endElement=\"leg4\" endConnector=\"accel_z_body_mps2\""), "{ssd}");
+    let leg2 = unzipped(&ssp, "resources/leg2.ssv");
+    assert!(leg2.contains("name=\"sensing\"") && leg2.contains("name=\"ic_box_seed\""), "{leg2}");
+    assert!(
+        leg2.contains(r#"name="ic_box_seed"><ssv:Integer value="2"/>"#),
+        "leg 2 draws from seed 1 + 1: {leg2}"
+    );
+    ok(&mrsim(&["run", "--ssp", ssp.to_str().unwrap(), "--json", json.to_str().unwrap()]));
+    let run_json = scratch("ssp", "icbox_run.json");
+    let args = ["run", "--sensing", "ic-box", "--duration", "5", "--no-rrd", "--json"];
+    ok(&mrsim(&[&args[..], &[run_json.to_str().unwrap()]].concat()));
+    assert_eq!(read_json(&json)["metrics"], read_json(&run_json)["metrics"]);
+}
+
 /// The README's "Run the suspension in another tool" shows the very scripts these tests run.
 #[test]
 fn readme_shows_the_scripts_the_tests_run() {
@@ -255,6 +273,14 @@ fn a_measured_floor_record_travels_in_the_archive() {
 }
 
 /// A copy of the archive `ssp` at `out` with its SSD passed through `edit`.
+/// The text of file `name` inside the archive `ssp`.
+fn unzipped(ssp: &Path, name: &str) -> String {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(ssp).unwrap()).unwrap();
+    let mut text = String::new();
+    std::io::Read::read_to_string(&mut zip.by_name(name).unwrap(), &mut text).unwrap();
+    text
+}
+
 fn with_ssd(ssp: &Path, out: &Path, edit: impl Fn(&str) -> String) {
     use std::io::{Read, Write};
     let mut src = zip::ZipArchive::new(std::fs::File::open(ssp).unwrap()).unwrap();

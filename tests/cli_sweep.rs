@@ -563,3 +563,66 @@ fn a_case_on_a_reused_fmu_equals_the_case_on_a_fresh_one() {
         }
     }
 }
+
+/// The `sensing` factor: a plan's IC-box case is not its ideal case, equals `mrsim run
+/// --scenario` of the file `--scenario-out` writes for it (the box seeded by the case), and gives
+/// the same row on FMU legs as in process.
+#[test]
+fn the_sensing_factor_runs_the_ic_box_like_mrsim_run() {
+    let dir = fresh_dir("sensing");
+    std::fs::create_dir_all(&dir).unwrap();
+    let write = |name: &str, text: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    };
+    let both =
+        write("both.toml", "[factors]\nsensing = [\"ideal\", \"ic-box\"]\nduration_s = 3.0\n");
+    let case = |plan: &Path, k: usize, name: &str| {
+        let json = dir.join(name);
+        ok(&[
+            "sweep",
+            plan.to_str().unwrap(),
+            "--case",
+            &k.to_string(),
+            "--json",
+            json.to_str().unwrap(),
+        ]);
+        read_json(&json)
+    };
+    let (ideal, ic_box) = (case(&both, 0, "ideal.json"), case(&both, 1, "ic_box.json"));
+    assert_eq!(ic_box["sensing"].as_str(), Some("ic-box"), "{ic_box}");
+    assert_ne!(ideal["m8_mps2"], ic_box["m8_mps2"], "the box is not ideal sensing");
+    let scenario = dir.join("ic_box_case.toml");
+    ok(&[
+        "sweep",
+        both.to_str().unwrap(),
+        "--case",
+        "1",
+        "--scenario-out",
+        scenario.to_str().unwrap(),
+    ]);
+    let run = dir.join("run.json");
+    ok(&[
+        "run",
+        "--scenario",
+        scenario.to_str().unwrap(),
+        "--no-rrd",
+        "--json",
+        run.to_str().unwrap(),
+    ]);
+    let run = read_json(&run);
+    for k in 1..=9 {
+        assert_eq!(ic_box[format!("m{k}_mps2")], run["metrics"][format!("m{k}")], "m{k}");
+    }
+    let in_process = write("ic_box.toml", "[factors]\nsensing = \"ic-box\"\nduration_s = 3.0\n");
+    let fmu = write(
+        "ic_box_fmu.toml",
+        "[factors]\nsensing = \"ic-box\"\nlegs = \"fmu\"\nduration_s = 3.0\n",
+    );
+    let (a, b) = (case(&in_process, 0, "in_process.json"), case(&fmu, 0, "fmu.json"));
+    for k in 1..=9 {
+        let column = format!("m{k}_mps2");
+        assert_eq!(a[&column], b[&column], "{column}");
+    }
+}

@@ -58,6 +58,7 @@ fn config(mode: i32) -> LegConfig {
         coil_lag_s: 0.025,
         characterization_temperature_c: 50.0,
         scatter: models::damper::DamperScatter::NOMINAL,
+        sensing: models::control::ic_box::Sensing::Ideal,
     }
 }
 
@@ -71,6 +72,7 @@ fn inputs_at(t: f64) -> LegInputs {
         upper_displacement_z_m: 0.004 * (1.3 * w * t).sin(),
         force_command_n: -300.0 * (0.7 * w * t).cos(),
         temperature_c: 40.0 + 20.0 * (0.5 * w * t).sin(),
+        accel_body_mps2: [0.0, 0.0, models::units::G - 0.05 * 1.3 * w * (1.3 * w * t).sin()],
     }
 }
 
@@ -142,6 +144,83 @@ fn fmpy_simulation_equals_the_library_in_every_mode() {
     }
 }
 
+/// The FMU as the IC box (`sensing` = ic-box) run by FMPy from an accelerometer signal, with no
+/// upper-attachment velocity or displacement given: validated, and in Skyhook and Sliding Mode
+/// equal to the library's leg with the same box (seed 7) driven by the same inputs, to 1e-12.
+#[test]
+fn fmpy_runs_the_ic_box_from_an_accelerometer_signal() {
+    let (h, n) = (1e-3, 600usize);
+    let dir = scratch().join("fmpy-ic-box");
+    std::fs::create_dir_all(&dir).unwrap();
+    let accel_only = |t: f64| LegInputs {
+        upper_velocity_z_mps: 0.0,
+        upper_displacement_z_m: 0.0,
+        force_command_n: 0.0,
+        ..inputs_at(t)
+    };
+    let mut text = String::from(
+        "time,stroke_m,stroke_velocity_mps,stroke_acceleration_mps2,temperature_c,accel_x_body_mps2,accel_y_body_mps2,accel_z_body_mps2\n",
+    );
+    for k in 0..=n {
+        let t = k as f64 * h;
+        let u = accel_only(t);
+        let values =
+            [u.stroke_m, u.stroke_velocity_mps, u.stroke_acceleration_mps2, u.temperature_c]
+                .into_iter()
+                .chain(u.accel_body_mps2);
+        let values: Vec<String> = values.map(|v| format!("{v:?}")).collect();
+        text.push_str(&format!("{t:?},{}\n", values.join(",")));
+    }
+    let inputs_csv = dir.join("inputs.csv");
+    std::fs::write(&inputs_csv, text).unwrap();
+    let stop = format!("{:?}", n as f64 * h);
+    let args = [
+        root().join("tests/python/fmu_ic_box.py").into_os_string(),
+        fmu_path().as_os_str().to_owned(),
+        inputs_csv.into_os_string(),
+        dir.clone().into_os_string(),
+        "0.001".into(),
+        stop.into(),
+    ];
+    let args: Vec<&std::ffi::OsStr> = args.iter().map(|a| a.as_os_str()).collect();
+    run_python(&args, "fmpy IC box simulation");
+    let sensing = models::control::ic_box::SensingSettings {
+        seed: 7,
+        ..models::control::ic_box::SensingSettings::ic_box()
+    };
+    for mode in [3, 4] {
+        let csv = std::fs::read_to_string(dir.join(format!("ic_box_{mode}.csv"))).unwrap();
+        let rows: Vec<Vec<f64>> = csv
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect();
+        assert_eq!(rows.len(), n + 1, "mode {mode}: rows");
+        let set = DamperDataSet::builtin("gse").unwrap();
+        let config = LegConfig { sensing: sensing.for_leg(set.stroke_m, 0), ..config(mode) };
+        let mut leg = DamperLeg::new(config).unwrap();
+        let mut expected = vec![outputs_array(&leg.outputs(&accel_only(0.0)).unwrap())];
+        for k in 0..n {
+            let u = accel_only(k as f64 * h);
+            leg.step(&u, h).unwrap();
+            expected.push(outputs_array(&leg.outputs(&u).unwrap()));
+        }
+        for (k, (row, exp)) in rows.iter().zip(&expected).enumerate() {
+            for (j, (&got, &want)) in row[1..].iter().zip(exp).enumerate() {
+                let tol = 1e-12 * want.abs().max(1e-9);
+                assert!(
+                    (got - want).abs() <= tol,
+                    "mode {mode}, row {k}, output {j}: {got} vs {want}"
+                );
+            }
+        }
+        if mode == 3 {
+            let active = expected.iter().filter(|o| o[1] > 0.0).count();
+            assert!(active > n / 4, "Skyhook commands current ({active} steps)");
+        }
+    }
+}
+
 /// OSP's libcosim (libcosimpy) loads and steps the FMU in the control law it set; its last
 /// outputs equal the library's in that law (libcosim sets the `control_mode` Integer: it ignores
 /// FMI Enumerations, which `control_mode` therefore is not).
@@ -155,6 +234,7 @@ fn libcosim_steps_the_fmu() {
         upper_displacement_z_m: 0.004,
         force_command_n: 0.0,
         temperature_c: 40.0,
+        accel_body_mps2: [0.0, 0.0, models::units::G],
     };
     let mut currents = Vec::new();
     for mode in [1, 2, 3] {

@@ -42,6 +42,8 @@ impl DamperFmu {
         _d: &models::suspension::DamperLink,
         _mode_value: i32,
         _characterization_c: f64,
+        _sensing: &models::control::ic_box::SensingSettings,
+        _index: usize,
     ) -> Result<Box<dyn LegUnit>> {
         match *self {}
     }

@@ -138,8 +138,9 @@ fn leg_units(scenario: &Scenario, fmu: Option<&DamperFmu>) -> Result<Vec<Box<dyn
     let mode = scenario.control.leg_mode();
     let mode_value = models::control::mode_value::control_mode_value(&mode);
     let mut units: Vec<Box<dyn LegUnit>> = Vec::new();
-    for d in &sus.dampers {
+    for (i, d) in sus.dampers.iter().enumerate() {
         let set = &d.dataset;
+
         units.push(match fmu {
             Some(_) if !d.scatter.is_nominal() => {
                 return Err(CoSimError::Options(format!(
@@ -147,7 +148,7 @@ fn leg_units(scenario: &Scenario, fmu: Option<&DamperFmu>) -> Result<Vec<Box<dyn
                     d.name
                 )));
             }
-            Some(f) => f.leg_unit(d, mode_value, scenario.characterization_c)?,
+            Some(f) => f.leg_unit(d, mode_value, scenario.characterization_c, &scenario.sensing, i)?,
             None => Box::new(InProcessLeg::new(DamperLeg::new(LegConfig {
                 dataset: set.clone(),
                 q_star_m: d.q_star_m,
@@ -156,6 +157,7 @@ fn leg_units(scenario: &Scenario, fmu: Option<&DamperFmu>) -> Result<Vec<Box<dyn
                 coil_lag_s: set.coil_lag_s,
                 characterization_temperature_c: scenario.characterization_c,
                 scatter: d.scatter,
+                sensing: scenario.sensing.for_leg(set.stroke_m, i),
             })?)),
         });
     }

@@ -58,6 +58,21 @@ pub struct ScenarioFile {
     /// Characterization temperature of the legs' damper model [°C].
     #[serde(skip_serializing_if = "Option::is_none")]
     pub char_temperature: Option<f64>,
+    /// The legs' sensing (`ideal`, `ic-box`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sensing: Option<String>,
+    /// The IC box's sample rate [Hz].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ic_box_rate: Option<f64>,
+    /// The IC box's high-pass corner [Hz].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ic_box_highpass: Option<f64>,
+    /// The IC box's noise scale.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ic_box_noise: Option<f64>,
+    /// The IC box's noise seed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ic_box_seed: Option<u64>,
     /// A leg FMU to use.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub damper_fmu: Option<PathBuf>,

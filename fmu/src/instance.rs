@@ -5,6 +5,7 @@
 
 use crate::variables::{self, Causality, ControlModeValue, Kind, SMC_BOUNDS, Variable, vr};
 use fmi_export::{Interface, Slave, Version};
+use models::control::ic_box::{Sensing, SensingKind, SensingSettings};
 use models::control::{ControlMode, Skyhook, SlidingMode, SlidingModeBounds};
 use models::damper::DamperDataSet;
 use models::leg::{DamperLeg, LegConfig, LegInputs, LegOutputs, LegState};
@@ -63,24 +64,27 @@ impl State {
     }
 }
 
-/// The parameters of an instance (the Real ones by value reference).
+/// The parameters of an instance (the Real and Integer ones by value reference).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 struct Parameters {
     reals: BTreeMap<u32, f64>,
-    control_mode: i32,
+    integers: BTreeMap<u32, i32>,
     dataset: String,
 }
 
 impl Parameters {
     /// The start values of the model description.
     fn start() -> Self {
-        let mut p = Self { reals: BTreeMap::new(), control_mode: 0, dataset: String::new() };
+        let mut p =
+            Self { reals: BTreeMap::new(), integers: BTreeMap::new(), dataset: String::new() };
         for v in variables::table().iter().filter(|v| v.causality == Causality::Parameter) {
             match v.kind {
                 Kind::Real { start: Some(s), .. } => {
                     p.reals.insert(v.vr, s);
                 }
-                Kind::Integer { start: Some(start), .. } => p.control_mode = start,
+                Kind::Integer { start: Some(start), .. } => {
+                    p.integers.insert(v.vr, start);
+                }
                 Kind::String { start } => p.dataset = start.into(),
                 Kind::Real { start: None, .. } | Kind::Integer { start: None, .. } => {}
             }
@@ -92,9 +96,28 @@ impl Parameters {
         self.reals[&vr]
     }
 
+    fn integer(&self, vr: u32) -> i32 {
+        self.integers[&vr]
+    }
+
+    /// The sensing the parameters select, for a damper of stroke `stroke_m` [m].
+    fn sensing(&self, stroke_m: f64) -> Result<Sensing, FmiError> {
+        let value = self.integer(vr::SENSING);
+        let kind = SensingKind::from_value(value).ok_or_else(|| invalid_sensing(value))?;
+        let settings = SensingSettings {
+            kind,
+            sample_rate_hz: self.real(vr::IC_BOX_SAMPLE_RATE),
+            highpass_hz: self.real(vr::IC_BOX_HIGHPASS),
+            noise_scale: self.real(vr::IC_BOX_NOISE_SCALE),
+            seed: self.integer(vr::IC_BOX_SEED) as u64,
+        };
+        Ok(settings.for_leg(stroke_m, 0))
+    }
+
     /// The leg control law the parameters select.
     fn control_mode(&self) -> Result<ControlMode, FmiError> {
-        let value = ControlModeValue::try_from(self.control_mode).map_err(invalid_mode)?;
+        let value =
+            ControlModeValue::try_from(self.integer(vr::CONTROL_MODE)).map_err(invalid_mode)?;
         let mut bounds = SlidingModeBounds::default();
         for (k, (_, _, field)) in SMC_BOUNDS.iter().enumerate() {
             *field(&mut bounds) = self.real(vr::SMC_BOUNDS + k as u32);
@@ -112,6 +135,12 @@ impl Parameters {
             ControlModeValue::ForceCommand => ControlMode::ForceCommand,
         })
     }
+}
+
+fn invalid_sensing(value: i32) -> FmiError {
+    let known: Vec<String> =
+        SensingKind::ALL.iter().map(|k| format!("{} = {}", k.value(), k.name())).collect();
+    FmiError::error(format!("sensing = {value} is not a valid sensing ({})", known.join(", ")))
 }
 
 fn invalid_mode(value: i32) -> FmiError {
@@ -158,6 +187,9 @@ fn input_field(u: &mut LegInputs, vr: u32) -> Option<&mut f64> {
         vr::UPPER_DISPLACEMENT_Z => &mut u.upper_displacement_z_m,
         vr::FORCE_COMMAND => &mut u.force_command_n,
         vr::TEMPERATURE => &mut u.temperature_c,
+        v if (vr::ACCEL_BODY..vr::ACCEL_BODY + 3).contains(&v) => {
+            &mut u.accel_body_mps2[(v - vr::ACCEL_BODY) as usize]
+        }
         _ => return None,
     })
 }
@@ -238,6 +270,7 @@ impl Instance {
             coil_lag_s: p.real(vr::COIL_LAG),
             characterization_temperature_c: p.real(vr::CHARACTERIZATION_TEMPERATURE),
             scatter: models::damper::DamperScatter::NOMINAL,
+            sensing: p.sensing(dataset.stroke_m)?,
         };
         DamperLeg::new(config).map_err(|e| FmiError::error(e.to_string()))
     }
@@ -413,20 +446,33 @@ impl Slave for Instance {
 
     /// fmi2GetInteger.
     fn get_integer(&mut self, vr: u32) -> Result<i32, FmiError> {
-        if vr == vr::CONTROL_MODE {
-            Ok(self.parameters.control_mode)
-        } else {
-            Err(FmiError::error(format!("no Integer variable has value reference {vr}")))
-        }
+        self.parameters
+            .integers
+            .get(&vr)
+            .copied()
+            .ok_or_else(|| FmiError::error(format!("no Integer variable has value reference {vr}")))
     }
 
-    /// fmi2SetInteger (the control mode).
+    /// fmi2SetInteger (the control mode, the sensing, the IC box's seed), each value checked.
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), FmiError> {
-        if vr != vr::CONTROL_MODE {
-            return Err(FmiError::error(format!("no Integer variable has value reference {vr}")));
+        match vr {
+            vr::CONTROL_MODE => {
+                ControlModeValue::try_from(value).map(drop).map_err(invalid_mode)?
+            }
+            vr::SENSING => {
+                SensingKind::from_value(value).map(drop).ok_or_else(|| invalid_sensing(value))?
+            }
+            vr::IC_BOX_SEED if value < 0 => {
+                return Err(FmiError::error(format!("ic_box_seed = {value} must not be negative")));
+            }
+            vr::IC_BOX_SEED => {}
+            _ => {
+                return Err(FmiError::error(format!(
+                    "no Integer variable has value reference {vr}"
+                )));
+            }
         }
-        ControlModeValue::try_from(value).map_err(invalid_mode)?;
-        self.parameters.control_mode = value;
+        self.parameters.integers.insert(vr, value);
         self.parameters_changed();
         Ok(())
     }

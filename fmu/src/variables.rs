@@ -39,6 +39,8 @@ pub mod vr {
     pub const UPPER_DISPLACEMENT_Z: u32 = 4;
     pub const FORCE_COMMAND: u32 = 5;
     pub const TEMPERATURE: u32 = 6;
+    /// First of the accelerometer's three inputs (x, y, z body axes).
+    pub const ACCEL_BODY: u32 = 7;
     pub const SKYHOOK_GAIN: u32 = 10;
     pub const SMC_GAIN: u32 = 11;
     pub const PHI_MAX: u32 = 12;
@@ -47,12 +49,17 @@ pub mod vr {
     pub const CHARACTERIZATION_TEMPERATURE: u32 = 15;
     /// First of the fifteen Sliding Mode bounds (4.73), in [`super::SMC_BOUNDS`] order.
     pub const SMC_BOUNDS: u32 = 16;
+    pub const IC_BOX_SAMPLE_RATE: u32 = 31;
+    pub const IC_BOX_HIGHPASS: u32 = 32;
+    pub const IC_BOX_NOISE_SCALE: u32 = 33;
     pub const FORCE: u32 = 50;
     pub const CURRENT_CMD: u32 = 51;
     pub const CURRENT: u32 = 52;
     pub const POWER: u32 = 53;
     pub const DESIRED_FORCE: u32 = 54;
     pub const CONTROL_MODE: u32 = 100;
+    pub const SENSING: u32 = 101;
+    pub const IC_BOX_SEED: u32 = 102;
     pub const DATASET: u32 = 200;
 }
 
@@ -123,11 +130,119 @@ pub fn variables() -> Vec<Variable> {
 /// The variable table: inputs, parameters, Sliding Mode bounds, outputs, control mode, string.
 fn build() -> Vec<Variable> {
     let mut v = input_variables();
+    v.extend(accelerometer_inputs());
     v.extend(controller_parameters());
     v.extend(leg_parameters());
     v.extend(smc_bound_parameters());
+    v.extend(sensing_parameters());
     v.extend(output_variables());
     v
+}
+
+/// The IC box's accelerometer at the upper attachment (4.58), read only with `sensing` =
+/// ic-box; its start values are the reading at rest, level.
+fn accelerometer_inputs() -> Vec<Variable> {
+    models::leg::LegInputs::ACCEL_NAMES
+        .iter()
+        .zip(["x", "y", "z"])
+        .enumerate()
+        .map(|(k, (name, axis))| {
+            let rest = if axis == "z" { models::units::G } else { 0.0 };
+            real(
+                name,
+                vr::ACCEL_BODY + k as u32,
+                Causality::Input,
+                "m/s2",
+                Some(rest),
+                &format!(
+                    "IC box: specific force a - g at the upper attachment along body {axis} (what an accelerometer reads: +g on z at rest); used with sensing = ic-box"
+                ),
+            )
+        })
+        .collect()
+}
+
+/// The sensing parameters an importer sets, by name: the Integers and the Reals.
+pub type SensingValues = ([(&'static str, i32); 2], [(&'static str, f64); 3]);
+
+/// The sensing parameters of leg `index` under `sensing`, as an importer sets them: the
+/// Integers (kind, the leg's own seed) and the Reals (rate, high-pass, noise scale); or why the
+/// seed does not fit the FMU's Integer.
+pub fn sensing_values(
+    sensing: &models::control::ic_box::SensingSettings,
+    index: usize,
+) -> Result<SensingValues, String> {
+    let seed = sensing.seed.checked_add(index as u64).and_then(|s| i32::try_from(s).ok());
+    let seed = seed.ok_or_else(|| {
+        format!(
+            "the IC box seed {} + leg {index} does not fit the FMU's Integer ic_box_seed (at most {})",
+            sensing.seed,
+            i32::MAX
+        )
+    })?;
+    Ok((
+        [(parameter::SENSING, sensing.kind.value()), (parameter::IC_BOX_SEED, seed)],
+        [
+            (parameter::IC_BOX_SAMPLE_RATE_HZ, sensing.sample_rate_hz),
+            (parameter::IC_BOX_HIGHPASS_HZ, sensing.highpass_hz),
+            (parameter::IC_BOX_NOISE_SCALE, sensing.noise_scale),
+        ],
+    ))
+}
+
+/// The sensing (Integer), and the IC box's rate, high-pass, noise scale and seed.
+fn sensing_parameters() -> Vec<Variable> {
+    use Causality::*;
+    use models::control::ic_box::{self as ic, SensingKind, SensingSettings};
+    let d = SensingSettings::default();
+    let kinds: Vec<String> =
+        SensingKind::ALL.iter().map(|k| format!("{} = {}", k.value(), k.name())).collect();
+    vec![
+        Variable {
+            name: parameter::SENSING.into(),
+            vr: vr::SENSING,
+            causality: Parameter,
+            kind: Kind::Integer {
+                start: Some(SensingKind::Ideal.value()),
+                range: Some((SensingKind::Ideal.value(), SensingKind::IcBox.value())),
+            },
+            description: format!(
+                "what the controller works from: {} (ideal: the stroke and upper-attachment inputs as given; ic-box: the IC box of 5.4 estimates them from the accelerometer and stroke inputs)",
+                kinds.join(", ")
+            ),
+        },
+        real(
+            parameter::IC_BOX_SAMPLE_RATE_HZ,
+            vr::IC_BOX_SAMPLE_RATE,
+            Parameter,
+            "1/s",
+            Some(d.sample_rate_hz),
+            &format!("IC box sample-and-hold rate [Hz], reconstructed ({} Hz)", ic::SAMPLE_RATE_HZ),
+        ),
+        real(
+            parameter::IC_BOX_HIGHPASS_HZ,
+            vr::IC_BOX_HIGHPASS,
+            Parameter,
+            "1/s",
+            Some(d.highpass_hz),
+            "IC box integrators' high-pass corner [Hz] against drift (4.3.2), reconstructed",
+        ),
+        real(
+            parameter::IC_BOX_NOISE_SCALE,
+            vr::IC_BOX_NOISE_SCALE,
+            Parameter,
+            "",
+            Some(d.noise_scale),
+            "IC box sensor noise as a multiple of the data sheets' (0: noiseless)",
+        ),
+        Variable {
+            name: parameter::IC_BOX_SEED.into(),
+            vr: vr::IC_BOX_SEED,
+            causality: Parameter,
+            kind: Kind::Integer { start: Some(d.seed as i32), range: Some((0, i32::MAX)) },
+            description: "seed of the IC box's noise stream (give each leg its own)".into(),
+        },
+    ]
 }
 
 /// The inputs: the leg's stroke state, the upper attachment's motion, the force command and the
@@ -235,6 +350,16 @@ pub mod parameter {
     pub const CONTROL_MODE: &str = "control_mode";
     /// The damper data set: a resource name or an absolute path.
     pub const DATASET: &str = "dataset";
+    /// The sensing, an Integer (`models::control::ic_box::SensingKind::value`).
+    pub const SENSING: &str = "sensing";
+    /// The IC box's sample-and-hold rate [Hz].
+    pub const IC_BOX_SAMPLE_RATE_HZ: &str = "ic_box_sample_rate_hz";
+    /// The IC box's high-pass corner [Hz].
+    pub const IC_BOX_HIGHPASS_HZ: &str = "ic_box_highpass_hz";
+    /// The IC box's noise as a multiple of the data sheets'.
+    pub const IC_BOX_NOISE_SCALE: &str = "ic_box_noise_scale";
+    /// The seed of the IC box's noise, an Integer.
+    pub const IC_BOX_SEED: &str = "ic_box_seed";
 }
 
 /// The leg parameters: largest current, coil lag, static stroke and characterization temperature.
@@ -394,6 +519,16 @@ equilibrium; the inverse model (4.53&ndash;4.56), using the controller's damper 
 previous step's &lambda;1, &lambda;2, turns it into the command current &phi;&#770; in [0, &phi;_max].</li>
 <li>Coil lag (4.42): &phi;&#775; = (&phi;&#770; &minus; &phi;)/&tau;, integrated exactly over each communication step with &phi;&#770; held.</li>
 </ul>
+<h2>Sensing</h2>
+<p><code>sensing</code> = 0 (ideal): the controller works from the stroke, stroke rates and upper-attachment inputs as given.
+<code>sensing</code> = 1 (ic-box): the FMU is the damper's IC box of 5.4 (fig. 5.22). The controller sees only the three
+accelerometer inputs (the specific force a &minus; g at the upper attachment in body axes, +9.80665 m/s&sup2; on z at rest) and
+the stroke, sampled and held at <code>ic_box_sample_rate_hz</code> with sensor noise (scaled by <code>ic_box_noise_scale</code>,
+seeded by <code>ic_box_seed</code>), the &plusmn;6 g range and 12-bit converters; the vertical acceleration is integrated behind a
+first-order high-pass at <code>ic_box_highpass_hz</code> (4.3.2), the stroke differentiated behind a 50 Hz low-pass, and the
+command current put out through a 12-bit converter and held until the next sample. <code>upper_velocity_z_mps</code> and
+<code>upper_displacement_z_m</code> then only start the estimator at the first sample; the stroke's velocity and acceleration
+inputs reach only the damper's own force.</p>
 <h2>Timing</h2>
 <p>Outputs are evaluated at the current communication point from the inputs last set and the actual current (direct
 feedthrough). <code>fmi2DoStep(t, h)</code> computes the command from the inputs at t, holds it over the step and advances the

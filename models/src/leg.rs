@@ -3,7 +3,8 @@
 //! (3.5.3), and the coil lag (4.42). The FMU wraps exactly this type, and the co-simulation's
 //! in-process mode calls it directly, so both paths share one implementation.
 
-use crate::control::{ControlMode, LegController, sensors::LegSignals};
+use crate::control::ic_box::{IcBox, IcBoxState, Sensing};
+use crate::control::{ControlMode, LegCommand, LegController, sensors::LegSignals};
 use crate::damper::{
     CoilLag, CurrentQuadratic, DamperDataSet, DataSetError, LumpedDamper, StrokeState,
 };
@@ -27,10 +28,15 @@ pub struct LegInputs {
     pub force_command_n: f64,
     /// Operating temperature of the damper [°C].
     pub temperature_c: f64,
+    /// What the IC box's accelerometer at the upper attachment d_i reads, in body axes: the
+    /// specific force ᴮ(a − g) [m/s²], +g on the body vertical at rest (4.58). Only the IC box
+    /// uses it.
+    pub accel_body_mps2: [f64; 3],
 }
 
 impl LegInputs {
-    fn signals(&self) -> LegSignals {
+    /// The signals of ideal sensing: the inputs as given.
+    pub fn signals(&self) -> LegSignals {
         LegSignals {
             stroke: StrokeState {
                 q: self.stroke_m,
@@ -66,9 +72,15 @@ impl LegInputs {
         ]
     }
 
+    /// The accelerometer's inputs (the FMU's, for the IC box), in axis order.
+    pub const ACCEL_NAMES: [&'static str; 3] =
+        ["accel_x_body_mps2", "accel_y_body_mps2", "accel_z_body_mps2"];
+
     /// The first input that is NaN or infinite, by name.
     pub fn first_non_finite(&self) -> Option<&'static str> {
-        Self::NAMES.into_iter().zip(self.to_array()).find(|(_, v)| !v.is_finite()).map(|(n, _)| n)
+        let names = Self::NAMES.into_iter().chain(Self::ACCEL_NAMES);
+        let values = self.to_array().into_iter().chain(self.accel_body_mps2);
+        names.zip(values).find(|(_, v)| !v.is_finite()).map(|(n, _)| n)
     }
 }
 
@@ -139,6 +151,8 @@ pub struct LegConfig {
     pub characterization_temperature_c: f64,
     /// The damper's departure from its data set; the controller's model stays nominal.
     pub scatter: crate::damper::DamperScatter,
+    /// What the controller works from: exact signals or its IC box.
+    pub sensing: Sensing,
 }
 
 impl LegConfig {
@@ -152,6 +166,7 @@ impl LegConfig {
             coil_lag_s: defaults::COIL_LAG_S,
             characterization_temperature_c: defaults::CHARACTERIZATION_TEMPERATURE_C,
             scatter: crate::damper::DamperScatter::NOMINAL,
+            sensing: Sensing::Ideal,
         })
     }
 }
@@ -167,6 +182,9 @@ pub struct LegState {
     pub desired_force_n: f64,
     /// λ1⁻, λ2⁻ of the inverse model (4.54).
     pub lambda_prev: (f64, f64),
+    /// The IC box's clock, estimator and noise stream (none with ideal sensing).
+    #[serde(default)]
+    pub ic_box: Option<IcBoxState>,
 }
 
 /// One leg: damper, controller and coil lag.
@@ -185,6 +203,7 @@ pub struct DamperLeg {
     config: LegConfig,
     controller: LegController,
     lag: CoilLag,
+    ic_box: Option<IcBox>,
     state: LegState,
     plant_cache: std::cell::Cell<Option<(f64, CurrentQuadratic)>>,
 }
@@ -258,6 +277,17 @@ impl DamperLeg {
             }
             _ => {}
         }
+        let ic_box = match config.sensing {
+            Sensing::Ideal => None,
+            Sensing::IcBox(spec) => {
+                spec.check().map_err(|(name, value, reason)| LegError::Parameter {
+                    name,
+                    value,
+                    reason,
+                })?;
+                Some(IcBox::new(spec))
+            }
+        };
         let model = config.dataset.model_at(config.characterization_temperature_c)?;
         let controller = LegController::new(
             config.mode,
@@ -269,9 +299,11 @@ impl DamperLeg {
             current_cmd_a: 0.0,
             desired_force_n: 0.0,
             lambda_prev: controller.lambda_prev(),
+            ic_box: ic_box.as_ref().map(IcBox::state),
         };
         Ok(Self {
             lag: CoilLag::new(config.coil_lag_s, 0.0),
+            ic_box,
             controller,
             config,
             state,
@@ -331,15 +363,42 @@ impl DamperLeg {
         // The operating temperature must lie in the data set's range even though only the
         // outputs use it: a bad input is reported at the step that receives it.
         self.plant(u.temperature_c)?;
-        let cmd = self.controller.command(&u.signals(), u.force_command_n);
-        self.lag.step(cmd.current_cmd_a, h);
+        let (current_cmd_a, desired_force_n) = match self.command(u, h)? {
+            Some(cmd) => (cmd.current_cmd_a, cmd.desired_force_n.unwrap_or(0.0)),
+            // No sample in this step: the box holds its last command.
+            None => (self.state.current_cmd_a, self.state.desired_force_n),
+        };
+        self.lag.step(current_cmd_a, h);
         self.state = LegState {
             current_a: self.lag.current(),
-            current_cmd_a: cmd.current_cmd_a,
-            desired_force_n: cmd.desired_force_n.unwrap_or(0.0),
+            current_cmd_a,
+            desired_force_n,
             lambda_prev: self.controller.lambda_prev(),
+            ic_box: self.ic_box.as_ref().map(IcBox::state),
         };
         Ok(())
+    }
+
+    /// The controller's decision for the step from `u`: from the exact signals every step, or
+    /// from the IC box at each of its samples in the step (the last one holds; none when no
+    /// sample falls in the step), its current through the box's converter.
+    fn command(&mut self, u: &LegInputs, h: f64) -> Result<Option<LegCommand>, LegError> {
+        let Some(ic_box) = &mut self.ic_box else {
+            return Ok(Some(self.controller.command(&u.signals(), u.force_command_n)));
+        };
+        let samples = ic_box.samples_in(h).ok_or(LegError::Parameter {
+            name: "communicationStepSize",
+            value: h,
+            reason: "holds more IC-box samples than one step may (models::control::ic_box::MAX_SAMPLES_PER_STEP)",
+        })?;
+        let mut last = None;
+        for _ in 0..samples {
+            let signals = ic_box.sample(u);
+            let mut cmd = self.controller.command(&signals, u.force_command_n);
+            cmd.current_cmd_a = ic_box.convert_current(cmd.current_cmd_a, self.config.phi_max_a);
+            last = Some(cmd);
+        }
+        Ok(last)
     }
 
     /// The dynamic state, for snapshots.
@@ -352,5 +411,8 @@ impl DamperLeg {
         self.state = s;
         self.lag.set_current(s.current_a);
         self.controller.set_lambda_prev(s.lambda_prev);
+        if let (Some(ic_box), Some(box_state)) = (&mut self.ic_box, s.ic_box) {
+            ic_box.set_state(box_state);
+        }
     }
 }

@@ -96,6 +96,7 @@ impl Rig {
             coil_lag_s: dataset.coil_lag_s,
             characterization_temperature_c: characterization_c,
             scatter: crate::damper::DamperScatter::NOMINAL,
+            sensing: crate::control::ic_box::Sensing::Ideal,
         })?;
         if let RigDrive::Constant(c) = drive {
             let settled = LegState { current_a: c, current_cmd_a: c, ..leg.state() };
@@ -117,6 +118,7 @@ impl Rig {
             upper_displacement_z_m: d,
             force_command_n: 0.0,
             temperature_c: self.temperature_c,
+            accel_body_mps2: [0.0, 0.0, crate::units::G + a],
         }
     }
 

@@ -296,7 +296,8 @@ impl Simulation {
             3 => u.stroke_acceleration_mps2,
             4 => u.upper_velocity_z_mps,
             5 => u.upper_displacement_z_m,
-            _ => u.temperature_c,
+            6 => u.temperature_c,
+            axis => u.accel_body_mps2[axis as usize - 7],
         })
     }
 

@@ -75,9 +75,9 @@ pub const BODY_OUTPUTS: [(&str, &str, &str); 18] = [
     ("floor_acc_z_mps2", "m/s2", "floor acceleration, z"),
 ];
 
-/// Each leg's outputs (prefixed `legN_`): exactly the leg FMU's inputs of the same names, and the
-/// damper temperature.
-pub const LEG_OUTPUTS: [(&str, &str, &str); 6] = [
+/// Each leg's outputs (prefixed `legN_`): exactly the leg FMU's inputs of the same names — the
+/// ideal sensing's signals, the damper temperature, and what the IC box's accelerometer reads.
+pub const LEG_OUTPUTS: [(&str, &str, &str); 9] = [
     ("stroke_m", "m", "damper stroke q from full extension (4.23)"),
     ("stroke_velocity_mps", "m/s", "stroke velocity (4.25)"),
     ("stroke_acceleration_mps2", "m/s2", "stroke acceleration (4.26)"),
@@ -92,7 +92,21 @@ pub const LEG_OUTPUTS: [(&str, &str, &str); 6] = [
         "absolute displacement of the upper attachment along the body vertical from static (4.75)",
     ),
     ("temperature_c", "degC", "damper operating temperature (the temperature_c parameter)"),
+    (
+        "accel_x_body_mps2",
+        "m/s2",
+        "specific force a - g at the upper attachment along body x: what the IC box's accelerometer reads (4.58)",
+    ),
+    ("accel_y_body_mps2", "m/s2", "specific force a - g at the upper attachment along body y"),
+    (
+        "accel_z_body_mps2",
+        "m/s2",
+        "specific force a - g at the upper attachment along body z (+g at rest)",
+    ),
 ];
+
+/// How many of [`LEG_OUTPUTS`] the ideal sensing's legs take: all but the accelerometer's.
+pub const IDEAL_LEG_OUTPUTS: usize = 6;
 
 /// The limit-event counters: name, description.
 pub const EVENT_OUTPUTS: [(&str, &str); 3] = [

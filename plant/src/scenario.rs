@@ -5,6 +5,7 @@ use crate::configurations::suspension;
 use crate::control::Control;
 use crate::error::{CoSimError, Result};
 use crate::payload::{InertiaRule, Payload};
+use models::control::ic_box::SensingSettings;
 use models::leg::defaults;
 use models::suspension::Suspension;
 
@@ -21,6 +22,8 @@ pub struct Scenario {
     pub temperature_c: f64,
     /// Temperature the controller's inverse model was characterized at [°C] (3.5.3).
     pub characterization_c: f64,
+    /// What the leg controllers work from: exact signals, or the IC boxes of 5.4.
+    pub sensing: SensingSettings,
 }
 
 impl Scenario {
@@ -41,6 +44,7 @@ impl Scenario {
             control,
             temperature_c,
             characterization_c: defaults::CHARACTERIZATION_TEMPERATURE_C,
+            sensing: SensingSettings::default(),
         }
     }
 
@@ -55,6 +59,12 @@ impl Scenario {
     /// The same scenario with the controller characterized at `characterization_c` [°C].
     pub fn with_characterization(mut self, characterization_c: f64) -> Self {
         self.characterization_c = characterization_c;
+        self
+    }
+
+    /// The same scenario with the legs sensing as `sensing` says.
+    pub fn with_sensing(mut self, sensing: SensingSettings) -> Self {
+        self.sensing = sensing;
         self
     }
 

@@ -21,6 +21,9 @@ pub struct LegReading {
     pub upper_acceleration_body_mps2: [f64; 3],
     /// Upper attachment displacement from its equilibrium position, in body axes [m].
     pub upper_displacement_body_m: [f64; 3],
+    /// What an accelerometer at the upper attachment reads, in body axes: the specific force
+    /// ᴮ(a − g) [m/s²] (+g on the body vertical at rest).
+    pub accelerometer_body_mps2: [f64; 3],
     /// Damper axis in world coordinates (unit, floor to cabinet).
     pub axis: [f64; 3],
 }
@@ -108,13 +111,15 @@ impl Scene {
         let rel = from_glam(pin_body.velocity_at_point(to_glam(&p)))
             - from_glam(cyl.velocity_at_point(to_glam(&d)));
         let to_body = pose.rotation.inverse();
+        let accel = self.point_acceleration_at(pose, &l.pin);
+        let specific_force = accel + Vector3::new(0.0, 0.0, models::units::G);
         LegReading {
             stroke_m: l.q_star + span.norm() - l.length_eq,
             stroke_velocity_mps: rel.dot(&u),
             stroke_acceleration_mps2: self.stroke_accel[i],
             upper_velocity_body_mps: (to_body * self.point_velocity_at(pose, &l.pin)).into(),
-            upper_acceleration_body_mps2: (to_body * self.point_acceleration_at(pose, &l.pin))
-                .into(),
+            upper_acceleration_body_mps2: (to_body * accel).into(),
+            accelerometer_body_mps2: (to_body * specific_force).into(),
             upper_displacement_body_m: (to_body * point_displacement_at(pose, &l.pin)).into(),
             axis: u.into(),
         }
@@ -131,6 +136,7 @@ impl Scene {
             upper_displacement_z_m: r.upper_displacement_body_m[2],
             force_command_n: 0.0,
             temperature_c,
+            accel_body_mps2: r.accelerometer_body_mps2,
         }
     }
 }

@@ -69,7 +69,7 @@ pub fn run(a: &FmuArgs) -> Result<()> {
         if is_ours(path) {
             let n = cross_check(path)?;
             say!(
-                "{}: reproduces the library bit for bit ({n} values over 5 modes × {CHECK_STEPS} steps)",
+                "{}: reproduces the library bit for bit ({n} values over 5 modes × 2 sensings × {CHECK_STEPS} steps)",
                 path.display()
             );
         }
@@ -105,7 +105,7 @@ pub fn run(a: &FmuArgs) -> Result<()> {
     if a.verify {
         let n = cross_check(&out)?;
         say!(
-            "verified through the fmi crate: {n} output values over 5 modes × {CHECK_STEPS} steps equal the library bit for bit"
+            "verified through the fmi crate: {n} output values over 5 modes × 2 sensings (ideal, IC box) × {CHECK_STEPS} steps equal the library bit for bit"
         );
     }
     Ok(())

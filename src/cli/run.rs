@@ -44,6 +44,8 @@ pub struct RunArgs {
     pub floor: FloorArgs,
     #[command(flatten)]
     pub payload: config::PayloadArgs,
+    #[command(flatten)]
+    pub sensing: config::SensingArgs,
     /// Damper operating temperature [°C].
     #[arg(long, default_value_t = 25.0, value_name = "DEGC", allow_negative_numbers = true)]
     pub temperature: f64,
@@ -84,7 +86,8 @@ pub struct RunArgs {
     #[arg(long, value_name = "PATH.ssp", conflicts_with_all = [
         "config", "control", "temperature", "char_temperature", "damper_fmu", "in_process",
         "engine", "scenario", "kind", "record", "duration", "seed", "dt", "scale", "mass",
-        "cg_fraction", "inertia", "rrd", "record_hz",
+        "cg_fraction", "inertia", "rrd", "record_hz", "sensing", "ic_box_rate", "ic_box_highpass",
+        "ic_box_noise", "ic_box_seed",
     ])]
     pub ssp: Option<PathBuf>,
     /// A TOML scenario file setting any of these options by name (`config = "vee"`,
@@ -137,6 +140,14 @@ pub fn apply_scenario(a: &mut RunArgs, matches: &clap::ArgMatches) -> Result<()>
     take!(scale, "scale", a.floor.scale);
     take!(temperature, "temperature", a.temperature);
     take!(char_temperature, "char_temperature", a.char_temperature);
+    if let Some(k) = s.sensing.as_ref().filter(|_| !given("sensing")) {
+        a.sensing.sensing =
+            k.parse().map_err(|e| anyhow::anyhow!("scenario {}: sensing: {e}", path.display()))?;
+    }
+    take!(ic_box_rate, "ic_box_rate", a.sensing.ic_box_rate);
+    take!(ic_box_highpass, "ic_box_highpass", a.sensing.ic_box_highpass);
+    take!(ic_box_noise, "ic_box_noise", a.sensing.ic_box_noise);
+    take!(ic_box_seed, "ic_box_seed", a.sensing.ic_box_seed);
     if !given("damper_fmu") {
         take!(in_process, "in_process", a.in_process);
     }
@@ -295,9 +306,10 @@ fn run_watched(
 fn print_summary(a: &RunArgs, facts: &RunFacts, outcome: &RunOutcome) {
     let RunFacts { floor_name, duration, dt, legs_label, wall } = *facts;
     say!(
-        "co-simulation: {} with {:?} control, {floor_name} floor, {duration} s at {dt} s steps, legs {legs_label}",
+        "co-simulation: {} with {:?} control, {floor_name} floor, {duration} s at {dt} s steps, legs {legs_label}, {} sensing",
         a.config,
-        a.control
+        a.control,
+        a.sensing.sensing
     );
     say!("  wall time {wall:.2} s ({:.0}× real time)", duration / wall);
     let tm = &outcome.timings;
@@ -337,6 +349,7 @@ fn write_partial_json(
     "scenario": {
         "config": a.config, "control": a.control, "disturbance": floor_name, "duration_s": duration, "step_s": dt,
         "seed": a.floor.seed, "floor_scale": a.floor.scale, "temperature_c": a.temperature, "characterization_c": a.char_temperature,
+        "sensing": a.sensing.settings(),
         "payload": payload.map(|p| (p.mass_kg, p.cg_fraction, p.inertia_kg_m2)), "legs": legs_label, "engine": a.engine, "record_hz": a.record_hz,
     },
     "engine": a.engine,
@@ -415,7 +428,8 @@ pub fn run(a: &RunArgs) -> Result<()> {
     let base = config::suspension(&a.config, a.temperature)?;
     let payload = a.payload.variant(&base)?;
     let mut scenario = cosim::Scenario::from_suspension(base, a.control, a.temperature)
-        .with_characterization(a.char_temperature);
+        .with_characterization(a.char_temperature)
+        .with_sensing(a.sensing.settings());
     if let Some(p) = &payload {
         scenario = scenario.with_payload(p);
     }

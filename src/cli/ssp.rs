@@ -52,6 +52,8 @@ pub struct SspArgs {
     /// Characterization temperature of the legs' damper model [°C] (3.5.3).
     #[arg(long, default_value_t = 50.0, value_name = "DEGC", allow_negative_numbers = true)]
     pub char_temperature: f64,
+    #[command(flatten)]
+    pub sensing: crate::config::SensingArgs,
     /// The plant inside the SuspensionPlant FMU.
     #[arg(long, value_enum, default_value = "scene")]
     pub engine: Engine,
@@ -82,6 +84,7 @@ impl SspArgs {
             scale: self.scale,
             temperature_c: self.temperature,
             characterization_c: self.char_temperature,
+            sensing: self.sensing.settings(),
             engine: self.engine,
             fmi_version: if self.fmi_version == "3" {
                 fmi_export::Version::Fmi3

@@ -24,7 +24,7 @@ use std::time::Instant;
     after_help = "Example (a 16-case plan, then one case again alone):\n  mrsim sweep docs/sweeps/qualification.toml --out out/sweep\n  mrsim sweep docs/sweeps/qualification.toml --case 7\n\n\
 Plan (TOML): design = \"factorial\" | \"latin-hypercube\" | \"random\", samples = N (sampled designs), seed = S;\n\
 [factors] config, control, engine, legs, mass_kg, cg_fraction, temperature_c, characterization_c,\n\
-floor_kind, floor_record (a measured floor CSV), floor_seed, floor_scale, duration_s, dt_s, each a value, a list, a range { min, max, levels }\n\
+floor_kind, floor_record (a measured floor CSV), floor_seed, floor_scale, duration_s, dt_s, sensing (ideal | ic-box), each a value, a list, a range { min, max, levels }\n\
 or (sampled designs) { distribution = \"normal\", mean, sd, min, max }; inertia_kg_m2 = [Ixx, Iyy, Izz];\n\
 [scatter] f0, k_d, c_po, m_f, f_y, lambda1, lambda2: relative standard deviation from damper to damper.\n\
 Outputs in --out: cases.parquet (one row per case: case_index, case_seed, every factor, the inertia,\n\
@@ -289,8 +289,13 @@ fn write_run_scenario(
         temperature: num(FactorName::TemperatureC),
         char_temperature: num(FactorName::CharacterizationC),
         damper_fmu: src.damper_fmu.filter(|_| fmu_legs).map(Path::to_path_buf),
+        sensing: Some(text(FactorName::Sensing)),
         ..ScenarioFile::default()
     };
+    let sensing = cosim::sweep::case_sensing(case)?;
+    if sensing.kind == models::control::ic_box::SensingKind::IcBox {
+        file.ic_box_seed = Some(sensing.seed);
+    }
     match text(FactorName::FloorRecord).as_str() {
         "" => {
             file.kind = Some(text(FactorName::FloorKind));

@@ -98,6 +98,50 @@ misuse("temperature outside the data set's range",
 misuse("negative step size", lambda s: s.doStep(0.0, -1e-3), ready)
 misuse("terminate before initialization ends", lambda s: s.terminate(), lambda s: (s.enterInitializationMode(), s)[1])
 
+# The IC box (sensing = ic-box): its parameters checked, its accelerometer inputs refused when not
+# finite, a step holding more samples than one step may refused, and its state restored bit for bit.
+ACCEL = [VR[f"accel_{a}_body_mps2"] for a in "xyz"]
+
+
+def ic_box(s):
+    s.setInteger([VR["sensing"]], [1])
+    return s
+
+
+def ic_box_ready(s):
+    return ready(ic_box(s))
+
+
+def ic_box_parameter(name, value):
+    def prepare(s):
+        ic_box(s).setReal([VR[name]], [value])
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        return s
+    return prepare
+
+
+misuse("unknown sensing", lambda s: s.setInteger([VR["sensing"]], [7]))
+misuse("negative IC box seed", lambda s: s.setInteger([VR["ic_box_seed"]], [-1]))
+misuse("zero IC box sample rate rejected when initialization ends", lambda s: s.exitInitializationMode(),
+       ic_box_parameter("ic_box_sample_rate_hz", 0.0))
+misuse("IC box high-pass above half the sample rate rejected", lambda s: s.exitInitializationMode(),
+       ic_box_parameter("ic_box_highpass_hz", 400.0))
+misuse("negative IC box noise scale rejected", lambda s: s.exitInitializationMode(),
+       ic_box_parameter("ic_box_noise_scale", -1.0))
+misuse("NaN accelerometer input", lambda s: s.setReal([ACCEL[2]], [float("nan")]), ic_box_ready)
+misuse("a step of 1e5 IC box samples", lambda s: s.doStep(0.0, 200.0), ic_box_ready)
+misuse("sensing set after initialization", lambda s: s.setInteger([VR["sensing"]], [0]), ready)
+
+
+def drive_ic_box(s, k):
+    t = 1e-3 * k
+    s.setReal(ACCEL, [0.1 * math.sin(3 * t), 0.0, 9.80665 + 0.5 * math.cos(7 * t)])
+    return drive(s, k)
+
+
+state_round_trip(checks, ic_box_ready(slave("ic-box state")), drive_ic_box, what="IC box outputs")
+
 # Null pointers through ctypes, straight into the C API.
 s = ready(slave())
 lib = s.dll

@@ -6,6 +6,7 @@ use super::coupling::{Coupling, Imported};
 use super::fmu_log::call_error;
 use crate::error::{CoSimError, Result};
 use ::fmu::variables::parameter;
+use models::control::ic_box::{SensingKind, SensingSettings};
 use models::leg::{LegInputs, LegOutputs};
 use models::suspension::DamperLink;
 use std::collections::HashMap;
@@ -14,6 +15,9 @@ use std::path::Path;
 /// The inputs a damper-leg FMU must declare, in [`LegInputs`] order.
 pub const INPUTS: [&str; 7] = LegInputs::NAMES;
 
+/// The accelerometer's inputs an FMU must declare to serve with IC-box sensing, in axis order.
+pub const ACCEL_INPUTS: [&str; 3] = LegInputs::ACCEL_NAMES;
+
 /// The outputs it must declare, in [`LegOutputs`] order.
 pub const OUTPUTS: [&str; 5] = LegOutputs::NAMES;
 
@@ -21,6 +25,8 @@ pub const OUTPUTS: [&str; 5] = LegOutputs::NAMES;
 pub struct DamperFmu {
     import: Imported,
     inputs: [u32; 7],
+    /// The accelerometer's inputs, if the FMU declares them.
+    accel_inputs: Option<[u32; 3]>,
     outputs: [u32; 5],
     parameters: HashMap<String, u32>,
 }
@@ -58,12 +64,14 @@ pub(crate) fn leg_variables(
     Ok((inputs, outputs))
 }
 
-/// Parameters to set on an instance before initialization: reals by name, the control mode
-/// (enumeration value) and the data set.
+/// Parameters to set on an instance before initialization: reals and integers by name, the
+/// control mode (enumeration value) and the data set.
 #[derive(Debug, Clone, Default)]
 pub struct LegParameters {
     /// Real parameters by name.
     pub reals: Vec<(String, f64)>,
+    /// Integer parameters by name (besides the control mode).
+    pub integers: Vec<(String, i32)>,
     /// `control_mode` enumeration value, if set.
     pub control_mode: Option<i32>,
     /// `dataset`, if set.
@@ -71,17 +79,19 @@ pub struct LegParameters {
 }
 
 impl DamperFmu {
-    /// An instance of this FMU as the leg of damper `d`: its static stroke, current limit and
-    /// coil lag, the control law `mode_value` (models::control::mode_value) and the temperature
-    /// the controller's inverse model was characterized at [°C].
+    /// An instance of this FMU as leg `index`, of damper `d`: its static stroke, current limit
+    /// and coil lag, the control law `mode_value` (models::control::mode_value), the temperature
+    /// the controller's inverse model was characterized at [°C] and the legs' sensing.
     pub(crate) fn leg_unit(
         &self,
         d: &DamperLink,
         mode_value: i32,
         characterization_c: f64,
+        sensing: &SensingSettings,
+        index: usize,
     ) -> Result<Box<dyn LegUnit>> {
         let set = &d.dataset;
-        let params = LegParameters {
+        let mut params = LegParameters {
             reals: vec![
                 (parameter::Q_STAR_M.into(), d.q_star_m),
                 (parameter::PHI_MAX_A.into(), set.phi_max_a),
@@ -90,7 +100,11 @@ impl DamperFmu {
             ],
             control_mode: Some(mode_value),
             dataset: Some(d.dataset_source.clone()),
+            ..Default::default()
         };
+        if sensing.kind == SensingKind::IcBox {
+            params.add_sensing(sensing, index)?;
+        }
         Ok(Box::new(self.instantiate(&d.name, &params)?))
     }
 
@@ -109,12 +123,17 @@ impl DamperFmu {
         }
         let vars = import.causalities();
         let (inputs, outputs) = leg_variables(path, &vars)?;
+        let accel: Option<Vec<u32>> = ACCEL_INPUTS
+            .iter()
+            .map(|n| vars.get(*n).filter(|(c, _)| c == "input").map(|(_, vr)| *vr))
+            .collect();
+        let accel_inputs = accel.map(|v| [v[0], v[1], v[2]]);
         let parameters = vars
             .into_iter()
             .filter(|(_, (c, _))| c == "parameter")
             .map(|(name, (_, vr))| (name, vr))
             .collect();
-        Ok(Self { import, inputs, outputs, parameters })
+        Ok(Self { import, inputs, accel_inputs, outputs, parameters })
     }
 
     /// Instantiates, parameterizes and initializes one leg named `name`.
@@ -131,6 +150,24 @@ impl DamperFmu {
             inst.set_reals(&[vr(n)?], &[*v])
                 .map_err(|e| call_error(name, format!("{name}: setting `{n}` = {v}: {e}")))?;
         }
+        for (n, v) in &params.integers {
+            inst.set_integer(vr(n)?, *v)
+                .map_err(|e| call_error(name, format!("{name}: setting `{n}` = {v}: {e}")))?;
+        }
+        let ic_box = params
+            .integers
+            .iter()
+            .any(|(n, v)| n == parameter::SENSING && *v == SensingKind::IcBox.value());
+        let accel = match (ic_box, self.accel_inputs) {
+            (false, _) => None,
+            (true, Some(vrs)) => Some(vrs),
+            (true, None) => {
+                return Err(fmu_error(format!(
+                    "{name}: sensing = ic-box needs the FMU's accelerometer inputs {}, which it does not declare",
+                    ACCEL_INPUTS.join(", ")
+                )));
+            }
+        };
         if let Some(mode) = params.control_mode {
             inst.set_integer(vr(parameter::CONTROL_MODE)?, mode)
                 .map_err(|e| call_error(name, format!("{name}: control_mode = {mode}: {e}")))?;
@@ -142,7 +179,28 @@ impl DamperFmu {
                 .map_err(|e| call_error(name, format!("{name}: dataset = {ds}: {e}")))?;
         }
         inst.initialize().map_err(named)?;
-        Ok(FmuLeg { inst, name: name.into(), inputs: self.inputs, outputs: self.outputs })
+        let mut inputs = [0; 10];
+        inputs[..7].copy_from_slice(&self.inputs);
+        let count = match accel {
+            Some(vrs) => {
+                inputs[7..].copy_from_slice(&vrs);
+                10
+            }
+            None => 7,
+        };
+        Ok(FmuLeg { inst, name: name.into(), inputs, count, outputs: self.outputs })
+    }
+}
+
+impl LegParameters {
+    /// The IC box's parameters for leg `index` under `sensing`: its kind, rate, high-pass, noise
+    /// scale and the leg's own seed.
+    pub fn add_sensing(&mut self, sensing: &SensingSettings, index: usize) -> Result<()> {
+        let (integers, reals) =
+            ::fmu::variables::sensing_values(sensing, index).map_err(CoSimError::Options)?;
+        self.integers.extend(integers.map(|(n, v)| (n.to_string(), v)));
+        self.reals.extend(reals.map(|(n, v)| (n.to_string(), v)));
+        Ok(())
     }
 }
 
@@ -150,14 +208,21 @@ impl DamperFmu {
 pub struct FmuLeg {
     inst: Box<dyn Coupling>,
     name: String,
-    inputs: [u32; 7],
+    /// The inputs set each step: the first `count` of them (the accelerometer's only with
+    /// IC-box sensing).
+    inputs: [u32; 10],
+    count: usize,
     outputs: [u32; 5],
 }
 
 impl LegUnit for FmuLeg {
     fn set_inputs(&mut self, u: &LegInputs) -> Result<()> {
+        let mut values = [0.0; 10];
+        values[..7].copy_from_slice(&u.to_array());
+        values[7..].copy_from_slice(&u.accel_body_mps2);
+        let n = self.count;
         self.inst
-            .set_reals(&self.inputs, &u.to_array())
+            .set_reals(&self.inputs[..n], &values[..n])
             .map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))
     }
 

@@ -4,6 +4,7 @@ use super::{DamperFmu, InProcessLeg, LegParameters, LegUnit};
 use crate::error::{CoSimError, Result};
 use ::fmu::variables;
 use fmi_export::package::{CompressionMethod, Scratch};
+use models::control::ic_box::{SensingKind, SensingSettings};
 use models::leg::{DamperLeg, LegConfig, LegInputs};
 use std::path::{Path, PathBuf};
 
@@ -49,45 +50,69 @@ fn check_inputs(t: f64) -> LegInputs {
         upper_displacement_z_m: 0.005 * (1.7 * w * t).sin(),
         force_command_n: -400.0 * (0.6 * w * t).cos(),
         temperature_c: 30.0 + 20.0 * (0.3 * w * t).sin(),
+        // The accelerometer of the upper attachment moving as upper_velocity_z_mps says.
+        accel_body_mps2: [0.0, 0.0, models::units::G - 0.06 * 1.7 * w * (1.7 * w * t).sin()],
     }
 }
 
 /// Steps of 1 ms the cross-check drives each control mode for.
 pub const CHECK_STEPS: usize = 2000;
 
-/// Drives every control mode of the FMU at `path` and of the library with the same inputs for
-/// [`CHECK_STEPS`] steps of 1 ms; returns the number of compared values. Any difference is an
-/// error naming the mode and the time.
+/// The sensings the cross-check drives every control mode with: ideal, and the data-sheet IC box.
+pub const CHECK_SENSINGS: [SensingKind; 2] = [SensingKind::Ideal, SensingKind::IcBox];
+
+/// Drives every control mode of the FMU at `path` and of the library, with each of
+/// [`CHECK_SENSINGS`], with the same inputs for [`CHECK_STEPS`] steps of 1 ms; returns the number
+/// of compared values. Any difference is an error naming the mode, the sensing and the time.
 pub fn cross_check(path: &Path) -> Result<usize> {
     let fmu = DamperFmu::load(path)?;
     let mut compared = 0;
     for (name, value, _) in variables::CONTROL_MODES {
-        let mode = variables::default_control_mode(value)
-            .ok_or_else(|| CoSimError::Fmu(format!("control mode {value} has no default")))?;
-        let config = LegConfig::with_defaults(mode)?;
-        let params = LegParameters { control_mode: Some(value), ..Default::default() };
-        let mut legs: [Box<dyn LegUnit>; 2] = [
-            Box::new(fmu.instantiate(name, &params)?),
-            Box::new(InProcessLeg::new(DamperLeg::new(config)?)),
-        ];
-        let h = 1e-3;
-        for k in 0..CHECK_STEPS {
-            let t = k as f64 * h;
-            let u = check_inputs(t);
-            let mut outs = Vec::with_capacity(2);
-            for leg in legs.iter_mut() {
-                leg.set_inputs(&u)?;
-                outs.push(leg.outputs()?);
-                leg.step(t, h)?;
-            }
-            if outs[0] != outs[1] {
-                return Err(CoSimError::Fmu(format!(
-                    "mode {name}, t = {t} s: the FMU gives {:?} but the library {:?}",
-                    outs[0], outs[1]
-                )));
-            }
-            compared += 5;
+        for sensing in CHECK_SENSINGS {
+            compared += cross_check_mode(&fmu, (name, value), sensing)?;
         }
+    }
+    Ok(compared)
+}
+
+/// [`cross_check`] of control mode `(name, value)` under `sensing`.
+fn cross_check_mode(
+    fmu: &DamperFmu,
+    (name, value): (&str, i32),
+    sensing: SensingKind,
+) -> Result<usize> {
+    let mode = variables::default_control_mode(value)
+        .ok_or_else(|| CoSimError::Fmu(format!("control mode {value} has no default")))?;
+    let settings = SensingSettings { kind: sensing, ..SensingSettings::default() };
+    let mut config = LegConfig::with_defaults(mode)?;
+    config.sensing = settings.for_leg(config.dataset.stroke_m, 0);
+    let mut params = LegParameters { control_mode: Some(value), ..Default::default() };
+    if sensing == SensingKind::IcBox {
+        params.add_sensing(&settings, 0)?;
+    }
+    let name = format!("{name}, {sensing} sensing");
+    let mut legs: [Box<dyn LegUnit>; 2] = [
+        Box::new(fmu.instantiate(&name, &params)?),
+        Box::new(InProcessLeg::new(DamperLeg::new(config)?)),
+    ];
+    let mut compared = 0;
+    let h = 1e-3;
+    for k in 0..CHECK_STEPS {
+        let t = k as f64 * h;
+        let u = check_inputs(t);
+        let mut outs = Vec::with_capacity(2);
+        for leg in legs.iter_mut() {
+            leg.set_inputs(&u)?;
+            outs.push(leg.outputs()?);
+            leg.step(t, h)?;
+        }
+        if outs[0] != outs[1] {
+            return Err(CoSimError::Fmu(format!(
+                "mode {name}, t = {t} s: the FMU gives {:?} but the library {:?}",
+                outs[0], outs[1]
+            )));
+        }
+        compared += 5;
     }
     Ok(compared)
 }

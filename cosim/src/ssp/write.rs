@@ -10,6 +10,7 @@ use crate::scenario::Scenario;
 use fmi_export::package::{CompressionMethod, FmuContents, write_zip};
 use fmu::variables::parameter;
 use models::control::ControlMode;
+use models::control::ic_box::{SensingKind, SensingSettings};
 use models::control::mode_value::control_mode_value;
 use models::signals::DisturbanceKind;
 use plant_fmu::variables::{self as plant_vars, LEG_OUTPUTS, MAX_LEGS};
@@ -51,6 +52,8 @@ pub struct SspExperiment {
     pub temperature_c: f64,
     /// Characterization temperature of the legs' damper model [°C] (3.5.3).
     pub characterization_c: f64,
+    /// The legs' sensing: with the IC box, the plant's accelerometer outputs are connected too.
+    pub sensing: SensingSettings,
     /// The plant inside the SuspensionPlant FMU.
     pub engine: Engine,
     /// The FMI version of both FMUs in the archive.
@@ -148,11 +151,19 @@ fn plant_connectors(legs: usize) -> Vec<(String, &'static str, &'static str)> {
     c
 }
 
+/// The plant's leg outputs the legs take: the accelerometer's only with the IC box.
+fn driven(sensing: SensingKind) -> &'static [(&'static str, &'static str, &'static str)] {
+    match sensing {
+        SensingKind::Ideal => &LEG_OUTPUTS[..plant_vars::IDEAL_LEG_OUTPUTS],
+        SensingKind::IcBox => &LEG_OUTPUTS,
+    }
+}
+
 /// A leg's connectors: only the inputs the plant drives (FMPy wires an unconnected input
 /// connector wrongly), and the outputs worth recording.
-fn leg_connectors() -> Vec<(String, &'static str, &'static str)> {
+fn leg_connectors(sensing: SensingKind) -> Vec<(String, &'static str, &'static str)> {
     let mut c: Vec<_> =
-        LEG_OUTPUTS.iter().map(|(s, _, _)| (s.to_string(), "input", "Real")).collect();
+        driven(sensing).iter().map(|(s, _, _)| (s.to_string(), "input", "Real")).collect();
     c.extend(
         ["damper_force_n", "current_a", "desired_force_n"]
             .map(|s| (s.to_string(), "output", "Real")),
@@ -162,7 +173,7 @@ fn leg_connectors() -> Vec<(String, &'static str, &'static str)> {
 
 /// The connections plant → legs first, then legs → plant (the order [`super::run_archive`]
 /// evaluates them in).
-fn connections(legs: usize) -> String {
+fn connections(legs: usize, sensing: SensingKind) -> String {
     let mut x = String::new();
     let mut connect = |a: &str, ac: &str, b: &str, bc: &str| {
         let _ = writeln!(
@@ -171,7 +182,7 @@ fn connections(legs: usize) -> String {
         );
     };
     for n in 1..=legs {
-        for (s, _, _) in LEG_OUTPUTS {
+        for (s, _, _) in driven(sensing) {
             connect("plant", &format!("leg{n}_{s}"), &format!("leg{n}"), s);
         }
     }
@@ -182,7 +193,13 @@ fn connections(legs: usize) -> String {
 }
 
 /// `SystemStructure.ssd` for `legs` legs, with the experiment's stop time and step.
-fn system_structure(name: &str, legs: usize, duration: f64, dt: f64) -> String {
+fn system_structure(
+    name: &str,
+    legs: usize,
+    duration: f64,
+    dt: f64,
+    sensing: SensingKind,
+) -> String {
     let name = attr(name);
     let mut x = format!(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\" version=\"1.0\" name=\"{name}\" generationTool=\"mrsim {}\">\n  <ssd:System name=\"{name}\" description=\"cabinet suspension: the SuspensionPlant FMU and one MRDamperLeg FMU per damper\">\n    <ssd:Elements>\n",
@@ -190,10 +207,11 @@ fn system_structure(name: &str, legs: usize, duration: f64, dt: f64) -> String {
     );
     x += &component("plant", plant_vars::MODEL_IDENTIFIER, &plant_connectors(legs));
     for n in 1..=legs {
-        x += &component(&format!("leg{n}"), fmu::variables::MODEL_IDENTIFIER, &leg_connectors());
+        let connectors = leg_connectors(sensing);
+        x += &component(&format!("leg{n}"), fmu::variables::MODEL_IDENTIFIER, &connectors);
     }
     x += "    </ssd:Elements>\n    <ssd:Connections>\n";
-    x += &connections(legs);
+    x += &connections(legs, sensing);
     x + &format!(
         "    </ssd:Connections>\n  </ssd:System>\n  <ssd:DefaultExperiment startTime=\"0.0\" stopTime=\"{duration:?}\">\n    <ssd:Annotations>\n      <ssc:Annotation type=\"com.opensimulationplatform\">\n        <osp:Algorithm>\n          <osp:FixedStepAlgorithm baseStepSize=\"{dt:?}\"/>\n        </osp:Algorithm>\n      </ssc:Annotation>\n    </ssd:Annotations>\n  </ssd:DefaultExperiment>\n</ssd:SystemStructureDescription>\n"
     )
@@ -262,7 +280,7 @@ fn plant_parameters(
 }
 
 /// Leg `i`'s parameter set: what `mrsim run` sets on each leg FMU, and the law's gains.
-fn leg_parameters(e: &SspExperiment, scenario: &Scenario, i: usize) -> String {
+fn leg_parameters(e: &SspExperiment, scenario: &Scenario, i: usize) -> Result<String> {
     let d = &scenario.suspension.dampers[i];
     let mode = e.control.leg_mode();
     let mut values = vec![
@@ -280,7 +298,12 @@ fn leg_parameters(e: &SspExperiment, scenario: &Scenario, i: usize) -> String {
         ControlMode::SlidingMode(s) => values.push(("smc_gain_per_s", Value::Real(s.gain_per_s))),
         _ => {}
     }
-    parameter_set(&format!("leg{}", i + 1), &values)
+    if e.sensing.kind == SensingKind::IcBox {
+        let (integers, reals) = fmu::variables::sensing_values(&e.sensing, i).map_err(options)?;
+        values.extend(integers.map(|(n, v)| (n, Value::Integer(v))));
+        values.extend(reals.map(|(n, v)| (n, Value::Real(v))));
+    }
+    Ok(parameter_set(&format!("leg{}", i + 1), &values))
 }
 
 /// The configuration as the plant's parameter names it: a built-in name as is, a path absolute.
@@ -332,6 +355,9 @@ impl SspExperiment {
                 self.config
             )));
         }
+        if let Err((name, value, why)) = self.sensing.check() {
+            return Err(options(format!("{name} = {value} {why}")));
+        }
         let floor = archive_floor(self)?;
         let [plant_fmu, leg_fmu] =
             packaged_fmus(scratch, binaries, floor.record.as_deref(), self.fmi_version)?;
@@ -339,7 +365,8 @@ impl SspExperiment {
         let mut files: Vec<(String, Vec<u8>)> = vec![
             (
                 "SystemStructure.ssd".into(),
-                system_structure(name, legs, floor.duration_s, self.dt).into_bytes(),
+                system_structure(name, legs, floor.duration_s, self.dt, self.sensing.kind)
+                    .into_bytes(),
             ),
             ("resources/SuspensionPlant.fmu".into(), plant_fmu),
             ("resources/MRDamperLeg.fmu".into(), leg_fmu),
@@ -351,7 +378,7 @@ impl SspExperiment {
         for i in 0..legs {
             files.push((
                 format!("resources/leg{}.ssv", i + 1),
-                leg_parameters(self, &scenario, i).into_bytes(),
+                leg_parameters(self, &scenario, i)?.into_bytes(),
             ));
         }
         let files: Vec<(String, &[u8])> =

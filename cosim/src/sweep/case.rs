@@ -7,6 +7,7 @@ use crate::builder::CoSim;
 use crate::error::{CoSimError, Result};
 use crate::run::Legs;
 use crate::scenario::Scenario;
+use models::control::ic_box::SensingSettings;
 use models::signals::{
     DisturbanceKind, FloorGrid, FloorRecord, check_scale, check_step, synthesize,
 };
@@ -243,7 +244,8 @@ fn prepare(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result
         sus = sus.with_damper_scatter(&plan.damper_scatter(case.index, sus.dampers.len()));
     }
     let scenario = Scenario::from_suspension(sus, control, temperature)
-        .with_characterization(num(FactorName::CharacterizationC));
+        .with_characterization(num(FactorName::CharacterizationC))
+        .with_sensing(case_sensing(case)?);
     let dt = num(FactorName::DtS);
     let (floor, duration) = case_floor(case, resources)?;
     let steps = (duration / dt).round() as usize;
@@ -257,6 +259,17 @@ fn prepare(plan: &Plan, case: &CaseSpec, resources: CaseResources<'_>) -> Result
         })
         .collect();
     Ok(Prepared { scenario, floor, steps, factors: cells, inertia })
+}
+
+/// The legs' sensing of case `case`: its `sensing` factor, the IC box's data-sheet figures, and
+/// the case's own noise — the low 30 bits of its seed, which the leg FMU's Integer `ic_box_seed`
+/// holds with every leg's offset added.
+pub fn case_sensing(case: &CaseSpec) -> Result<SensingSettings> {
+    Ok(SensingSettings {
+        kind: text(case.value(FactorName::Sensing)).parse().map_err(named)?,
+        seed: case.seed & 0x3fff_ffff,
+        ..SensingSettings::default()
+    })
 }
 
 /// The case's floor, through the floor's one check ([`FloorGrid`]), and how long it runs [s]: a

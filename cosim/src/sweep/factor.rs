@@ -49,11 +49,13 @@ pub enum FactorName {
     DurationS,
     /// Communication step [s].
     DtS,
+    /// The legs' sensing: `ideal` or `ic-box` (the IC box of 5.4, its noise seeded by the case).
+    Sensing,
 }
 
 impl FactorName {
     /// Every factor in canonical order.
-    pub const ALL: [FactorName; 14] = [
+    pub const ALL: [FactorName; 15] = [
         Self::Config,
         Self::Control,
         Self::Engine,
@@ -68,6 +70,7 @@ impl FactorName {
         Self::FloorScale,
         Self::DurationS,
         Self::DtS,
+        Self::Sensing,
     ];
 
     /// The key in the plan's `[factors]` table and the result table's column.
@@ -87,6 +90,7 @@ impl FactorName {
             Self::FloorScale => "floor_scale",
             Self::DurationS => "duration_s",
             Self::DtS => "dt_s",
+            Self::Sensing => "sensing",
         }
     }
 
@@ -105,6 +109,7 @@ impl FactorName {
                 | Self::Legs
                 | Self::FloorKind
                 | Self::FloorRecord
+                | Self::Sensing
         )
     }
 
@@ -140,6 +145,7 @@ impl FactorName {
             Self::Control => names(Control::ALL.iter().map(|c| c.name()).collect()),
             Self::Engine => names(Engine::ALL.iter().map(|e| e.name()).collect()),
             Self::Legs => vec!["in-process", "fmu"],
+            Self::Sensing => names(SensingKind::ALL.iter().map(|k| k.name()).collect()),
             Self::FloorKind => names(DisturbanceKind::ALL.iter().map(|k| k.name()).collect()),
             Self::FloorRecord if v.is_empty() || std::path::Path::new(v).is_file() => {
                 return Ok(());
@@ -157,6 +163,7 @@ impl FactorName {
 
 use crate::control::Control;
 use crate::plant::Engine;
+use models::control::ic_box::SensingKind;
 use models::signals::DisturbanceKind;
 
 /// How a plan spreads a numeric factor.
@@ -256,6 +263,7 @@ impl Factor {
             FactorName::FloorScale => number(1.0),
             FactorName::DurationS => number(60.0),
             FactorName::DtS => number(1e-3),
+            FactorName::Sensing => text(SensingKind::Ideal.name()),
         };
         Self { name, spread }
     }

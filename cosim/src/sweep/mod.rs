@@ -27,7 +27,7 @@ mod table;
 
 pub use case::{
     CaseOutcome, CaseResources, CaseRow, Cell, ColumnType, FloorReader, METRIC_COLUMNS,
-    prepare_row, run_case, run_case_outcome,
+    case_sensing, prepare_row, run_case, run_case_outcome,
 };
 pub use design::CaseSpec;
 pub use factor::{Factor, FactorName, NumberSpread, SeedSpread, Spread, Value};

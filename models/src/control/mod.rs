@@ -7,9 +7,11 @@
 //! - Centralized: [`CentralizedSkyhook`] (4.111) with the clipping-combination delegation
 //!   [`delegate`] (4.104–4.110).
 //!
-//! Controllers read only what hardware measures (4.58, 4.89) through [`sensors`].
+//! Controllers read only what hardware measures (4.58, 4.89) through [`sensors`]; a leg's
+//! [`ic_box`] is that hardware as the rig of 5.4 built it.
 
 mod centralized;
+pub mod ic_box;
 mod leg;
 pub mod mode_value;
 pub mod sensors;

@@ -29,20 +29,21 @@ pub struct LegMeasurement {
 }
 
 /// Leaky trapezoidal integrator: a first-order high-pass below `corner_hz` removes the drift a
-/// pure integral of a measured acceleration accumulates (4.3.2).
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct LeakyIntegrator {
+/// pure integral of a measured acceleration accumulates (4.3.2): its transfer is 1/(s + ω_c),
+/// the integral 1/s behind the high-pass s/(s + ω_c).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub(crate) struct LeakyIntegrator {
     leak: f64,
     last_input: Option<f64>,
     value: f64,
 }
 
 impl LeakyIntegrator {
-    fn new(dt: f64, corner_hz: f64) -> Self {
+    pub(crate) fn new(dt: f64, corner_hz: f64) -> Self {
         Self { leak: (-2.0 * PI * corner_hz * dt).exp(), last_input: None, value: 0.0 }
     }
 
-    fn step(&mut self, input: f64, dt: f64) -> f64 {
+    pub(crate) fn step(&mut self, input: f64, dt: f64) -> f64 {
         // The first sample only sets the starting point: the estimator starts from rest there.
         if let Some(last) = self.last_input {
             self.value = self.leak * self.value + 0.5 * dt * (input + last);
@@ -52,29 +53,88 @@ impl LeakyIntegrator {
     }
 }
 
+/// Filtered backward difference: the derivative s behind a first-order low-pass at
+/// `corner_hz`, ω_f/(s + ω_f), which keeps a quantized signal's steps from reaching the control
+/// law as spikes (an infinite corner is the plain difference).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub(crate) struct FilteredDerivative {
+    pole: f64,
+    last_input: Option<f64>,
+    value: f64,
+}
+
+impl FilteredDerivative {
+    pub(crate) fn new(dt: f64, corner_hz: f64) -> Self {
+        Self { pole: (-2.0 * PI * corner_hz * dt).exp(), last_input: None, value: 0.0 }
+    }
+
+    pub(crate) fn step(&mut self, input: f64, dt: f64) -> f64 {
+        // The first sample only sets the starting point: the signal starts from rest there.
+        if let Some(last) = self.last_input {
+            self.value = self.pole * self.value + (1.0 - self.pole) * (input - last) / dt;
+        }
+        self.last_input = Some(input);
+        self.value
+    }
+}
+
 /// Derives [`LegSignals`] from [`LegMeasurement`]s sampled every `dt`: the vertical acceleration is
 /// integrated (velocity, displacement) and the stroke differentiated (velocity, acceleration), as
 /// 4.3.1 describes.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LegEstimator {
     dt: f64,
     velocity: LeakyIntegrator,
     displacement: LeakyIntegrator,
-    last_q: Option<f64>,
-    last_q_dot: f64,
+    stroke_rate: FilteredDerivative,
+    stroke_acceleration: FilteredDerivative,
 }
 
 impl LegEstimator {
     /// An estimator for sample period `dt` [s] whose integrators reject drift below
-    /// `highpass_hz` [Hz] (0: pure integration). It starts from rest.
+    /// `highpass_hz` [Hz] (0: pure integration) and whose stroke differences are plain. It
+    /// starts from rest.
     pub fn new(dt: f64, highpass_hz: f64) -> Self {
+        Self::filtered(dt, highpass_hz, f64::INFINITY)
+    }
+
+    /// As [`LegEstimator::new`], the stroke's differences low-passed at `derivative_corner_hz`
+    /// [Hz] (infinite: plain differences).
+    pub fn filtered(dt: f64, highpass_hz: f64, derivative_corner_hz: f64) -> Self {
         Self {
             dt,
             velocity: LeakyIntegrator::new(dt, highpass_hz),
             displacement: LeakyIntegrator::new(dt, highpass_hz),
-            last_q: None,
-            last_q_dot: 0.0,
+            stroke_rate: FilteredDerivative::new(dt, derivative_corner_hz),
+            stroke_acceleration: FilteredDerivative::new(dt, derivative_corner_hz),
         }
+    }
+
+    /// Starts the estimator at `m` in the state `s` (instead of from rest): its integrators and
+    /// differences continue from `s`'s velocities and displacement. Returns `s` with the
+    /// measured stroke.
+    pub fn start_at(&mut self, m: &LegMeasurement, s: &LegSignals) -> LegSignals {
+        self.velocity = LeakyIntegrator {
+            last_input: Some(m.accel_body_mps2[2]),
+            value: s.vel_z_mps,
+            ..self.velocity
+        };
+        self.displacement = LeakyIntegrator {
+            last_input: Some(s.vel_z_mps),
+            value: s.disp_z_m,
+            ..self.displacement
+        };
+        self.stroke_rate = FilteredDerivative {
+            last_input: Some(m.stroke_m),
+            value: s.stroke.q_dot,
+            ..self.stroke_rate
+        };
+        self.stroke_acceleration = FilteredDerivative {
+            last_input: Some(s.stroke.q_dot),
+            value: s.stroke.q_ddot,
+            ..self.stroke_acceleration
+        };
+        LegSignals { stroke: StrokeState { q: m.stroke_m, ..s.stroke }, ..*s }
     }
 
     /// Processes one sample and returns the signals for this step.
@@ -83,10 +143,8 @@ impl LegEstimator {
         let vel_z_mps = self.velocity.step(m.accel_body_mps2[2], dt);
         let disp_z_m = self.displacement.step(vel_z_mps, dt);
         let q = m.stroke_m;
-        let q_dot = self.last_q.map_or(0.0, |last| (q - last) / dt);
-        let q_ddot = if self.last_q.is_some() { (q_dot - self.last_q_dot) / dt } else { 0.0 };
-        self.last_q = Some(q);
-        self.last_q_dot = q_dot;
+        let q_dot = self.stroke_rate.step(q, dt);
+        let q_ddot = self.stroke_acceleration.step(q_dot, dt);
         LegSignals { stroke: StrokeState { q, q_dot, q_ddot }, vel_z_mps, disp_z_m }
     }
 }

@@ -166,6 +166,7 @@ impl RigidPlant {
             upper_displacement_z_m: (xt + xr.cross(p))[2],
             force_command_n: 0.0,
             temperature_c,
+            accel_body_mps2: self.accelerometer_reading(p),
         }
     }
 
@@ -192,6 +193,16 @@ impl RigidPlant {
     /// Absolute acceleration of body point `p` (from the CG) [m/s²].
     pub fn point_acceleration(&self, p: &Vector3<f64>) -> Vector3<f64> {
         self.a.fixed_rows::<3>(0) + self.a.fixed_rows::<3>(3).cross(p)
+    }
+
+    /// What an accelerometer at body point `p` (from the CG) reads in body axes: the specific
+    /// force ᴮ(a − g) [m/s²], to first order in the small angles (4.41): the tilt [φ, θ, ψ]
+    /// turns gravity into the body's x and y axes by (−g θ, g φ), and the body axes' turn of the
+    /// acceleration itself is of second order.
+    pub fn accelerometer_reading(&self, p: &Vector3<f64>) -> [f64; 3] {
+        let a = self.point_acceleration(p);
+        let tilt = self.x.fixed_rows::<3>(3);
+        [a.x - crate::units::G * tilt[1], a.y + crate::units::G * tilt[0], a.z + crate::units::G]
     }
 
     /// Displacement of body point `p` from its equilibrium position [m].
