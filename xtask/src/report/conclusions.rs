@@ -219,22 +219,24 @@ fn seat_characterization(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
 /// How far 5.7/5.8 say the model's m8 lies from the experiment's: Off, Skyhook, SMC.
 const MODEL_M8_DIFFERENCE: [f64; 3] = [0.18, 0.10, 0.03];
 
-/// The Colored-floor experiment's conclusions (5.6.2.1, 5.7, 5.8; table 5.4, scene).
-fn colored_experiment(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
-    colored_resonant_cuts(o, rows)?;
-    colored_m1_and_m7(o, rows)?;
-    colored_overall(o, rows)?;
-    colored_model_and_rigid(o, rows)
-}
+/// The runs the experiment's conclusions are graded on: table 5.4's scene runs with the IC box,
+/// the sensing the experiment had (5.4).
+const EXPERIMENT_RUNS: &str = "t54_icbox.scene";
 
-/// The key prefix of table 5.4's scene run under control `c`.
-fn t54_scene_case(c: &str) -> String {
-    format!("t54.scene.{c}")
+/// The runs the model's conclusions are graded on: table 5.4's scene runs with ideal sensing, as
+/// the dissertation's model had.
+const MODEL_RUNS: &str = "t54.scene";
+
+/// The Colored-floor experiment's conclusions (5.6.2.1, 5.8; table 5.4, scene, IC box).
+fn colored_experiment(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
+    colored_resonant_cuts(o, rows, EXPERIMENT_RUNS)?;
+    colored_m1_and_m7(o, rows, EXPERIMENT_RUNS)?;
+    colored_overall(o, rows, EXPERIMENT_RUNS)
 }
 
 /// Skyhook's and SMC's cuts of the resonant metrics m3–m6 against Control Off.
-fn colored_resonant_cuts(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
-    let case = t54_scene_case;
+fn colored_resonant_cuts(o: &Ours, rows: &mut Vec<Row>, runs: &str) -> Result<()> {
+    let case = |c: &str| format!("{runs}.{c}");
     let mut cuts = Vec::new();
     let mut positive = Vec::new();
     for c in ["skyhook", "smc"] {
@@ -254,17 +256,17 @@ fn colored_resonant_cuts(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: format!("up to 57 % (table 5.4 experiment: up to {:.0} %)", 100.0 * theirs_best),
         ours: format!("{} of 8 cut, up to {:.0} %", count(&positive), 100.0 * best),
         status: Status::of(count(&positive) + count(&[(0.35..0.8).contains(&best)]), 9),
-        cause: "The two misses are the yaw band m6 on the scene, where it holds rocking fed into \
-                yaw by the finite rotations; control does not cut that (on the reference plant \
-                it cuts m6 by about a quarter). The identified Pyramid has no yaw authority of \
-                its own (ε6 = 0).",
+        cause: "The misses are in the yaw band m6 on the scene, where it holds rocking fed into \
+                yaw by the finite rotations; control hardly cuts that (on the reference plant, \
+                with exact states, it cuts m6 by about a quarter). The identified Pyramid has no \
+                yaw authority of its own (ε6 = 0).",
     });
     Ok(())
 }
 
 /// m1 with and without control, and Control Off's high-frequency isolation m7.
-fn colored_m1_and_m7(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
-    let case = t54_scene_case;
+fn colored_m1_and_m7(o: &Ours, rows: &mut Vec<Row>, runs: &str) -> Result<()> {
+    let case = |c: &str| format!("{runs}.{c}");
     let (off1, sky1, smc1) =
         (o.m(&case("off"), 1)?, o.m(&case("skyhook"), 1)?, o.m(&case("smc"), 1)?);
     let near = |r: f64| (0.8..1.2).contains(&r);
@@ -275,10 +277,13 @@ fn colored_m1_and_m7(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "0.125 / 0.113 / 0.121 g (Off / Sky / SMC)".into(),
         ours: format!("{off1:.3} / {sky1:.3} / {smc1:.3} g"),
         status: Status::of(count(&[near(sky1 / off1), near(smc1 / off1)]), 2),
-        cause: "With the identified ε1 = 0.19 (table 6.1: 0.20) our dampers stroke enough in the \
-                1st rocking x mode for control to halve m1. The dissertation's own model also \
-                dropped m1 under Skyhook (0.124 to 0.089 g, table 5.4); that the experiment's \
-                hardly moved is not explained by ε1 alone.",
+        cause: "Neither the identified ε1 = 0.19 (table 6.1: 0.20) nor the IC box's sensing \
+                gives back the experiment's uncontrolled m1: with the box, as with exact states, \
+                our dampers stroke enough in the 1st rocking x mode for control to halve m1, over \
+                the box's whole plausible range of corner, noise and rate (the sensitivity table \
+                of the table 5.4 section). The dissertation's own model, with exact states, also \
+                dropped m1 under Skyhook (0.124 to 0.089 g, table 5.4); why the experiment's \
+                hardly moved stays open.",
     });
     let (off7, sky7, smc7) =
         (o.m(&case("off"), 7)?, o.m(&case("skyhook"), 7)?, o.m(&case("smc"), 7)?);
@@ -296,8 +301,8 @@ fn colored_m1_and_m7(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
 }
 
 /// The overall RMS m8 and the maximum acceleration m9 of the three laws.
-fn colored_overall(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
-    let case = t54_scene_case;
+fn colored_overall(o: &Ours, rows: &mut Vec<Row>, runs: &str) -> Result<()> {
+    let case = |c: &str| format!("{runs}.{c}");
     let (off8, sky8, smc8) =
         (o.m(&case("off"), 8)?, o.m(&case("skyhook"), 8)?, o.m(&case("smc"), 8)?);
     rows.push(Row {
@@ -307,10 +312,12 @@ fn colored_overall(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
         theirs: "0.489 / 0.469 / 0.434 g (table 5.2)".into(),
         ours: format!("{off8:.3} / {sky8:.3} / {smc8:.3} g"),
         status: Status::of(count(&[sky8 < off8, smc8 < off8, off8 / sky8.min(smc8) < 1.25]), 3),
-        cause: "Our Skyhook comes out slightly above Control Off: its m7 (about twice Off's) \
-                costs more than its resonance cuts gain on a floor whose power rises with \
-                frequency. The dissertation's own model shows the same (table 5.4: Skyhook 0.492 \
-                against Off 0.406 g); only its experiment had Skyhook below Off.",
+        cause: "Our controlled systems come out slightly above Control Off (with the IC box both, \
+                with exact states Skyhook): their m7, about twice Off's, costs more than their \
+                resonance cuts gain on a floor whose power rises with frequency, and the box's \
+                estimates raise m5 and m7 a little more. The dissertation's own model shows the \
+                same for Skyhook (table 5.4: 0.492 against Off 0.406 g); only its experiment had \
+                both below Off.",
     });
     let (off9, sky9, smc9) =
         (o.m(&case("off"), 9)?, o.m(&case("skyhook"), 9)?, o.m(&case("smc"), 9)?);
@@ -336,7 +343,7 @@ fn colored_overall(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
 
 /// The model's m8 against the experiment's, under control and on the rigid path.
 fn colored_model_and_rigid(o: &Ours, rows: &mut Vec<Row>) -> Result<()> {
-    let case = t54_scene_case;
+    let case = |c: &str| format!("{MODEL_RUNS}.{c}");
     let mut diffs = Vec::new();
     for (i, c) in ["off", "skyhook", "smc"].iter().enumerate() {
         diffs.push(o.m(&case(c), 8)? / T54_EXPERIMENT[i][7] - 1.0);
@@ -1050,18 +1057,32 @@ pub(super) fn table(v: &Values) -> Result<String> {
     let o = Ours(v);
     let mut rows = Vec::new();
     seat(&o, &mut rows)?;
+    let ic_box = rows.len();
     colored_experiment(&o, &mut rows)?;
+    let ic_box = ic_box..rows.len();
+    colored_model_and_rigid(&o, &mut rows)?;
     launch(&o, &mut rows)?;
+    let modal = rows.len();
     effectiveness(&o, &mut rows)?;
+    let modal = modal..rows.len();
     configurations_rows(&o, &mut rows)?;
     baseline(&o, &mut rows)?;
     control(&o, &mut rows)?;
     perturbations(&o, &mut rows)?;
     let mut s = String::from(
-        "| § | conclusion | dissertation | mrsim | status | cause where not reproduced |\n\
-         |---|---|---|---|---|---|\n",
+        "| § | conclusion | dissertation | mrsim | sensing | status | cause where not reproduced |\n\
+         |---|---|---|---|---|---|---|\n",
     );
-    for r in &rows {
+    for (i, r) in rows.iter().enumerate() {
+        // The experiment's conclusions with the IC box it had, the modal ones without a
+        // controller, the rest as the dissertation's models ran: ideal.
+        let sensing = if ic_box.contains(&i) {
+            "IC box"
+        } else if modal.contains(&i) {
+            "—"
+        } else {
+            "ideal"
+        };
         anyhow::ensure!(
             r.status == Status::Reproduced
                 || !r.cause.is_empty()
@@ -1073,7 +1094,7 @@ pub(super) fn table(v: &Values) -> Result<String> {
         );
         let cause = if r.status == Status::Reproduced { "" } else { r.cause };
         s += &format!(
-            "| {} | {} | {} | {} | {} | {} |\n",
+            "| {} | {} | {} | {} | {sensing} | {} | {} |\n",
             r.source,
             r.claim,
             r.theirs,
@@ -1153,9 +1174,9 @@ mod tests {
         table(&mut v, &T54_EXPERIMENT);
         super::super::dissertation::set_composites_as_ours(&mut v);
         let mut rows = Vec::new();
-        colored_resonant_cuts(&Ours(&v), &mut rows).unwrap();
-        colored_m1_and_m7(&Ours(&v), &mut rows).unwrap();
-        colored_overall(&Ours(&v), &mut rows).unwrap();
+        colored_resonant_cuts(&Ours(&v), &mut rows, MODEL_RUNS).unwrap();
+        colored_m1_and_m7(&Ours(&v), &mut rows, MODEL_RUNS).unwrap();
+        colored_overall(&Ours(&v), &mut rows, MODEL_RUNS).unwrap();
         all_reproduced(&rows);
         table(&mut v, &super::super::dissertation::T54_MODEL);
         v.set("rigid.delivered.m8", 0.996);

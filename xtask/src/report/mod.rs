@@ -24,6 +24,7 @@ use std::path::PathBuf;
 mod check;
 mod conclusions;
 mod dissertation;
+mod sensing;
 
 const TEMPLATE: &str = include_str!("report.md");
 use cosim::study::CONFIGURATIONS as CONFIGS;
@@ -426,6 +427,7 @@ fn runs(v: &mut Values) -> Result<()> {
     launch_shares(v, &[("launch", &floors.launch), ("launch_delivered", &floors.launch_delivered)]);
     engine_runs(v, &floors)?;
     characterization_choice(v, &floors.delivered)?;
+    sensing::runs(v, &floors.delivered)?;
     default_runs(v)?;
     scene_against_reference(v)?;
     t54_cuts(v)?;
