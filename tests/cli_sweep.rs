@@ -537,8 +537,9 @@ fn a_ten_million_case_plan_is_checked_and_one_case_drawn_without_the_list() {
 }
 
 /// Two paths that must agree exactly: with FMU legs, a sweep's worker loads the leg FMU once and
-/// instantiates every case's legs from it, and each case's row equals the row `--case K` gives
-/// with the FMU loaded for that case alone.
+/// every case after the first runs on the instances the case before left, reset with fmi2Reset;
+/// each case's row equals the row `--case K` gives on fresh instances of an FMU loaded for that
+/// case alone.
 #[test]
 fn a_case_on_a_reused_fmu_equals_the_case_on_a_fresh_one() {
     let dir = fresh_dir("reused-fmu");

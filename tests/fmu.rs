@@ -221,6 +221,41 @@ fn fmpy_runs_the_ic_box_from_an_accelerometer_signal() {
     }
 }
 
+/// An instance reset with fmi2Reset and set up again is a fresh one: a leg dropped leaves its
+/// instance to the loaded FMU, the next leg of its name takes it back (reset), and 500 steps on
+/// it give the outputs of 500 steps on the first instance, to the bit — in another control law
+/// and sensing first, so that nothing of the first setup survives the reset.
+#[test]
+fn a_reset_instance_runs_like_a_fresh_one() {
+    let fmu = cosim::legs::DamperFmu::load(fmu_path()).unwrap();
+    let params = |mode: i32, sensing: &str| {
+        let mut p = cosim::legs::LegParameters { control_mode: Some(mode), ..Default::default() };
+        if sensing == "ic-box" {
+            p.add_sensing(&models::control::ic_box::SensingSettings::ic_box(), 0).unwrap();
+        }
+        p
+    };
+    let run = |leg: &mut cosim::legs::FmuLeg| -> Vec<[f64; 5]> {
+        use cosim::legs::LegUnit;
+        (0..500)
+            .map(|k| {
+                let t = k as f64 * 1e-3;
+                leg.set_inputs(&inputs_at(t)).unwrap();
+                let o = outputs_array(&leg.outputs().unwrap());
+                leg.step(t, 1e-3).unwrap();
+                o
+            })
+            .collect()
+    };
+    let fresh = run(&mut fmu.instantiate("leg1", &params(3, "ideal")).unwrap());
+    assert_eq!(fmu.spare_instances(), 1, "the dropped leg left its instance");
+    let other = run(&mut fmu.instantiate("leg1", &params(4, "ic-box")).unwrap());
+    assert_ne!(other, fresh);
+    let mut reused = fmu.instantiate("leg1", &params(3, "ideal")).unwrap();
+    assert_eq!(fmu.spare_instances(), 0, "the new leg took it back");
+    assert_eq!(run(&mut reused), fresh);
+}
+
 /// OSP's libcosim (libcosimpy) loads and steps the FMU in the control law it set; its last
 /// outputs equal the library's in that law (libcosim sets the `control_mode` Integer: it ignores
 /// FMI Enumerations, which `control_mode` therefore is not).

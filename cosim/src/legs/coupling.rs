@@ -33,6 +33,8 @@ pub(crate) trait Coupling {
     fn initialize(&mut self) -> Result<(), String>;
     /// One communication step, which must complete.
     fn step(&mut self, t: f64, h: f64) -> Result<(), String>;
+    /// Back to the state right after instantiation (fmi2Reset, fmi3Reset), to be set up again.
+    fn reset(&mut self) -> Result<(), String>;
 }
 
 /// A variable's type, as the masters read and write it.
@@ -224,6 +226,11 @@ impl Coupling for fmi::fmi2::instance::InstanceCS {
             .map(|_| ())
             .map_err(|e| format!("fmi2DoStep at t = {t}: {e:?}"))
     }
+
+    fn reset(&mut self) -> Result<(), String> {
+        use fmi::fmi2::instance::Common;
+        Common::reset(self).map(|_| ()).map_err(|e| format!("fmi2Reset: {e:?}"))
+    }
 }
 
 impl Coupling for fmi::fmi3::instance::InstanceCS {
@@ -267,5 +274,9 @@ impl Coupling for fmi::fmi3::instance::InstanceCS {
             ));
         }
         Ok(())
+    }
+
+    fn reset(&mut self) -> Result<(), String> {
+        fmi::fmi3::Common::reset(self).map(|_| ()).map_err(|e| format!("fmi3Reset: {e:?}"))
     }
 }

@@ -9,8 +9,10 @@ use ::fmu::variables::parameter;
 use models::control::ic_box::{SensingKind, SensingSettings};
 use models::leg::{LegInputs, LegOutputs};
 use models::suspension::DamperLink;
+use std::cell::RefCell;
 use std::collections::HashMap;
 use std::path::Path;
+use std::rc::Rc;
 
 /// The inputs a damper-leg FMU must declare, in [`LegInputs`] order.
 pub const INPUTS: [&str; 7] = LegInputs::NAMES;
@@ -21,9 +23,17 @@ pub const ACCEL_INPUTS: [&str; 3] = LegInputs::ACCEL_NAMES;
 /// The outputs it must declare, in [`LegOutputs`] order.
 pub const OUTPUTS: [&str; 5] = LegOutputs::NAMES;
 
+/// Instances set free by their legs, by instance name, for the next legs of the same names.
+type Spares = Rc<RefCell<HashMap<String, Vec<Box<dyn Coupling>>>>>;
+
 /// A loaded damper-leg FMU (FMI 2.0 or FMI 3.0), ready to instantiate one instance per leg.
+///
+/// An instance outlives its leg: a dropped leg leaves its instance here, and the next leg of
+/// the same name gets it back through fmi2Reset (fmi3Reset) rather than a new fmi2Instantiate,
+/// so that a sweep's cases reuse their legs' instances — and the data sets they have read.
 pub struct DamperFmu {
     import: Imported,
+    spares: Spares,
     inputs: [u32; 7],
     /// The accelerometer's inputs, if the FMU declares them.
     accel_inputs: Option<[u32; 3]>,
@@ -133,13 +143,49 @@ impl DamperFmu {
             .filter(|(_, (c, _))| c == "parameter")
             .map(|(name, (_, vr))| (name, vr))
             .collect();
-        Ok(Self { import, inputs, accel_inputs, outputs, parameters })
+        let spares = Spares::default();
+        Ok(Self { import, spares, inputs, accel_inputs, outputs, parameters })
     }
 
-    /// Instantiates, parameterizes and initializes one leg named `name`.
+    /// Parameterizes and initializes one leg named `name`: on the instance a leg of that name
+    /// left (reset first), or on a new one. An instance whose reset fails is freed and a new one
+    /// made.
     pub fn instantiate(&self, name: &str, params: &LegParameters) -> Result<FmuLeg> {
         let named = |e: String| call_error(name, format!("{name}: {e}"));
-        let mut inst = self.import.instantiate(name).map_err(named)?;
+        let accel = self.accel_inputs_for(name, params)?;
+        let spare = self.spares.borrow_mut().get_mut(name).and_then(Vec::pop);
+        let mut inst = match spare.map(|mut inst| inst.reset().map(|()| inst)) {
+            Some(Ok(inst)) => inst,
+            Some(Err(_)) | None => self.import.instantiate(name).map_err(named)?,
+        };
+        self.configure(inst.as_mut(), name, params)?;
+        let mut inputs = [0; 10];
+        inputs[..7].copy_from_slice(&self.inputs);
+        let count = match accel {
+            Some(vrs) => {
+                inputs[7..].copy_from_slice(&vrs);
+                10
+            }
+            None => 7,
+        };
+        let home = Rc::clone(&self.spares);
+        Ok(FmuLeg {
+            inst: Some(inst),
+            home,
+            name: name.into(),
+            inputs,
+            count,
+            outputs: self.outputs,
+        })
+    }
+
+    /// Instances kept for reuse: left by dropped legs, not yet taken by new ones.
+    pub fn spare_instances(&self) -> usize {
+        self.spares.borrow().values().map(Vec::len).sum()
+    }
+
+    /// Sets `params` on the instance `inst` of leg `name` and initializes it.
+    fn configure(&self, inst: &mut dyn Coupling, name: &str, params: &LegParameters) -> Result<()> {
         let vr = |n: &str| {
             self.parameters
                 .get(n)
@@ -154,20 +200,6 @@ impl DamperFmu {
             inst.set_integer(vr(n)?, *v)
                 .map_err(|e| call_error(name, format!("{name}: setting `{n}` = {v}: {e}")))?;
         }
-        let ic_box = params
-            .integers
-            .iter()
-            .any(|(n, v)| n == parameter::SENSING && *v == SensingKind::IcBox.value());
-        let accel = match (ic_box, self.accel_inputs) {
-            (false, _) => None,
-            (true, Some(vrs)) => Some(vrs),
-            (true, None) => {
-                return Err(fmu_error(format!(
-                    "{name}: sensing = ic-box needs the FMU's accelerometer inputs {}, which it does not declare",
-                    ACCEL_INPUTS.join(", ")
-                )));
-            }
-        };
         if let Some(mode) = params.control_mode {
             inst.set_integer(vr(parameter::CONTROL_MODE)?, mode)
                 .map_err(|e| call_error(name, format!("{name}: control_mode = {mode}: {e}")))?;
@@ -178,17 +210,24 @@ impl DamperFmu {
             inst.set_text(vr(parameter::DATASET)?, value)
                 .map_err(|e| call_error(name, format!("{name}: dataset = {ds}: {e}")))?;
         }
-        inst.initialize().map_err(named)?;
-        let mut inputs = [0; 10];
-        inputs[..7].copy_from_slice(&self.inputs);
-        let count = match accel {
-            Some(vrs) => {
-                inputs[7..].copy_from_slice(&vrs);
-                10
-            }
-            None => 7,
-        };
-        Ok(FmuLeg { inst, name: name.into(), inputs, count, outputs: self.outputs })
+        inst.initialize().map_err(|e| call_error(name, format!("{name}: {e}")))
+    }
+
+    /// The accelerometer inputs leg `name` sets each step: the FMU's with IC-box sensing (an
+    /// error if it declares none), none otherwise.
+    fn accel_inputs_for(&self, name: &str, params: &LegParameters) -> Result<Option<[u32; 3]>> {
+        let ic_box = params
+            .integers
+            .iter()
+            .any(|(n, v)| n == parameter::SENSING && *v == SensingKind::IcBox.value());
+        match (ic_box, self.accel_inputs) {
+            (false, _) => Ok(None),
+            (true, Some(vrs)) => Ok(Some(vrs)),
+            (true, None) => Err(fmu_error(format!(
+                "{name}: sensing = ic-box needs the FMU's accelerometer inputs {}, which it does not declare",
+                ACCEL_INPUTS.join(", ")
+            ))),
+        }
     }
 }
 
@@ -204,9 +243,12 @@ impl LegParameters {
     }
 }
 
-/// One FMU instance (of either version) driven as a leg.
+/// One FMU instance (of either version) driven as a leg; dropped, it leaves its instance to its
+/// [`DamperFmu`] for the next leg of its name.
 pub struct FmuLeg {
-    inst: Box<dyn Coupling>,
+    /// The instance (taken back home on drop).
+    inst: Option<Box<dyn Coupling>>,
+    home: Spares,
     name: String,
     /// The inputs set each step: the first `count` of them (the accelerometer's only with
     /// IC-box sensing).
@@ -215,27 +257,43 @@ pub struct FmuLeg {
     outputs: [u32; 5],
 }
 
+impl FmuLeg {
+    fn inst(&mut self) -> &mut dyn Coupling {
+        self.inst.as_deref_mut().expect("an FmuLeg holds its instance until it is dropped")
+    }
+}
+
+impl Drop for FmuLeg {
+    fn drop(&mut self) {
+        if let Some(inst) = self.inst.take() {
+            self.home.borrow_mut().entry(std::mem::take(&mut self.name)).or_default().push(inst);
+        }
+    }
+}
+
 impl LegUnit for FmuLeg {
     fn set_inputs(&mut self, u: &LegInputs) -> Result<()> {
         let mut values = [0.0; 10];
         values[..7].copy_from_slice(&u.to_array());
         values[7..].copy_from_slice(&u.accel_body_mps2);
         let n = self.count;
-        self.inst
-            .set_reals(&self.inputs[..n], &values[..n])
+        let inputs = self.inputs;
+        self.inst()
+            .set_reals(&inputs[..n], &values[..n])
             .map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))
     }
 
     fn outputs(&mut self) -> Result<LegOutputs> {
-        let mut v = [0.0; 5];
-        self.inst
-            .get_reals(&self.outputs, &mut v)
+        let (mut v, outputs) = ([0.0; 5], self.outputs);
+        self.inst()
+            .get_reals(&outputs, &mut v)
             .map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))?;
         Ok(LegOutputs::from_array(v))
     }
 
     fn step(&mut self, t: f64, h: f64) -> Result<()> {
-        self.inst.step(t, h).map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))
+        let stepped = self.inst().step(t, h);
+        stepped.map_err(|e| call_error(&self.name, format!("{}: {e}", self.name)))
     }
 }
 

@@ -349,8 +349,9 @@ impl CaseRow {
 
 thread_local! {
     /// The leg FMU this worker thread loaded, by its path: a sweep unpacks and loads it once
-    /// per thread, and each case instantiates its legs from it (fresh instances: a case's row
-    /// is the one `--case K` gives alone, tested).
+    /// per thread, and each case's legs take the instances the previous case's legs left, reset
+    /// with fmi2Reset ([`crate::legs::DamperFmu`]; a case's row is the one `--case K` gives on
+    /// fresh instances, tested).
     static WORKER_FMU: std::cell::RefCell<Option<(std::path::PathBuf, std::rc::Rc<crate::legs::DamperFmu>)>> =
         const { std::cell::RefCell::new(None) };
 }
