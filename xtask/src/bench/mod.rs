@@ -26,11 +26,12 @@ use std::time::Instant;
 /// Options of `xtask bench`.
 #[derive(Debug, Args)]
 #[command(
-    after_help = "Example:\n  ./scripts/bench        (installs SciPy, fmpy and Drake into .venv, then runs\n                          `mrsim bench --json out/bench.json --scaling-svg out/bench_scaling.svg`)\n\n\
+    after_help = "Example:\n  ./scripts/bench        (installs SciPy, fmpy, Drake and MuJoCo into .venv, then runs\n                          `mrsim bench --json out/bench.json --scaling-svg out/bench_scaling.svg`)\n\n\
 The default experiment is timed as `mrsim run` makes it (Rapier scene, 4 FMUs, .rrd written),\n\
 with the loop's breakdown; the fmpy-driven co-simulation, whose plant is a NumPy small-angle\n\
 model, is compared with ours on the reference plant (like with like); our scene's step against\n\
-Drake's MultibodyPlant on the same URDF (benches/drake_scene.py); and the cost per simulated\n\
+Drake's MultibodyPlant on the same URDF (benches/drake_scene.py) and MuJoCo on an MJCF built from\n\
+it (benches/mujoco_scene.py, its modes checked against the scene's first); and the cost per simulated\n\
 second against the number of legs (4, 6 and synthetic 8, 12, 16), scene and reference plant."
 )]
 pub struct BenchArgs {
@@ -126,6 +127,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let fmpy_s_per_s = time_fmpy_cosim(&python, &experiment, fmu_path, dir)?;
     let reference_rtf = time_reference_model(&experiment)?;
     let drake_step_s = time_drake_scene(&python, &experiment)?;
+    let mujoco_step_s = time_mujoco_scene(&python, &experiment)?;
     let scaling = scaling::measure(&python, dir)?;
     let sweep = sweep::measure(&python, dir)?;
     let ssp = ssp::measure(&python, dir)?;
@@ -147,6 +149,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         fmpy_s_per_s,
         scene,
         drake_step_s,
+        mujoco_step_s,
         scaling,
         sweep,
         ssp,
@@ -398,6 +401,32 @@ fn time_drake_scene(python: &Path, e: &Experiment) -> Result<f64> {
     )
 }
 
+/// Seconds per step of MuJoCo on an MJCF built from the experiment's URDF
+/// (`benches/mujoco_scene.py`, 60 s at 1 ms), its strokes sprung with the dampers' zero-field
+/// stiffness; the script first checks its six modes against the scene's undamped ones (its model
+/// has no damping) within 1 % and refuses to time a model that differs.
+fn time_mujoco_scene(python: &Path, e: &Experiment) -> Result<f64> {
+    let urdf = Path::new(env!("CARGO_MANIFEST_DIR")).join("urdf/pyramid.urdf");
+    let stiffness = e.scenario.suspension.dampers[0].k_d0.to_string();
+    let rest = cosim::plant::rest_forces(&e.sus);
+    let scene = scene::Scene::new(&e.sus, &rest, scene::SceneOptions::default())?;
+    let modes = scene.linearize().undamped_frequencies_hz().context("a singular mass matrix")?;
+    let modes: Vec<String> = modes.iter().take(6).map(|f| f.to_string()).collect();
+    let modes = modes.join(",");
+    python_figure(
+        python,
+        &[
+            "benches/mujoco_scene.py".as_ref(),
+            urdf.as_os_str(),
+            "60".as_ref(),
+            "0.001".as_ref(),
+            stiffness.as_ref(),
+            modes.as_ref(),
+        ],
+        "MuJoCo scene benchmark (scripts/bench installs mujoco)",
+    )
+}
+
 /// The reference model's real-time factor on the experiment.
 fn time_reference_model(e: &Experiment) -> Result<f64> {
     // 1 (reference model only): the default 60 s experiment's real-time factor, on the floor
@@ -419,6 +448,8 @@ struct Figures {
     scene: SceneFigures,
     /// Drake's seconds per step on the same URDF at the same step.
     drake_step_s: f64,
+    /// MuJoCo's seconds per step on an MJCF of the same URDF at the same step.
+    mujoco_step_s: f64,
     /// The cost against the number of legs.
     scaling: scaling::Scaling,
     /// Sweep throughput, local and on Dask.
@@ -443,6 +474,8 @@ impl Figures {
             "scene_step_us": 1e6 * scene_step_s,
             "drake_scene_step_us": 1e6 * self.drake_step_s,
             "drake_scene_step_ratio": self.drake_step_s / scene_step_s,
+            "mujoco_scene_step_us": 1e6 * self.mujoco_step_s,
+            "mujoco_scene_step_ratio": self.mujoco_step_s / scene_step_s,
             "scaling": self.scaling,
             "fmu_step_cycle_ns": fmu_ns,
             "inprocess_step_cycle_ns": in_process_ns,
@@ -542,6 +575,12 @@ impl Figures {
             "  scene step against Drake (same URDF)   {scene_step_us:>12.1} µs   (Drake {:.1} µs, {:.1}× ours)",
             1e6 * self.drake_step_s,
             1e6 * self.drake_step_s / scene_step_us
+        );
+        say!(
+            "  scene step against MuJoCo (MJCF of the URDF) {:>6.1} µs   (MuJoCo {:.1} µs, {:.1}× ours)",
+            scene_step_us,
+            1e6 * self.mujoco_step_s,
+            1e6 * self.mujoco_step_s / scene_step_us
         );
         self.sweep.print();
         self.ssp.print();
