@@ -375,7 +375,7 @@ fn finish_outputs(
     dt: f64,
     json_partial: Option<(PathBuf, &Path)>,
 ) -> Result<()> {
-    if let Some(r) = recorder {
+    if let Some(mut r) = recorder {
         let frames = r.frames();
         let spectra = outcome.record.spectra(dt, &outcome.mode_frequencies);
         // A rigid mount passes each band's floor motion whole (6.4).
