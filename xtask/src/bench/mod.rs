@@ -386,7 +386,8 @@ fn time_fmpy_cosim(python: &Path, e: &Experiment, fmu_path: &Path, dir: &Path) -
 /// Seconds per step of Drake's MultibodyPlant on the experiment's URDF (`benches/drake_scene.py`,
 /// the 60 s at 1 ms of the scene), its strokes sprung with the dampers' zero-field stiffness.
 fn time_drake_scene(python: &Path, e: &Experiment) -> Result<f64> {
-    let urdf = Path::new(env!("CARGO_MANIFEST_DIR")).join("urdf/pyramid.urdf");
+    // Relative to the workspace root, where `scripts/bench` runs the bench (as the scripts).
+    let urdf = Path::new("urdf/pyramid.urdf");
     let stiffness = e.scenario.suspension.dampers[0].k_d0.to_string();
     python_figure(
         python,
@@ -406,7 +407,8 @@ fn time_drake_scene(python: &Path, e: &Experiment) -> Result<f64> {
 /// stiffness; the script first checks its six modes against the scene's undamped ones (its model
 /// has no damping) within 1 % and refuses to time a model that differs.
 fn time_mujoco_scene(python: &Path, e: &Experiment) -> Result<f64> {
-    let urdf = Path::new(env!("CARGO_MANIFEST_DIR")).join("urdf/pyramid.urdf");
+    // Relative to the workspace root, where `scripts/bench` runs the bench (as the scripts).
+    let urdf = Path::new("urdf/pyramid.urdf");
     let stiffness = e.scenario.suspension.dampers[0].k_d0.to_string();
     let rest = cosim::plant::rest_forces(&e.sus);
     let scene = scene::Scene::new(&e.sus, &rest, scene::SceneOptions::default())?;
