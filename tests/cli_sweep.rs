@@ -334,6 +334,16 @@ fn a_case_run_alone_equals_its_row() {
     }
 }
 
+/// Case `k` of `plan` written as a `mrsim run` scenario file at `scenario` (`--scenario-out`)
+/// and run from it: the run's JSON.
+fn run_case_scenario(plan: &Path, k: usize, scenario: &Path) -> serde_json::Value {
+    let (plan, scenario_path) = (plan.to_str().unwrap(), scenario.to_str().unwrap());
+    ok(&["sweep", plan, "--case", &k.to_string(), "--scenario-out", scenario_path]);
+    let json = scenario.with_extension("json");
+    ok(&["run", "--scenario", scenario_path, "--no-rrd", "--json", json.to_str().unwrap()]);
+    read_json(&json)
+}
+
 #[test]
 fn a_case_equals_mrsim_run_given_its_options_and_given_its_scenario_file() {
     // Two paths, one engine: a plan without scatter run as a case and as `mrsim run`.
@@ -373,25 +383,8 @@ fn a_case_equals_mrsim_run_given_its_options_and_given_its_scenario_file() {
         run.to_str().unwrap(),
     ]);
     // The scenario file the sweep writes for the case runs the same co-simulation.
-    let scenario = dir.join("single-case.toml");
-    ok(&[
-        "sweep",
-        single.to_str().unwrap(),
-        "--case",
-        "0",
-        "--scenario-out",
-        scenario.to_str().unwrap(),
-    ]);
-    let from_file = dir.join("run-from-scenario.json");
-    ok(&[
-        "run",
-        "--scenario",
-        scenario.to_str().unwrap(),
-        "--no-rrd",
-        "--json",
-        from_file.to_str().unwrap(),
-    ]);
-    for run in [read_json(&run), read_json(&from_file)] {
+    let from_file = run_case_scenario(&single, 0, &dir.join("single-case.toml"));
+    for run in [read_json(&run), from_file] {
         for k in 1..=10 {
             let column = if k == 10 { "m10_m".to_string() } else { format!("m{k}_mps2") };
             assert_eq!(case[&column], run["metrics"][format!("m{k}")], "m{k}");
@@ -594,25 +587,7 @@ fn the_sensing_factor_runs_the_ic_box_like_mrsim_run() {
     let (ideal, ic_box) = (case(&both, 0, "ideal.json"), case(&both, 1, "ic_box.json"));
     assert_eq!(ic_box["sensing"].as_str(), Some("ic-box"), "{ic_box}");
     assert_ne!(ideal["m8_mps2"], ic_box["m8_mps2"], "the box is not ideal sensing");
-    let scenario = dir.join("ic_box_case.toml");
-    ok(&[
-        "sweep",
-        both.to_str().unwrap(),
-        "--case",
-        "1",
-        "--scenario-out",
-        scenario.to_str().unwrap(),
-    ]);
-    let run = dir.join("run.json");
-    ok(&[
-        "run",
-        "--scenario",
-        scenario.to_str().unwrap(),
-        "--no-rrd",
-        "--json",
-        run.to_str().unwrap(),
-    ]);
-    let run = read_json(&run);
+    let run = run_case_scenario(&both, 1, &dir.join("ic_box_case.toml"));
     for k in 1..=9 {
         assert_eq!(ic_box[format!("m{k}_mps2")], run["metrics"][format!("m{k}")], "m{k}");
     }

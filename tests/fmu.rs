@@ -76,6 +76,12 @@ fn inputs_at(t: f64) -> LegInputs {
     }
 }
 
+/// The numbers of a CSV file the Python scripts write, below its header.
+fn csv_rows(path: &Path) -> Vec<Vec<f64>> {
+    let csv = std::fs::read_to_string(path).unwrap();
+    csv.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect()
+}
+
 fn outputs_array(o: &LegOutputs) -> [f64; 5] {
     [o.force_n, o.current_cmd_a, o.current_a, o.power_w, o.desired_force_n]
 }
@@ -113,12 +119,7 @@ fn fmpy_simulation_equals_the_library_in_every_mode() {
         "fmpy simulation",
     );
     for mode in 1..=5 {
-        let csv = std::fs::read_to_string(dir.join(format!("outputs_{mode}.csv"))).unwrap();
-        let rows: Vec<Vec<f64>> = csv
-            .lines()
-            .skip(1)
-            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-            .collect();
+        let rows = csv_rows(&dir.join(format!("outputs_{mode}.csv")));
         assert_eq!(rows.len(), n + 1, "mode {mode}: rows");
         let mut leg = DamperLeg::new(config(mode)).unwrap();
         let mut expected = vec![outputs_array(&leg.outputs(&inputs_at(0.0)).unwrap())];
@@ -189,12 +190,7 @@ fn fmpy_runs_the_ic_box_from_an_accelerometer_signal() {
         ..models::control::ic_box::SensingSettings::ic_box()
     };
     for mode in [3, 4] {
-        let csv = std::fs::read_to_string(dir.join(format!("ic_box_{mode}.csv"))).unwrap();
-        let rows: Vec<Vec<f64>> = csv
-            .lines()
-            .skip(1)
-            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-            .collect();
+        let rows = csv_rows(&dir.join(format!("ic_box_{mode}.csv")));
         assert_eq!(rows.len(), n + 1, "mode {mode}: rows");
         let set = DamperDataSet::builtin("gse").unwrap();
         let config = LegConfig { sensing: sensing.for_leg(set.stroke_m, 0), ..config(mode) };

@@ -1,5 +1,6 @@
 """Checks shared by the FMU misuse suites (fmu_misuse.py for the leg, plant_misuse.py for the
-plant): a named pass/fail list, FMU state round trips, and the instantiate/free leak check."""
+plant): a named pass/fail list, FMU state round trips, and the instantiate/free leak check; and
+the start and end the FMPy simulation scripts share (`validated_inputs`, `write_outputs`)."""
 import sys
 
 
@@ -70,3 +71,32 @@ def leak_check(checks, cycle, warm, cycles, limit_kib):
     after = rss_kib()
     checks.check(f"{cycles} instantiate/free cycles leak no memory (RSS {before} -> {after} KiB)",
                  after - before < limit_kib)
+
+
+def validated_inputs(fmu, inputs_csv):
+    """Validates `fmu` with FMPy (exiting with its problems) and reads the input table
+    `inputs_csv` (a header of names, then floats) as FMPy's structured array."""
+    import csv
+
+    import numpy as np
+    from fmpy.validation import validate_fmu
+
+    problems = validate_fmu(fmu)
+    if problems:
+        print("validate_fmu found problems:", *problems, sep="\n  ", file=sys.stderr)
+        sys.exit(1)
+    with open(inputs_csv) as f:
+        rows = list(csv.reader(f))
+    return np.array([tuple(float(x) for x in r) for r in rows[1:]], dtype=[(n, np.float64) for n in rows[0]])
+
+
+def write_outputs(path, outputs, result):
+    """Writes FMPy's `result` as CSV at `path`: time_s and the `outputs`, floats in full
+    precision."""
+    import csv
+
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["time_s"] + outputs)
+        for row in result:
+            w.writerow([repr(float(x)) for x in row])
