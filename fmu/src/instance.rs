@@ -138,9 +138,7 @@ impl Parameters {
 }
 
 fn invalid_sensing(value: i32) -> FmiError {
-    let known: Vec<String> =
-        SensingKind::ALL.iter().map(|k| format!("{} = {}", k.value(), k.name())).collect();
-    FmiError::error(format!("sensing = {value} is not a valid sensing ({})", known.join(", ")))
+    FmiError::error(format!("sensing = {value} is not a valid sensing ({})", SensingKind::list()))
 }
 
 fn invalid_mode(value: i32) -> FmiError {

@@ -195,8 +195,6 @@ fn sensing_parameters() -> Vec<Variable> {
     use Causality::*;
     use models::control::ic_box::{self as ic, SensingKind, SensingSettings};
     let d = SensingSettings::default();
-    let kinds: Vec<String> =
-        SensingKind::ALL.iter().map(|k| format!("{} = {}", k.value(), k.name())).collect();
     vec![
         Variable {
             name: parameter::SENSING.into(),
@@ -208,7 +206,7 @@ fn sensing_parameters() -> Vec<Variable> {
             },
             description: format!(
                 "what the controller works from: {} (ideal: the stroke and upper-attachment inputs as given; ic-box: the IC box of 5.4 estimates them from the accelerometer and stroke inputs)",
-                kinds.join(", ")
+                SensingKind::list()
             ),
         },
         real(

@@ -78,6 +78,10 @@ impl LegInputs {
 
     /// The first input that is NaN or infinite, by name.
     pub fn first_non_finite(&self) -> Option<&'static str> {
+        // Checked on every step: the names are looked up only when a value is not finite.
+        if self.to_array().iter().chain(&self.accel_body_mps2).all(|v| v.is_finite()) {
+            return None;
+        }
         let names = Self::NAMES.into_iter().chain(Self::ACCEL_NAMES);
         let values = self.to_array().into_iter().chain(self.accel_body_mps2);
         names.zip(values).find(|(_, v)| !v.is_finite()).map(|(n, _)| n)
@@ -299,7 +303,7 @@ impl DamperLeg {
             current_cmd_a: 0.0,
             desired_force_n: 0.0,
             lambda_prev: controller.lambda_prev(),
-            ic_box: ic_box.as_ref().map(IcBox::state),
+            ic_box: None,
         };
         Ok(Self {
             lag: CoilLag::new(config.coil_lag_s, 0.0),
@@ -374,7 +378,7 @@ impl DamperLeg {
             current_cmd_a,
             desired_force_n,
             lambda_prev: self.controller.lambda_prev(),
-            ic_box: self.ic_box.as_ref().map(IcBox::state),
+            ic_box: None,
         };
         Ok(())
     }
@@ -403,12 +407,13 @@ impl DamperLeg {
 
     /// The dynamic state, for snapshots.
     pub fn state(&self) -> LegState {
-        self.state
+        // The box's state is taken when asked for, not copied on every step.
+        LegState { ic_box: self.ic_box.as_ref().map(IcBox::state), ..self.state }
     }
 
     /// Restores a snapshot taken with [`DamperLeg::state`].
     pub fn set_state(&mut self, s: LegState) {
-        self.state = s;
+        self.state = LegState { ic_box: None, ..s };
         self.lag.set_current(s.current_a);
         self.controller.set_lambda_prev(s.lambda_prev);
         if let (Some(ic_box), Some(box_state)) = (&mut self.ic_box, s.ic_box) {

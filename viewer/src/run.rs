@@ -7,7 +7,7 @@
 
 use crate::blueprint::{Eye, Layout, Node, TimePanel, View};
 use crate::{ViewerError, open, paths, rerun_err};
-use columns::{CYLINDER_RADIUS_M, Columns, ROD_RADIUS_M};
+use columns::{CYLINDER_RADIUS_M, Columns, ROD_RADIUS_M, f32s};
 use models::frame::{Frame, RunLayout};
 use re_sdk::{RecordingStream, RecordingStreamError};
 use re_sdk_types::archetypes::{
@@ -20,10 +20,6 @@ use std::sync::mpsc;
 use std::thread::JoinHandle;
 
 mod columns;
-
-fn f32s(v: [f64; 3]) -> [f32; 3] {
-    v.map(|x| x as f32)
-}
 
 /// Centre and size of the box that holds the cabinet, the legs and the floor slab at rest [m].
 fn scene_extent(layout: &RunLayout) -> ([f64; 3], [f64; 3]) {

@@ -33,6 +33,13 @@ crate::named_enum!(SensingKind, "sensing" {
 });
 
 impl SensingKind {
+    /// Every kind with its FMU value, `0 = ideal, 1 = ic-box`, for descriptions and errors.
+    pub fn list() -> String {
+        let kinds: Vec<String> =
+            Self::ALL.iter().map(|k| format!("{} = {}", k.value(), k.name())).collect();
+        kinds.join(", ")
+    }
+
     /// The FMU's Integer value of the kind (`sensing` parameter).
     pub fn value(self) -> i32 {
         match self {
@@ -339,6 +346,8 @@ pub struct IcBoxState {
 #[derive(Debug, Clone)]
 pub struct IcBox {
     spec: IcBoxSpec,
+    /// RMS of the accelerometer's noise per sample [m/s²] ([`accelerometer_sigma`]).
+    accel_sigma_mps2: f64,
     noise: ChaCha8Rng,
     state: IcBoxState,
 }
@@ -350,6 +359,7 @@ impl IcBox {
         let estimator = LegEstimator::filtered(dt, spec.highpass_hz, spec.derivative_corner_hz);
         Self {
             spec,
+            accel_sigma_mps2: accelerometer_sigma(&spec),
             noise: ChaCha8Rng::seed_from_u64(spec.seed),
             state: IcBoxState {
                 until_sample_s: 0.0,
@@ -408,7 +418,7 @@ impl IcBox {
     /// for the whole run.
     pub fn sample(&mut self, u: &LegInputs) -> LegSignals {
         let acc = &self.spec.accelerometer;
-        let sigma_a = accelerometer_sigma(&self.spec);
+        let sigma_a = self.accel_sigma_mps2;
         let mut accel_body_mps2 = [0.0; 3];
         for (k, out) in accel_body_mps2.iter_mut().enumerate() {
             let reading = u.accel_body_mps2[k] + sigma_a * gaussian(&mut self.noise);

@@ -13,7 +13,7 @@ use re_sdk_types::components::TextLogLevel;
 use re_sdk_types::datatypes::Quaternion;
 use std::path::PathBuf;
 
-fn f32s(v: [f64; 3]) -> [f32; 3] {
+pub(super) fn f32s(v: [f64; 3]) -> [f32; 3] {
     v.map(|x| x as f32)
 }
 

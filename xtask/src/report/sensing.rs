@@ -8,7 +8,7 @@ use anyhow::{Context, Result};
 use cosim::Scenario;
 use cosim::plant::Engine;
 use cosim::study::Control;
-use models::control::ic_box::{self, SensingSettings};
+use models::control::ic_box::SensingSettings;
 use models::signals::FloorRecord;
 use rayon::prelude::*;
 
@@ -58,12 +58,12 @@ impl Figure {
         }
     }
 
-    /// The data-sheet box's value of the figure.
-    fn default_value(self) -> f64 {
+    /// The figure's value in `s`.
+    fn value_in(self, s: &SensingSettings) -> f64 {
         match self {
-            Self::Highpass => ic_box::HIGHPASS_HZ,
-            Self::Noise => 1.0,
-            Self::Rate => ic_box::SAMPLE_RATE_HZ,
+            Self::Highpass => s.highpass_hz,
+            Self::Noise => s.noise_scale,
+            Self::Rate => s.sample_rate_hz,
         }
     }
 }
@@ -128,7 +128,7 @@ fn sensitivity_table(v: &Values) -> Result<String> {
     row(&mut s, "ideal sensing", "—", &|c| format!("t54.scene.{c}"))?;
     for (figure, label, values) in SWEEP {
         for (i, value) in values.iter().enumerate() {
-            let shown = if *value == figure.default_value() {
+            let shown = if *value == figure.value_in(&SensingSettings::ic_box()) {
                 format!("**{value}**")
             } else {
                 value.to_string()
