@@ -74,11 +74,11 @@ pub struct SystemStructure {
     pub step_s: f64,
 }
 
-/// An SSP archive: its system structure, and its files for the FMUs.
+/// An SSP archive: its system structure, and where its FMUs are read from.
 pub struct SspArchive {
     /// The system.
     pub system: SystemStructure,
-    files: zip::ZipArchive<std::fs::File>,
+    path: std::path::PathBuf,
 }
 
 fn ssp_error(path: &Path, message: impl std::fmt::Display) -> CoSimError {
@@ -122,7 +122,7 @@ impl SspArchive {
         let mut files = zip::ZipArchive::new(file).map_err(|e| ssp_error(path, e))?;
         let ssd = read_text(&mut files, "SystemStructure.ssd").map_err(|e| ssp_error(path, e))?;
         let system = parse(&ssd, &mut files).map_err(|e| ssp_error(path, e))?;
-        Ok(Self { system, files })
+        Ok(Self { system, path: path.to_path_buf() })
     }
 }
 
@@ -337,22 +337,45 @@ impl Unit {
 }
 
 impl SspArchive {
-    /// The FMU at `source` in the archive, imported by its FMI version.
-    fn import(&mut self, source: &str) -> Result<Imported> {
-        let bytes = read_entry(&mut self.files, source, MAX_FMU_BYTES).map_err(fmu_error)?;
+    /// The FMU at `source` in the archive, imported by its FMI version, through a handle of its
+    /// own on the archive (so that several are read at once).
+    fn import(&self, source: &str) -> Result<Imported> {
+        let file = std::fs::File::open(&self.path).map_err(|e| ssp_error(&self.path, e))?;
+        let mut files = zip::ZipArchive::new(file).map_err(|e| ssp_error(&self.path, e))?;
+        let bytes = read_entry(&mut files, source, MAX_FMU_BYTES).map_err(fmu_error)?;
         Imported::new(bytes).map_err(|e| fmu_error(format!("cannot load the FMU {source}: {e}")))
+    }
+
+    /// Every distinct FMU the components use, by archive path, imported at once, one thread
+    /// each: inflating and unpacking the plant FMU (6 MB) is most of an archive's loading, and
+    /// the legs' FMU is read on the second core meanwhile. An error is the first source's in
+    /// SSD order, whichever thread finished first.
+    fn imports(&self) -> Result<HashMap<String, Imported>> {
+        let mut sources: Vec<&str> = Vec::new();
+        for c in &self.system.components {
+            if !sources.contains(&c.source.as_str()) {
+                sources.push(&c.source);
+            }
+        }
+        std::thread::scope(|scope| {
+            let threads: Vec<_> =
+                sources.iter().map(|&s| (s, scope.spawn(move || self.import(s)))).collect();
+            threads
+                .into_iter()
+                .map(|(source, thread)| {
+                    let panicked = || fmu_error(format!("loading the FMU {source} panicked"));
+                    Ok((source.to_string(), thread.join().map_err(|_| panicked())??))
+                })
+                .collect()
+        })
     }
 
     /// Instantiates every component, sets its parameters and initializes it, and resolves the
     /// connections.
-    pub fn instantiate(&mut self) -> Result<SspRun> {
-        let mut imports: HashMap<String, Imported> = HashMap::new();
+    pub fn instantiate(&self) -> Result<SspRun> {
+        let imports = self.imports()?;
         let mut units = Vec::new();
         for c in self.system.components.clone() {
-            if !imports.contains_key(&c.source) {
-                let import = self.import(&c.source)?;
-                imports.insert(c.source.clone(), import);
-            }
             let import = &imports[&c.source];
             let (vars, inputs, outputs) = import.variables();
             let named = |e: String| call_error(&c.name, format!("{}: {e}", c.name));
@@ -583,15 +606,23 @@ fn experiment_steps(
 /// master; the metrics of table 5.1 come from the top-corner outputs, their bands centred on the
 /// modes of the configuration the component named `plant` runs.
 pub fn run_archive(path: &Path) -> Result<SspOutcome> {
-    let mut archive = SspArchive::open(path)?;
+    let archive = SspArchive::open(path)?;
     let system = &archive.system;
     let plant = system.component("plant").ok_or_else(|| {
         ssp_error(path, "the system has no component named `plant` (the SuspensionPlant FMU)")
     })?;
-    let freqs = crate::record::band_centres(&plant_suspension(plant)?.suspension)?;
+    let suspension = plant_suspension(plant)?.suspension;
     let steps = experiment_steps(system, plant).map_err(|e| ssp_error(path, e))?;
     let step_s = system.step_s;
-    let mut run = archive.instantiate()?;
+    // The modes that centre the bands are found on the second core while the FMUs load.
+    let (freqs, run) = std::thread::scope(|scope| {
+        let modes = scope.spawn(|| crate::record::band_centres(&suspension));
+        let run = archive.instantiate();
+        let panicked = || CoSimError::Options("finding the plant's modes panicked".into());
+        (modes.join().map_err(|_| panicked()), run)
+    });
+    let freqs = freqs??;
+    let mut run = run?;
     let record = record_corner(&mut run, steps)?;
     Ok(SspOutcome {
         metrics: record.metrics(step_s, &freqs),
