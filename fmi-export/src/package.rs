@@ -95,28 +95,29 @@ impl FmuContents {
             ("documentation/index.html".to_string(), self.documentation.as_bytes()),
         ];
         files.extend(self.resources.iter().map(|(n, b)| (format!("resources/{n}"), b.as_slice())));
-        write_zip(out, &files, method)?;
+        write_zip(out, &files, |_| method)?;
         Ok(self.guid.clone())
     }
 }
 
-/// Writes the zip archive `out` of `files` (name, content), creating its folder.
+/// Writes the zip archive `out` of `files` (name, content), each entry compressed by the
+/// method `method` gives for its name, creating its folder.
 pub fn write_zip(
     out: &Path,
     files: &[(String, &[u8])],
-    method: CompressionMethod,
+    method: impl Fn(&str) -> CompressionMethod,
 ) -> Result<(), PackageError> {
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(io("cannot create", dir))?;
     }
     let file = std::fs::File::create(out).map_err(io("cannot write", out))?;
     let mut zip = zip::ZipWriter::new(file);
-    let options = SimpleFileOptions::default().compression_method(method);
     let zip_err = |entry: &str| {
         let (entry, path) = (entry.to_string(), out.display().to_string());
         move |source| PackageError::Zip { entry, path, source }
     };
     for (name, bytes) in files {
+        let options = SimpleFileOptions::default().compression_method(method(name));
         zip.start_file(name.as_str(), options).map_err(zip_err(name))?;
         zip.write_all(bytes).map_err(io("cannot write", out))?;
     }

@@ -386,7 +386,7 @@ impl SspExperiment {
         let mut partial = out.to_path_buf().into_os_string();
         partial.push(".partial");
         let partial = PathBuf::from(partial);
-        write_zip(&partial, &files, CompressionMethod::Deflated).map_err(package_error)?;
+        write_zip(&partial, &files, entry_compression).map_err(package_error)?;
         std::fs::rename(&partial, out).map_err(|source| CoSimError::Read {
             path: format!("{} (moving it into place)", partial.display()),
             source,
@@ -395,7 +395,17 @@ impl SspExperiment {
     }
 }
 
-/// Both FMUs packaged for FMI `version` (uncompressed: the archive deflates them) into
+/// How the archive stores its entry `name`: the FMUs as they are, the text deflated.
+///
+/// An importer unpacks the FMUs before it loads them, and inflating the plant's 6 MB library
+/// took about 25 ms of the 30 ms our master spent loading an archive beyond what `mrsim run`
+/// does (measured by perf samples of `mrsim run --ssp`); stored, the archive is 7.7 MB
+/// instead of 3.3 MB, and every importer (ours, libcosim, FMPy) reads it without inflating.
+fn entry_compression(name: &str) -> CompressionMethod {
+    if name.ends_with(".fmu") { CompressionMethod::Stored } else { CompressionMethod::Deflated }
+}
+
+/// Both FMUs packaged for FMI `version`, uncompressed (see [`entry_compression`]), into
 /// `scratch`, read back.
 fn packaged_fmus(
     scratch: &Path,
