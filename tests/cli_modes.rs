@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::mrsim;
+use common::{mrsim, root};
 use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {
@@ -85,8 +85,7 @@ fn variants_and_errors() {
         assert!(!out.status.success() && err.contains(needle), "{args:?}: {err}");
     }
     let bad = scratch("bad.urdf");
-    let text =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/vee.urdf")).unwrap();
+    let text = std::fs::read_to_string(root().join("urdf/vee.urdf")).unwrap();
     std::fs::write(&bad, text.replacen("<mass value=\"544\"/>", "<mass value=\"0\"/>", 1)).unwrap();
     let out = mrsim(&["modes", "--config", bad.to_str().unwrap()]);
     let err = String::from_utf8_lossy(&out.stderr);

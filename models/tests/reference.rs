@@ -6,8 +6,14 @@ use models::suspension::SuspensionSpec;
 use models::suspension::reference::{Controllers, HarmonicFloor, ReferenceSimulation, StillFloor};
 use nalgebra::DVector;
 
+/// The configuration `name`'s URDF in the repository, its path and text. The folder is the one cargo gives the
+/// running test, not the one it was compiled in: a build directory shared by checkouts at
+/// different paths (as `.ci/run`'s is) keeps one test binary for all.
 fn urdf(name: &str) -> (String, String) {
-    let path = format!("{}/../urdf/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../urdf/{name}.urdf",
+        std::env::var("CARGO_MANIFEST_DIR").expect("cargo test sets CARGO_MANIFEST_DIR")
+    );
     let text = std::fs::read_to_string(&path).unwrap();
     (path, text)
 }

@@ -150,8 +150,18 @@ fn symmetric_layout_decouples_vertical_and_yaw() {
 const CONFIGS: [(&str, usize); 5] =
     [("pyramid", 4), ("vertical", 4), ("trapezoid", 4), ("vee", 4), ("hexapod", 6)];
 
+/// The configuration `name`'s URDF in the repository. The folder is the one cargo gives the
+/// running test, not the one it was compiled in: a build directory shared by checkouts at
+/// different paths (as `.ci/run`'s is) keeps one test binary for all.
+fn urdf_path(name: &str) -> String {
+    format!(
+        "{}/../urdf/{name}.urdf",
+        std::env::var("CARGO_MANIFEST_DIR").expect("cargo test sets CARGO_MANIFEST_DIR")
+    )
+}
+
 fn load(name: &str) -> Suspension {
-    let path = format!("{}/../urdf/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
+    let path = urdf_path(name);
     let text = std::fs::read_to_string(&path).unwrap();
     SuspensionSpec::from_urdf(&path, &text).unwrap().resolve(25.0, DamperDataSet::builtin).unwrap()
 }
@@ -224,7 +234,7 @@ fn modes_are_eigenpairs_and_pyramid_separates_vertical_and_yaw() {
 /// Malformed files are errors that name the file and the element.
 #[test]
 fn malformed_urdf_names_file_and_element() {
-    let path = format!("{}/../urdf/pyramid.urdf", env!("CARGO_MANIFEST_DIR"));
+    let path = urdf_path("pyramid");
     let good = std::fs::read_to_string(&path).unwrap();
     let cases = [
         (

@@ -24,8 +24,10 @@ pub fn read_json(path: &std::path::Path) -> serde_json::Value {
 }
 
 /// The repository root.
-pub fn root() -> &'static std::path::Path {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+// The folder cargo gives the running test, not the one it was compiled in: a build directory
+// shared by checkouts at different paths (as `.ci/run`'s is) keeps one test binary for all.
+pub fn root() -> std::path::PathBuf {
+    std::env::var("CARGO_MANIFEST_DIR").expect("cargo test sets CARGO_MANIFEST_DIR").into()
 }
 
 /// The project virtual environment's Python (`MRSIM_VENV`, else `.venv`), where `scripts/test`

@@ -15,8 +15,11 @@ fn xtask(args: &[&str]) -> Output {
 }
 
 /// The repository root (this crate's parent).
-fn root() -> &'static Path {
-    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/.."))
+// The folder cargo gives the running test, not the one it was compiled in: a build directory
+// shared by checkouts at different paths (as `.ci/run`'s is) keeps one test binary for all.
+fn root() -> std::path::PathBuf {
+    Path::new(&std::env::var("CARGO_MANIFEST_DIR").expect("cargo test sets CARGO_MANIFEST_DIR"))
+        .join("..")
 }
 
 /// A path for `name` in a scratch folder under the cargo target directory.

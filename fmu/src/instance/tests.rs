@@ -4,7 +4,10 @@ use super::*;
 use fmi_export::guard;
 
 fn data_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../models/data")
+    // The folder cargo gives the running test, not the one it was compiled in: a build directory
+    // shared by checkouts at different paths (as `.ci/run`'s is) keeps one test binary for all.
+    PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("cargo test sets CARGO_MANIFEST_DIR"))
+        .join("../models/data")
 }
 
 /// An initialized instance reading the built-in data sets from `models/data`.

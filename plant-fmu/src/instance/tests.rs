@@ -16,7 +16,10 @@ fn steps_taken() -> u64 {
 }
 
 fn resources() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../urdf")
+    // The folder cargo gives the running test, not the one it was compiled in: a build directory
+    // shared by checkouts at different paths (as `.ci/run`'s is) keeps one test binary for all.
+    PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("cargo test sets CARGO_MANIFEST_DIR"))
+        .join("../urdf")
 }
 
 /// An initialized instance on `engine` with a short floor.

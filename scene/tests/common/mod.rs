@@ -9,13 +9,20 @@ use scene::Scene;
 /// The damper temperature of the tests [°C].
 pub const TEMPERATURE_C: f64 = 25.0;
 
+/// This package's folder.
+// The folder cargo gives the running test, not the one it was compiled in: a build directory
+// shared by checkouts at different paths (as `.ci/run`'s is) keeps one test binary for all.
+fn manifest_dir() -> String {
+    std::env::var("CARGO_MANIFEST_DIR").expect("cargo test sets CARGO_MANIFEST_DIR")
+}
+
 pub fn dataset() -> DamperDataSet {
-    let path = format!("{}/../models/data/gse.toml", env!("CARGO_MANIFEST_DIR"));
+    let path = format!("{}/../models/data/gse.toml", manifest_dir());
     DamperDataSet::from_toml("gse", &std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
 pub fn urdf_text(name: &str) -> (String, String) {
-    let path = format!("{}/../urdf/{name}.urdf", env!("CARGO_MANIFEST_DIR"));
+    let path = format!("{}/../urdf/{name}.urdf", manifest_dir());
     let text = std::fs::read_to_string(&path).unwrap();
     (path, text)
 }
