@@ -347,9 +347,9 @@ impl SspArchive {
     }
 
     /// Every distinct FMU the components use, by archive path, imported at once, one thread
-    /// each: inflating and unpacking the plant FMU (6 MB) is most of an archive's loading, and
-    /// the legs' FMU is read on the second core meanwhile. An error is the first source's in
-    /// SSD order, whichever thread finished first.
+    /// each: reading and unpacking the plant FMU (6 MB) is most of an archive's loading, and the
+    /// legs' FMU is read on the second core meanwhile. An error is the first source's in SSD
+    /// order, whichever thread finished first.
     fn imports(&self) -> Result<HashMap<String, Imported>> {
         let mut sources: Vec<&str> = Vec::new();
         for c in &self.system.components {
@@ -358,13 +358,18 @@ impl SspArchive {
             }
         }
         std::thread::scope(|scope| {
-            let threads: Vec<_> =
-                sources.iter().map(|&s| (s, scope.spawn(move || self.import(s)))).collect();
+            let threads: Vec<_> = sources
+                .iter()
+                .map(|&s| {
+                    (s, std::thread::Builder::new().spawn_scoped(scope, move || self.import(s)))
+                })
+                .collect();
             threads
                 .into_iter()
                 .map(|(source, thread)| {
-                    let panicked = || fmu_error(format!("loading the FMU {source} panicked"));
-                    Ok((source.to_string(), thread.join().map_err(|_| panicked())??))
+                    let failed = |why: &str| fmu_error(format!("loading the FMU {source}: {why}"));
+                    let thread = thread.map_err(|e| failed(&format!("no thread: {e}")))?;
+                    Ok((source.to_string(), thread.join().map_err(|_| failed("panicked"))??))
                 })
                 .collect()
         })
@@ -616,10 +621,12 @@ pub fn run_archive(path: &Path) -> Result<SspOutcome> {
     let step_s = system.step_s;
     // The modes that centre the bands are found on the second core while the FMUs load.
     let (freqs, run) = std::thread::scope(|scope| {
-        let modes = scope.spawn(|| crate::record::band_centres(&suspension));
+        let modes = std::thread::Builder::new()
+            .spawn_scoped(scope, || crate::record::band_centres(&suspension));
         let run = archive.instantiate();
-        let panicked = || CoSimError::Options("finding the plant's modes panicked".into());
-        (modes.join().map_err(|_| panicked()), run)
+        let failed = |why: String| CoSimError::Options(format!("finding the plant's modes: {why}"));
+        let modes = modes.map_err(|e| failed(format!("no thread: {e}")));
+        (modes.and_then(|m| m.join().map_err(|_| failed("panicked".into()))), run)
     });
     let freqs = freqs??;
     let mut run = run?;
