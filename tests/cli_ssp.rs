@@ -205,6 +205,24 @@ fn our_master_runs_the_archive_bit_for_bit_like_mrsim_run() {
     assert!(!conflict.status.success(), "--ssp with --config must be refused");
 }
 
+/// `mrsim ssp` stores its FMUs uncompressed; an archive whose every entry is deflated (as other
+/// SSP tools write them) is read by the same master to the same metrics, bit for bit.
+#[test]
+fn a_deflated_archive_runs_like_the_stored_one() {
+    let plant_fmu = |ssp: &Path| {
+        let mut zip = zip::ZipArchive::new(std::fs::File::open(ssp).unwrap()).unwrap();
+        zip.by_name("resources/SuspensionPlant.fmu").unwrap().compression()
+    };
+    assert_eq!(plant_fmu(default_ssp()), zip::CompressionMethod::Stored);
+    let deflated = scratch("ssp", "deflated.ssp");
+    with_ssd(default_ssp(), &deflated, str::to_string);
+    assert_eq!(plant_fmu(&deflated), zip::CompressionMethod::Deflated);
+    let json = scratch("ssp", "deflated.json");
+    let args = ["run", "--ssp", deflated.to_str().unwrap(), "--no-rrd", "--json"];
+    ok(&mrsim(&[&args[..], &[json.to_str().unwrap()]].concat()));
+    assert_eq!(read_json(&json)["metrics"], default_run()["metrics"]);
+}
+
 /// An archive with IC-box legs (`mrsim ssp --sensing ic-box`): its parameter sets select the box
 /// with each leg's own seed, the plant's accelerometer outputs are connected to the legs, and our
 /// master gives `mrsim run --sensing ic-box`'s metrics to the bit.
