@@ -1189,11 +1189,7 @@ mod tests {
     #[test]
     fn the_baseline_rules_pass_table_6_3() {
         let mut v = Values::default();
-        for (i, row) in super::super::dissertation::TABLE_6_3.iter().enumerate() {
-            for (k, x) in row.iter().enumerate() {
-                v.set(format!("study.baseline.{i}.m{}", k + 1), *x);
-            }
-        }
+        super::super::dissertation::set_table_6_3(&mut v, "study.baseline");
         let mut rows = Vec::new();
         baseline(&Ours(&v), &mut rows).unwrap();
         all_reproduced(&rows);
@@ -1203,7 +1199,7 @@ mod tests {
     #[test]
     fn the_perturbation_rules_pass_tables_6_4_to_6_6() {
         let mut v = Values::default();
-        super::super::dissertation::set_perturbations_as_ours(&mut v);
+        super::super::dissertation::set_perturbations(&mut v, "study.perturbations");
         let mut rows = Vec::new();
         perturbations(&Ours(&v), &mut rows).unwrap();
         all_reproduced(&rows);
@@ -1214,7 +1210,7 @@ mod tests {
     #[test]
     fn the_effectiveness_rules_pass_table_6_1() {
         let mut v = Values::default();
-        super::super::dissertation::set_table_6_1_as_ours(&mut v).unwrap();
+        super::super::dissertation::set_table_6_1(&mut v, "modes").unwrap();
         let o = Ours(&v);
         let mut rows = Vec::new();
         let (p, vertical) = pyramid_and_vertical_eps(&o, &mut rows).unwrap();

@@ -41,11 +41,28 @@ pub fn set_table_6_2(v: &mut super::Values, prefix: &str) {
     }
 }
 
-#[cfg(test)]
-/// Table 5.3 (the Rep. Launch floor, measured): f(x, y, z) RMS m8 and maximum m9 [g] of the
-/// Rigid floor and of Off, Skyhook and SMC at the top corner.
-pub const TABLE_5_3_COMPOSITE: [(&str, f64, f64); 4] =
-    [("rigid", 2.11, 5.71), ("off", 0.59, 1.36), ("skyhook", 0.644, 1.73), ("smc", 0.625, 1.48)];
+/// Table 5.3 (the Rep. Launch floor, measured) at the top corner of the Rigid floor and of Off,
+/// Skyhook and SMC [g]: the RMS per axis x, y, z, f(x, y, z) RMS m8, the maximum per axis and
+/// f(x, y, z) maximum m9, in [`TABLE_5_3_COLUMNS`]' order.
+pub const TABLE_5_3: [(&str, [f64; 8]); 4] = [
+    ("rigid", [1.59, 1.30, 0.494, 2.11, 5.71, 5.2, 1.87, 5.71]),
+    ("off", [0.408, 0.348, 0.244, 0.59, 1.36, 1.32, 0.807, 1.36]),
+    ("skyhook", [0.437, 0.396, 0.258, 0.644, 1.51, 1.73, 0.84, 1.73]),
+    ("smc", [0.426, 0.385, 0.247, 0.625, 1.41, 1.48, 0.802, 1.48]),
+];
+
+/// The keys of [`TABLE_5_3`]'s columns, as our runs' (`Values::set_metrics`).
+pub const TABLE_5_3_COLUMNS: [&str; 8] =
+    ["rms_x", "rms_y", "rms_z", "m8", "peak_x", "peak_y", "peak_z", "m9"];
+
+/// Sets table 5.3 into `v` under `{prefix}.{case}.{column}`: `diss.t53` for the template.
+pub fn set_table_5_3(v: &mut super::Values, prefix: &str) {
+    for (case, row) in TABLE_5_3 {
+        for (column, x) in TABLE_5_3_COLUMNS.iter().zip(row) {
+            v.set(format!("{prefix}.{case}.{column}"), x);
+        }
+    }
+}
 
 #[cfg(test)]
 /// Table 5.2 (the Colored floor, measured): f(x, y, z) RMS m8 and maximum m9 [g], as table 5.3.
@@ -57,9 +74,10 @@ pub const TABLE_5_2_COMPOSITE: [(&str, f64, f64); 4] =
 /// `t54.scene.{control}` with their rigid floor `rigid.delivered`, the Launch runs as
 /// `t53.scene.{control}` with `rigid.launch_delivered` — for grading the rules on them.
 pub fn set_composites_as_ours(v: &mut super::Values) {
+    let table_5_3 = TABLE_5_3.map(|(case, row)| (case, row[3], row[7]));
     for (table, runs, rigid) in [
         (TABLE_5_2_COMPOSITE, "t54.scene", "rigid.delivered"),
-        (TABLE_5_3_COMPOSITE, "t53.scene", "rigid.launch_delivered"),
+        (table_5_3, "t53.scene", "rigid.launch_delivered"),
     ] {
         for (case, m8, m9) in table {
             let key = if case == "rigid" { rigid.to_string() } else { format!("{runs}.{case}") };
@@ -69,11 +87,18 @@ pub fn set_composites_as_ours(v: &mut super::Values) {
     }
 }
 
-#[cfg(test)]
-/// Sets table 6.1's effectiveness ε1–ε6 of the five layouts (the identification's targets,
-/// urdf/identified.json, which holds them as data) into `v` under our keys
-/// `modes.{configuration}.{mode}.eps`.
-pub fn set_table_6_1_as_ours(v: &mut super::Values) -> anyhow::Result<()> {
+/// Table 6.1's mean effectiveness (6.5) of the Pyramid, Vertical, Trapezoid, Vee and Hexapod.
+pub const TABLE_6_1_MEAN: [(&str, f64); 5] =
+    [("pyramid", 0.43), ("vertical", 0.49), ("trapezoid", 0.51), ("vee", 0.52), ("hexapod", 0.54)];
+
+/// Sets table 6.1 into `v` under `{prefix}.{configuration}.{mode}.eps` (ε1–ε6, the
+/// identification's targets in urdf/identified.json, which holds them as data) and
+/// `{prefix}.{configuration}.eps_mean`: `diss.t61` for the template, `modes` (our own keys) for
+/// grading the rules on it.
+pub fn set_table_6_1(v: &mut super::Values, prefix: &str) -> anyhow::Result<()> {
+    for (c, mean) in TABLE_6_1_MEAN {
+        v.set(format!("{prefix}.{c}.eps_mean"), mean);
+    }
     let json: serde_json::Value =
         serde_json::from_str(include_str!("../../../urdf/identified.json"))?;
     let targets = json["targets"].as_array().ok_or_else(|| anyhow::anyhow!("no targets"))?;
@@ -84,7 +109,7 @@ pub fn set_table_6_1_as_ours(v: &mut super::Values) -> anyhow::Result<()> {
             continue;
         };
         if let Some(j) = q.strip_prefix("eps").and_then(|j| j.parse::<usize>().ok()) {
-            v.set(format!("modes.{c}.{}.eps", j - 1), x);
+            v.set(format!("{prefix}.{c}.{}.eps", j - 1), x);
         }
     }
     Ok(())
@@ -93,7 +118,6 @@ pub fn set_table_6_1_as_ours(v: &mut super::Values) -> anyhow::Result<()> {
 /// Table 6.3 (the passive Klembczyk–Mosher suspension against the Trapezoid): m1–m10 of
 /// Klembczyk Off, Trapezoid Off, Skyhook, SMC — g, m9 as printed (its unit, like table 5.4's,
 /// is m/s²; the rules compare m9 only within the table), m10 in inches.
-#[cfg(test)]
 pub const TABLE_6_3: [[f64; 10]; 4] = [
     [0.351, 0.181, 0.157, 0.172, 0.156, 0.206, 0.175, 1.037, 26.294, 8.654],
     [0.080, 0.039, 0.168, 0.244, 0.086, 0.085, 0.028, 0.505, 12.479, 6.579],
@@ -104,7 +128,6 @@ pub const TABLE_6_3: [[f64; 10]; 4] = [
 /// Tables 6.4 and 6.5 (payload and CG perturbations of the Trapezoid): m̂1–m̂7 (areas, 6.4),
 /// m8 [g], m9 (as printed), m10 [in], by the perturbation study's case index (0 Off 1200 lb,
 /// 1 Off 600 lb, 2 Off CG 1/2, 5 Skyhook 1200 lb, 6 Skyhook 600 lb, 7 Skyhook CG 1/2).
-#[cfg(test)]
 pub const TABLES_6_4_AND_6_5: [(usize, [f64; 10]); 6] = [
     (0, [2.66, 1.87, 1.22, 1.63, 0.79, 0.86, 0.09, 0.52, 12.48, 9.84]),
     (1, [2.41, 1.80, 0.87, 1.23, 0.70, 0.66, 0.14, 0.54, 12.62, 6.06]),
@@ -116,7 +139,6 @@ pub const TABLES_6_4_AND_6_5: [(usize, [f64; 10]); 6] = [
 
 /// Table 6.6 (the Trapezoid at 0 and 100 °C): m1–m10, by the perturbation study's case index
 /// (3 Off 0 °C, 4 Off 100 °C, 8 Skyhook 0 °C, 9 Skyhook 100 °C).
-#[cfg(test)]
 pub const TABLE_6_6: [(usize, [f64; 10]); 4] = [
     (3, [0.065, 0.025, 0.081, 0.116, 0.058, 0.083, 0.044, 0.384, 9.481, 6.500]),
     (4, [0.131, 0.051, 0.290, 0.361, 0.133, 0.091, 0.022, 0.691, 16.243, 12.807]),
@@ -124,19 +146,29 @@ pub const TABLE_6_6: [(usize, [f64; 10]); 4] = [
     (9, [0.079, 0.037, 0.135, 0.162, 0.063, 0.124, 0.035, 0.459, 13.050, 7.783]),
 ];
 
-/// Sets tables 6.4–6.6 into `v` under our keys `study.perturbations.{case}.mhat{k}` (m̂, areas)
-/// and `.m{k}`.
-#[cfg(test)]
-pub fn set_perturbations_as_ours(v: &mut super::Values) {
+/// Sets table 6.3 into `v` under `{prefix}.{row}.m{k}`: `diss.t63` for the template,
+/// `study.baseline` (our own keys) for grading the rules on it.
+pub fn set_table_6_3(v: &mut super::Values, prefix: &str) {
+    for (i, row) in TABLE_6_3.iter().enumerate() {
+        for (k, x) in row.iter().enumerate() {
+            v.set(format!("{prefix}.{i}.m{}", k + 1), *x);
+        }
+    }
+}
+
+/// Sets tables 6.4–6.6 into `v` under `{prefix}.{case}.mhat{k}` (m̂, areas) and `.m{k}`:
+/// `diss.perturbations` for the template, `study.perturbations` (our own keys) for grading the
+/// rules on them.
+pub fn set_perturbations(v: &mut super::Values, prefix: &str) {
     for (case, row) in TABLES_6_4_AND_6_5 {
         for (k, x) in row.iter().enumerate() {
             let key = if k < 7 { format!("mhat{}", k + 1) } else { format!("m{}", k + 1) };
-            v.set(format!("study.perturbations.{case}.{key}"), *x);
+            v.set(format!("{prefix}.{case}.{key}"), *x);
         }
     }
     for (case, row) in TABLE_6_6 {
         for (k, x) in row.iter().enumerate() {
-            v.set(format!("study.perturbations.{case}.m{}", k + 1), *x);
+            v.set(format!("{prefix}.{case}.m{}", k + 1), *x);
         }
     }
 }

@@ -656,7 +656,11 @@ fn on_baseline_libm() -> Result<()> {
 pub fn run(a: &ReportArgs) -> Result<()> {
     on_baseline_libm()?;
     let mut v = Values::default();
+    dissertation::set_table_5_3(&mut v, "diss.t53");
+    dissertation::set_table_6_1(&mut v, "diss.t61")?;
     dissertation::set_table_6_2(&mut v, "diss.t62");
+    dissertation::set_table_6_3(&mut v, "diss.t63");
+    dissertation::set_perturbations(&mut v, "diss.perturbations");
     identification(&mut v)?;
     modes(&mut v)?;
     seat(&mut v)?;
