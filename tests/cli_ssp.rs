@@ -321,7 +321,8 @@ fn with_ssd(ssp: &Path, out: &Path, edit: impl Fn(&str) -> String) {
 /// connection that starts at an input, an input fed by two connections and a declared input fed
 /// by none are each refused with the reason (each once ran and printed numbers: m8 = 8.9
 /// million g, m10 doubled), a stop time past the floor's bound or past the plant's floor is
-/// refused before a step, and an SSD that inflates past its bound is not read whole.
+/// refused before a step, of two missing FMUs the first is named, and an SSD that inflates past
+/// its bound is not read whole.
 #[test]
 fn run_ssp_refuses_a_graph_it_cannot_couple() {
     let first = r#"<ssd:Connection startElement="plant" startConnector="leg1_stroke_m" endElement="leg1" endConnector="stroke_m"/>"#;
@@ -331,7 +332,7 @@ fn run_ssp_refuses_a_graph_it_cannot_couple() {
         first.replace("leg1_stroke_m\" endElement", "leg2_stroke_m\" endElement")
     );
     type Edit = Box<dyn Fn(&str) -> String>;
-    let cases: [(&str, Edit, &str); 7] = [
+    let cases: [(&str, Edit, &str); 8] = [
         (
             "coarse",
             Box::new(|s: &str| s.replace("baseStepSize=\"0.001\"", "baseStepSize=\"0.5\"")),
@@ -357,6 +358,16 @@ fn run_ssp_refuses_a_graph_it_cannot_couple() {
             "past",
             Box::new(|s: &str| s.replace("stopTime=\"60.0\"", "stopTime=\"90.0\"")),
             "past the plant's floor, which lasts duration_s = 60 s",
+        ),
+        (
+            // Two FMUs missing: the error names the first component's, in SSD order, though
+            // the FMUs are loaded at once.
+            "missing",
+            Box::new(|s: &str| {
+                s.replace("resources/SuspensionPlant.fmu", "resources/A.fmu")
+                    .replace("resources/MRDamperLeg.fmu", "resources/B.fmu")
+            }),
+            "the archive has no resources/A.fmu",
         ),
         (
             // A few kilobytes in the archive that inflate past the 16 MiB an SSD may have.

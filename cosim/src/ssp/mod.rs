@@ -74,11 +74,13 @@ pub struct SystemStructure {
     pub step_s: f64,
 }
 
-/// An SSP archive: its system structure, and where its FMUs are read from.
+/// An SSP archive: its system structure, and its files for the FMUs.
 pub struct SspArchive {
     /// The system.
     pub system: SystemStructure,
-    path: std::path::PathBuf,
+    /// The archive, held open from [`SspArchive::open`] on: the FMUs come from the file the SSD
+    /// was read from, even if another is moved into its place meanwhile.
+    files: zip::ZipArchive<std::fs::File>,
 }
 
 fn ssp_error(path: &Path, message: impl std::fmt::Display) -> CoSimError {
@@ -122,7 +124,7 @@ impl SspArchive {
         let mut files = zip::ZipArchive::new(file).map_err(|e| ssp_error(path, e))?;
         let ssd = read_text(&mut files, "SystemStructure.ssd").map_err(|e| ssp_error(path, e))?;
         let system = parse(&ssd, &mut files).map_err(|e| ssp_error(path, e))?;
-        Ok(Self { system, path: path.to_path_buf() })
+        Ok(Self { system, files })
     }
 }
 
@@ -337,47 +339,35 @@ impl Unit {
 }
 
 impl SspArchive {
-    /// The FMU at `source` in the archive, imported by its FMI version, through a handle of its
-    /// own on the archive (so that several are read at once).
-    fn import(&self, source: &str) -> Result<Imported> {
-        let file = std::fs::File::open(&self.path).map_err(|e| ssp_error(&self.path, e))?;
-        let mut files = zip::ZipArchive::new(file).map_err(|e| ssp_error(&self.path, e))?;
-        let bytes = read_entry(&mut files, source, MAX_FMU_BYTES).map_err(fmu_error)?;
-        Imported::new(bytes).map_err(|e| fmu_error(format!("cannot load the FMU {source}: {e}")))
-    }
-
-    /// Every distinct FMU the components use, by archive path, imported at once, one thread
-    /// each: reading and unpacking the plant FMU (6 MB) is most of an archive's loading, and the
-    /// legs' FMU is read on the second core meanwhile. An error is the first source's in SSD
-    /// order, whichever thread finished first.
-    fn imports(&self) -> Result<HashMap<String, Imported>> {
-        let mut sources: Vec<&str> = Vec::new();
+    /// Every distinct FMU the components use, by archive path. Each is read from the archive in
+    /// turn and unpacked and parsed ([`Imported::new`]) on a thread of its own, as many at once
+    /// as the machine has cores (and as many in memory): unpacking the plant FMU's 6 MB library
+    /// is most of an archive's loading, and the legs' FMU is unpacked beside it. An error is the
+    /// first source's in SSD order, and comes before any component is instantiated.
+    fn imports(&mut self) -> Result<HashMap<String, Imported>> {
+        let mut sources: Vec<String> = Vec::new();
         for c in &self.system.components {
-            if !sources.contains(&c.source.as_str()) {
-                sources.push(&c.source);
+            if !sources.contains(&c.source) {
+                sources.push(c.source.clone());
             }
         }
-        std::thread::scope(|scope| {
-            let threads: Vec<_> = sources
+        let width = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let mut imports = HashMap::new();
+        for batch in sources.chunks(width) {
+            let bytes = batch
                 .iter()
-                .map(|&s| {
-                    (s, std::thread::Builder::new().spawn_scoped(scope, move || self.import(s)))
-                })
-                .collect();
-            threads
-                .into_iter()
-                .map(|(source, thread)| {
-                    let failed = |why: &str| fmu_error(format!("loading the FMU {source}: {why}"));
-                    let thread = thread.map_err(|e| failed(&format!("no thread: {e}")))?;
-                    Ok((source.to_string(), thread.join().map_err(|_| failed("panicked"))??))
-                })
-                .collect()
-        })
+                .map(|s| read_entry(&mut self.files, s, MAX_FMU_BYTES).map_err(fmu_error))
+                .collect::<Result<Vec<_>>>()?;
+            for (source, import) in batch.iter().zip(import_all(batch, bytes)) {
+                imports.insert(source.clone(), import?);
+            }
+        }
+        Ok(imports)
     }
 
     /// Instantiates every component, sets its parameters and initializes it, and resolves the
     /// connections.
-    pub fn instantiate(&self) -> Result<SspRun> {
+    pub fn instantiate(&mut self) -> Result<SspRun> {
         let imports = self.imports()?;
         let mut units = Vec::new();
         for c in self.system.components.clone() {
@@ -607,11 +597,40 @@ fn experiment_steps(
     Ok(steps as usize)
 }
 
+/// The FMUs `bytes`, named by `sources`, each imported by its FMI version on a thread of its own.
+/// Every thread is joined before a result is looked at, so that no failure leaves another
+/// thread running (whose panic the scope would otherwise raise).
+fn import_all(sources: &[String], bytes: Vec<Vec<u8>>) -> Vec<Result<Imported>> {
+    std::thread::scope(|scope| {
+        let threads: Vec<_> = sources
+            .iter()
+            .zip(bytes)
+            .map(|(source, bytes)| {
+                let import = move || {
+                    Imported::new(bytes)
+                        .map_err(|e| fmu_error(format!("cannot load the FMU {source}: {e}")))
+                };
+                (source, std::thread::Builder::new().spawn_scoped(scope, import))
+            })
+            .collect();
+        threads
+            .into_iter()
+            .map(|(source, thread)| {
+                let failed = |why: String| fmu_error(format!("loading the FMU {source}: {why}"));
+                match thread {
+                    Ok(thread) => thread.join().map_err(|_| failed("it panicked".into()))?,
+                    Err(e) => Err(failed(format!("no thread for it: {e}"))),
+                }
+            })
+            .collect()
+    })
+}
+
 /// Runs the default experiment of the archive at `path` (its stop time at its step) with our
 /// master; the metrics of table 5.1 come from the top-corner outputs, their bands centred on the
 /// modes of the configuration the component named `plant` runs.
 pub fn run_archive(path: &Path) -> Result<SspOutcome> {
-    let archive = SspArchive::open(path)?;
+    let mut archive = SspArchive::open(path)?;
     let system = &archive.system;
     let plant = system.component("plant").ok_or_else(|| {
         ssp_error(path, "the system has no component named `plant` (the SuspensionPlant FMU)")
@@ -619,7 +638,7 @@ pub fn run_archive(path: &Path) -> Result<SspOutcome> {
     let suspension = plant_suspension(plant)?.suspension;
     let steps = experiment_steps(system, plant).map_err(|e| ssp_error(path, e))?;
     let step_s = system.step_s;
-    // The modes that centre the bands are found on the second core while the FMUs load.
+    // The modes that centre the bands are found on a thread of their own while the FMUs load.
     let (freqs, run) = std::thread::scope(|scope| {
         let modes = std::thread::Builder::new()
             .spawn_scoped(scope, || crate::record::band_centres(&suspension));
