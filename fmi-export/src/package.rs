@@ -80,13 +80,13 @@ impl FmuContents {
         }
     }
 
-    /// Writes the FMU archive `out` from these contents and the shared library `binary`;
-    /// returns the GUID.
+    /// Writes the FMU archive `out` from these contents and the shared library `binary`, each
+    /// entry compressed by the method `method` gives for its name; returns the GUID.
     pub fn write(
         &self,
         out: &Path,
         binary: &Path,
-        method: CompressionMethod,
+        method: impl Fn(&str) -> CompressionMethod,
     ) -> Result<String, PackageError> {
         let so = std::fs::read(binary).map_err(io("cannot read the FMU library", binary))?;
         let mut files = vec![
@@ -95,7 +95,7 @@ impl FmuContents {
             ("documentation/index.html".to_string(), self.documentation.as_bytes()),
         ];
         files.extend(self.resources.iter().map(|(n, b)| (format!("resources/{n}"), b.as_slice())));
-        write_zip(out, &files, |_| method)?;
+        write_zip(out, &files, method)?;
         Ok(self.guid.clone())
     }
 }

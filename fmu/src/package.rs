@@ -41,5 +41,5 @@ pub fn write(
     method: CompressionMethod,
     version: Version,
 ) -> Result<String, PackageError> {
-    contents(version).write(out, binary, method)
+    contents(version).write(out, binary, |_| method)
 }

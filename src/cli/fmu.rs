@@ -82,7 +82,7 @@ pub fn run(a: &FmuArgs) -> Result<()> {
             None => plant_fmu::package::built_library()?,
         };
         let contents = plant_fmu::package::contents(None, a.version());
-        let guid = contents.write(&out, &binary, CompressionMethod::Deflated)?;
+        let guid = contents.write(&out, &binary, |_| CompressionMethod::Deflated)?;
         say!(
             "wrote {} ({} Co-Simulation, model identifier {}, GUID {guid})",
             out.display(),

@@ -405,18 +405,28 @@ fn entry_compression(name: &str) -> CompressionMethod {
     if name.ends_with(".fmu") { CompressionMethod::Stored } else { CompressionMethod::Deflated }
 }
 
-/// Both FMUs packaged for FMI `version`, uncompressed (see [`entry_compression`]), into
-/// `scratch`, read back.
+/// How an FMU in the archive stores its entry `name`: the shared library as it is (see
+/// [`entry_compression`]), the rest — the model description, the documentation, the URDFs and
+/// a floor record, which can be megabytes of CSV — deflated.
+fn fmu_entry_compression(name: &str) -> CompressionMethod {
+    if name.starts_with("binaries/") {
+        CompressionMethod::Stored
+    } else {
+        CompressionMethod::Deflated
+    }
+}
+
+/// Both FMUs packaged for FMI `version` (see [`fmu_entry_compression`]) into `scratch`, read
+/// back.
 fn packaged_fmus(
     scratch: &Path,
     binaries: &SspBinaries,
     record: Option<&[u8]>,
     version: fmi_export::Version,
 ) -> Result<[Vec<u8>; 2]> {
-    let stored = CompressionMethod::Stored;
     let pack = |name: &str, contents: FmuContents, binary: &Path| -> Result<Vec<u8>> {
         let path = scratch.join(name);
-        contents.write(&path, binary, stored).map_err(package_error)?;
+        contents.write(&path, binary, fmu_entry_compression).map_err(package_error)?;
         std::fs::read(&path)
             .map_err(|source| CoSimError::Read { path: path.display().to_string(), source })
     };
