@@ -6,14 +6,11 @@ use models::suspension::SuspensionSpec;
 use models::suspension::reference::{Controllers, HarmonicFloor, ReferenceSimulation, StillFloor};
 use nalgebra::DVector;
 
-/// The configuration `name`'s URDF in the repository, its path and text. The folder is the one cargo gives the
-/// running test, not the one it was compiled in: a build directory shared by checkouts at
-/// different paths (as `.ci/run`'s is) keeps one test binary for all.
+mod common;
+
+/// The configuration `name`'s URDF: its path and text.
 fn urdf(name: &str) -> (String, String) {
-    let path = format!(
-        "{}/../urdf/{name}.urdf",
-        std::env::var("CARGO_MANIFEST_DIR").expect("cargo test sets CARGO_MANIFEST_DIR")
-    );
+    let path = common::urdf_path(name);
     let text = std::fs::read_to_string(&path).unwrap();
     (path, text)
 }

@@ -5,6 +5,8 @@ use models::damper::DamperDataSet;
 use models::suspension::{CoilSpring, DamperLink, Payload, Suspension, SuspensionSpec};
 use nalgebra::{DMatrix, Point3, SymmetricEigen, Vector3};
 
+mod common;
+
 fn payload(m: f64) -> Payload {
     Payload {
         mass_kg: m,
@@ -150,18 +152,8 @@ fn symmetric_layout_decouples_vertical_and_yaw() {
 const CONFIGS: [(&str, usize); 5] =
     [("pyramid", 4), ("vertical", 4), ("trapezoid", 4), ("vee", 4), ("hexapod", 6)];
 
-/// The configuration `name`'s URDF in the repository. The folder is the one cargo gives the
-/// running test, not the one it was compiled in: a build directory shared by checkouts at
-/// different paths (as `.ci/run`'s is) keeps one test binary for all.
-fn urdf_path(name: &str) -> String {
-    format!(
-        "{}/../urdf/{name}.urdf",
-        std::env::var("CARGO_MANIFEST_DIR").expect("cargo test sets CARGO_MANIFEST_DIR")
-    )
-}
-
 fn load(name: &str) -> Suspension {
-    let path = urdf_path(name);
+    let path = common::urdf_path(name);
     let text = std::fs::read_to_string(&path).unwrap();
     SuspensionSpec::from_urdf(&path, &text).unwrap().resolve(25.0, DamperDataSet::builtin).unwrap()
 }
@@ -234,7 +226,7 @@ fn modes_are_eigenpairs_and_pyramid_separates_vertical_and_yaw() {
 /// Malformed files are errors that name the file and the element.
 #[test]
 fn malformed_urdf_names_file_and_element() {
-    let path = urdf_path("pyramid");
+    let path = common::urdf_path("pyramid");
     let good = std::fs::read_to_string(&path).unwrap();
     let cases = [
         (
