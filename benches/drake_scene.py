@@ -32,8 +32,12 @@ robot = ET.parse(urdf).getroot()
 q_star = {d.get("stroke_joint"): float(d.get("q_star_m")) for d in robot.findall("mrsim:mr_damper", NS)}
 # Drake drops the URDF's floating joint and leaves the cabinet a free body at the world's origin:
 # it starts where the joint's origin puts it (on the welded floor, whose frame is the world's).
-(float_joint,) = [j for j in robot.findall("joint") if j.get("type") == "floating"]
+floating = [j for j in robot.findall("joint") if j.get("type") == "floating"]
+if len(floating) != 1 or floating[0].find("parent").get("link") != "floor":
+    sys.exit(f"drake_scene.py: {urdf}: expected one floating joint, from the floor link")
+(float_joint,) = floating
 origin = float_joint.find("origin")
+origin = {} if origin is None else origin.attrib
 xyz = [float(x) for x in origin.get("xyz", "0 0 0").split()]
 rpy = [float(x) for x in origin.get("rpy", "0 0 0").split()]
 cabinet = plant.GetBodyByName(float_joint.find("child").get("link"), model)
@@ -41,6 +45,8 @@ plant.SetDefaultFloatingBaseBodyPose(cabinet, RigidTransform(RollPitchYaw(rpy), 
 strokes = [plant.get_joint(i) for i in plant.GetJointIndices(model)
            if isinstance(plant.get_joint(i), PrismaticJoint)]
 for joint in strokes:
+    if joint.name() not in q_star:
+        sys.exit(f"drake_scene.py: {urdf}: the stroke {joint.name()} has no mrsim:mr_damper")
     plant.AddForceElement(PrismaticSpring(joint, -q_star[joint.name()], stiffness))
 plant.Finalize()
 print(f"{plant.num_bodies()} bodies, {plant.num_joints()} joints ({len(strokes)} strokes), "
