@@ -74,7 +74,9 @@ pub const TABLE_5_2_COMPOSITE: [(&str, f64, f64); 4] =
 /// `t54.scene.{control}` with their rigid floor `rigid.delivered`, the Launch runs as
 /// `t53.scene.{control}` with `rigid.launch_delivered` — for grading the rules on them.
 pub fn set_composites_as_ours(v: &mut super::Values) {
-    let table_5_3 = TABLE_5_3.map(|(case, row)| (case, row[3], row[7]));
+    let column = |key| TABLE_5_3_COLUMNS.iter().position(|c| *c == key).expect("a column");
+    let (m8, m9) = (column("m8"), column("m9"));
+    let table_5_3 = TABLE_5_3.map(|(case, row)| (case, row[m8], row[m9]));
     for (table, runs, rigid) in [
         (TABLE_5_2_COMPOSITE, "t54.scene", "rigid.delivered"),
         (table_5_3, "t53.scene", "rigid.launch_delivered"),
