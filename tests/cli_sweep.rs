@@ -22,6 +22,15 @@ fn fresh_dir(name: &str) -> PathBuf {
     dir
 }
 
+/// A fresh scratch folder `name` holding the plan `text` as `plan.toml`: the folder and the plan.
+fn fresh_plan(name: &str, text: &str) -> (PathBuf, PathBuf) {
+    let dir = fresh_dir(name);
+    std::fs::create_dir_all(&dir).unwrap();
+    let plan = dir.join("plan.toml");
+    std::fs::write(&plan, text).unwrap();
+    (dir, plan)
+}
+
 fn ok(args: &[&str]) -> String {
     let out = mrsim(args);
     let text =
@@ -347,14 +356,10 @@ fn run_case_scenario(plan: &Path, k: usize, scenario: &Path) -> serde_json::Valu
 #[test]
 fn a_case_equals_mrsim_run_given_its_options_and_given_its_scenario_file() {
     // Two paths, one engine: a plan without scatter run as a case and as `mrsim run`.
-    let dir = fresh_dir("case-as-run");
-    std::fs::create_dir_all(&dir).unwrap();
-    let single = dir.join("single.toml");
-    std::fs::write(
-        &single,
+    let (dir, single) = fresh_plan(
+        "case-as-run",
         "[factors]\ncontrol = \"smc\"\nmass_kg = 400.0\ntemperature_c = 35.0\nfloor_seed = 3\nduration_s = 5.0\n",
-    )
-    .unwrap();
+    );
     let case = dir.join("single.json");
     ok(&["sweep", single.to_str().unwrap(), "--case", "0", "--json", case.to_str().unwrap()]);
     let case = read_json(&case);
@@ -504,14 +509,10 @@ fn bad_plans_are_refused_naming_the_line_before_any_case_runs() {
 /// the plan's last.
 #[test]
 fn a_ten_million_case_plan_is_checked_and_one_case_drawn_without_the_list() {
-    let dir = fresh_dir("ten-million");
-    std::fs::create_dir_all(&dir).unwrap();
-    let plan = dir.join("plan.toml");
-    std::fs::write(
-        &plan,
+    let (_, plan) = fresh_plan(
+        "ten-million",
         "design = \"latin-hypercube\"\nsamples = 10000000\nseed = 3\n[factors]\nmass_kg = { min = 400.0, max = 600.0 }\ntemperature_c = { min = 10.0, max = 40.0 }\nduration_s = 2.0\n",
-    )
-    .unwrap();
+    );
     let limited = |args: &str| {
         let out = Command::new("bash")
             .arg("-c")
@@ -535,14 +536,10 @@ fn a_ten_million_case_plan_is_checked_and_one_case_drawn_without_the_list() {
 /// case alone.
 #[test]
 fn a_case_on_a_reused_fmu_equals_the_case_on_a_fresh_one() {
-    let dir = fresh_dir("reused-fmu");
-    std::fs::create_dir_all(&dir).unwrap();
-    let plan = dir.join("plan.toml");
-    std::fs::write(
-        &plan,
+    let (dir, plan) = fresh_plan(
+        "reused-fmu",
         "seed = 5\n[factors]\nlegs = \"fmu\"\ncontrol = [\"skyhook\", \"smc\"]\ntemperature_c = [15.0, 35.0]\nduration_s = 5.0\n",
-    )
-    .unwrap();
+    );
     let (plan, out) = (plan.to_str().unwrap(), dir.join("out"));
     ok(&["sweep", plan, "--out", out.to_str().unwrap(), "--threads", "1"]);
     let rows = table_rows(&out.join("cases.parquet"));

@@ -82,6 +82,33 @@ fn csv_rows(path: &Path) -> Vec<Vec<f64>> {
     csv.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect()
 }
 
+/// The library leg's outputs at the start and after each of `n` steps of `h`, driven by `u(t)`:
+/// what an FMU simulation of the same leg must write row by row.
+fn library_series(
+    leg: &mut DamperLeg,
+    u: impl Fn(f64) -> LegInputs,
+    n: usize,
+    h: f64,
+) -> Vec<[f64; 5]> {
+    let mut expected = vec![outputs_array(&leg.outputs(&u(0.0)).unwrap())];
+    for k in 0..n {
+        let inputs = u(k as f64 * h);
+        leg.step(&inputs, h).unwrap();
+        expected.push(outputs_array(&leg.outputs(&inputs).unwrap()));
+    }
+    expected
+}
+
+/// Each row of an FMU's output CSV (time first) against the library's, to 1e-12 relative.
+fn assert_rows_match(rows: &[Vec<f64>], expected: &[[f64; 5]], what: &str) {
+    for (k, (row, exp)) in rows.iter().zip(expected).enumerate() {
+        for (j, (&got, &want)) in row[1..].iter().zip(exp).enumerate() {
+            let tol = 1e-12 * want.abs().max(1e-9);
+            assert!((got - want).abs() <= tol, "{what}, row {k}, output {j}: {got} vs {want}");
+        }
+    }
+}
+
 fn outputs_array(o: &LegOutputs) -> [f64; 5] {
     [o.force_n, o.current_cmd_a, o.current_a, o.power_w, o.desired_force_n]
 }
@@ -122,23 +149,9 @@ fn fmpy_simulation_equals_the_library_in_every_mode() {
         let rows = csv_rows(&dir.join(format!("outputs_{mode}.csv")));
         assert_eq!(rows.len(), n + 1, "mode {mode}: rows");
         let mut leg = DamperLeg::new(config(mode)).unwrap();
-        let mut expected = vec![outputs_array(&leg.outputs(&inputs_at(0.0)).unwrap())];
-        for k in 0..n {
-            let u = inputs_at(k as f64 * h);
-            leg.step(&u, h).unwrap();
-            expected.push(outputs_array(&leg.outputs(&u).unwrap()));
-        }
-        let mut active = 0;
-        for (k, (row, exp)) in rows.iter().zip(&expected).enumerate() {
-            for (j, (&got, &want)) in row[1..].iter().zip(exp).enumerate() {
-                let tol = 1e-12 * want.abs().max(1e-9);
-                assert!(
-                    (got - want).abs() <= tol,
-                    "mode {mode}, row {k}, output {j}: fmpy {got} vs library {want}"
-                );
-            }
-            active += usize::from(exp[2] > 0.0);
-        }
+        let expected = library_series(&mut leg, inputs_at, n, h);
+        assert_rows_match(&rows, &expected, &format!("mode {mode} (fmpy vs library)"));
+        let active = expected.iter().filter(|o| o[2] > 0.0).count();
         if mode != 1 {
             assert!(active > n / 4, "mode {mode}: the current must be exercised");
         }
@@ -195,21 +208,8 @@ fn fmpy_runs_the_ic_box_from_an_accelerometer_signal() {
         let set = DamperDataSet::builtin("gse").unwrap();
         let config = LegConfig { sensing: sensing.for_leg(set.stroke_m, 0), ..config(mode) };
         let mut leg = DamperLeg::new(config).unwrap();
-        let mut expected = vec![outputs_array(&leg.outputs(&accel_only(0.0)).unwrap())];
-        for k in 0..n {
-            let u = accel_only(k as f64 * h);
-            leg.step(&u, h).unwrap();
-            expected.push(outputs_array(&leg.outputs(&u).unwrap()));
-        }
-        for (k, (row, exp)) in rows.iter().zip(&expected).enumerate() {
-            for (j, (&got, &want)) in row[1..].iter().zip(exp).enumerate() {
-                let tol = 1e-12 * want.abs().max(1e-9);
-                assert!(
-                    (got - want).abs() <= tol,
-                    "mode {mode}, row {k}, output {j}: {got} vs {want}"
-                );
-            }
-        }
+        let expected = library_series(&mut leg, accel_only, n, h);
+        assert_rows_match(&rows, &expected, &format!("mode {mode}"));
         if mode == 3 {
             let active = expected.iter().filter(|o| o[1] > 0.0).count();
             assert!(active > n / 4, "Skyhook commands current ({active} steps)");
